@@ -1,0 +1,73 @@
+//! The audit of the paper's algebra: one check per printed statement, in a registry that both the CLI
+//! (`enskog audit`) and the tests iterate. Each check has a Markdown write-up in `proofs/`.
+
+pub mod appendix;
+pub mod sections;
+
+use serde::Serialize;
+
+/// Outcome of checking one printed statement.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Verdict {
+    /// The statement holds as printed.
+    Verified,
+    /// The statement is wrong as printed; the write-up gives the corrected form, which the check verifies.
+    Corrected,
+    /// The statement contradicts another statement of the paper (or a known limit) and no single
+    /// correction is implied by the paper itself.
+    Inconsistent,
+}
+
+/// What a check found.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Finding {
+    pub verdict: Verdict,
+    /// Measured evidence (residuals, counter-examples, compared values).
+    pub detail: String,
+}
+
+/// One audited statement.
+#[derive(Debug, Clone, Copy)]
+pub struct Check {
+    /// Stable identifier, e.g. "eq-18-lambda-i" (also the stem of the proofs/ file).
+    pub id: &'static str,
+    /// The equation's `\label` in the paper's LaTeX source (e.g. "a13", "eq:28", "zetai"); for a statement
+    /// in the text, the nearest label or figure label.
+    pub equation: &'static str,
+    /// The claim as printed, in words or LaTeX.
+    pub claim: &'static str,
+    /// Path of the write-up, relative to the repository root.
+    pub proof: &'static str,
+    /// Runs the independent check. Must be deterministic.
+    pub run: fn() -> Finding,
+}
+
+/// A check with its finding, for reports.
+#[derive(Debug, Clone, Serialize)]
+pub struct Outcome {
+    pub id: &'static str,
+    pub equation: &'static str,
+    pub claim: &'static str,
+    pub proof: &'static str,
+    pub verdict: Verdict,
+    pub detail: String,
+}
+
+/// Every check, in paper order: Secs. II-IV first, then Appendix A.
+pub fn registry() -> Vec<Check> {
+    let mut checks = sections::checks();
+    checks.extend(appendix::checks());
+    checks
+}
+
+/// Run every check.
+pub fn run_all() -> Vec<Outcome> {
+    registry()
+        .into_iter()
+        .map(|c| {
+            let f = (c.run)();
+            Outcome { id: c.id, equation: c.equation, claim: c.claim, proof: c.proof, verdict: f.verdict, detail: f.detail }
+        })
+        .collect()
+}

@@ -1,0 +1,100 @@
+//! The physical model built from a validated scene: mixture, contact values, bath.
+
+use crate::bath::Bath;
+use crate::error::{Error, Result};
+use crate::mixture::{Mixture, appendix_prefactor};
+use crate::pair_correlation::ContactModel;
+
+/// Everything the methods need, and nothing of the scene file.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Model {
+    pub mixture: Mixture,
+    pub contact_model: ContactModel,
+    /// Contact values g_ij.
+    pub contact: [[f64; 2]; 2],
+    /// The bath; `None` for the undriven (homogeneous cooling) state.
+    pub bath: Option<Bath>,
+}
+
+impl Model {
+    /// Assemble and check a model.
+    pub fn new(mixture: Mixture, contact_model: ContactModel, bath: Option<Bath>) -> Result<Model> {
+        let contact = contact_model.contact_values(&mixture);
+        for (i, row) in contact.iter().enumerate() {
+            for (j, g) in row.iter().enumerate() {
+                if !(g.is_finite() && *g > 0.0) {
+                    return Err(Error::field("volume_fraction", format!("gives a non-physical contact value g_{}{} = {g}", i + 1, j + 1)));
+                }
+            }
+        }
+        Ok(Model { mixture, contact_model, contact, bath })
+    }
+
+    /// The same model with species 1 and 2 exchanged.
+    pub fn relabelled(&self) -> Model {
+        let mixture = self.mixture.relabelled();
+        let g = self.contact;
+        Model {
+            mixture,
+            contact_model: self.contact_model,
+            contact: [[g[1][1], g[0][1]], [g[1][0], g[0][0]]],
+            bath: self.bath,
+        }
+    }
+
+    /// The state-independent inputs of the collision moments.
+    pub fn collision_parameters(&self) -> CollisionParameters {
+        CollisionParameters::new(&self.mixture, self.contact)
+    }
+}
+
+/// State-independent inputs of the reduced collision integrals J*_ij (eq. 17), computed once.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CollisionParameters {
+    pub dimension: usize,
+    /// pi^{(d-1)/2} / Gamma(d/2).
+    pub prefactor: f64,
+    /// Mole fractions x_i.
+    pub x: [f64; 2],
+    /// M_i = m_i / m̄.
+    pub big_m: [f64; 2],
+    /// mu_ij = m_i / (m_i + m_j).
+    pub mu: [[f64; 2]; 2],
+    /// Contact values g_ij.
+    pub g: [[f64; 2]; 2],
+    /// (sigma_ij / sigma_12)^{d-1}.
+    pub size_factor: [[f64; 2]; 2],
+    /// Coefficients of restitution alpha_ij.
+    pub alpha: [[f64; 2]; 2],
+}
+
+impl CollisionParameters {
+    /// From a mixture and its contact values.
+    pub fn new(mixture: &Mixture, g: [[f64; 2]; 2]) -> Self {
+        let d = mixture.dimension;
+        let s12 = mixture.sigma(0, 1);
+        let mut mu = [[0.0; 2]; 2];
+        let mut size_factor = [[0.0; 2]; 2];
+        for i in 0..2 {
+            for j in 0..2 {
+                mu[i][j] = mixture.mu(i, j);
+                size_factor[i][j] = (mixture.sigma(i, j) / s12).powi(d as i32 - 1);
+            }
+        }
+        CollisionParameters {
+            dimension: d,
+            prefactor: appendix_prefactor(d),
+            x: mixture.mole_fraction,
+            big_m: [mixture.reduced_mass_ratio(0), mixture.reduced_mass_ratio(1)],
+            mu,
+            g,
+            size_factor,
+            alpha: mixture.alpha,
+        }
+    }
+
+    /// chi_2 = (1 - x1 chi_1) / x2, from x1 chi1 + x2 chi2 = 1 (eq. temp).
+    pub fn chi2(&self, chi1: f64) -> f64 {
+        (1.0 - self.x[0] * chi1) / self.x[1]
+    }
+}

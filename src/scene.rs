@@ -1,0 +1,308 @@
+//! Scene files (TOML): plain records with unknown keys rejected, validated once into a [`Model`].
+//!
+//! Units are the paper's (Sec. IV.A): m0 = sigma0 = T0 = 1, time unit t0 = sqrt(m0/(2 T0)) sigma0.
+
+use serde::{Deserialize, Serialize};
+
+use crate::bath::Bath;
+use crate::error::{Error, Result};
+use crate::mixture::{Mixture, Species, packing_limit};
+use crate::model::Model;
+use crate::pair_correlation::ContactModel;
+
+/// The embedded default scene: the Fig. 1 mixture of the paper (phi = 0.00785, phi1 = phi2,
+/// sigma1 = sigma2 = 0.01, m1/m2 = 10, alpha = 0.9, the MD bath of eq. (35) with beta = 1, lambda = 2).
+pub const DEFAULT_SCENE: &str = include_str!("../scenes/fig1.toml");
+
+/// A scene as written in the file.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Scene {
+    /// Spatial dimension d (integer, d >= 2).
+    pub dimension: i64,
+    /// Total solid volume fraction phi (d-dimensional definition).
+    pub volume_fraction: f64,
+    /// Exactly two species.
+    pub species: Vec<SpeciesRecord>,
+    /// Coefficients of normal restitution.
+    pub restitution: RestitutionRecord,
+    /// The Fokker-Planck bath of eq. (10); absent for the undriven (homogeneous cooling) scene.
+    pub bath: Option<BathRecord>,
+    /// Contact values g_ij of the pair correlation function.
+    pub contact: Option<ContactRecord>,
+    /// Event-driven MD settings (used by `enskog md` only).
+    pub md: Option<MdRecord>,
+}
+
+/// One species.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SpeciesRecord {
+    /// Mass m_i in units of m0.
+    pub mass: f64,
+    /// Diameter sigma_i in units of sigma0.
+    pub diameter: f64,
+    /// phi_i / phi (give this or `mole_fraction` for every species).
+    pub volume_share: Option<f64>,
+    /// x_i = n_i / n.
+    pub mole_fraction: Option<f64>,
+}
+
+/// Coefficients of restitution: a common `alpha`, or `a11`, `a22`, `a12` individually.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RestitutionRecord {
+    pub alpha: Option<f64>,
+    pub a11: Option<f64>,
+    pub a22: Option<f64>,
+    pub a12: Option<f64>,
+}
+
+/// Bath parameters of eqs. (v1)-(v2) and (10).
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BathRecord {
+    /// Drag strength gamma_b.
+    pub gamma_b: f64,
+    /// Noise strength xi_b^2.
+    pub xi_b2: f64,
+    /// Mass exponent of the drag, beta.
+    pub beta: f64,
+    /// Mass exponent of the noise, lambda.
+    pub lambda: f64,
+}
+
+/// Choice of contact values.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ContactRecord {
+    pub model: ContactModel,
+}
+
+/// Distribution of the random vector w of eq. (v2).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum NoiseKind {
+    /// Standard normal components (unit variance).
+    Gaussian,
+    /// Uniform components on (-sqrt 3, sqrt 3) (unit variance).
+    Uniform,
+    /// Uniform components on (-1, 1), the paper's literal text (variance 1/3).
+    PaperUniform,
+}
+
+/// The `[md]` table.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MdRecord {
+    /// Total number of particles, split by the composition.
+    pub particles: usize,
+    /// Kick interval Delta t, in t0.
+    pub dt: f64,
+    /// Simulated time discarded first, in t0.
+    pub equilibration: f64,
+    /// Simulated time sampled after equilibration, in t0.
+    pub duration: f64,
+    /// Sampling interval, in t0.
+    pub sample_every: f64,
+    /// Independent seeded runs.
+    pub replicas: usize,
+    /// Seed of the first replica's stream.
+    pub seed: u64,
+    /// Distribution of w.
+    pub noise: NoiseKind,
+    /// Temperature of the Gaussian start, in T0.
+    pub initial_temperature: f64,
+}
+
+impl Scene {
+    /// Parse a scene from TOML text; `origin` names the source in error messages.
+    pub fn from_toml(text: &str) -> Result<Scene> {
+        toml::from_str(text).map_err(|e| Error::Parse(e.to_string().trim_end().to_string()))
+    }
+
+    /// Read and parse a scene file.
+    pub fn from_path(path: &std::path::Path) -> Result<Scene> {
+        let text = std::fs::read_to_string(path).map_err(|source| Error::Io {
+            path: path.display().to_string(),
+            source,
+        })?;
+        Self::from_toml(&text)
+    }
+
+    /// The embedded default scene (Fig. 1 of the paper).
+    pub fn default_scene() -> Scene {
+        Self::from_toml(DEFAULT_SCENE).expect("the embedded scene is valid")
+    }
+
+    /// Validate every field and build the physical model.
+    pub fn to_model(&self) -> Result<Model> {
+        if self.dimension < 2 {
+            return Err(Error::field("dimension", format!("must be an integer >= 2, got {}", self.dimension)));
+        }
+        if self.dimension > 64 {
+            return Err(Error::field("dimension", format!("{} is beyond what the closed forms support (<= 64)", self.dimension)));
+        }
+        let d = self.dimension as usize;
+        finite("volume_fraction", self.volume_fraction)?;
+        let limit = packing_limit(d);
+        if !(self.volume_fraction >= 0.0 && self.volume_fraction < limit) {
+            return Err(Error::field(
+                "volume_fraction",
+                format!("must lie in [0, {limit:.4}) (densest packing in d = {d}), got {}", self.volume_fraction),
+            ));
+        }
+        if self.species.len() != 2 {
+            return Err(Error::field("species", format!("needs exactly two [[species]] entries, got {}", self.species.len())));
+        }
+        let mut species = [Species { mass: 1.0, diameter: 1.0 }; 2];
+        for (i, s) in self.species.iter().enumerate() {
+            let key = |k: &str| format!("species[{}].{k}", i + 1);
+            finite(&key("mass"), s.mass)?;
+            finite(&key("diameter"), s.diameter)?;
+            if s.mass <= 0.0 {
+                return Err(Error::field(key("mass"), format!("must be positive, got {}", s.mass)));
+            }
+            if s.diameter <= 0.0 {
+                return Err(Error::field(key("diameter"), format!("must be positive, got {}", s.diameter)));
+            }
+            species[i] = Species { mass: s.mass, diameter: s.diameter };
+        }
+        let composition = self.composition()?;
+        let alpha = self.restitution.matrix()?;
+        let mixture = Mixture::new(d, species, composition, self.volume_fraction, alpha);
+        let contact_model = match &self.contact {
+            Some(c) => c.model,
+            None => ContactModel::default_for(d).ok_or_else(|| {
+                Error::field("contact.model", format!("has no default in d = {d}: set `[contact] model = \"dilute\"`"))
+            })?,
+        };
+        contact_model.check(&mixture)?;
+        let bath = match &self.bath {
+            Some(b) => Some(b.validate()?),
+            None => None,
+        };
+        if let Some(md) = &self.md {
+            md.validate()?;
+        }
+        Model::new(mixture, contact_model, bath)
+    }
+
+    fn composition(&self) -> Result<crate::mixture::Composition> {
+        use crate::mixture::Composition;
+        let shares: Vec<Option<f64>> = self.species.iter().map(|s| s.volume_share).collect();
+        let moles: Vec<Option<f64>> = self.species.iter().map(|s| s.mole_fraction).collect();
+        let (values, name, make): (Vec<Option<f64>>, &str, fn([f64; 2]) -> Composition) =
+            match (shares.iter().all(|v| v.is_some()), moles.iter().all(|v| v.is_some())) {
+                (true, false) if moles.iter().all(|v| v.is_none()) => (shares, "volume_share", Composition::VolumeShare),
+                (false, true) if shares.iter().all(|v| v.is_none()) => (moles, "mole_fraction", Composition::MoleFraction),
+                _ => {
+                    return Err(Error::field(
+                        "species[].volume_share",
+                        "give either `volume_share` or `mole_fraction` for every species (one of the two, consistently)",
+                    ));
+                }
+            };
+        let v = [values[0].unwrap(), values[1].unwrap()];
+        for (i, x) in v.iter().enumerate() {
+            let key = format!("species[{}].{name}", i + 1);
+            finite(&key, *x)?;
+            if !(*x > 0.0 && *x < 1.0) {
+                return Err(Error::field(key, format!("must lie in (0, 1), got {x}")));
+            }
+        }
+        if ((v[0] + v[1]) - 1.0).abs() > 1e-9 {
+            return Err(Error::field(
+                format!("species[].{name}"),
+                format!("must sum to 1, got {} + {} = {}", v[0], v[1], v[0] + v[1]),
+            ));
+        }
+        Ok(make(v))
+    }
+}
+
+impl RestitutionRecord {
+    /// The symmetric matrix alpha_ij.
+    pub fn matrix(&self) -> Result<[[f64; 2]; 2]> {
+        let pick = |name: &str, own: Option<f64>| -> Result<f64> {
+            match (own, self.alpha) {
+                (Some(v), _) => Ok(v),
+                (None, Some(v)) => Ok(v),
+                (None, None) => Err(Error::field(
+                    format!("restitution.{name}"),
+                    "is missing (give `alpha` for a common value, or all of a11, a22, a12)",
+                )),
+            }
+        };
+        let a11 = pick("a11", self.a11)?;
+        let a22 = pick("a22", self.a22)?;
+        let a12 = pick("a12", self.a12)?;
+        for (name, v) in [("a11", a11), ("a22", a22), ("a12", a12)] {
+            let key = if self.alpha.is_some() && self.a11.is_none() && self.a22.is_none() && self.a12.is_none() {
+                "restitution.alpha".to_string()
+            } else {
+                format!("restitution.{name}")
+            };
+            finite(&key, v)?;
+            if !(v > 0.0 && v <= 1.0) {
+                return Err(Error::field(key, format!("must lie in (0, 1], got {v}")));
+            }
+        }
+        Ok([[a11, a12], [a12, a22]])
+    }
+}
+
+impl BathRecord {
+    fn validate(&self) -> Result<Bath> {
+        for (k, v) in [("gamma_b", self.gamma_b), ("xi_b2", self.xi_b2), ("beta", self.beta), ("lambda", self.lambda)] {
+            finite(&format!("bath.{k}"), v)?;
+        }
+        if self.gamma_b < 0.0 {
+            return Err(Error::field("bath.gamma_b", format!("must be >= 0, got {}", self.gamma_b)));
+        }
+        if self.xi_b2 <= 0.0 {
+            return Err(Error::field(
+                "bath.xi_b2",
+                format!("must be > 0 (omit [bath] for the undriven scene), got {}", self.xi_b2),
+            ));
+        }
+        Ok(Bath { gamma_b: self.gamma_b, xi_b2: self.xi_b2, beta: self.beta, lambda: self.lambda })
+    }
+}
+
+impl MdRecord {
+    /// Range checks of the `[md]` table.
+    pub fn validate(&self) -> Result<()> {
+        if self.particles < 2 {
+            return Err(Error::field("md.particles", format!("must be >= 2, got {}", self.particles)));
+        }
+        if self.replicas == 0 {
+            return Err(Error::field("md.replicas", "must be >= 1"));
+        }
+        for (k, v) in [
+            ("md.dt", self.dt),
+            ("md.sample_every", self.sample_every),
+            ("md.initial_temperature", self.initial_temperature),
+        ] {
+            finite(k, v)?;
+            if v <= 0.0 {
+                return Err(Error::field(k, format!("must be positive, got {v}")));
+            }
+        }
+        for (k, v) in [("md.equilibration", self.equilibration), ("md.duration", self.duration)] {
+            finite(k, v)?;
+            if v < 0.0 {
+                return Err(Error::field(k, format!("must be >= 0, got {v}")));
+            }
+        }
+        Ok(())
+    }
+}
+
+fn finite(field: &str, v: f64) -> Result<()> {
+    if v.is_finite() {
+        Ok(())
+    } else {
+        Err(Error::field(field, format!("must be a finite number, got {v}")))
+    }
+}

@@ -1,0 +1,356 @@
+//! Homogeneous steady state (Sec. III.B): chi_1, lambda_1, lambda_2 and xi* from Lambda_1* = Lambda_2* = 0
+//! (eq. 18) and the steady cumulant equations derived from eq. (28), solved by Newton's method with the
+//! Jacobian from `num-dual`. Also the undriven homogeneous cooling state (HCS) and the pure-noise bath.
+//!
+//! The steady cumulant equation used here (derivation in `proofs/eq-lambda1.md`): with Lambda_i* = 0, eq. (28)
+//! reduces exactly to
+//! `zeta_i* - gamma* lambda_i / M_i^beta + 2 theta_i^2 Sigma_i / (d(d+2)) = 0`, which is linear in lambda once
+//! zeta_i* and Sigma_i are (eqs. 31, 31.1). The printed eqs. (lambda1)-(lambda2) differ; they are reachable
+//! as [`Approximation::Printed`]. In the HCS (no bath), eq. (28) with xi* = gamma* = 0 linearised in lambda
+//! gives `zeta_i0 (1 + lambda_i/2) + zeta_ii lambda_i + zeta_ij lambda_j + 2 theta_i^2 Sigma_i / (d(d+2)) = 0`.
+
+use nalgebra::SVector;
+use num_dual::{DualNum, jacobian};
+use serde::Serialize;
+
+use crate::bath::Bath;
+use crate::error::{Error, Result};
+use crate::model::{CollisionParameters, Model};
+use crate::moments::{Coefficients, Form, closed};
+use crate::newton::{self, NewtonOptions, NewtonReport};
+
+/// Which approximation to the scaled distributions.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Approximation {
+    /// lambda_i = 0: Maxwellians at the partial temperatures.
+    Maxwellian,
+    /// First Sonine approximation, linear in lambda (eqs. 31, 31.1), with the audited equations.
+    Sonine,
+    /// The paper's printed eqs. (lambda1), (lambda2), (Lambda1=0) with the printed Appendix: kept to show
+    /// the difference the audit makes.
+    Printed,
+}
+
+impl std::str::FromStr for Approximation {
+    type Err = String;
+    fn from_str(s: &str) -> std::result::Result<Self, String> {
+        match s {
+            "maxwellian" => Ok(Approximation::Maxwellian),
+            "sonine" => Ok(Approximation::Sonine),
+            "printed" => Ok(Approximation::Printed),
+            other => Err(format!("unknown approximation `{other}` (maxwellian | sonine | printed)")),
+        }
+    }
+}
+
+/// The steady (or HCS) state and how it was found.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SteadyState {
+    pub approximation: Approximation,
+    /// T1/T2.
+    pub temperature_ratio: f64,
+    /// chi_i = T_i / T.
+    pub chi: [f64; 2],
+    /// Fourth cumulants lambda_i (eq. 26).
+    pub lambda: [f64; 2],
+    /// Reduced noise xi* (eq. 15); `None` for the HCS.
+    pub xi_star: Option<f64>,
+    /// Reduced drag omega* (eq. omega); `None` for the HCS.
+    pub omega_star: Option<f64>,
+    /// Steady granular temperature T in T0; `None` for the HCS (it decays by Haff's law).
+    pub temperature: Option<f64>,
+    /// Reduced partial cooling rates zeta_i* (eq. 31) at the state.
+    pub zeta: [f64; 2],
+    /// Total reduced cooling rate zeta* = sum_i x_i chi_i zeta_i* (eq. zeta).
+    pub cooling_rate: f64,
+    /// The twelve Appendix coefficients at the state.
+    #[serde(skip)]
+    pub coefficients: Coefficients<f64>,
+    pub iterations: usize,
+    pub evaluations: usize,
+    /// Max-norm of the (relative) residual at the solution.
+    pub residual: f64,
+}
+
+/// Solve the steady state of the model (the HCS when the model has no bath).
+pub fn solve(model: &Model, approximation: Approximation) -> Result<SteadyState> {
+    solve_with(model, approximation, &NewtonOptions::default())
+}
+
+/// [`solve`] with explicit solver settings.
+pub fn solve_with(model: &Model, approximation: Approximation, options: &NewtonOptions) -> Result<SteadyState> {
+    let system = System::new(model, approximation)?;
+    let start = system.maxwellian_start();
+    match system.driving {
+        Some(_) => {
+            let max = newton_2(&system, SVector::from([start.0, start.1]), options);
+            let max = check(max, "Newton (Maxwellian steady state)")?;
+            if approximation == Approximation::Maxwellian {
+                return Ok(system.state(max.x[0], [0.0; 2], Some(max.x[1]), max.iterations, max.evaluations, max.residual));
+            }
+            let full = newton_4(&system, SVector::from([max.x[0], 0.0, 0.0, max.x[1]]), options);
+            let full = check(full, "Newton (Sonine steady state)")?;
+            Ok(system.state(
+                full.x[0],
+                [full.x[1], full.x[2]],
+                Some(full.x[3]),
+                max.iterations + full.iterations,
+                max.evaluations + full.evaluations,
+                full.residual,
+            ))
+        }
+        None => {
+            let max = newton_1(&system, SVector::from([start.0]), options);
+            let max = check(max, "Newton (Maxwellian HCS)")?;
+            if approximation == Approximation::Maxwellian {
+                return Ok(system.state(max.x[0], [0.0; 2], None, max.iterations, max.evaluations, max.residual));
+            }
+            let full = newton_3(&system, SVector::from([max.x[0], 0.0, 0.0]), options);
+            let full = check(full, "Newton (Sonine HCS)")?;
+            Ok(system.state(
+                full.x[0],
+                [full.x[1], full.x[2]],
+                None,
+                max.iterations + full.iterations,
+                max.evaluations + full.evaluations,
+                full.residual,
+            ))
+        }
+    }
+}
+
+fn check<const N: usize>(r: NewtonReport<N>, solver: &'static str) -> Result<NewtonReport<N>> {
+    if r.converged {
+        Ok(r)
+    } else {
+        Err(Error::NoConvergence { solver, iterations: r.iterations, residual: r.residual, reason: r.reason.to_string() })
+    }
+}
+
+/// Bath exponents and omega*, the fixed inputs of the driven problem.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Driving {
+    pub omega_star: f64,
+    pub beta: f64,
+    pub lambda: f64,
+}
+
+/// The steady-state equations of one model, ready to be evaluated on any dual type.
+#[derive(Debug, Clone)]
+pub struct System {
+    pub params: CollisionParameters,
+    pub driving: Option<Driving>,
+    pub approximation: Approximation,
+    bath: Option<(Bath, crate::mixture::Mixture)>,
+}
+
+/// Reduced balance quantities at one state, generic over the number type.
+#[derive(Debug, Clone, Copy)]
+pub struct Balance<D> {
+    /// Lambda_i* of eq. (18), each divided by its positive scale xi*/M_i^{lambda-1} + chi_i nu_i.
+    pub energy: [D; 2],
+    /// The steady cumulant equations, each divided by the same scale over chi_i.
+    pub cumulant: [D; 2],
+    /// zeta_1* - zeta_2* over its scale (the HCS condition).
+    pub hcs: D,
+}
+
+impl System {
+    /// Set up the equations; fails for a driven scene without collisions (phi = 0).
+    pub fn new(model: &Model, approximation: Approximation) -> Result<System> {
+        let driving = match model.bath {
+            Some(b) => {
+                if model.mixture.number_density <= 0.0 {
+                    return Err(Error::Unsupported(format!(
+                        "volume_fraction = 0: no collisions, so the reduced variables xi*, omega* are undefined; \
+                         each species sits at its bath temperature T_i = xi_b^2 m_i^(1+beta-lambda)/(2 gamma_b) = [{:.6e}, {:.6e}]",
+                        b.bare_temperature(model.mixture.mass(0)),
+                        b.bare_temperature(model.mixture.mass(1))
+                    )));
+                }
+                Some(Driving { omega_star: b.omega_star(&model.mixture), beta: b.beta, lambda: b.lambda })
+            }
+            None => None,
+        };
+        Ok(System {
+            params: model.collision_parameters(),
+            driving,
+            approximation,
+            bath: model.bath.map(|b| (b, model.mixture.clone())),
+        })
+    }
+
+    fn form(&self) -> Form {
+        match self.approximation {
+            Approximation::Printed => Form::Printed,
+            _ => Form::Audited,
+        }
+    }
+
+    /// chi_1, chi_2 from ln(T1/T2): chi_1 = tau/(x1 tau + x2), chi_2 = 1/(x1 tau + x2).
+    pub fn chis<D: DualNum<Primitive = f64> + Copy>(&self, ln_tau: D) -> [D; 2] {
+        let tau = ln_tau.exp();
+        let denom = tau * self.params.x[0] + self.params.x[1];
+        [tau / denom, denom.recip()]
+    }
+
+    /// A positive collision-frequency scale of species i at (theta_i, theta_j), used to make residuals relative.
+    fn frequency<D: DualNum<Primitive = f64> + Copy>(&self, i: usize, theta: [D; 2]) -> D {
+        let p = &self.params;
+        let j = 1 - i;
+        let own = theta[i].sqrt().recip() * (p.x[i] * p.g[i][i] * p.size_factor[i][i]);
+        let cross = ((theta[i] + theta[j]) / (theta[i] * theta[j])).sqrt() * (p.x[j] * p.g[i][j] * p.size_factor[i][j]);
+        (own + cross) * p.prefactor
+    }
+
+    /// All balance equations at (ln tau, lambda, ln xi*); `ln_xi` is ignored for the HCS.
+    pub fn balance<D: DualNum<Primitive = f64> + Copy>(&self, ln_tau: D, lambda: [D; 2], ln_xi: D) -> Balance<D> {
+        let p = &self.params;
+        let dd = p.dimension as f64 * (p.dimension as f64 + 2.0);
+        let chi = self.chis(ln_tau);
+        let theta = [chi[0].recip() * p.big_m[0], chi[1].recip() * p.big_m[1]];
+        let c = closed::coefficients_at_theta(p, theta, self.form());
+        let zeta = [c.zeta(0, lambda), c.zeta(1, lambda)];
+        let sigma = [c.sigma(0, lambda), c.sigma(1, lambda)];
+        let mut energy = [D::from(0.0); 2];
+        let mut cumulant = [D::from(0.0); 2];
+        let nu = [self.frequency(0, theta), self.frequency(1, theta)];
+        let hcs = (zeta[0] - zeta[1]) / (nu[0] + nu[1]);
+        for i in 0..2 {
+            let j = 1 - i;
+            let s = &c.species[i];
+            let q = theta[i] * theta[i] * (2.0 / dd); // 2 theta_i^2 / (d(d+2))
+            match self.driving {
+                Some(dr) => {
+                    let xi = ln_xi.exp();
+                    let gamma = xi.cbrt() * dr.omega_star; // gamma* = omega* xi*^{1/3} (eq. omega)
+                    let drag = gamma / p.big_m[i].powf(dr.beta);
+                    let noise = xi / p.big_m[i].powf(dr.lambda - 1.0);
+                    let scale = noise + chi[i] * nu[i];
+                    // eq. (18): Lambda_i* = 2 gamma* chi_i / M_i^beta - xi* / M_i^{lambda-1} + chi_i zeta_i*.
+                    energy[i] = (drag * chi[i] * 2.0 - noise + chi[i] * zeta[i]) / scale;
+                    let eq = match self.approximation {
+                        // eq. (28) with Lambda_i* = 0, exact given eqs. (31), (31.1): see the module docs.
+                        Approximation::Sonine | Approximation::Maxwellian => zeta[i] - drag * lambda[i] + q * sigma[i],
+                        // Printed eq. (lambda1): (zeta_i0/2 + q Sigma_ii) lambda_i + q Sigma_ij lambda_j = 2 gamma*/M^beta - q Sigma_i0.
+                        Approximation::Printed => {
+                            (s.zeta0 * 0.5 + q * s.sigma_self) * lambda[i] + q * s.sigma_other * lambda[j] - drag * 2.0
+                                + q * s.sigma0
+                        }
+                    };
+                    cumulant[i] = eq * chi[i] / scale;
+                }
+                None => {
+                    energy[i] = D::from(0.0);
+                    // eq. (28) with xi* = gamma* = 0, linearised in lambda.
+                    let eq = s.zeta0 * (lambda[i] * 0.5 + 1.0)
+                        + s.zeta_self * lambda[i]
+                        + s.zeta_other * lambda[j]
+                        + q * sigma[i];
+                    cumulant[i] = eq / nu[i];
+                }
+            }
+        }
+        Balance { energy, cumulant, hcs }
+    }
+
+    /// Maxwellian start: tau = 1 and xi* from Lambda* = 0 at chi = 1, lambda = 0 (a cubic in xi*^{1/3}).
+    /// Returns (ln tau, ln xi*) (ln xi* = 0 for the HCS).
+    pub fn maxwellian_start(&self) -> (f64, f64) {
+        let Some(dr) = self.driving else { return (0.0, 0.0) };
+        let p = &self.params;
+        let c = closed::coefficients_at_theta(p, [p.big_m[0], p.big_m[1]], self.form());
+        // sum_i x_i (2 omega* u / M_i^beta - u^3 / M_i^{lambda-1} + zeta_i0) = a u - b u^3 + c0 = 0.
+        let a: f64 = (0..2).map(|i| p.x[i] * 2.0 * dr.omega_star / p.big_m[i].powf(dr.beta)).sum();
+        let b: f64 = (0..2).map(|i| p.x[i] / p.big_m[i].powf(dr.lambda - 1.0)).sum();
+        let c0: f64 = (0..2).map(|i| p.x[i] * c.species[i].zeta0).sum::<f64>().max(0.0);
+        // f(u) = a u - b u^3 + c0 is concave for u > 0 and decreasing beyond sqrt(a/(3b)): Newton from the right.
+        let mut u = 2.0 * (a / b).sqrt().max((c0 / b).cbrt()).max(1e-300);
+        for _ in 0..200 {
+            let f = a * u - b * u.powi(3) + c0;
+            let df = a - 3.0 * b * u * u;
+            let next = u - f / df;
+            if !(next.is_finite() && next > 0.0) || (next - u).abs() <= 1e-15 * u {
+                break;
+            }
+            u = next;
+        }
+        (0.0, 3.0 * u.ln())
+    }
+
+    /// Assemble the reported state.
+    fn state(&self, ln_tau: f64, lambda: [f64; 2], ln_xi: Option<f64>, iterations: usize, evaluations: usize, residual: f64) -> SteadyState {
+        let chi = self.chis(ln_tau);
+        let c = closed::coefficients(&self.params, chi[0], self.form());
+        let zeta = [c.zeta(0, lambda), c.zeta(1, lambda)];
+        let xi_star = ln_xi.map(f64::exp);
+        let temperature = match (&self.bath, xi_star) {
+            (Some((b, m)), Some(xi)) => Some(b.temperature(m, xi)),
+            _ => None,
+        };
+        SteadyState {
+            approximation: self.approximation,
+            temperature_ratio: ln_tau.exp(),
+            chi,
+            lambda,
+            xi_star,
+            omega_star: self.driving.map(|d| d.omega_star),
+            temperature,
+            zeta,
+            cooling_rate: self.params.x[0] * chi[0] * zeta[0] + self.params.x[1] * chi[1] * zeta[1],
+            coefficients: c,
+            iterations,
+            evaluations,
+            residual,
+        }
+    }
+}
+
+type Jac<const N: usize> = Option<(SVector<f64, N>, nalgebra::SMatrix<f64, N, N>)>;
+
+fn newton_1(s: &System, x0: SVector<f64, 1>, o: &NewtonOptions) -> NewtonReport<1> {
+    let eval = |x: &SVector<f64, 1>| -> Jac<1> {
+        Some(jacobian(|v| SVector::from([s.balance(v[0], [v[0] * 0.0; 2], v[0] * 0.0).hcs]), x))
+    };
+    newton::solve(eval, x0, o)
+}
+
+fn newton_3(s: &System, x0: SVector<f64, 3>, o: &NewtonOptions) -> NewtonReport<3> {
+    let eval = |x: &SVector<f64, 3>| -> Jac<3> {
+        Some(jacobian(
+            |v| {
+                let b = s.balance(v[0], [v[1], v[2]], v[0] * 0.0);
+                SVector::from([b.hcs, b.cumulant[0], b.cumulant[1]])
+            },
+            x,
+        ))
+    };
+    newton::solve(eval, x0, o)
+}
+
+fn newton_2(s: &System, x0: SVector<f64, 2>, o: &NewtonOptions) -> NewtonReport<2> {
+    let eval = |x: &SVector<f64, 2>| -> Jac<2> {
+        Some(jacobian(
+            |v| {
+                let b = s.balance(v[0], [v[0] * 0.0; 2], v[1]);
+                SVector::from(b.energy)
+            },
+            x,
+        ))
+    };
+    newton::solve(eval, x0, o)
+}
+
+fn newton_4(s: &System, x0: SVector<f64, 4>, o: &NewtonOptions) -> NewtonReport<4> {
+    let eval = |x: &SVector<f64, 4>| -> Jac<4> {
+        Some(jacobian(
+            |v| {
+                let b = s.balance(v[0], [v[1], v[2]], v[3]);
+                SVector::from([b.energy[0], b.energy[1], b.cumulant[0], b.cumulant[1]])
+            },
+            x,
+        ))
+    };
+    newton::solve(eval, x0, o)
+}
