@@ -20,12 +20,7 @@ pub enum Error {
     InvalidField { field: String, reason: String },
     /// A solver did not reach its tolerance; the last state is reported, never a NaN.
     #[error("{solver} did not converge after {iterations} iterations (residual {residual:.3e}): {reason}")]
-    NoConvergence {
-        solver: &'static str,
-        iterations: usize,
-        residual: f64,
-        reason: String,
-    },
+    NoConvergence { solver: &'static str, iterations: usize, residual: f64, reason: String },
     /// The question has no answer in this model (e.g. a collisionless scene in reduced variables).
     #[error("{0}")]
     Unsupported(String),
@@ -40,9 +35,6 @@ pub type Result<T> = std::result::Result<T, Error>;
 impl Error {
     /// Shorthand for [`Error::InvalidField`].
     pub fn field(field: impl Into<String>, reason: impl Into<String>) -> Self {
-        Error::InvalidField {
-            field: field.into(),
-            reason: reason.into(),
-        }
+        Error::InvalidField { field: field.into(), reason: reason.into() }
     }
 }

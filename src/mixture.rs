@@ -75,7 +75,13 @@ pub fn packing_limit(d: usize) -> f64 {
 
 impl Mixture {
     /// Build the mixture from the scene's composition and total volume fraction.
-    pub fn new(d: usize, species: [Species; 2], composition: Composition, volume_fraction: f64, alpha: [[f64; 2]; 2]) -> Self {
+    pub fn new(
+        d: usize,
+        species: [Species; 2],
+        composition: Composition,
+        volume_fraction: f64,
+        alpha: [[f64; 2]; 2],
+    ) -> Self {
         let vol = |s: &Species| unit_ball_volume(d) * (s.diameter / 2.0).powi(d as i32);
         let v = [vol(&species[0]), vol(&species[1])];
         let mole_fraction = match composition {

@@ -23,7 +23,10 @@ impl Model {
         for (i, row) in contact.iter().enumerate() {
             for (j, g) in row.iter().enumerate() {
                 if !(g.is_finite() && *g > 0.0) {
-                    return Err(Error::field("volume_fraction", format!("gives a non-physical contact value g_{}{} = {g}", i + 1, j + 1)));
+                    return Err(Error::field(
+                        "volume_fraction",
+                        format!("gives a non-physical contact value g_{}{} = {g}", i + 1, j + 1),
+                    ));
                 }
             }
         }

@@ -48,7 +48,14 @@ where
     let mut x = x0;
     let mut evaluations = 1;
     let Some((mut f, mut jac)) = eval(&x).filter(|(f, _)| finite(f)) else {
-        return NewtonReport { x, residual: f64::INFINITY, iterations: 0, evaluations, converged: false, reason: "start outside the domain" };
+        return NewtonReport {
+            x,
+            residual: f64::INFINITY,
+            iterations: 0,
+            evaluations,
+            converged: false,
+            reason: "start outside the domain",
+        };
     };
     let mut norm = f.amax();
     for iteration in 0..options.max_iterations {
@@ -56,10 +63,24 @@ where
             return NewtonReport { x, residual: norm, iterations: iteration, evaluations, converged: true, reason: "" };
         }
         let Some(mut step) = jac.lu().solve(&(-f)) else {
-            return NewtonReport { x, residual: norm, iterations: iteration, evaluations, converged: false, reason: "singular Jacobian" };
+            return NewtonReport {
+                x,
+                residual: norm,
+                iterations: iteration,
+                evaluations,
+                converged: false,
+                reason: "singular Jacobian",
+            };
         };
         if !finite(&step) {
-            return NewtonReport { x, residual: norm, iterations: iteration, evaluations, converged: false, reason: "non-finite Newton step" };
+            return NewtonReport {
+                x,
+                residual: norm,
+                iterations: iteration,
+                evaluations,
+                converged: false,
+                reason: "non-finite Newton step",
+            };
         }
         let length = step.amax();
         if length > options.max_step {
@@ -89,13 +110,31 @@ where
                 norm = f.amax();
             }
             None => {
-                let reason = if norm < 1e3 * options.tolerance { "line search stalled at round-off level" } else { "line search failed" };
-                return NewtonReport { x, residual: norm, iterations: iteration + 1, evaluations, converged: false, reason };
+                let reason = if norm < 1e3 * options.tolerance {
+                    "line search stalled at round-off level"
+                } else {
+                    "line search failed"
+                };
+                return NewtonReport {
+                    x,
+                    residual: norm,
+                    iterations: iteration + 1,
+                    evaluations,
+                    converged: false,
+                    reason,
+                };
             }
         }
     }
     let converged = norm < options.tolerance;
-    NewtonReport { x, residual: norm, iterations: options.max_iterations, evaluations, converged, reason: if converged { "" } else { "iteration cap reached" } }
+    NewtonReport {
+        x,
+        residual: norm,
+        iterations: options.max_iterations,
+        evaluations,
+        converged,
+        reason: if converged { "" } else { "iteration cap reached" },
+    }
 }
 
 #[cfg(test)]
@@ -118,7 +157,9 @@ mod tests {
     #[test]
     fn reports_failure_without_nan() {
         // x^2 + 1 = 0 has no real root.
-        let eval = |v: &nalgebra::Vector1<f64>| Some((nalgebra::Vector1::new(v[0] * v[0] + 1.0), nalgebra::Matrix1::new(2.0 * v[0])));
+        let eval = |v: &nalgebra::Vector1<f64>| {
+            Some((nalgebra::Vector1::new(v[0] * v[0] + 1.0), nalgebra::Matrix1::new(2.0 * v[0])))
+        };
         let r = solve(eval, nalgebra::Vector1::new(0.5), &NewtonOptions::default());
         assert!(!r.converged);
         assert!(r.residual.is_finite() && r.x[0].is_finite());

@@ -32,8 +32,12 @@ impl ContactModel {
         let d = mixture.dimension;
         match (self, d) {
             (ContactModel::Bmcsl, 3) | (ContactModel::Disks, 2) | (ContactModel::Dilute, _) => Ok(()),
-            (ContactModel::Bmcsl, _) => Err(Error::field("contact.model", format!("\"bmcsl\" is for d = 3, the scene has d = {d}"))),
-            (ContactModel::Disks, _) => Err(Error::field("contact.model", format!("\"disks\" is for d = 2, the scene has d = {d}"))),
+            (ContactModel::Bmcsl, _) => {
+                Err(Error::field("contact.model", format!("\"bmcsl\" is for d = 3, the scene has d = {d}")))
+            }
+            (ContactModel::Disks, _) => {
+                Err(Error::field("contact.model", format!("\"disks\" is for d = 2, the scene has d = {d}")))
+            }
         }
     }
 
@@ -57,9 +61,8 @@ impl ContactModel {
 /// eta = (pi/6) sum_k n_k sigma_k^2.
 pub fn bmcsl(mixture: &Mixture, i: usize, j: usize) -> f64 {
     let phi = mixture.volume_fraction;
-    let eta: f64 = (0..2)
-        .map(|k| std::f64::consts::PI / 6.0 * mixture.partial_density(k) * mixture.diameter(k).powi(2))
-        .sum();
+    let eta: f64 =
+        (0..2).map(|k| std::f64::consts::PI / 6.0 * mixture.partial_density(k) * mixture.diameter(k).powi(2)).sum();
     let s = mixture.diameter(i) * mixture.diameter(j) / mixture.sigma(i, j);
     let q = 1.0 - phi;
     1.0 / q + 1.5 * eta * s / (q * q) + 0.5 * (eta * s).powi(2) / (q * q * q)

@@ -123,10 +123,8 @@ impl Scene {
 
     /// Read and parse a scene file.
     pub fn from_path(path: &std::path::Path) -> Result<Scene> {
-        let text = std::fs::read_to_string(path).map_err(|source| Error::Io {
-            path: path.display().to_string(),
-            source,
-        })?;
+        let text =
+            std::fs::read_to_string(path).map_err(|source| Error::Io { path: path.display().to_string(), source })?;
         Self::from_toml(&text)
     }
 
@@ -141,7 +139,10 @@ impl Scene {
             return Err(Error::field("dimension", format!("must be an integer >= 2, got {}", self.dimension)));
         }
         if self.dimension > 64 {
-            return Err(Error::field("dimension", format!("{} is beyond what the closed forms support (<= 64)", self.dimension)));
+            return Err(Error::field(
+                "dimension",
+                format!("{} is beyond what the closed forms support (<= 64)", self.dimension),
+            ));
         }
         let d = self.dimension as usize;
         finite("volume_fraction", self.volume_fraction)?;
@@ -153,7 +154,10 @@ impl Scene {
             ));
         }
         if self.species.len() != 2 {
-            return Err(Error::field("species", format!("needs exactly two [[species]] entries, got {}", self.species.len())));
+            return Err(Error::field(
+                "species",
+                format!("needs exactly two [[species]] entries, got {}", self.species.len()),
+            ));
         }
         let mut species = [Species { mass: 1.0, diameter: 1.0 }; 2];
         for (i, s) in self.species.iter().enumerate() {
@@ -192,17 +196,19 @@ impl Scene {
         use crate::mixture::Composition;
         let shares: Vec<Option<f64>> = self.species.iter().map(|s| s.volume_share).collect();
         let moles: Vec<Option<f64>> = self.species.iter().map(|s| s.mole_fraction).collect();
-        let (values, name, make): (Vec<Option<f64>>, &str, fn([f64; 2]) -> Composition) =
-            match (shares.iter().all(|v| v.is_some()), moles.iter().all(|v| v.is_some())) {
-                (true, false) if moles.iter().all(|v| v.is_none()) => (shares, "volume_share", Composition::VolumeShare),
-                (false, true) if shares.iter().all(|v| v.is_none()) => (moles, "mole_fraction", Composition::MoleFraction),
-                _ => {
-                    return Err(Error::field(
-                        "species[].volume_share",
-                        "give either `volume_share` or `mole_fraction` for every species (one of the two, consistently)",
-                    ));
-                }
-            };
+        let (values, name, make): (Vec<Option<f64>>, &str, fn([f64; 2]) -> Composition) = match (
+            shares.iter().all(|v| v.is_some()),
+            moles.iter().all(|v| v.is_some()),
+        ) {
+            (true, false) if moles.iter().all(|v| v.is_none()) => (shares, "volume_share", Composition::VolumeShare),
+            (false, true) if shares.iter().all(|v| v.is_none()) => (moles, "mole_fraction", Composition::MoleFraction),
+            _ => {
+                return Err(Error::field(
+                    "species[].volume_share",
+                    "give either `volume_share` or `mole_fraction` for every species (one of the two, consistently)",
+                ));
+            }
+        };
         let v = [values[0].unwrap(), values[1].unwrap()];
         for (i, x) in v.iter().enumerate() {
             let key = format!("species[{}].{name}", i + 1);
@@ -300,9 +306,5 @@ impl MdRecord {
 }
 
 fn finite(field: &str, v: f64) -> Result<()> {
-    if v.is_finite() {
-        Ok(())
-    } else {
-        Err(Error::field(field, format!("must be a finite number, got {v}")))
-    }
+    if v.is_finite() { Ok(()) } else { Err(Error::field(field, format!("must be a finite number, got {v}"))) }
 }

@@ -87,7 +87,14 @@ pub fn solve_with(model: &Model, approximation: Approximation, options: &NewtonO
             let max = newton_2(&system, SVector::from([start.0, start.1]), options);
             let max = check(max, "Newton (Maxwellian steady state)")?;
             if approximation == Approximation::Maxwellian {
-                return Ok(system.state(max.x[0], [0.0; 2], Some(max.x[1]), max.iterations, max.evaluations, max.residual));
+                return Ok(system.state(
+                    max.x[0],
+                    [0.0; 2],
+                    Some(max.x[1]),
+                    max.iterations,
+                    max.evaluations,
+                    max.residual,
+                ));
             }
             let full = newton_4(&system, SVector::from([max.x[0], 0.0, 0.0, max.x[1]]), options);
             let full = check(full, "Newton (Sonine steady state)")?;
@@ -124,7 +131,12 @@ fn check<const N: usize>(r: NewtonReport<N>, solver: &'static str) -> Result<New
     if r.converged {
         Ok(r)
     } else {
-        Err(Error::NoConvergence { solver, iterations: r.iterations, residual: r.residual, reason: r.reason.to_string() })
+        Err(Error::NoConvergence {
+            solver,
+            iterations: r.iterations,
+            residual: r.residual,
+            reason: r.reason.to_string(),
+        })
     }
 }
 
@@ -280,7 +292,15 @@ impl System {
     }
 
     /// Assemble the reported state.
-    fn state(&self, ln_tau: f64, lambda: [f64; 2], ln_xi: Option<f64>, iterations: usize, evaluations: usize, residual: f64) -> SteadyState {
+    fn state(
+        &self,
+        ln_tau: f64,
+        lambda: [f64; 2],
+        ln_xi: Option<f64>,
+        iterations: usize,
+        evaluations: usize,
+        residual: f64,
+    ) -> SteadyState {
         let chi = self.chis(ln_tau);
         let c = closed::coefficients(&self.params, chi[0], self.form());
         let zeta = [c.zeta(0, lambda), c.zeta(1, lambda)];

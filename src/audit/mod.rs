@@ -67,7 +67,14 @@ pub fn run_all() -> Vec<Outcome> {
         .into_iter()
         .map(|c| {
             let f = (c.run)();
-            Outcome { id: c.id, equation: c.equation, claim: c.claim, proof: c.proof, verdict: f.verdict, detail: f.detail }
+            Outcome {
+                id: c.id,
+                equation: c.equation,
+                claim: c.claim,
+                proof: c.proof,
+                verdict: f.verdict,
+                detail: f.detail,
+            }
         })
         .collect()
 }

@@ -46,7 +46,10 @@ pub fn run(args: &SteadyArgs) -> enskog::Result<()> {
         println!("{}", serde_json::to_string_pretty(&value).expect("plain JSON"));
         return Ok(());
     }
-    let source = args.scene.as_ref().map_or("embedded default scene (Fig. 1 of Khalil & Garzo 2014)".to_string(), |p| p.display().to_string());
+    let source = args
+        .scene
+        .as_ref()
+        .map_or("embedded default scene (Fig. 1 of Khalil & Garzo 2014)".to_string(), |p| p.display().to_string());
     let m = &model.mixture;
     let kind = if model.bath.is_some() { "driven steady state" } else { "homogeneous cooling state (no bath)" };
     println!("enskog steady: {kind}, {:?} approximation", approximation);
@@ -75,6 +78,9 @@ pub fn run(args: &SteadyArgs) -> enskog::Result<()> {
     println!("  T / T0       {}", opt(s.temperature));
     println!("  zeta1*, zeta2*  {:.10}, {:.10}", s.zeta[0], s.zeta[1]);
     println!();
-    println!("  solver: Newton with num-dual Jacobian, {} iterations, {} evaluations, residual {:.2e}", s.iterations, s.evaluations, s.residual);
+    println!(
+        "  solver: Newton with num-dual Jacobian, {} iterations, {} evaluations, residual {:.2e}",
+        s.iterations, s.evaluations, s.residual
+    );
     Ok(())
 }

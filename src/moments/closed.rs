@@ -18,17 +18,30 @@ pub fn thetas<D: DualNum<Primitive = f64> + Copy>(p: &CollisionParameters, chi1:
 }
 
 /// The twelve coefficients at temperature ratio chi_1 (eqs. a11-a13, a17-a19 and their 1 <-> 2 images).
-pub fn coefficients<D: DualNum<Primitive = f64> + Copy>(p: &CollisionParameters, chi1: D, form: Form) -> Coefficients<D> {
+pub fn coefficients<D: DualNum<Primitive = f64> + Copy>(
+    p: &CollisionParameters,
+    chi1: D,
+    form: Form,
+) -> Coefficients<D> {
     coefficients_at_theta(p, thetas(p, chi1), form)
 }
 
 /// The twelve coefficients at given (theta_1, theta_2).
-pub fn coefficients_at_theta<D: DualNum<Primitive = f64> + Copy>(p: &CollisionParameters, theta: [D; 2], form: Form) -> Coefficients<D> {
+pub fn coefficients_at_theta<D: DualNum<Primitive = f64> + Copy>(
+    p: &CollisionParameters,
+    theta: [D; 2],
+    form: Form,
+) -> Coefficients<D> {
     Coefficients { species: [species(p, 0, theta, form), species(p, 1, theta, form)] }
 }
 
 /// Coefficients of species i ("self"); j = 1 - i is the other species.
-fn species<D: DualNum<Primitive = f64> + Copy>(p: &CollisionParameters, i: usize, theta: [D; 2], form: Form) -> SpeciesCoefficients<D> {
+fn species<D: DualNum<Primitive = f64> + Copy>(
+    p: &CollisionParameters,
+    i: usize,
+    theta: [D; 2],
+    form: Form,
+) -> SpeciesCoefficients<D> {
     let j = 1 - i;
     let d = p.dimension as f64;
     let a = p.prefactor;
@@ -52,7 +65,11 @@ fn species<D: DualNum<Primitive = f64> + Copy>(p: &CollisionParameters, i: usize
         + (one_th / th).sqrt() * rs_j * (-k * 0.5 + 1.0) * (4.0 * a / d * w_cross * m1a);
     // (a12)
     let zeta_self = rs_i * (3.0 * a / (16.0 * SQRT_2 * d) * w_self * inelastic_self)
-        + one_th.powf(-1.5) * th.sqrt().recip() * rs_j * ((th * 4.0 + 3.0) * 2.0 - k * 3.0) * (a / (8.0 * d) * w_cross * m1a);
+        + one_th.powf(-1.5)
+            * th.sqrt().recip()
+            * rs_j
+            * ((th * 4.0 + 3.0) * 2.0 - k * 3.0)
+            * (a / (8.0 * d) * w_cross * m1a);
     // (a13); the printed theta_12 in the bracket is read as theta.
     let zeta_other = match form {
         Form::Printed | Form::Audited => {
@@ -74,7 +91,10 @@ fn species<D: DualNum<Primitive = f64> + Copy>(p: &CollisionParameters, i: usize
             * ((d - 1.0) / 2.0 * (1.0 + aii) + 3.0 / 64.0 * (10.0 * d + 39.0 + 10.0 * aii * aii) * inelastic_self))
         + th_i_m52
             * one_th.powf(-2.5)
-            * (-(th * (114.0 + 39.0 * d) + th.powi(2) * (88.0 + 32.0 * d) + th.powi(3) * (16.0 + 8.0 * d) + (45.0 + 15.0 * d))
+            * (-(th * (114.0 + 39.0 * d)
+                + th.powi(2) * (88.0 + 32.0 * d)
+                + th.powi(3) * (16.0 + 8.0 * d)
+                + (45.0 + 15.0 * d))
                 * 2.0
                 + k * 3.0 * (th * (9.0 * (10.0 + d)) + th.powi(2) * (4.0 * (8.0 + d)) + (55.0 + 5.0 * d))
                 - k.powi(2) * 24.0 * (th * 4.0 + 5.0)

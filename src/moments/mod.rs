@@ -51,8 +51,18 @@ impl<D: Copy + std::ops::Add<Output = D> + std::ops::Mul<Output = D>> Coefficien
     pub fn values(&self) -> [D; 12] {
         let [a, b] = self.species;
         [
-            a.zeta0, a.zeta_self, a.zeta_other, a.sigma0, a.sigma_self, a.sigma_other, b.zeta0, b.zeta_self,
-            b.zeta_other, b.sigma0, b.sigma_self, b.sigma_other,
+            a.zeta0,
+            a.zeta_self,
+            a.zeta_other,
+            a.sigma0,
+            a.sigma_self,
+            a.sigma_other,
+            b.zeta0,
+            b.zeta_self,
+            b.zeta_other,
+            b.sigma0,
+            b.sigma_self,
+            b.sigma_other,
         ]
     }
 
