@@ -5,6 +5,8 @@
 //! Monte Carlo / quasi-Monte Carlo quadrature and exact rational evaluation.
 
 pub mod closed;
+#[cfg(feature = "exact")]
+pub mod exact;
 
 use serde::Serialize;
 
