@@ -305,7 +305,10 @@ pub fn expansion_f64(p: &CollisionParameters, chi1: f64) -> Result<[SpeciesExpan
 /// (0, 1/x1).
 pub fn try_coefficients(p: &CollisionParameters, chi1: f64) -> Result<Coefficients<f64>> {
     let theta = thetas_f64(p, chi1)?;
-    let e = expansion(&ExactParameters::from_collision(p), &theta)?;
+    let ep = ExactParameters::from_collision(p);
+    // the linear coefficients need no lambda_i lambda_j grading
+    let want = Want { c2: true, c4: true, grades: [true, true, true, false] };
+    let e = [species_expansion_selected(&ep, &theta, 0, &want)?, species_expansion_selected(&ep, &theta, 1, &want)?];
     let mut species = [SpeciesCoefficients::default(); 2];
     for i in 0..2 {
         let (ti, tj) = (theta[i], theta[1 - i]);
