@@ -162,7 +162,7 @@ pub struct System {
 pub struct Balance<D> {
     /// Lambda_i* of eq. (18), each divided by its positive scale xi*/M_i^{lambda-1} + chi_i nu_i.
     pub energy: [D; 2],
-    /// The steady cumulant equations, each divided by the same scale over chi_i.
+    /// The steady cumulant equations, each divided by its rate scale nu_i + gamma*/M_i^beta.
     pub cumulant: [D; 2],
     /// zeta_1* - zeta_2* over its scale (the HCS condition).
     pub hcs: D,
@@ -251,7 +251,8 @@ impl System {
                                 + q * s.sigma0
                         }
                     };
-                    cumulant[i] = eq * chi[i] / scale;
+                    // Scale of the cumulant equation: its collisional and drag rates.
+                    cumulant[i] = eq / (nu[i] + drag);
                 }
                 None => {
                     energy[i] = D::from(0.0);

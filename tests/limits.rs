@@ -1,0 +1,251 @@
+//! Known limits of the steady-state theory (issue: Enskog theory core), as property tests.
+
+use enskog::model::Model;
+use enskog::moments::{Form, closed};
+use enskog::pair_correlation::{self, ContactModel};
+use enskog::scene::Scene;
+use enskog::steady::{self, Approximation, System};
+use nalgebra::SVector;
+use proptest::prelude::*;
+
+/// A binary scene from numbers (mole fractions, dilute or default contact model).
+#[allow(clippy::too_many_arguments)]
+fn scene_text(
+    d: usize,
+    phi: f64,
+    m: [f64; 2],
+    sigma: [f64; 2],
+    x1: f64,
+    alpha: [f64; 3],
+    bath: Option<[f64; 4]>,
+    contact: Option<&str>,
+) -> String {
+    let mut s = format!("dimension = {d}\nvolume_fraction = {phi:e}\n");
+    for i in 0..2 {
+        let x = if i == 0 { x1 } else { 1.0 - x1 };
+        s += &format!("[[species]]\nmass = {:e}\ndiameter = {:e}\nmole_fraction = {x:e}\n", m[i], sigma[i]);
+    }
+    s += &format!("[restitution]\na11 = {:e}\na22 = {:e}\na12 = {:e}\n", alpha[0], alpha[1], alpha[2]);
+    if let Some(b) = bath {
+        s += &format!("[bath]\ngamma_b = {:e}\nxi_b2 = {:e}\nbeta = {:e}\nlambda = {:e}\n", b[0], b[1], b[2], b[3]);
+    }
+    if let Some(c) = contact {
+        s += &format!("[contact]\nmodel = \"{c}\"\n");
+    }
+    s
+}
+
+fn model(text: &str) -> Model {
+    Scene::from_toml(text).unwrap().to_model().unwrap()
+}
+
+/// van Noije & Ernst (1998): a2 of the one-component HCS.
+fn a2_hcs(d: f64, a: f64) -> f64 {
+    16.0 * (1.0 - a) * (1.0 - 2.0 * a * a) / (9.0 + 24.0 * d - a * (41.0 - 8.0 * d) + 30.0 * a * a * (1.0 - a))
+}
+
+/// van Noije & Ernst (1998): a2 of the one-component gas heated by white noise.
+fn a2_white_noise(d: f64, a: f64) -> f64 {
+    16.0 * (1.0 - a) * (1.0 - 2.0 * a * a) / (73.0 + 56.0 * d - 3.0 * a * (35.0 + 8.0 * d) + 30.0 * a * a * (1.0 - a))
+}
+
+/// One-component a2 with drag + noise, derived in `proofs/limit-mechanically-equal.md` from the two results of
+/// van Noije & Ernst and the one-component cooling rate mu2^0 = pi^{(d-1)/2}(1-alpha^2)/(sqrt 2 Gamma(d/2)):
+/// a2 = a_W / (1 + d gamma' (1 - a_W/a_H) / mu2^0), gamma' the drag rate in one-component reduced units
+/// (mu2^0 carries the contact value g).
+fn a2_drag_noise(d: usize, a: f64, gamma_one: f64, contact: f64) -> f64 {
+    let df = d as f64;
+    let mu20 = contact * enskog::mixture::appendix_prefactor(d) * (1.0 - a * a) / std::f64::consts::SQRT_2;
+    let (aw, ah) = (a2_white_noise(df, a), a2_hcs(df, a));
+    aw / (1.0 + df * gamma_one * (1.0 - aw / ah) / mu20)
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 64, ..ProptestConfig::default() })]
+
+    /// alpha = 1 with beta = 1, lambda = 2: T1 = T2 = xi_b^2/(2 gamma_b), lambda_i = 0, at any density and ratio.
+    #[test]
+    fn elastic_limit_has_bath_temperature_and_gaussians(
+        d in 2usize..=3,
+        phi in 0.001f64..0.4,
+        log_mass_ratio in -3.0f64..3.0,
+        log_size_ratio in -1.0f64..1.0,
+        x1 in 0.01f64..0.99,
+        gamma_b in 0.01f64..2.0,
+        xi_b2 in 0.01f64..2.0,
+    ) {
+        let m = model(&scene_text(
+            d, phi, [10f64.powf(log_mass_ratio), 1.0], [10f64.powf(log_size_ratio), 1.0], x1,
+            [1.0; 3], Some([gamma_b, xi_b2, 1.0, 2.0]), None));
+        let s = steady::solve(&m, Approximation::Sonine).unwrap();
+        let t_bath = xi_b2 / (2.0 * gamma_b);
+        prop_assert!((s.temperature_ratio - 1.0).abs() < 1e-10, "T1/T2 = {}", s.temperature_ratio);
+        prop_assert!(s.lambda[0].abs() < 1e-10 && s.lambda[1].abs() < 1e-10, "lambda = {:?}", s.lambda);
+        prop_assert!((s.temperature.unwrap() / t_bath - 1.0).abs() < 1e-10, "T = {:?} vs {}", s.temperature, t_bath);
+    }
+
+    /// Mechanically equal species: chi1 = 1, lambda_1 = lambda_2 = 2 a2 of the one-component theory (HCS,
+    /// white noise, drag + noise), in d = 2..5 at any composition and density.
+    #[test]
+    fn mechanically_equal_species_reduce_to_one_component(
+        d in 2usize..=5,
+        alpha in 0.05f64..0.99,
+        x1 in 0.01f64..0.99,
+        phi in 0.0f64..0.2,
+        gamma_b in 0.0f64..3.0,
+    ) {
+        // Stay away from alpha = 1/sqrt 2, where a2 = 0 and relative errors are meaningless.
+        prop_assume!((alpha - std::f64::consts::FRAC_1_SQRT_2).abs() > 1e-3);
+        let contact = if d <= 3 { None } else { Some("dilute") };
+        let phi = if d <= 3 { phi.max(1e-4) } else { 0.01 };
+        let base = |bath| scene_text(d, phi, [1.0; 2], [1.0; 2], x1, [alpha; 3], bath, contact);
+        let df = d as f64;
+        // HCS
+        let s = steady::solve(&model(&base(None)), Approximation::Sonine).unwrap();
+        prop_assert!((s.temperature_ratio - 1.0).abs() < 1e-10);
+        for l in s.lambda {
+            prop_assert!((l - 2.0 * a2_hcs(df, alpha)).abs() < 1e-10 * (1.0 + l.abs()), "HCS {l} vs {}", 2.0 * a2_hcs(df, alpha));
+        }
+        // white noise (gamma_b = 0) and drag + noise
+        let driven = model(&base(Some([gamma_b, 1.0, 1.0, 2.0])));
+        let s = steady::solve(&driven, Approximation::Sonine).unwrap();
+        prop_assert!((s.temperature_ratio - 1.0).abs() < 1e-10);
+        // gamma* = omega* xi*^{1/3} in mixture units; one-component units: v0' = v0/sqrt 2, m = 2 m̄ (beta = 1).
+        let gamma_mix = s.omega_star.unwrap() * s.xi_star.unwrap().cbrt();
+        let gamma_one = gamma_mix * std::f64::consts::SQRT_2 / 2.0;
+        let expected = 2.0 * a2_drag_noise(d, alpha, gamma_one, driven.contact[0][0]);
+        for l in s.lambda {
+            prop_assert!((l - expected).abs() < 1e-10 * (1.0 + l.abs()), "driven {l} vs {expected}");
+        }
+    }
+
+    /// Relabelling 1 <-> 2 leaves the physics unchanged.
+    #[test]
+    fn relabelling_species_is_a_symmetry(
+        d in 2usize..=3,
+        phi in 0.001f64..0.3,
+        log_mass_ratio in -2.0f64..2.0,
+        log_size_ratio in -0.7f64..0.7,
+        x1 in 0.05f64..0.95,
+        a in 0.3f64..1.0, b in 0.3f64..1.0, c in 0.3f64..1.0,
+        driven in proptest::bool::ANY,
+    ) {
+        let bath = driven.then_some([0.1, 0.2, 1.0, 2.0]);
+        let m = model(&scene_text(d, phi, [10f64.powf(log_mass_ratio), 1.0], [10f64.powf(log_size_ratio), 1.0], x1, [a, b, c], bath, None));
+        let s = steady::solve(&m, Approximation::Sonine).unwrap();
+        let r = steady::solve(&m.relabelled(), Approximation::Sonine).unwrap();
+        prop_assert!((s.temperature_ratio * r.temperature_ratio - 1.0).abs() < 1e-10);
+        prop_assert!((s.lambda[0] - r.lambda[1]).abs() < 1e-10 && (s.lambda[1] - r.lambda[0]).abs() < 1e-10);
+        if driven {
+            prop_assert!((s.xi_star.unwrap() / r.xi_star.unwrap() - 1.0).abs() < 1e-10);
+        }
+    }
+
+    /// The tracer limit x1 -> 0 is continuous: x1 = 1e-9 and x1 = 1e-7 agree to O(x1).
+    #[test]
+    fn tracer_limit_is_continuous(
+        log_mass_ratio in -2.0f64..2.0,
+        log_size_ratio in -0.5f64..0.5,
+        alpha in 0.5f64..1.0,
+        phi in 0.001f64..0.3,
+    ) {
+        let at = |x1: f64| {
+            let m = model(&scene_text(3, phi, [10f64.powf(log_mass_ratio), 1.0], [10f64.powf(log_size_ratio), 1.0], x1, [alpha; 3], Some([0.1, 0.2, 1.0, 2.0]), None));
+            steady::solve(&m, Approximation::Sonine).unwrap()
+        };
+        let (a, b) = (at(1e-9), at(1e-7));
+        // The dependence on x1 is smooth: differences are O(1e-7) times an O(1) sensitivity.
+        prop_assert!((a.temperature_ratio / b.temperature_ratio - 1.0).abs() < 1e-5);
+        prop_assert!((a.lambda[0] - b.lambda[0]).abs() < 1e-5);
+        prop_assert!((a.lambda[1] - b.lambda[1]).abs() < 1e-5);
+    }
+}
+
+/// The num-dual Jacobian of the steady equations equals central differences (to their O(h^2) error).
+#[test]
+fn automatic_jacobian_matches_central_differences() {
+    let m = Scene::default_scene().to_model().unwrap();
+    let sys = System::new(&m, Approximation::Sonine).unwrap();
+    let f = |v: &SVector<f64, 4>| {
+        let b = sys.balance(v[0], [v[1], v[2]], v[3]);
+        SVector::from([b.energy[0], b.energy[1], b.cumulant[0], b.cumulant[1]])
+    };
+    let x = SVector::from([-0.3, 0.05, -0.02, -0.4]);
+    let (_, jac) = num_dual::jacobian(
+        |v| {
+            let b = sys.balance(v[0], [v[1], v[2]], v[3]);
+            SVector::from([b.energy[0], b.energy[1], b.cumulant[0], b.cumulant[1]])
+        },
+        &x,
+    );
+    let h = 1e-5;
+    for k in 0..4 {
+        let mut e = SVector::<f64, 4>::zeros();
+        e[k] = h;
+        let col = (f(&(x + e)) - f(&(x - e))) / (2.0 * h);
+        for r in 0..4 {
+            // Central differences: truncation O(h^2 f''') ~ 1e-10, round-off O(eps/h) ~ 1e-11.
+            assert!((col[r] - jac[(r, k)]).abs() < 1e-8, "d F{r}/d x{k}: {} vs {}", col[r], jac[(r, k)]);
+        }
+    }
+}
+
+/// g_ij reduces to Carnahan-Starling (d = 3) and Henderson (d = 2) for one species.
+#[test]
+fn contact_values_reduce_to_one_component_forms() {
+    for phi in [0.01, 0.1, 0.3, 0.45] {
+        for (d, model_name, one) in
+            [(3, "bmcsl", pair_correlation::carnahan_starling(phi)), (2, "disks", pair_correlation::henderson(phi))]
+        {
+            let m = model(&scene_text(d, phi, [1.0, 3.0], [0.7, 0.7], 0.3, [0.9; 3], None, Some(model_name)));
+            for row in m.contact {
+                for g in row {
+                    assert!((g / one - 1.0).abs() < 1e-14, "d = {d}, phi = {phi}: {g} vs {one}");
+                }
+            }
+        }
+    }
+    assert_eq!(ContactModel::default_for(3), Some(ContactModel::Bmcsl));
+}
+
+/// The general-d closed forms at d = 3 equal the hard-sphere forms with the numbers substituted
+/// (pi^{(d-1)/2}/Gamma(d/2) = 2 sqrt(pi) for d = 3, = sqrt(pi) for d = 2), and at d = 4, 5 the general prefactor
+/// equals its explicit value (pi^{3/2}/1 and pi^2/(3 sqrt(pi)/4)).
+#[test]
+fn general_dimension_prefactors_match_dedicated_values() {
+    let pi = std::f64::consts::PI;
+    let cases = [(2, pi.sqrt()), (3, 2.0 * pi.sqrt()), (4, pi.powf(1.5)), (5, pi * pi / (0.75 * pi.sqrt()))];
+    for (d, value) in cases {
+        assert!((enskog::mixture::appendix_prefactor(d) / value - 1.0).abs() < 1e-14, "d = {d}");
+    }
+    // Hard-sphere zeta10 (d = 3), written out: (2 sqrt(2 pi)/3) x1 g11 theta1^{-1/2} (1 - a11^2)
+    // + (8 sqrt(pi)/3) x2 g12 mu21 ((1+theta)/theta)^{1/2} (1 + a12) theta2^{-1/2} [1 - mu21 (1+a12)(1+theta)/2].
+    let m = model(&scene_text(3, 0.1, [2.0, 1.0], [1.0, 1.0], 0.4, [0.8, 0.7, 0.6], None, None));
+    let p = m.collision_parameters();
+    let chi1: f64 = 1.2;
+    let c = closed::coefficients(&p, chi1, Form::Audited);
+    let th: [f64; 2] = closed::thetas(&p, chi1);
+    let t = th[0] / th[1];
+    let mu21 = p.mu[1][0];
+    let hs = 2.0 * (2.0 * pi).sqrt() / 3.0 * p.x[0] * p.g[0][0] * th[0].powf(-0.5) * (1.0 - 0.64)
+        + 8.0 * pi.sqrt() / 3.0
+            * p.x[1]
+            * p.g[0][1]
+            * mu21
+            * ((1.0 + t) / t).sqrt()
+            * 1.6
+            * th[1].powf(-0.5)
+            * (1.0 - 0.5 * mu21 * 1.6 * (1.0 + t));
+    assert!((c.species[0].zeta0 / hs - 1.0).abs() < 1e-14);
+}
+
+/// The printed eqs. (lambda1)-(lambda2) fail the white-noise limit of van Noije & Ernst (finding, proofs/eq-lambda1.md).
+#[test]
+fn printed_cumulant_equations_fail_the_white_noise_limit() {
+    let m = model(&scene_text(3, 0.01, [1.0; 2], [1.0; 2], 0.5, [0.8; 3], Some([0.0, 1.0, 1.0, 2.0]), None));
+    let printed = steady::solve(&m, Approximation::Printed).unwrap();
+    let audited = steady::solve(&m, Approximation::Sonine).unwrap();
+    let expected = 2.0 * a2_white_noise(3.0, 0.8);
+    assert!((audited.lambda[0] - expected).abs() < 1e-12);
+    assert!((printed.lambda[0] - expected).abs() > 0.5, "printed lambda1 = {}", printed.lambda[0]);
+}
