@@ -23,6 +23,7 @@ pub mod moments;
 pub mod newton;
 pub mod pair_correlation;
 pub mod scene;
+pub mod stability;
 pub mod steady;
 
 pub use error::{Error, Result};

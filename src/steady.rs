@@ -113,7 +113,33 @@ pub fn solve_with(model: &Model, approximation: Approximation, options: &NewtonO
             if approximation == Approximation::Maxwellian {
                 return Ok(system.state(max.x[0], [0.0; 2], None, max.iterations, max.evaluations, max.residual));
             }
-            let full = newton_3(&system, SVector::from([max.x[0], 0.0, 0.0]), options);
+            let mut full = newton_3(&system, SVector::from([max.x[0], 0.0, 0.0]), options);
+            if !full.converged {
+                // Fallback: the HCS cumulant equations are linear in lambda, so the problem reduces exactly to one
+                // equation in ln(T1/T2); bracket its roots on a scan, then polish each with Newton.
+                let (roots, poles) = system.hcs_brackets(max.x[0]);
+                let n_roots = roots.len();
+                for start in roots.into_iter().chain(poles.iter().copied().take(4)) {
+                    let again = newton_3(&system, start, options);
+                    full = NewtonReport { iterations: full.iterations + again.iterations, ..again };
+                    if full.converged {
+                        break;
+                    }
+                }
+                if !full.converged && n_roots == 0 {
+                    return Err(Error::NoConvergence {
+                        solver: "Newton (Sonine HCS)",
+                        iterations: full.iterations,
+                        residual: full.residual,
+                        reason: format!(
+                            "the first-Sonine HCS equations have no root for T1/T2 in [e^-40, e^40] (the reduced \
+                             equation in T1/T2 changes sign only through {} poles of lambda(T1/T2)): the Sonine \
+                             approximation breaks down here",
+                            poles.len()
+                        ),
+                    });
+                }
+            }
             let full = check(full, "Newton (Sonine HCS)")?;
             Ok(system.state(
                 full.x[0],
@@ -266,6 +292,58 @@ impl System {
             }
         }
         Balance { energy, cumulant, hcs }
+    }
+
+    /// lambda(ln tau) from the HCS cumulant equations, which are linear in lambda, and the HCS residual there.
+    fn hcs_profile(&self, ln_tau: f64) -> Option<(f64, [f64; 2])> {
+        let b0 = self.balance(ln_tau, [0.0; 2], 0.0);
+        let b1 = self.balance(ln_tau, [1.0, 0.0], 0.0);
+        let b2 = self.balance(ln_tau, [0.0, 1.0], 0.0);
+        let a = nalgebra::Matrix2::new(
+            b1.cumulant[0] - b0.cumulant[0],
+            b2.cumulant[0] - b0.cumulant[0],
+            b1.cumulant[1] - b0.cumulant[1],
+            b2.cumulant[1] - b0.cumulant[1],
+        );
+        let l = a.lu().solve(&nalgebra::Vector2::new(-b0.cumulant[0], -b0.cumulant[1]))?;
+        let lambda = [l[0], l[1]];
+        let h = self.balance(ln_tau, lambda, 0.0).hcs;
+        (h.is_finite() && lambda.iter().all(|v| v.is_finite())).then_some((h, lambda))
+    }
+
+    /// Scan ln(T1/T2) in [-40, 40] for sign changes of the reduced HCS equation and bisect each, nearest to the
+    /// Maxwellian root `ln_tau_max` first. Returns (roots, poles): a sign change through a pole of lambda(tau) is
+    /// not a root, but Newton may still find a root pair next to it that the scan stepped over.
+    fn hcs_brackets(&self, ln_tau_max: f64) -> (Vec<SVector<f64, 3>>, Vec<SVector<f64, 3>>) {
+        let grid: Vec<(f64, f64)> =
+            (-160..=160).filter_map(|k| self.hcs_profile(k as f64 * 0.25).map(|(h, _)| (k as f64 * 0.25, h))).collect();
+        let mut brackets: Vec<(f64, f64, f64)> =
+            grid.windows(2).filter(|w| w[0].1.signum() != w[1].1.signum()).map(|w| (w[0].0, w[1].0, w[0].1)).collect();
+        brackets.sort_by(|a, b| (a.0 - ln_tau_max).abs().total_cmp(&(b.0 - ln_tau_max).abs()));
+        let (mut roots, mut poles) = (Vec::new(), Vec::new());
+        for (mut lo, mut hi, mut f_lo) in brackets {
+            for _ in 0..200 {
+                let mid = 0.5 * (lo + hi);
+                match self.hcs_profile(mid) {
+                    Some((f, _)) if f.signum() == f_lo.signum() => {
+                        lo = mid;
+                        f_lo = f;
+                    }
+                    Some(_) => hi = mid,
+                    None => break,
+                }
+                if hi - lo < 1e-15 * (1.0 + lo.abs()) {
+                    break;
+                }
+            }
+            let ln_tau = 0.5 * (lo + hi);
+            match self.hcs_profile(ln_tau) {
+                Some((h, lambda)) if h.abs() < 1e-9 => roots.push(SVector::from([ln_tau, lambda[0], lambda[1]])),
+                Some((_, lambda)) => poles.push(SVector::from([ln_tau, lambda[0], lambda[1]])),
+                None => {}
+            }
+        }
+        (roots, poles)
     }
 
     /// Maxwellian start: tau = 1 and xi* from Lambda* = 0 at chi = 1, lambda = 0 (a cubic in xi*^{1/3}).
