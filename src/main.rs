@@ -21,6 +21,8 @@ struct Cli {
 enum Command {
     /// Steady state (or homogeneous cooling state): T1/T2, chi1, lambda1, lambda2, xi*, omega*, T.
     Steady(cli::steady::SteadyArgs),
+    /// Audit the paper's algebra: run every check and print the verdict table.
+    Audit(cli::audit::AuditArgs),
     /// Print the default scene (a starting point for your own scene files).
     Scene,
 }
@@ -30,6 +32,7 @@ fn main() -> ExitCode {
     let outcome = match cli.command {
         None => cli::steady::run(&cli::steady::SteadyArgs::default()),
         Some(Command::Steady(args)) => cli::steady::run(&args),
+        Some(Command::Audit(args)) => cli::audit::run(&args),
         Some(Command::Scene) => {
             print!("{}", enskog::scene::DEFAULT_SCENE);
             Ok(())

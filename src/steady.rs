@@ -27,8 +27,8 @@ pub enum Approximation {
     Maxwellian,
     /// First Sonine approximation, linear in lambda (eqs. 31, 31.1), with the audited equations.
     Sonine,
-    /// The paper's printed eqs. (lambda1), (lambda2), (Lambda1=0) with the printed Appendix: kept to show
-    /// the difference the audit makes.
+    /// The paper's printed eqs. (lambda1), (lambda2), (Lambda1=0) (drag term without chi_i) with the printed
+    /// Appendix: kept to show the difference the audit makes.
     Printed,
 }
 
@@ -172,6 +172,9 @@ pub struct Driving {
     pub omega_star: f64,
     pub beta: f64,
     pub lambda: f64,
+    /// M_i^beta and M_i^{lambda-1}, computed once.
+    pub m_beta: [f64; 2],
+    pub m_lambda1: [f64; 2],
 }
 
 /// The steady-state equations of one model, ready to be evaluated on any dual type.
@@ -207,7 +210,14 @@ impl System {
                         b.bare_temperature(model.mixture.mass(1))
                     )));
                 }
-                Some(Driving { omega_star: b.omega_star(&model.mixture), beta: b.beta, lambda: b.lambda })
+                let big_m = [model.mixture.reduced_mass_ratio(0), model.mixture.reduced_mass_ratio(1)];
+                Some(Driving {
+                    omega_star: b.omega_star(&model.mixture),
+                    beta: b.beta,
+                    lambda: b.lambda,
+                    m_beta: big_m.map(|m| m.powf(b.beta)),
+                    m_lambda1: big_m.map(|m| m.powf(b.lambda - 1.0)),
+                })
             }
             None => None,
         };
@@ -263,11 +273,13 @@ impl System {
                 Some(dr) => {
                     let xi = ln_xi.exp();
                     let gamma = xi.cbrt() * dr.omega_star; // gamma* = omega* xi*^{1/3} (eq. omega)
-                    let drag = gamma / p.big_m[i].powf(dr.beta);
-                    let noise = xi / p.big_m[i].powf(dr.lambda - 1.0);
+                    let drag = gamma / dr.m_beta[i];
+                    let noise = xi / dr.m_lambda1[i];
                     let scale = noise + chi[i] * nu[i];
                     // eq. (18): Lambda_i* = 2 gamma* chi_i / M_i^beta - xi* / M_i^{lambda-1} + chi_i zeta_i*.
-                    energy[i] = (drag * chi[i] * 2.0 - noise + chi[i] * zeta[i]) / scale;
+                    // The printed eq. (Lambda1=0) drops the factor chi_i of the drag term (proofs/).
+                    let chi_drag = if self.approximation == Approximation::Printed { D::from(1.0) } else { chi[i] };
+                    energy[i] = (drag * chi_drag * 2.0 - noise + chi[i] * zeta[i]) / scale;
                     let eq = match self.approximation {
                         // eq. (28) with Lambda_i* = 0, exact given eqs. (31), (31.1): see the module docs.
                         Approximation::Sonine | Approximation::Maxwellian => zeta[i] - drag * lambda[i] + q * sigma[i],

@@ -2,7 +2,11 @@
 //! (`enskog audit`) and the tests iterate. Each check has a Markdown write-up in `proofs/`.
 
 pub mod appendix;
+mod bath_checks;
+mod kinetic_checks;
 pub mod sections;
+mod simulation_checks;
+pub mod toolkit;
 
 use serde::Serialize;
 

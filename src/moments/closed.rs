@@ -56,30 +56,31 @@ fn species<D: DualNum<Primitive = f64> + Copy>(
     let inelastic_self = 1.0 - aii * aii;
     let m1a = mu * (1.0 + aij); // mu_ji (1 + alpha_ij)
     let k = one_th * m1a; // mu_ji (1 + alpha_ij)(1 + theta)
+    // Powers through sqrt and recip (cheaper than powf, also for dual numbers).
     let rs_i = th_i.sqrt().recip(); // theta_i^{-1/2}
     let rs_j = th_j.sqrt().recip(); // theta_j^{-1/2}
-    let th_i_m52 = th_i.powf(-2.5);
+    let th_i_m52 = (th_i * th_i).recip() * rs_i; // theta_i^{-5/2}
+    let rs_one_th = one_th.sqrt().recip(); // (1 + theta)^{-1/2}
+    let one_th_m32 = rs_one_th / one_th; // (1 + theta)^{-3/2}
+    let one_th_m52 = one_th_m32 / one_th; // (1 + theta)^{-5/2}
+    let rs_th = th.sqrt().recip(); // theta^{-1/2}
 
     // (a11)
     let zeta0 = rs_i * (SQRT_2 * a / d * w_self * inelastic_self)
-        + (one_th / th).sqrt() * rs_j * (-k * 0.5 + 1.0) * (4.0 * a / d * w_cross * m1a);
+        + one_th * rs_one_th * rs_th * rs_j * (-k * 0.5 + 1.0) * (4.0 * a / d * w_cross * m1a);
     // (a12)
     let zeta_self = rs_i * (3.0 * a / (16.0 * SQRT_2 * d) * w_self * inelastic_self)
-        + one_th.powf(-1.5)
-            * th.sqrt().recip()
-            * rs_j
-            * ((th * 4.0 + 3.0) * 2.0 - k * 3.0)
-            * (a / (8.0 * d) * w_cross * m1a);
+        + one_th_m32 * rs_th * rs_j * ((th * 4.0 + 3.0) * 2.0 - k * 3.0) * (a / (8.0 * d) * w_cross * m1a);
     // (a13); the printed theta_12 in the bracket is read as theta.
     let zeta_other = match form {
         Form::Printed | Form::Audited => {
-            -(one_th / th).powf(-1.5) * rs_j * (k * 3.0 + 2.0) * (a / (8.0 * d) * w_cross * m1a)
+            -one_th_m32 * th * th.sqrt() * rs_j * (k * 3.0 + 2.0) * (a / (8.0 * d) * w_cross * m1a)
         }
     };
     // (a17); (d^2 + 5d + 6)/(d + 3) = d + 2.
     let sigma0 = th_i_m52 * (-a / SQRT_2 * w_self * (3.0 + 2.0 * d + 2.0 * aii * aii) / 2.0 * inelastic_self)
         + th_i_m52
-            * one_th.sqrt().recip()
+            * rs_one_th
             * (-(th * (d + 2.0) + (d + 3.0)) * 2.0 + k * (th * ((d * d + 5.0 * d + 6.0) / (d + 3.0)) + (11.0 + d))
                 - k.powi(2) * 8.0
                 + k.powi(3) * 2.0)
@@ -90,7 +91,7 @@ fn species<D: DualNum<Primitive = f64> + Copy>(
             * w_self
             * ((d - 1.0) / 2.0 * (1.0 + aii) + 3.0 / 64.0 * (10.0 * d + 39.0 + 10.0 * aii * aii) * inelastic_self))
         + th_i_m52
-            * one_th.powf(-2.5)
+            * one_th_m52
             * (-(th * (114.0 + 39.0 * d)
                 + th.powi(2) * (88.0 + 32.0 * d)
                 + th.powi(3) * (16.0 + 8.0 * d)
@@ -104,7 +105,7 @@ fn species<D: DualNum<Primitive = f64> + Copy>(
     let bracket = th * (d + 2.0) + (d - 1.0);
     let sigma_other = th_i_m52
         * th.powi(2)
-        * one_th.powf(-2.5)
+        * one_th_m52
         * (bracket * 2.0 + k * 3.0 * bracket - k.powi(2) * 24.0 + k.powi(3) * 30.0)
         * (a / 16.0 * w_cross * m1a);
 

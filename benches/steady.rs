@@ -1,0 +1,39 @@
+//! Closed forms in f64 and in the dual type, and one cold-start steady solve (issue: Enskog theory core).
+//! Run: `cargo bench --bench steady`.
+
+use std::hint::black_box;
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use enskog::moments::{Form, closed};
+use enskog::scene::Scene;
+use enskog::steady::{self, Approximation};
+use num_dual::DualSVec64;
+
+fn benches(c: &mut Criterion) {
+    let model = Scene::default_scene().to_model().unwrap();
+    let p = model.collision_parameters();
+    c.bench_function("closed_form_f64", |b| {
+        b.iter(|| closed::coefficients(black_box(&p), black_box(0.96), Form::Audited))
+    });
+    let chi1 = DualSVec64::<4>::from_re(0.96).derivative(0);
+    c.bench_function("closed_form_dual4", |b| {
+        b.iter(|| closed::coefficients(black_box(&p), black_box(chi1), Form::Audited))
+    });
+    c.bench_function("steady_cold_start_sonine", |b| {
+        b.iter(|| steady::solve(black_box(&model), Approximation::Sonine).unwrap())
+    });
+    c.bench_function("steady_cold_start_maxwellian", |b| {
+        b.iter(|| steady::solve(black_box(&model), Approximation::Maxwellian).unwrap())
+    });
+    let hcs = {
+        let mut s = Scene::default_scene();
+        s.bath = None;
+        s.to_model().unwrap()
+    };
+    c.bench_function("hcs_cold_start_sonine", |b| {
+        b.iter(|| steady::solve(black_box(&hcs), Approximation::Sonine).unwrap())
+    });
+}
+
+criterion_group!(group, benches);
+criterion_main!(group);
