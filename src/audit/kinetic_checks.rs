@@ -389,6 +389,31 @@ pub fn omega_relation() -> Finding {
 /// zeta = sqrt(2) pi^{(d-1)/2} (1 - alpha^2) g n sigma^{d-1} sqrt(2T/m) / (d Gamma(d/2)) at every composition; the
 /// printed n_i would make it depend on x_i.
 pub fn reduced_cooling_rate_normalisation() -> Finding {
+    let (worst_n, best_ni) = cooling_rate_normalisations();
+    judge(
+        false,
+        worst_n < 1e-13 && best_ni > 1e-2,
+        format!(
+            "with n: max relative error {worst_n:.1e} (d = 2..5, x1 = 0.2, 0.5, 0.8); with n_i: off by >= {best_ni:.2}"
+        ),
+    )
+}
+
+/// Eq. (17): J_ij = n_i n sigma_12^{d-1} v0^{1-d} J*_ij, the normalisation under which the reduced cooling rate
+/// reproduces the one-component cooling rate (see [`reduced_cooling_rate_normalisation`]).
+pub fn reduced_operator_normalisation() -> Finding {
+    let (worst_n, _) = cooling_rate_normalisations();
+    judge(
+        worst_n < 1e-13,
+        false,
+        format!(
+            "normalisation by n sigma_12^(d-1) v0: max relative error {worst_n:.1e} vs the one-component cooling rate"
+        ),
+    )
+}
+
+/// (max error with n, min error with n_i) of the reduced cooling rate against the one-component cooling rate.
+fn cooling_rate_normalisations() -> (f64, f64) {
     let (mut worst_n, mut best_ni) = (0.0f64, f64::INFINITY);
     for d in 2..=5 {
         for x1 in [0.2, 0.5, 0.8] {
@@ -416,13 +441,7 @@ pub fn reduced_cooling_rate_normalisation() -> Finding {
             ));
         }
     }
-    judge(
-        false,
-        worst_n < 1e-13 && best_ni > 1e-2,
-        format!(
-            "with n: max relative error {worst_n:.1e} (d = 2..5, x1 = 0.2, 0.5, 0.8); with n_i: off by >= {best_ni:.2}"
-        ),
-    )
+    (worst_n, best_ni)
 }
 
 /// Eqs. (lambda1)-(lambda2): the printed steady cumulant equations versus the form derived from eq. (28) with

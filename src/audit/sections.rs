@@ -184,7 +184,7 @@ pub fn checks() -> Vec<Check> {
             "eq-17-reduced-operator",
             "eq:17",
             "J*_ij = g_ij x_j (sigma_ij/sigma_12)^{d-1} int dc2 dsigma Theta(s.v12*)(s.v12*)[alpha^{-2} phi_i(c1') phi_j(c2') - phi_i phi_j]",
-            kin::reduced_cooling_rate_normalisation
+            kin::reduced_operator_normalisation
         ),
         check!(
             "eq-21-temperature-ratio",
