@@ -1,0 +1,101 @@
+//! The `enskog` binary: default run, JSON output, and bad input (named field, exit code 2, no panic).
+
+use std::process::Command;
+
+fn enskog(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_enskog")).args(args).output().expect("binary runs")
+}
+
+fn with_scene(text: &str, args: &[&str]) -> std::process::Output {
+    let dir = std::env::temp_dir().join(format!("enskog-cli-{}-{}", std::process::id(), rand_suffix(text)));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("scene.toml");
+    std::fs::write(&path, text).unwrap();
+    let mut all: Vec<&str> = args.to_vec();
+    let p = path.to_str().unwrap().to_string();
+    all.push(&p);
+    let out = enskog(&all);
+    let _ = std::fs::remove_dir_all(&dir);
+    out
+}
+
+fn rand_suffix(text: &str) -> u64 {
+    text.bytes().fold(1469598103934665603u64, |h, b| (h ^ b as u64).wrapping_mul(1099511628211))
+}
+
+const GOOD: &str = include_str!("../scenes/fig1.toml");
+
+#[test]
+fn no_arguments_runs_the_default_scene() {
+    let out = enskog(&[]);
+    assert!(out.status.success());
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(text.contains("T1/T2") && text.contains("lambda1") && text.contains("Fig. 1"), "{text}");
+}
+
+#[test]
+fn steady_json_has_the_documented_keys() {
+    let out = with_scene(GOOD, &["steady", "--json"]);
+    assert!(out.status.success());
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    for key in ["temperature_ratio", "chi1", "lambda1", "lambda2", "xi_star", "omega_star", "temperature"] {
+        assert!(v[key].is_number(), "{key}: {}", v[key]);
+    }
+    // The undriven scene has null bath quantities.
+    let hcs: String = GOOD.split("[bath]").next().unwrap().to_string() + "[contact]\nmodel = \"bmcsl\"\n";
+    let out = with_scene(&hcs, &["steady", "--json"]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    for key in ["xi_star", "omega_star", "temperature"] {
+        assert!(v[key].is_null(), "{key}");
+    }
+    assert!(v["temperature_ratio"].is_number());
+}
+
+/// Each bad scene must fail with exit code 2 and an error naming the field.
+#[test]
+fn bad_scenes_name_the_field_and_exit_2() {
+    let cases: Vec<(String, &str)> = vec![
+        (GOOD.replace("dimension = 3\n", ""), "dimension"),
+        (GOOD.replace("alpha = 0.9", "alpha = 1.5"), "restitution.alpha"),
+        (GOOD.replace("alpha = 0.9", "alpha = 0.0"), "restitution.alpha"),
+        (GOOD.replacen("mass = 10.0", "mass = -1.0", 1), "species[1].mass"),
+        (GOOD.replacen("diameter = 0.01", "diameter = nan", 1), "species[1].diameter"),
+        (GOOD.replace("volume_fraction = 0.00785", "volume_fraction = 0.8"), "volume_fraction"),
+        (GOOD.replace("volume_fraction = 0.00785", "volume_fraction = nan"), "volume_fraction"),
+        (GOOD.replace("gamma_b = 0.1", "gamma_b = 0.1\nunknown_key = 3"), "unknown_key"),
+        (GOOD.replacen("volume_share = 0.5", "volume_share = 0.7", 1), "volume_share"),
+        (GOOD.replace("dimension = 3", "dimension = 1"), "dimension"),
+        (GOOD.replace("model = \"bmcsl\"", "model = \"disks\""), "contact.model"),
+        (GOOD.replace("xi_b2 = 0.2", "xi_b2 = inf"), "bath.xi_b2"),
+    ];
+    for (scene, field) in cases {
+        let out = with_scene(&scene, &["steady"]);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{field}: {err}");
+        assert!(err.contains(field), "error does not name `{field}`: {err}");
+        assert!(!err.contains("panicked"), "{err}");
+    }
+}
+
+#[test]
+fn missing_scene_file_is_a_clean_error() {
+    let out = enskog(&["steady", "/nonexistent/scene.toml"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("/nonexistent/scene.toml"));
+}
+
+#[test]
+fn audit_json_lists_every_check_with_the_documented_keys() {
+    let out = enskog(&["audit", "--json"]);
+    assert!(out.status.success());
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let list = v.as_array().unwrap();
+    assert!(list.len() >= 52);
+    for o in list {
+        for key in ["id", "equation", "verdict", "detail"] {
+            assert!(o[key].is_string(), "{key} in {o}");
+        }
+        assert!(["verified", "corrected", "inconsistent"].contains(&o["verdict"].as_str().unwrap()));
+    }
+}
