@@ -84,7 +84,13 @@ pub fn solve_with(model: &Model, approximation: Approximation, options: &NewtonO
     let start = system.maxwellian_start();
     match system.driving {
         Some(_) => {
-            let max = newton_2(&system, SVector::from([start.0, start.1]), options);
+            // As a start for the Sonine stage the Maxwellian state need not be polished.
+            let stage = if approximation == Approximation::Maxwellian {
+                *options
+            } else {
+                NewtonOptions { tolerance: options.tolerance.max(1e-6), ..*options }
+            };
+            let max = newton_2(&system, SVector::from([start.0, start.1]), &stage);
             let max = check(max, "Newton (Maxwellian steady state)")?;
             if approximation == Approximation::Maxwellian {
                 return Ok(system.state(
