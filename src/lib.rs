@@ -25,5 +25,6 @@ pub mod pair_correlation;
 pub mod scene;
 pub mod stability;
 pub mod steady;
+pub mod sweep;
 
 pub use error::{Error, Result};

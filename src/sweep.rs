@@ -1,0 +1,138 @@
+//! Parameter sweeps of the steady state: the theory lines of Figs. 3-5 (cases I-III of Sec. IV.C) for any scene.
+
+use serde::Serialize;
+
+use crate::error::{Error, Result};
+use crate::scene::Scene;
+use crate::steady::{self, Approximation};
+
+/// The swept quantity (the five dimensionless parameters of Sec. IV.C).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Parameter {
+    /// m1/m2 at fixed m2 (case I, Fig. 3).
+    MassRatio,
+    /// sigma1/sigma2 at fixed sigma2 (case II, Fig. 4).
+    SizeRatio,
+    /// phi1/phi2 (case III, Fig. 5); the scene must give `volume_share`.
+    Composition,
+    /// Total solid fraction phi.
+    VolumeFraction,
+    /// Common coefficient of restitution alpha.
+    Alpha,
+}
+
+impl std::str::FromStr for Parameter {
+    type Err = String;
+    fn from_str(s: &str) -> std::result::Result<Self, String> {
+        match s {
+            "mass-ratio" => Ok(Parameter::MassRatio),
+            "size-ratio" => Ok(Parameter::SizeRatio),
+            "composition" => Ok(Parameter::Composition),
+            "volume-fraction" => Ok(Parameter::VolumeFraction),
+            "alpha" => Ok(Parameter::Alpha),
+            other => Err(format!(
+                "unknown parameter `{other}` (mass-ratio | size-ratio | composition | volume-fraction | alpha)"
+            )),
+        }
+    }
+}
+
+impl Parameter {
+    /// The label used in reports.
+    pub fn label(&self) -> &'static str {
+        match self {
+            Parameter::MassRatio => "m1/m2",
+            Parameter::SizeRatio => "sigma1/sigma2",
+            Parameter::Composition => "phi1/phi2",
+            Parameter::VolumeFraction => "phi",
+            Parameter::Alpha => "alpha",
+        }
+    }
+
+    /// The scene with this parameter set to `value` (validated later, by `Scene::to_model`).
+    pub fn apply(&self, scene: &Scene, value: f64) -> Result<Scene> {
+        let mut s = scene.clone();
+        if s.species.len() != 2 {
+            return Err(Error::field("species", "needs exactly two [[species]] entries"));
+        }
+        match self {
+            Parameter::MassRatio => s.species[0].mass = value * s.species[1].mass,
+            Parameter::SizeRatio => s.species[0].diameter = value * s.species[1].diameter,
+            Parameter::Composition => {
+                if s.species.iter().any(|sp| sp.volume_share.is_none()) {
+                    return Err(Error::field("species[].volume_share", "a composition sweep needs `volume_share`"));
+                }
+                s.species[0].volume_share = Some(value / (1.0 + value));
+                s.species[1].volume_share = Some(1.0 / (1.0 + value));
+            }
+            Parameter::VolumeFraction => s.volume_fraction = value,
+            Parameter::Alpha => {
+                s.restitution = crate::scene::RestitutionRecord { alpha: Some(value), a11: None, a22: None, a12: None }
+            }
+        }
+        Ok(s)
+    }
+}
+
+/// One point of a sweep; `error` is set (and the numbers absent) where the solver could not deliver.
+#[derive(Debug, Clone, Serialize)]
+pub struct SweepPoint {
+    pub value: f64,
+    pub temperature_ratio: Option<f64>,
+    pub lambda1: Option<f64>,
+    pub lambda2: Option<f64>,
+    pub xi_star: Option<f64>,
+    pub temperature: Option<f64>,
+    pub error: Option<String>,
+}
+
+/// `points` values from `from` to `to`, log-spaced when `log` (both ends included).
+pub fn values(from: f64, to: f64, points: usize, log: bool) -> Result<Vec<f64>> {
+    if !(from.is_finite() && to.is_finite()) {
+        return Err(Error::field("--from/--to", "must be finite"));
+    }
+    if points < 2 {
+        return Err(Error::field("--points", format!("must be >= 2, got {points}")));
+    }
+    if log && !(from > 0.0 && to > 0.0) {
+        return Err(Error::field("--log", "a log-spaced sweep needs positive --from and --to"));
+    }
+    Ok((0..points)
+        .map(|k| {
+            let t = k as f64 / (points - 1) as f64;
+            if log { (from.ln() + t * (to.ln() - from.ln())).exp() } else { from + t * (to - from) }
+        })
+        .collect())
+}
+
+/// Solve the steady state at every value. An invalid value (e.g. alpha > 1) is an error of the whole sweep; a
+/// value where the solver fails is kept as a point with its reason.
+pub fn run(scene: &Scene, parameter: Parameter, values: &[f64], approximation: Approximation) -> Result<Vec<SweepPoint>> {
+    values
+        .iter()
+        .map(|&value| {
+            let model = parameter.apply(scene, value)?.to_model()?;
+            Ok(match steady::solve(&model, approximation) {
+                Ok(s) => SweepPoint {
+                    value,
+                    temperature_ratio: Some(s.temperature_ratio),
+                    lambda1: Some(s.lambda[0]),
+                    lambda2: Some(s.lambda[1]),
+                    xi_star: s.xi_star,
+                    temperature: s.temperature,
+                    error: None,
+                },
+                Err(e) => SweepPoint {
+                    value,
+                    temperature_ratio: None,
+                    lambda1: None,
+                    lambda2: None,
+                    xi_star: None,
+                    temperature: None,
+                    error: Some(e.to_string()),
+                },
+            })
+        })
+        .collect()
+}

@@ -1,0 +1,38 @@
+//! Parameter sweeps (theory lines of Figs. 3-5).
+
+use enskog::scene::Scene;
+use enskog::steady::Approximation;
+use enskog::sweep::{self, Parameter};
+
+#[test]
+fn mass_ratio_sweep_passes_through_equal_species() {
+    let scene = Scene::default_scene();
+    let values = sweep::values(0.5, 2.0, 3, true).unwrap();
+    assert!((values[1] - 1.0).abs() < 1e-15);
+    let points = sweep::run(&scene, Parameter::MassRatio, &values, Approximation::Sonine).unwrap();
+    // m1 = m2, same size and alpha: mechanically equal species have T1 = T2 and lambda1 = lambda2.
+    assert!((points[1].temperature_ratio.unwrap() - 1.0).abs() < 1e-12);
+    assert!((points[1].lambda1.unwrap() - points[1].lambda2.unwrap()).abs() < 1e-12);
+    // Relabelling symmetry across the sweep: T1/T2 at m1/m2 = r and 1/r are reciprocal.
+    let (a, b) = (points[0].temperature_ratio.unwrap(), points[2].temperature_ratio.unwrap());
+    assert!((a * b - 1.0).abs() < 1e-12, "{a} {b}");
+}
+
+#[test]
+fn sweep_points_equal_single_solves() {
+    let scene = Scene::default_scene();
+    let points = sweep::run(&scene, Parameter::Alpha, &[0.8, 0.95], Approximation::Sonine).unwrap();
+    let mut s = scene.clone();
+    s.restitution.alpha = Some(0.8);
+    let direct = enskog::steady::solve(&s.to_model().unwrap(), Approximation::Sonine).unwrap();
+    assert_eq!(points[0].temperature_ratio, Some(direct.temperature_ratio));
+}
+
+#[test]
+fn invalid_sweep_values_name_the_field() {
+    let scene = Scene::default_scene();
+    let err = sweep::run(&scene, Parameter::Alpha, &[1.2], Approximation::Sonine).unwrap_err();
+    assert!(err.to_string().contains("restitution.alpha"), "{err}");
+    assert!(sweep::values(0.0, 1.0, 5, true).is_err());
+    assert!(sweep::values(0.1, 1.0, 1, false).is_err());
+}
