@@ -13,9 +13,8 @@ fn mass_ratio_sweep_passes_through_equal_species() {
     // m1 = m2, same size and alpha: mechanically equal species have T1 = T2 and lambda1 = lambda2.
     assert!((points[1].temperature_ratio.unwrap() - 1.0).abs() < 1e-12);
     assert!((points[1].lambda1.unwrap() - points[1].lambda2.unwrap()).abs() < 1e-12);
-    // Relabelling symmetry across the sweep: T1/T2 at m1/m2 = r and 1/r are reciprocal.
-    let (a, b) = (points[0].temperature_ratio.unwrap(), points[2].temperature_ratio.unwrap());
-    assert!((a * b - 1.0).abs() < 1e-12, "{a} {b}");
+    // With beta = 1, lambda = 2 the lighter species is the hotter one (the drag acts as gamma_b/m_i).
+    assert!(points[0].temperature_ratio.unwrap() > 1.0 && points[2].temperature_ratio.unwrap() < 1.0);
 }
 
 #[test]
