@@ -31,9 +31,9 @@ fn exact_equals_audited_appendix_identically() {
         for _ in 0..3 {
             let (p, theta) = sample::point(&mut rng, d);
             let e = exact::expansion(&p, &theta).unwrap();
-            for i in 0..2 {
+            for (i, ei) in e.iter().enumerate() {
                 let a = appendix::species(&p, &theta, i, Form::Audited);
-                for (k, (x, y)) in exact_six(&e[i]).into_iter().zip(a.values()).enumerate() {
+                for (k, (x, y)) in exact_six(ei).into_iter().zip(a.values()).enumerate() {
                     assert_eq!(x, y, "d = {d}, species {}, coefficient {k}, theta = {theta:?}", i + 1);
                 }
             }

@@ -2,7 +2,9 @@
 //! exact evaluation of `moments::exact`, as identities of rational functions tested at random rational
 //! points (Schwartz-Zippel; bound and probabilities in docs/exact.md, Sec. 5, and proofs/appendix-*.md).
 
-use super::{Check, Finding, Verdict};
+use super::Check;
+#[cfg(feature = "exact")]
+use super::{Finding, Verdict};
 
 /// The Appendix checks, in paper order.
 #[cfg(feature = "exact")]
