@@ -225,6 +225,9 @@ fn single_gas_reduction() {
             assert_eq!(v(&s.zeta.lambda_self).add(&v(&s.zeta.lambda_other)), want[1]);
             assert_eq!(v(&s.sigma.constant), want[2]);
             assert_eq!(v(&s.sigma.lambda_self).add(&v(&s.sigma.lambda_other)), want[3]);
+            // the dropped lambda^2 term of zeta*: mu_2 has 9 a2^2/1024 (Brilliantov & Poeschel 2006), a2 = lambda/2
+            let quad = v(&s.zeta.lambda_self_sq).add(&v(&s.zeta.lambda_self_other)).add(&v(&s.zeta.lambda_other_sq));
+            assert_eq!(quad, want[0].mul(&Q::ratio(9, 4096)));
         }
         // f64 API
         let af = alpha.to_f64();
@@ -254,14 +257,29 @@ fn f64_api() {
         for chi1 in [0.3, 0.9, 1.0 / pf.x[0] * 0.8] {
             let e = exact::coefficients(&pf, chi1).values();
             let c = closed::coefficients(&pf, chi1, Form::Audited).values();
+            // Tolerance: the engine's running rounding-error bound (Bounded), plus 64 eps of the magnitude of
+            // the self and cross parts for the ~50 rounded operations of closed.rs and the final roots.
+            let th = closed::thetas(&pf, chi1);
+            let b = |m: &[[f64; 2]; 2]| m.map(|r| r.map(exact::Bounded::exact));
+            let ep = ExactParameters::from_collision(&pf);
+            let pb = ExactParameters::<exact::Bounded> {
+                dimension: d,
+                x: ep.x.map(exact::Bounded::exact),
+                mu: b(&ep.mu),
+                g: b(&ep.g),
+                size_factor: b(&ep.size_factor),
+                alpha: b(&ep.alpha),
+            };
+            let eb = exact::expansion(&pb, &th.map(exact::Bounded::exact)).unwrap();
             for k in 0..12 {
-                // 1e-11 relative: the exact engine sums O(10^3) rounded terms of both signs
-                assert!(
-                    (e[k] - c[k]).abs() <= 1e-11 * c[k].abs().max(1e-300),
-                    "d={d} chi1={chi1} {k}: {} vs {}",
-                    e[k],
-                    c[k]
-                );
+                let (i, r) = (k / 6, k % 6);
+                let x = if r < 3 { &eb[i].zeta } else { &eb[i].sigma };
+                let s = [&x.constant, &x.lambda_self, &x.lambda_other][r % 3];
+                let (rs, rb) = ((th[i] / 2.0).sqrt(), (th[i] * th[1 - i] / (th[i] + th[1 - i])).sqrt());
+                let scale = pf.prefactor * (s.self_part.value.abs() * rs + s.cross_part.value.abs() * rb);
+                let bound = pf.prefactor * (s.self_part.error * rs + s.cross_part.error * rb);
+                let tol = bound + 64.0 * f64::EPSILON * scale;
+                assert!((e[k] - c[k]).abs() <= tol, "d={d} chi1={chi1} {k}: {} vs {} (tol {tol:e})", e[k], c[k]);
             }
             let lambda = [0.05, -0.03];
             let m = exact::moments(&pf, chi1, lambda);
@@ -276,8 +294,17 @@ fn f64_api() {
                 };
                 let zl = coef.zeta(i, lambda) + quad(&x[i].zeta);
                 let sl = coef.sigma(i, lambda) + quad(&x[i].sigma);
-                assert!((m.zeta[i] - zl).abs() <= 1e-13 * zl.abs());
-                assert!((m.sigma[i] - sl).abs() <= 1e-13 * sl.abs());
+                // same rounded terms summed in another order: a few eps of the sum of their magnitudes
+                let mag = |t: &exact::ExactExpansion<f64>| {
+                    let w = [1.0, li.abs(), lj.abs(), li * li, (li * lj).abs(), lj * lj];
+                    t.terms()
+                        .iter()
+                        .zip(w)
+                        .map(|(s, w)| w * v(&Surd { self_part: s.self_part.abs(), cross_part: s.cross_part.abs() }))
+                        .sum::<f64>()
+                };
+                assert!((m.zeta[i] - zl).abs() <= 16.0 * f64::EPSILON * mag(&x[i].zeta));
+                assert!((m.sigma[i] - sl).abs() <= 16.0 * f64::EPSILON * mag(&x[i].sigma));
             }
         }
     }
@@ -343,3 +370,94 @@ check_test!(appendix_a18, "appendix-a18");
 check_test!(appendix_a19, "appendix-a19");
 check_test!(appendix_species_2_rule, "appendix-species-2-rule");
 check_test!(appendix_single_gas, "appendix-single-gas");
+
+fn to_exact(x: f64) -> Q {
+    Q::from_float(x).expect("finite")
+}
+
+/// The f64 path is the exact formula rounded: at the f64 inputs (converted back exactly to rationals),
+/// |f64 value - exact value| of every surd part is within the running rounding-error bound computed
+/// alongside (`Bounded`, first-order running error analysis), 3 points per d = 2..6, theta in [0.1, 10.3].
+#[test]
+fn f64_engine_within_its_rounding_bound() {
+    let mut rng = sample::SplitMix(0xF64);
+    let mut worst_ratio: f64 = 0.0;
+    for d in 2..=6 {
+        for _ in 0..3 {
+            let (p, th) = sample::point(&mut rng, d);
+            let th = [th[0].div(&Q::int(100)).add(&Q::ratio(1, 10)), th[1].div(&Q::int(100)).add(&Q::ratio(1, 10))];
+            let round = |m: &[[Q; 2]; 2]| [[m[0][0].to_f64(), m[0][1].to_f64()], [m[1][0].to_f64(), m[1][1].to_f64()]];
+            let pf = ExactParameters::<f64> {
+                dimension: d,
+                x: [p.x[0].to_f64(), p.x[1].to_f64()],
+                mu: round(&p.mu),
+                g: round(&p.g),
+                size_factor: round(&p.size_factor),
+                alpha: round(&p.alpha),
+            };
+            let thf = [th[0].to_f64(), th[1].to_f64()];
+            let back =
+                |m: &[[f64; 2]; 2]| [[to_exact(m[0][0]), to_exact(m[0][1])], [to_exact(m[1][0]), to_exact(m[1][1])]];
+            let pq = ExactParameters::<Q> {
+                dimension: d,
+                x: [to_exact(pf.x[0]), to_exact(pf.x[1])],
+                mu: back(&pf.mu),
+                g: back(&pf.g),
+                size_factor: back(&pf.size_factor),
+                alpha: back(&pf.alpha),
+            };
+            let b = |m: &[[f64; 2]; 2]| m.map(|r| r.map(exact::Bounded::exact));
+            let pb = ExactParameters::<exact::Bounded> {
+                dimension: d,
+                x: pf.x.map(exact::Bounded::exact),
+                mu: b(&pf.mu),
+                g: b(&pf.g),
+                size_factor: b(&pf.size_factor),
+                alpha: b(&pf.alpha),
+            };
+            let eq = exact::expansion(&pq, &[to_exact(thf[0]), to_exact(thf[1])]).unwrap();
+            let ef = exact::expansion(&pf, &thf).unwrap();
+            let eb = exact::expansion(&pb, &thf.map(exact::Bounded::exact)).unwrap();
+            for i in 0..2 {
+                let parts = |x: &exact::SpeciesExpansion<Q>| {
+                    x.zeta
+                        .terms()
+                        .into_iter()
+                        .chain(x.sigma.terms())
+                        .flat_map(|s| [s.self_part.to_f64(), s.cross_part.to_f64()])
+                        .collect::<Vec<_>>()
+                };
+                let exact_v = parts(&eq[i]);
+                let f: Vec<f64> = ef[i]
+                    .zeta
+                    .terms()
+                    .into_iter()
+                    .chain(ef[i].sigma.terms())
+                    .flat_map(|s| [s.self_part, s.cross_part])
+                    .collect();
+                let bd: Vec<exact::Bounded> = eb[i]
+                    .zeta
+                    .terms()
+                    .into_iter()
+                    .chain(eb[i].sigma.terms())
+                    .flat_map(|s| [s.self_part, s.cross_part])
+                    .collect();
+                for k in 0..f.len() {
+                    assert_eq!(f[k], bd[k].value, "Bounded must compute the same f64 values");
+                    let err = (f[k] - exact_v[k]).abs();
+                    let bound = bd[k].error + f64::EPSILON * exact_v[k].abs();
+                    assert!(
+                        err <= bound,
+                        "d={d} i={i} part {k}: |{} - {}| = {err:e} > bound {bound:e}",
+                        f[k],
+                        exact_v[k]
+                    );
+                    if bound > 0.0 {
+                        worst_ratio = worst_ratio.max(err / bound);
+                    }
+                }
+            }
+        }
+    }
+    assert!(worst_ratio > 0.0, "the comparison must see some rounding");
+}

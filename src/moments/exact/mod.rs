@@ -19,7 +19,7 @@ mod poly;
 
 use num_rational::BigRational;
 
-pub use field::Field;
+pub use field::{Bounded, Field};
 use poly::{Moments as Gauss, Poly};
 
 use super::{Coefficients, Moments, SpeciesCoefficients};
