@@ -292,7 +292,11 @@ fn thetas_f64(p: &CollisionParameters, chi1: f64) -> Result<[f64; 2]> {
             format!("must lie in (0, 1/x1) so that chi_1, chi_2 > 0 (eq. temp), got {chi1}"),
         ));
     }
-    Ok([p.big_m[0] / chi1, p.big_m[1] / chi2])
+    let theta = [p.big_m[0] / chi1, p.big_m[1] / chi2];
+    if !(theta[0].is_finite() && theta[1].is_finite()) {
+        return Err(Error::field("chi1", format!("gives non-finite theta_i = M_i/chi_i: {theta:?}")));
+    }
+    Ok(theta)
 }
 
 /// The f64 exact expansion at temperature ratio chi_1 (chi_2 from x1 chi1 + x2 chi2 = 1).
@@ -402,8 +406,8 @@ pub mod sample {
         let a22 = rng.dyadic(30);
         let mu21 = rng.dyadic(30);
         let x1 = rng.dyadic(30);
-        let g = [[rng.dyadic(20), rng.dyadic(20)], [BigRational::from_integer(BigInt::from(0)), rng.dyadic(20)]];
-        let g = [[g[0][0].clone(), g[0][1].clone()], [g[0][1].clone(), g[1][1].clone()]];
+        let (g11, g12, g22) = (rng.dyadic(20), rng.dyadic(20), rng.dyadic(20));
+        let g = [[g11, g12.clone()], [g12, g22]];
         let sf = [[rng.dyadic(20), one.clone()], [one.clone(), rng.dyadic(20)]];
         let p = ExactParameters {
             dimension: d,
