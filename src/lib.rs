@@ -22,6 +22,8 @@ pub mod model;
 pub mod moments;
 pub mod newton;
 pub mod pair_correlation;
+#[cfg(feature = "plot")]
+pub mod plot;
 pub mod scene;
 pub mod steady;
 
