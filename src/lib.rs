@@ -26,5 +26,7 @@ pub mod pair_correlation;
 pub mod plot;
 pub mod scene;
 pub mod steady;
+#[cfg(feature = "ode")]
+pub mod transient;
 
 pub use error::{Error, Result};

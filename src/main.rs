@@ -21,6 +21,9 @@ struct Cli {
 enum Command {
     /// Steady state (or homogeneous cooling state): T1/T2, chi1, lambda1, lambda2, xi*, omega*, T.
     Steady(cli::steady::SteadyArgs),
+    /// Time-dependent approach to the steady state (Figs. 1-2): T, xi*, chi1, lambda1, lambda2 against t/t0.
+    #[cfg(feature = "ode")]
+    Transient(cli::transient::TransientArgs),
     /// Print the default scene (a starting point for your own scene files).
     Scene,
 }
@@ -30,6 +33,8 @@ fn main() -> ExitCode {
     let outcome = match cli.command {
         None => cli::steady::run(&cli::steady::SteadyArgs::default()),
         Some(Command::Steady(args)) => cli::steady::run(&args),
+        #[cfg(feature = "ode")]
+        Some(Command::Transient(args)) => cli::transient::run(&args),
         Some(Command::Scene) => {
             print!("{}", enskog::scene::DEFAULT_SCENE);
             Ok(())

@@ -1,6 +1,8 @@
 //! Subcommands of the `enskog` binary; each reads a scene, calls the library and prints.
 
 pub mod steady;
+#[cfg(feature = "ode")]
+pub mod transient;
 
 use std::path::PathBuf;
 

@@ -1,0 +1,524 @@
+//! Time-dependent homogeneous states (Sec. III and Sec. IV.B, Figs. 1–2): the approach of T, χ_1, λ_1, λ_2 to
+//! the steady state (or, without a bath, to Haff's law), integrated in physical time by a stiff, adaptive,
+//! error-controlled implicit solver (feature `ode`).
+//!
+//! # Equations
+//! With the collision clock dτ = n σ_12^{d−1} v_0(t) dt, v_0 = sqrt(2T/m̄) (eq. 12), and χ_i = T_i/T:
+//! * d ln T_i/dτ = −Λ_i*/χ_i, with Λ_i* = 2γ*χ_i/M_i^β − ξ*/M_i^{λ−1} + χ_i ζ_i* (eq. 18), γ* = ω* ξ*^{1/3}
+//!   (eq. omega). This is eq. (balancei) divided by n σ_12^{d−1} v_0.
+//! * d ln T/dτ = −Λ*, Λ* = x_1Λ_1* + x_2Λ_2* (eq. 16); ξ* ∝ T^{−3/2} (eq. 15), so dξ*/dτ = (3/2)ξ*Λ*, and
+//!   d ln(T_1/T_2)/dτ = −Λ_1*/χ_1 + Λ_2*/χ_2 is eq. (21).
+//! * dλ_i/dτ = −2ξ*λ_i/(M_i^{λ−1}χ_i) + 4ζ_i*(1 + λ_i/2) + 8θ_i²Σ_i/(d(d+2)), θ_i = M_i/χ_i: eq. (28) with
+//!   (3/2)ξ*Λ* dλ_i/dξ* = dλ_i/dτ.
+//! * ζ_i* and Σ_i are linear in λ (eqs. 31, 31.1) with the audited Appendix A coefficients
+//!   ([`closed::coefficients_at_theta`] with [`Form::Audited`]).
+//!
+//! The state is y = (ln T, ln(T_1/T_2), λ_1, λ_2), so T > 0 and χ_1 ∈ (0, 1/x_1) hold by construction. The
+//! right-hand side is written once, generic over `num_dual::DualNum`, and the solver's Jacobian is its exact
+//! derivative from `num_dual::jacobian`.
+//!
+//! # Fixed points
+//! With a bath, the fixed point is the steady state of [`steady::solve`] with [`Approximation::Sonine`]
+//! exactly: with Λ_i* = 0 the ξ*λ_i term cancels against the ζ_i*λ_i/2 term and the λ equation becomes the
+//! steady cumulant equation of `steady`. Without a bath (ξ* = γ* = 0, the homogeneous cooling state), T decays
+//! by Haff's law T(t) = T_H (1 + t/t_H)^{−2} while χ_1, λ_i tend to the fixed point of the last three equations;
+//! that fixed point keeps the product ζ_i*(1 + λ_i/2), whose O(λ²) part the steady solver's linearised HCS drops,
+//! so the two differ at O(λ²) ([`hcs_fixed_point`] returns this module's).
+//!
+//! # Units
+//! Code units are m_0 = σ_0 = T_0 = 1, so the code's time unit is σ_0 sqrt(m_0/T_0). The paper's time unit is
+//! t_0 = sqrt(m_0/(2T_0)) σ_0 (Sec. IV.A), hence t/t_0 = √2 · t_code. Every time in this module's public API
+//! (sample times, `until`, [`Sample::t`]) is in units of t_0.
+
+use differential_equations::linalg::Matrix;
+use differential_equations::prelude::{BackwardDifferentiationFormula, IVP, ImplicitRungeKutta, ODE};
+use nalgebra::{SMatrix, SVector};
+use num_dual::{DualNum, jacobian};
+use serde::Serialize;
+
+use crate::error::{Error, Result};
+use crate::model::{CollisionParameters, Model};
+use crate::moments::{Form, closed};
+use crate::newton::{self, NewtonOptions};
+use crate::steady::{self, Approximation};
+
+/// t/t_0 per code time unit: t_0 = σ_0 sqrt(m_0/(2T_0)), the code unit is σ_0 sqrt(m_0/T_0).
+pub const T0_PER_CODE_TIME: f64 = std::f64::consts::SQRT_2;
+
+/// The initial state of a run.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Initial {
+    /// T(0) in T_0.
+    pub temperature: f64,
+    /// χ_1(0) = T_1/T; must lie in (0, 1/x_1).
+    pub chi1: f64,
+    /// λ_1(0), λ_2(0) (eq. 26).
+    pub lambda: [f64; 2],
+}
+
+impl Initial {
+    /// The start of Figs. 1–2: T = T_0, χ_1 = 1, λ_1 = λ_2 = 0.3.
+    pub const PAPER: Initial = Initial { temperature: 1.0, chi1: 1.0, lambda: [0.3, 0.3] };
+
+    /// Range checks; errors name the field (`initial.temperature`, `initial.chi1`, `initial.lambda1`, ...).
+    pub fn validate(&self, model: &Model) -> Result<()> {
+        let t = self.temperature;
+        if !(t.is_finite() && t > 0.0) {
+            return Err(Error::field("initial.temperature", format!("must be a finite number > 0, got {t}")));
+        }
+        let x1 = model.mixture.mole_fraction[0];
+        let c = self.chi1;
+        if !(c.is_finite() && c > 0.0 && c * x1 < 1.0) {
+            return Err(Error::field(
+                "initial.chi1",
+                format!(
+                    "must lie in (0, 1/x1) = (0, {:.6e}) so that both partial temperatures are positive, got {c}",
+                    1.0 / x1
+                ),
+            ));
+        }
+        for (i, l) in self.lambda.iter().enumerate() {
+            if !l.is_finite() {
+                return Err(Error::field(format!("initial.lambda{}", i + 1), format!("must be finite, got {l}")));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// The integrator.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Method {
+    /// Radau IIA, 3 stages, order 5 (Hairer–Wanner RADAU5), adaptive, L-stable. The default.
+    Radau5,
+    /// Variable-order (1–5) variable-step backward differentiation formulae: an independent stiff method.
+    Bdf,
+}
+
+impl std::str::FromStr for Method {
+    type Err = String;
+    fn from_str(s: &str) -> std::result::Result<Self, String> {
+        match s {
+            "radau5" => Ok(Method::Radau5),
+            "bdf" => Ok(Method::Bdf),
+            other => Err(format!("unknown method `{other}` (radau5 | bdf)")),
+        }
+    }
+}
+
+/// Integrator settings. Tolerances apply to every component of y = (ln T, ln(T_1/T_2), λ_1, λ_2): an error of
+/// ε in ln T is a relative error ε in T.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Options {
+    pub method: Method,
+    pub rtol: f64,
+    pub atol: f64,
+    /// Step cap; reaching it is an error, not a silent stop.
+    pub max_steps: usize,
+}
+
+impl Default for Options {
+    fn default() -> Self {
+        Options { method: Method::Radau5, rtol: 1e-10, atol: 1e-12, max_steps: 200_000 }
+    }
+}
+
+/// The state at one sample time.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Sample {
+    /// Time in t_0 = σ_0 sqrt(m_0/(2T_0)).
+    pub t: f64,
+    /// T/T_0.
+    pub temperature: f64,
+    /// ξ* of eq. (15); `None` (JSON null) without a bath.
+    pub xi_star: Option<f64>,
+    /// χ_1 = T_1/T.
+    pub chi1: f64,
+    pub lambda1: f64,
+    pub lambda2: f64,
+}
+
+/// What the integrator did.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+pub struct Statistics {
+    pub method: Method,
+    /// Accepted steps.
+    pub steps: usize,
+    pub rejected_steps: usize,
+    pub function_evaluations: usize,
+    pub jacobian_evaluations: usize,
+    pub lu_decompositions: usize,
+    pub newton_iterations: usize,
+}
+
+/// A computed path.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Path {
+    pub samples: Vec<Sample>,
+    pub statistics: Statistics,
+}
+
+/// Bath constants of the reduced equations.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Drive {
+    omega_star: f64,
+    beta: f64,
+    lambda: f64,
+    /// ξ* at T = 1: ξ* = xi_unit · T^{−3/2} (eq. 15).
+    xi_unit: f64,
+}
+
+/// The transient equations of one model, ready to be evaluated on any dual type.
+#[derive(Debug, Clone)]
+pub struct Transient {
+    params: CollisionParameters,
+    drive: Option<Drive>,
+    /// n σ_12^{d−1} sqrt(2/m̄): the collision clock is dτ/dt_code = clock · T^{1/2}.
+    clock: f64,
+}
+
+impl Transient {
+    /// Set up the equations; a scene without collisions (φ = 0) has no collision clock and is unsupported.
+    pub fn new(model: &Model) -> Result<Transient> {
+        let m = &model.mixture;
+        if m.number_density <= 0.0 {
+            return Err(Error::Unsupported(
+                "volume_fraction = 0: no collisions, so the collision clock n sigma_12^(d-1) v0 and xi* are undefined"
+                    .to_string(),
+            ));
+        }
+        let drive = model.bath.map(|b| Drive {
+            omega_star: b.omega_star(m),
+            beta: b.beta,
+            lambda: b.lambda,
+            xi_unit: b.xi_star(m, 1.0),
+        });
+        Ok(Transient {
+            params: model.collision_parameters(),
+            drive,
+            clock: m.collision_density() * (2.0 / m.reduced_mass()).sqrt(),
+        })
+    }
+
+    /// Whether the model is driven (has a bath).
+    pub fn driven(&self) -> bool {
+        self.drive.is_some()
+    }
+
+    /// χ_1, χ_2 from ln(T_1/T_2): χ_1 = τ/(x_1τ + x_2), χ_2 = 1/(x_1τ + x_2).
+    fn chis<D: DualNum<Primitive = f64> + Copy>(&self, ln_tau: D) -> [D; 2] {
+        let tau = ln_tau.exp();
+        let denom = tau * self.params.x[0] + self.params.x[1];
+        [tau / denom, denom.recip()]
+    }
+
+    /// ln(T_1/T_2) from χ_1.
+    fn ln_tau(&self, chi1: f64) -> f64 {
+        let chi2 = self.params.chi2(chi1);
+        (chi1 / chi2).ln()
+    }
+
+    /// d y/dτ in collision time τ, y = (ln T, ln(T_1/T_2), λ_1, λ_2); the equations of the module docs.
+    pub fn reduced_rhs<D: DualNum<Primitive = f64> + Copy>(&self, y: [D; 4]) -> [D; 4] {
+        let p = &self.params;
+        let dd = p.dimension as f64 * (p.dimension as f64 + 2.0);
+        let chi = self.chis(y[1]);
+        let lambda = [y[2], y[3]];
+        let theta = [chi[0].recip() * p.big_m[0], chi[1].recip() * p.big_m[1]];
+        let c = closed::coefficients_at_theta(p, theta, Form::Audited);
+        let zeta = [c.zeta(0, lambda), c.zeta(1, lambda)];
+        let sigma = [c.sigma(0, lambda), c.sigma(1, lambda)];
+        let mut big_lambda = [D::from(0.0); 2];
+        let mut dlambda = [D::from(0.0); 2];
+        for i in 0..2 {
+            // 8 θ_i² Σ_i / (d(d+2)) + 4 ζ_i* (1 + λ_i/2)
+            let collisional = theta[i] * theta[i] * sigma[i] * (8.0 / dd) + zeta[i] * (lambda[i] * 0.5 + 1.0) * 4.0;
+            match self.drive {
+                Some(dr) => {
+                    let xi = (y[0] * -1.5).exp() * dr.xi_unit; // eq. (15)
+                    let gamma = xi.cbrt() * dr.omega_star; // eq. (omega)
+                    let noise = xi / p.big_m[i].powf(dr.lambda - 1.0);
+                    // eq. (18)
+                    big_lambda[i] = gamma * chi[i] * (2.0 / p.big_m[i].powf(dr.beta)) - noise + chi[i] * zeta[i];
+                    // eq. (28)
+                    dlambda[i] = collisional - noise * lambda[i] * 2.0 / chi[i];
+                }
+                None => {
+                    big_lambda[i] = chi[i] * zeta[i];
+                    dlambda[i] = collisional;
+                }
+            }
+        }
+        let total = big_lambda[0] * p.x[0] + big_lambda[1] * p.x[1];
+        [-total, big_lambda[1] / chi[1] - big_lambda[0] / chi[0], dlambda[0], dlambda[1]]
+    }
+
+    /// d y/dt in code time: the collision clock n σ_12^{d−1} v_0 times [`Transient::reduced_rhs`].
+    pub fn rhs<D: DualNum<Primitive = f64> + Copy>(&self, y: [D; 4]) -> [D; 4] {
+        let rate = (y[0] * 0.5).exp() * self.clock;
+        self.reduced_rhs(y).map(|v| v * rate)
+    }
+
+    /// The state vector of an initial condition.
+    pub fn state(&self, initial: &Initial) -> [f64; 4] {
+        [initial.temperature.ln(), self.ln_tau(initial.chi1), initial.lambda[0], initial.lambda[1]]
+    }
+
+    /// The reported sample of a state at time t (in t_0).
+    pub fn sample(&self, t: f64, y: &[f64; 4]) -> Sample {
+        let temperature = y[0].exp();
+        Sample {
+            t,
+            temperature,
+            xi_star: self.drive.map(|d| d.xi_unit * temperature.powf(-1.5)),
+            chi1: self.chis(y[1])[0],
+            lambda1: y[2],
+            lambda2: y[3],
+        }
+    }
+
+    /// Jacobian of d y/dt (code time) by forward-mode dual numbers.
+    pub fn jacobian(&self, y: &[f64; 4]) -> SMatrix<f64, 4, 4> {
+        let (_, j) = jacobian(|v: SVector<_, 4>| SVector::from(self.rhs([v[0], v[1], v[2], v[3]])), &SVector::from(*y));
+        j
+    }
+}
+
+impl ODE<f64, [f64; 4]> for Transient {
+    fn diff(&self, _t: f64, y: &[f64; 4], dydt: &mut [f64; 4]) {
+        *dydt = self.rhs(*y);
+    }
+
+    fn jacobian(&self, _t: f64, y: &[f64; 4], j: &mut Matrix<f64>) {
+        let jac = Transient::jacobian(self, y);
+        for r in 0..4 {
+            for c in 0..4 {
+                j[(r, c)] = jac[(r, c)];
+            }
+        }
+    }
+}
+
+/// Integrate from `initial` and report the state at `times` (in t_0, sorted ascending, ≥ 0; the last one is
+/// the end of the run). A failed or non-finite integration is an error naming the time reached.
+pub fn run(model: &Model, initial: &Initial, times: &[f64], options: &Options) -> Result<Path> {
+    initial.validate(model)?;
+    check_options(options)?;
+    let system = Transient::new(model)?;
+    if times.is_empty() {
+        return Err(Error::field("times", "needs at least one sample time"));
+    }
+    for (k, t) in times.iter().enumerate() {
+        if !(t.is_finite() && *t >= 0.0) {
+            return Err(Error::field("times", format!("sample {k} is {t}; times must be finite and >= 0")));
+        }
+        if k > 0 && *t <= times[k - 1] {
+            return Err(Error::field(
+                "times",
+                format!("must increase strictly; sample {k} is {t} after {}", times[k - 1]),
+            ));
+        }
+    }
+    let until = *times.last().expect("non-empty");
+    if until <= 0.0 {
+        return Err(Error::field("until", format!("must be > 0, got {until}")));
+    }
+    let y0 = system.state(initial);
+    let f0 = system.rhs(y0);
+    if !f0.iter().all(|v| v.is_finite()) {
+        return Err(Error::Numerical {
+            method: "transient",
+            reason: format!("the right-hand side is not finite at the initial state {y0:?}: {f0:?}"),
+        });
+    }
+    let code_times: Vec<f64> = times.iter().map(|t| t / T0_PER_CODE_TIME).collect();
+    let tf = until / T0_PER_CODE_TIME;
+    let ivp = IVP::ode(&system, 0.0, tf, y0).t_eval(&code_times);
+    let outcome = match options.method {
+        Method::Radau5 => ivp
+            .method(ImplicitRungeKutta::radau5().rtol(options.rtol).atol(options.atol).max_steps(options.max_steps))
+            .solve(),
+        Method::Bdf => ivp
+            .method(
+                BackwardDifferentiationFormula::adaptive()
+                    .rtol(options.rtol)
+                    .atol(options.atol)
+                    .max_steps(options.max_steps),
+            )
+            .solve(),
+    };
+    let name = match options.method {
+        Method::Radau5 => "Radau5 (transient)",
+        Method::Bdf => "BDF (transient)",
+    };
+    let solution = outcome.map_err(|e| integrator_error(name, options, e))?;
+    let statistics = Statistics {
+        method: options.method,
+        steps: solution.steps.accepted,
+        rejected_steps: solution.steps.rejected,
+        function_evaluations: solution.evals.function,
+        jacobian_evaluations: solution.evals.jacobian,
+        lu_decompositions: solution.evals.decompositions,
+        newton_iterations: solution.evals.newton,
+    };
+    if solution.t.len() != times.len() {
+        return Err(Error::Numerical {
+            method: name,
+            reason: format!(
+                "returned {} of the {} requested samples (last at t/t0 = {:?})",
+                solution.t.len(),
+                times.len(),
+                solution.t.last().map(|t| t * T0_PER_CODE_TIME)
+            ),
+        });
+    }
+    let mut samples = Vec::with_capacity(times.len());
+    for ((t, y), requested) in solution.t.iter().zip(&solution.y).zip(times) {
+        if !y.iter().all(|v| v.is_finite()) {
+            return Err(Error::Numerical {
+                method: name,
+                reason: format!("non-finite state {y:?} at t/t0 = {:.6e}", t * T0_PER_CODE_TIME),
+            });
+        }
+        // Report the requested time exactly (the solver's is the same up to rounding of the unit conversion).
+        samples.push(system.sample(*requested, y));
+    }
+    Ok(Path { samples, statistics })
+}
+
+fn check_options(o: &Options) -> Result<()> {
+    for (k, v) in [("rtol", o.rtol), ("atol", o.atol)] {
+        if !(v.is_finite() && v > 0.0 && v < 1.0) {
+            return Err(Error::field(k, format!("must lie in (0, 1), got {v}")));
+        }
+    }
+    if o.max_steps == 0 {
+        return Err(Error::field("max_steps", "must be >= 1"));
+    }
+    Ok(())
+}
+
+fn integrator_error(name: &'static str, o: &Options, e: differential_equations::error::Error<f64, [f64; 4]>) -> Error {
+    use differential_equations::error::Error as E;
+    let at =
+        |t: f64, y: &[f64; 4]| format!("at t/t0 = {:.6e}, y = (ln T, ln T1/T2, l1, l2) = {y:?}", t * T0_PER_CODE_TIME);
+    let reason = match &e {
+        E::BadInput { msg } => format!("bad input: {msg}"),
+        E::MaxSteps { t, y } => format!("step cap {} reached {}", o.max_steps, at(*t, y)),
+        E::StepSize { t, y } => format!("step size underflow {}", at(*t, y)),
+        E::Stiffness { t, y } => format!("stiffness detected {}", at(*t, y)),
+        E::LinearAlgebra { t, y, msg } => format!("singular Newton matrix ({msg}) {}", at(*t, y)),
+        other => format!("{other:?}"),
+    };
+    Error::Numerical { method: name, reason }
+}
+
+/// `n` sample times: t = 0, then n − 1 log-spaced from `until`·10^{−decades} to `until` (all in t_0).
+pub fn log_times(until: f64, n: usize, decades: f64) -> Vec<f64> {
+    let mut times = vec![0.0];
+    if n >= 2 {
+        let k = n - 1;
+        for j in 0..k {
+            let e = if k == 1 { 0.0 } else { -decades * (1.0 - j as f64 / (k - 1) as f64) };
+            times.push(until * 10f64.powf(e));
+        }
+    }
+    times
+}
+
+/// The HCS fixed point of the (χ_1, λ_1, λ_2) equations and its cooling rate (no bath).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct HcsFixedPoint {
+    pub chi1: f64,
+    pub lambda: [f64; 2],
+    /// ζ* = x_1χ_1ζ_1* + x_2χ_2ζ_2* (eq. zeta): d ln T/dτ = −ζ*.
+    pub cooling_rate: f64,
+    /// Slowest relaxation rate (per unit collision time τ) of (χ_1, λ_1, λ_2) towards the fixed point.
+    pub relaxation_rate: f64,
+}
+
+/// The fixed point of this module's HCS equations, by Newton from the steady solver's (linearised) HCS; it
+/// differs from that one at O(λ²) (module docs).
+pub fn hcs_fixed_point(model: &Model) -> Result<HcsFixedPoint> {
+    if model.bath.is_some() {
+        return Err(Error::Unsupported("hcs_fixed_point: the model has a bath".to_string()));
+    }
+    let system = Transient::new(model)?;
+    let start = steady::solve(model, Approximation::Sonine)?;
+    let eval = |x: &SVector<f64, 3>| {
+        let (f, j) = jacobian(
+            |v: SVector<_, 3>| {
+                let r = system.reduced_rhs([v[0] * 0.0, v[0], v[1], v[2]]);
+                SVector::from([r[1], r[2], r[3]])
+            },
+            x,
+        );
+        Some((f, j))
+    };
+    let x0 = SVector::from([start.temperature_ratio.ln(), start.lambda[0], start.lambda[1]]);
+    let r = newton::solve(eval, x0, &NewtonOptions::default());
+    if !r.converged {
+        return Err(Error::NoConvergence {
+            solver: "Newton (transient HCS fixed point)",
+            iterations: r.iterations,
+            residual: r.residual,
+            reason: r.reason.to_string(),
+        });
+    }
+    let (_, j) = eval(&r.x).expect("evaluated");
+    let rate = slowest_rate(&j)?;
+    let y = [0.0, r.x[0], r.x[1], r.x[2]];
+    let cooling_rate = -system.reduced_rhs(y)[0];
+    Ok(HcsFixedPoint { chi1: system.chis(r.x[0])[0], lambda: [r.x[1], r.x[2]], cooling_rate, relaxation_rate: rate })
+}
+
+/// min |Re μ| over the eigenvalues μ of a Jacobian that must be stable (all Re μ < 0).
+fn slowest_rate<const N: usize>(j: &SMatrix<f64, N, N>) -> Result<f64> {
+    let eig = nalgebra::DMatrix::from_column_slice(N, N, j.as_slice()).complex_eigenvalues();
+    let mut slowest = f64::INFINITY;
+    for mu in eig.iter() {
+        if !(mu.re.is_finite() && mu.re < 0.0) {
+            return Err(Error::Numerical {
+                method: "transient (linear stability)",
+                reason: format!("the fixed point is not linearly stable: eigenvalue {mu}"),
+            });
+        }
+        slowest = slowest.min(-mu.re);
+    }
+    Ok(slowest)
+}
+
+/// e-folds of the slowest mode that the default run length covers.
+pub const DEFAULT_EFOLDS: f64 = 40.0;
+
+/// A default run length (in t_0) long enough to reach the steady state: [`DEFAULT_EFOLDS`] e-folds of the
+/// slowest linear mode at the steady state (driven), or, without a bath, until the collision clock τ has run
+/// 20/r e-folds of the slowest (χ_1, λ) mode r of the HCS, τ = (2/ζ*) ln(1 + t/t_H), t_H = 2/(ν(0) ζ*),
+/// capped at ln(1 + t/t_H) = 30.
+pub fn default_until(model: &Model, initial: &Initial) -> Result<f64> {
+    let system = Transient::new(model)?;
+    match model.bath {
+        Some(_) => {
+            let s = steady::solve(model, Approximation::Sonine)?;
+            let temperature = s.temperature.expect("driven steady state has a temperature");
+            let y = [temperature.ln(), s.temperature_ratio.ln(), s.lambda[0], s.lambda[1]];
+            let rate = slowest_rate(&system.jacobian(&y))?; // per code time
+            Ok(DEFAULT_EFOLDS / rate * T0_PER_CODE_TIME)
+        }
+        None => {
+            let fp = hcs_fixed_point(model)?;
+            let nu0 = system.clock * initial.temperature.sqrt();
+            let t_h = 2.0 / (nu0 * fp.cooling_rate);
+            let log = (0.5 * DEFAULT_EFOLDS * fp.cooling_rate / fp.relaxation_rate).min(30.0);
+            Ok(t_h * log.exp_m1() * T0_PER_CODE_TIME)
+        }
+    }
+}
+
+/// Haff's law of the HCS: T(t) = T_H (1 + t/t_H)^{−2}, i.e. T^{−1/2} linear in t with slope
+/// (1/2) n σ_12^{d−1} sqrt(2/m̄) ζ* (per code time). Returns that slope per t_0.
+pub fn haff_slope(model: &Model, cooling_rate: f64) -> Result<f64> {
+    let system = Transient::new(model)?;
+    Ok(0.5 * system.clock * cooling_rate / T0_PER_CODE_TIME)
+}
