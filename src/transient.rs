@@ -146,9 +146,13 @@ pub struct Statistics {
     /// Accepted steps.
     pub steps: usize,
     pub rejected_steps: usize,
+    /// Right-hand-side evaluations (counted here).
     pub function_evaluations: usize,
+    /// Jacobian evaluations, each one num-dual pass (counted here).
     pub jacobian_evaluations: usize,
+    /// LU decompositions as reported by the crate (its BDF reports none).
     pub lu_decompositions: usize,
+    /// Newton iterations as reported by the crate (its BDF reports none).
     pub newton_iterations: usize,
 }
 
@@ -285,13 +289,23 @@ impl Transient {
     }
 }
 
-impl ODE<f64, [f64; 4]> for Transient {
+/// The system as the integrator sees it, counting its own right-hand-side and Jacobian evaluations (the
+/// counts do not depend on what the integrating crate chooses to report).
+struct Counted<'a> {
+    system: &'a Transient,
+    functions: std::cell::Cell<usize>,
+    jacobians: std::cell::Cell<usize>,
+}
+
+impl ODE<f64, [f64; 4]> for Counted<'_> {
     fn diff(&self, _t: f64, y: &[f64; 4], dydt: &mut [f64; 4]) {
-        *dydt = self.rhs(*y);
+        self.functions.set(self.functions.get() + 1);
+        *dydt = self.system.rhs(*y);
     }
 
     fn jacobian(&self, _t: f64, y: &[f64; 4], j: &mut Matrix<f64>) {
-        let jac = Transient::jacobian(self, y);
+        self.jacobians.set(self.jacobians.get() + 1);
+        let jac = self.system.jacobian(y);
         for r in 0..4 {
             for c in 0..4 {
                 j[(r, c)] = jac[(r, c)];
@@ -332,59 +346,107 @@ pub fn run(model: &Model, initial: &Initial, times: &[f64], options: &Options) -
             reason: format!("the right-hand side is not finite at the initial state {y0:?}: {f0:?}"),
         });
     }
-    let code_times: Vec<f64> = times.iter().map(|t| t / T0_PER_CODE_TIME).collect();
-    let tf = until / T0_PER_CODE_TIME;
-    let ivp = IVP::ode(&system, 0.0, tf, y0).t_eval(&code_times);
+    let counted = Counted { system: &system, functions: 0.into(), jacobians: 0.into() };
+    let mut statistics = Statistics {
+        method: options.method,
+        steps: 0,
+        rejected_steps: 0,
+        function_evaluations: 0,
+        jacobian_evaluations: 0,
+        lu_decompositions: 0,
+        newton_iterations: 0,
+    };
+    // Each sample is the end point of its own integration segment, so it carries the integrator's step accuracy
+    // (Radau5's dense output is only of order 3 and, at rtol = 1e-10, adds errors of ~1e-6 between steps).
+    let mut samples = Vec::with_capacity(times.len());
+    let (mut t, mut y) = (0.0, y0);
+    let mut steps_left = options.max_steps;
+    for &requested in times {
+        let target = requested / T0_PER_CODE_TIME;
+        if target > t {
+            let (end, stats) = segment(&counted, t, target, y, options, steps_left)?;
+            steps_left = steps_left.saturating_sub(stats.steps + stats.rejected_steps).max(1);
+            statistics.steps += stats.steps;
+            statistics.rejected_steps += stats.rejected_steps;
+            statistics.lu_decompositions += stats.lu_decompositions;
+            statistics.newton_iterations += stats.newton_iterations;
+            if !end.iter().all(|v| v.is_finite()) {
+                return Err(Error::Numerical {
+                    method: method_name(options.method),
+                    reason: format!("non-finite state {end:?} at t/t0 = {requested:.6e}"),
+                });
+            }
+            (t, y) = (target, end);
+        }
+        samples.push(system.sample(requested, &y));
+    }
+    statistics.function_evaluations = counted.functions.get();
+    statistics.jacobian_evaluations = counted.jacobians.get();
+    Ok(Path { samples, statistics })
+}
+
+fn method_name(m: Method) -> &'static str {
+    match m {
+        Method::Radau5 => "Radau5 (transient)",
+        Method::Bdf => "BDF (transient)",
+    }
+}
+
+/// One integration from (t0, y0) to t1 (code time); returns the end state and the crate's step counts.
+fn segment(
+    counted: &Counted<'_>,
+    t0: f64,
+    t1: f64,
+    y0: [f64; 4],
+    options: &Options,
+    max_steps: usize,
+) -> Result<([f64; 4], Statistics)> {
+    let ivp = IVP::ode(counted, t0, t1, y0);
     let outcome = match options.method {
-        Method::Radau5 => ivp
-            .method(ImplicitRungeKutta::radau5().rtol(options.rtol).atol(options.atol).max_steps(options.max_steps))
-            .solve(),
-        Method::Bdf => ivp
-            .method(
+        Method::Radau5 => {
+            ivp.method(ImplicitRungeKutta::radau5().rtol(options.rtol).atol(options.atol).max_steps(max_steps)).solve()
+        }
+        Method::Bdf => {
+            // The crate's automatic first step for BDF fails ("step size too small" at t = 0) on the stiff starts
+            // of the tests (e.g. T(0) = 1e±4 T_steady); start instead at 1e-3 of the fastest local time scale,
+            // bounded by the infinity norm of the Jacobian (>= its spectral radius).
+            let norm = counted
+                .system
+                .jacobian(&y0)
+                .row_iter()
+                .map(|r| r.iter().map(|v| v.abs()).sum::<f64>())
+                .fold(0.0, f64::max);
+            let span = t1 - t0;
+            let h0 = if norm > 0.0 { (1e-3 / norm).min(span) } else { span * 1e-6 };
+            ivp.method(
                 BackwardDifferentiationFormula::adaptive()
                     .rtol(options.rtol)
                     .atol(options.atol)
-                    .max_steps(options.max_steps),
+                    .h0(h0)
+                    .max_steps(max_steps),
             )
-            .solve(),
+            .solve()
+        }
     };
-    let name = match options.method {
-        Method::Radau5 => "Radau5 (transient)",
-        Method::Bdf => "BDF (transient)",
-    };
-    let solution = outcome.map_err(|e| integrator_error(name, options, e))?;
-    let statistics = Statistics {
+    let solution = outcome.map_err(|e| integrator_error(method_name(options.method), max_steps, e))?;
+    let end = *solution.y.last().ok_or_else(|| Error::Numerical {
+        method: method_name(options.method),
+        reason: format!(
+            "returned no state for the segment t/t0 in [{:.6e}, {:.6e}]",
+            t0 * T0_PER_CODE_TIME,
+            t1 * T0_PER_CODE_TIME
+        ),
+    })?;
+    let stats = Statistics {
         method: options.method,
         steps: solution.steps.accepted,
         rejected_steps: solution.steps.rejected,
-        function_evaluations: solution.evals.function,
-        jacobian_evaluations: solution.evals.jacobian,
+        function_evaluations: 0,
+        jacobian_evaluations: 0,
         lu_decompositions: solution.evals.decompositions,
         newton_iterations: solution.evals.newton,
     };
-    if solution.t.len() != times.len() {
-        return Err(Error::Numerical {
-            method: name,
-            reason: format!(
-                "returned {} of the {} requested samples (last at t/t0 = {:?})",
-                solution.t.len(),
-                times.len(),
-                solution.t.last().map(|t| t * T0_PER_CODE_TIME)
-            ),
-        });
-    }
-    let mut samples = Vec::with_capacity(times.len());
-    for ((t, y), requested) in solution.t.iter().zip(&solution.y).zip(times) {
-        if !y.iter().all(|v| v.is_finite()) {
-            return Err(Error::Numerical {
-                method: name,
-                reason: format!("non-finite state {y:?} at t/t0 = {:.6e}", t * T0_PER_CODE_TIME),
-            });
-        }
-        // Report the requested time exactly (the solver's is the same up to rounding of the unit conversion).
-        samples.push(system.sample(*requested, y));
-    }
-    Ok(Path { samples, statistics })
+    Ok((end, stats))
 }
 
 fn check_options(o: &Options) -> Result<()> {
@@ -399,13 +461,17 @@ fn check_options(o: &Options) -> Result<()> {
     Ok(())
 }
 
-fn integrator_error(name: &'static str, o: &Options, e: differential_equations::error::Error<f64, [f64; 4]>) -> Error {
+fn integrator_error(
+    name: &'static str,
+    max_steps: usize,
+    e: differential_equations::error::Error<f64, [f64; 4]>,
+) -> Error {
     use differential_equations::error::Error as E;
     let at =
         |t: f64, y: &[f64; 4]| format!("at t/t0 = {:.6e}, y = (ln T, ln T1/T2, l1, l2) = {y:?}", t * T0_PER_CODE_TIME);
     let reason = match &e {
         E::BadInput { msg } => format!("bad input: {msg}"),
-        E::MaxSteps { t, y } => format!("step cap {} reached {}", o.max_steps, at(*t, y)),
+        E::MaxSteps { t, y } => format!("step cap {max_steps} reached {}", at(*t, y)),
         E::StepSize { t, y } => format!("step size underflow {}", at(*t, y)),
         E::Stiffness { t, y } => format!("stiffness detected {}", at(*t, y)),
         E::LinearAlgebra { t, y, msg } => format!("singular Newton matrix ({msg}) {}", at(*t, y)),
