@@ -31,7 +31,9 @@
 //! (sample times, `until`, [`Sample::t`]) is in units of t_0.
 
 use differential_equations::linalg::Matrix;
-use differential_equations::prelude::{BackwardDifferentiationFormula, IVP, ImplicitRungeKutta, ODE};
+use differential_equations::prelude::{
+    BackwardDifferentiationFormula, ExplicitRungeKutta, IVP, ImplicitRungeKutta, ODE,
+};
 use nalgebra::{SMatrix, SVector};
 use num_dual::{DualNum, jacobian};
 use serde::Serialize;
@@ -86,23 +88,35 @@ impl Initial {
     }
 }
 
-/// The integrator.
+/// The integrator (all three from the `differential-equations` crate, pure Rust).
+///
+/// Measured (docs/transient.md, tests/transient.rs): Radau5 completes every scene tried, stiff and extreme
+/// ones included, but has an error floor of ~1e-8 (paths differ from a converged reference by 2e-7 at rtol
+/// 1e-10 and still by 6e-8 at rtol 1e-13). BDF converges with its tolerance (1e-12 agreement with DOP853) where
+/// it runs, but its Newton rate test (as in SciPy's BDF) fails when the right-hand side's rounding noise is not
+/// small against atol, e.g. at an elastic fixed point with atol = 1e-12: then it stops with a typed error.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum Method {
-    /// Radau IIA, 3 stages, order 5 (Hairer–Wanner RADAU5), adaptive, L-stable. The default.
+    /// Radau IIA, 3 stages, order 5 (Hairer–Wanner RADAU5): implicit, L-stable, adaptive, error-controlled,
+    /// Newton on the num-dual Jacobian. The default.
     Radau5,
-    /// Variable-order (1–5) variable-step backward differentiation formulae: an independent stiff method.
+    /// Variable-order (1–5), variable-step backward differentiation formulae with a Newton corrector on the
+    /// num-dual Jacobian: the second, independent stiff method.
     Bdf,
+    /// Dormand–Prince 8(5,3), explicit and adaptive: a high-accuracy reference on non-stiff scenes only (on
+    /// stiff ones it needs very many steps and may hit the step cap).
+    Dop853,
 }
 
 impl std::str::FromStr for Method {
     type Err = String;
     fn from_str(s: &str) -> std::result::Result<Self, String> {
         match s {
-            "radau5" => Ok(Method::Radau5),
             "bdf" => Ok(Method::Bdf),
-            other => Err(format!("unknown method `{other}` (radau5 | bdf)")),
+            "radau5" => Ok(Method::Radau5),
+            "dop853" => Ok(Method::Dop853),
+            other => Err(format!("unknown method `{other}` (bdf | radau5 | dop853)")),
         }
     }
 }
@@ -387,9 +401,17 @@ pub fn run(model: &Model, initial: &Initial, times: &[f64], options: &Options) -
 
 fn method_name(m: Method) -> &'static str {
     match m {
-        Method::Radau5 => "Radau5 (transient)",
         Method::Bdf => "BDF (transient)",
+        Method::Radau5 => "Radau5 (transient)",
+        Method::Dop853 => "DOP853 (transient)",
     }
+}
+
+/// First step: 1e-3 of the fastest local time scale, bounded by the infinity norm of the Jacobian (which is
+/// at least its spectral radius), and at most the segment.
+fn first_step(system: &Transient, y0: &[f64; 4], span: f64) -> f64 {
+    let norm = system.jacobian(y0).row_iter().map(|r| r.iter().map(|v| v.abs()).sum::<f64>()).fold(0.0, f64::max);
+    if norm > 0.0 { (1e-3 / norm).min(span) } else { span * 1e-6 }
 }
 
 /// One integration from (t0, y0) to t1 (code time); returns the end state and the crate's step counts.
@@ -403,21 +425,20 @@ fn segment(
 ) -> Result<([f64; 4], Statistics)> {
     let ivp = IVP::ode(counted, t0, t1, y0);
     let outcome = match options.method {
-        Method::Radau5 => {
-            ivp.method(ImplicitRungeKutta::radau5().rtol(options.rtol).atol(options.atol).max_steps(max_steps)).solve()
-        }
+        Method::Radau5 => ivp
+            .method(
+                ImplicitRungeKutta::radau5()
+                    .rtol(options.rtol)
+                    .atol(options.atol)
+                    .h0(first_step(counted.system, &y0, t1 - t0))
+                    .max_steps(max_steps),
+            )
+            .solve(),
         Method::Bdf => {
             // The crate's automatic first step for BDF fails ("step size too small" at t = 0) on the stiff starts
             // of the tests (e.g. T(0) = 1e±4 T_steady); start instead at 1e-3 of the fastest local time scale,
             // bounded by the infinity norm of the Jacobian (>= its spectral radius).
-            let norm = counted
-                .system
-                .jacobian(&y0)
-                .row_iter()
-                .map(|r| r.iter().map(|v| v.abs()).sum::<f64>())
-                .fold(0.0, f64::max);
-            let span = t1 - t0;
-            let h0 = if norm > 0.0 { (1e-3 / norm).min(span) } else { span * 1e-6 };
+            let h0 = first_step(counted.system, &y0, t1 - t0);
             ivp.method(
                 BackwardDifferentiationFormula::adaptive()
                     .rtol(options.rtol)
@@ -427,6 +448,15 @@ fn segment(
             )
             .solve()
         }
+        Method::Dop853 => ivp
+            .method(
+                ExplicitRungeKutta::dop853()
+                    .rtol(options.rtol)
+                    .atol(options.atol)
+                    .h0(first_step(counted.system, &y0, t1 - t0))
+                    .max_steps(max_steps),
+            )
+            .solve(),
     };
     let solution = outcome.map_err(|e| integrator_error(method_name(options.method), max_steps, e))?;
     let end = *solution.y.last().ok_or_else(|| Error::Numerical {

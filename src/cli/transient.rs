@@ -31,7 +31,7 @@ pub struct TransientArgs {
     /// Number of sample times: t = 0, then log-spaced over 6 decades up to --until.
     #[arg(long, default_value_t = 25)]
     pub samples: usize,
-    /// radau5 | bdf.
+    /// radau5 (default, stiff) | bdf (stiff, second method) | dop853 (explicit, non-stiff scenes only).
     #[arg(long, default_value = "radau5")]
     pub method: Method,
     /// Relative tolerance of the integrator (on ln T, ln(T1/T2), lambda1, lambda2).
