@@ -138,6 +138,12 @@ impl Default for Options {
     }
 }
 
+/// Largest |λ_i| accepted at a sample: far beyond the range of the first Sonine approximation (eq. 23), where
+/// eq. (28) with its retained ζ_i*(1 + λ_i/2) product can diverge in finite time (e.g. the HCS of a heavy,
+/// very inelastic tracer, where x_1χ_1 → 1 and θ_2 = M_2/χ_2 grows without bound). Beyond it a run stops with
+/// [`Error::Numerical`] instead of integrating into overflow.
+pub const LAMBDA_LIMIT: f64 = 100.0;
+
 /// The state at one sample time.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Sample {
@@ -296,6 +302,21 @@ impl Transient {
         }
     }
 
+    /// A one-line description of a state for error messages.
+    fn describe(&self, t: f64, y: &[f64; 4]) -> String {
+        let chi = self.chis(y[1]);
+        format!(
+            "t/t0 = {t:.6e}, T = {:.6e}, chi1 = {:.6e}, x1 chi1 = {:.6e}, theta = [{:.3e}, {:.3e}], lambda = [{:.3e}, {:.3e}]",
+            y[0].exp(),
+            chi[0],
+            self.params.x[0] * chi[0],
+            self.params.big_m[0] / chi[0],
+            self.params.big_m[1] / chi[1],
+            y[2],
+            y[3]
+        )
+    }
+
     /// Jacobian of d y/dt (code time) by forward-mode dual numbers.
     pub fn jacobian(&self, y: &[f64; 4]) -> SMatrix<f64, 4, 4> {
         let (_, j) = jacobian(|v: SVector<_, 4>| SVector::from(self.rhs([v[0], v[1], v[2], v[3]])), &SVector::from(*y));
@@ -378,7 +399,13 @@ pub fn run(model: &Model, initial: &Initial, times: &[f64], options: &Options) -
     for &requested in times {
         let target = requested / T0_PER_CODE_TIME;
         if target > t {
-            let (end, stats) = segment(&counted, t, target, y, options, steps_left)?;
+            let last_good = || system.describe(t * T0_PER_CODE_TIME, &y);
+            let (end, stats) = segment(&counted, t, target, y, options, steps_left).map_err(|e| match e {
+                Error::Numerical { method, reason } => {
+                    Error::Numerical { method, reason: format!("{reason}; last sample: {}", last_good()) }
+                }
+                other => other,
+            })?;
             steps_left = steps_left.saturating_sub(stats.steps + stats.rejected_steps).max(1);
             statistics.steps += stats.steps;
             statistics.rejected_steps += stats.rejected_steps;
@@ -387,7 +414,22 @@ pub fn run(model: &Model, initial: &Initial, times: &[f64], options: &Options) -
             if !end.iter().all(|v| v.is_finite()) {
                 return Err(Error::Numerical {
                     method: method_name(options.method),
-                    reason: format!("non-finite state {end:?} at t/t0 = {requested:.6e}"),
+                    reason: format!(
+                        "the state became non-finite ({end:?}) before t/t0 = {requested:.6e}; last sample: {}",
+                        last_good()
+                    ),
+                });
+            }
+            if let Some(i) = (0..2).find(|&i| end[2 + i].abs() > LAMBDA_LIMIT) {
+                return Err(Error::Numerical {
+                    method: method_name(options.method),
+                    reason: format!(
+                        "lambda{} = {:.3e} at t/t0 = {requested:.6e} is beyond |lambda| <= {LAMBDA_LIMIT}: the first Sonine \
+                         approximation (eq. 23) has broken down and the cumulant equation (28) diverges ({})",
+                        i + 1,
+                        end[2 + i],
+                        system.describe(requested, &end)
+                    ),
                 });
             }
             (t, y) = (target, end);

@@ -350,3 +350,173 @@ fn paths_collapse_onto_a_universal_chi1_of_xi() {
     assert!(s2 > 1e-5, "S(0.75) = {s2} is too close to the integrator floor for the measurement");
     assert!((exponent / (r_f / r_s) - 1.0).abs() < 0.25, "collapse exponent {exponent} vs predicted {}", r_f / r_s);
 }
+
+#[test]
+fn stiff_and_extreme_starts_stay_finite() {
+    // m1/m2 = 1e3, alpha = 0.05, x1 = 1e-6, and starts at 1e-4 and 1e4 times the steady temperature: each method
+    // either reaches the steady state (to 1e-8) with finite samples, or stops with a typed error; Radau5, the
+    // default, must reach it.
+    let m = model(&scene(3, 0.00785, 1000.0, 0.01, "mole_fraction", 1e-6, 0.05, MD_BATH));
+    let s = steady::solve(&m, Approximation::Sonine).unwrap();
+    let t_s = s.temperature.unwrap();
+    for factor in [1e-4, 1e4] {
+        let start = Initial { temperature: factor * t_s, ..Initial::PAPER };
+        let until = transient::default_until(&m, &start).unwrap();
+        for method in [Method::Radau5, Method::Bdf] {
+            match transient::run(
+                &m,
+                &start,
+                &transient::log_times(until, 30, 6.0),
+                &Options { method, ..Options::default() },
+            ) {
+                Ok(p) => {
+                    assert!(p.samples.iter().all(|s| {
+                        [s.temperature, s.chi1, s.lambda1, s.lambda2, s.xi_star.unwrap()].iter().all(|v| v.is_finite())
+                    }));
+                    let err = end_vs_steady(&m, &p);
+                    println!(
+                        "extreme T(0) = {factor:e} T_s, {method:?}: until {until:.3e} t0, end vs steady {}",
+                        sci(&err)
+                    );
+                    print_stats("extreme", &p);
+                    assert!(p.statistics.steps > 0 && p.statistics.jacobian_evaluations > 0);
+                    assert!(err.iter().all(|e| *e <= 1e-8), "{err:?}");
+                }
+                Err(e) => {
+                    println!("extreme T(0) = {factor:e} T_s, {method:?}: typed error: {e}");
+                    assert!(method != Method::Radau5, "the default method failed: {e}");
+                    assert!(matches!(e, enskog::Error::Numerical { .. }), "{e:?}");
+                }
+            }
+        }
+    }
+    // The undriven extreme, HCS with m1/m2 = 1e3, alpha = 0.05, x1 = 1e-6: a finding. The heavy tracer keeps its
+    // energy (x1 chi1 -> 1, theta_2 = M_2/chi_2 grows) and lambda_2 of eq. (28) diverges in finite time; the
+    // steady solver finds no HCS either. Both stiff methods must stop with a typed error that shows the last
+    // sampled state, never return NaN samples.
+    let hcs = model(&scene(3, 0.00785, 1000.0, 0.01, "mole_fraction", 1e-6, 0.05, None));
+    assert!(steady::solve(&hcs, Approximation::Sonine).is_err(), "the steady solver now finds an HCS: update docs");
+    for method in [Method::Radau5, Method::Bdf] {
+        let r = transient::run(
+            &hcs,
+            &Initial::PAPER,
+            &transient::log_times(1e6, 40, 6.0),
+            &Options { method, ..Options::default() },
+        );
+        match r {
+            Err(e @ enskog::Error::Numerical { .. }) => {
+                println!("extreme HCS, {method:?}: {e}");
+                assert!(e.to_string().contains("last sample") || e.to_string().contains("Sonine"), "{e}");
+            }
+            other => panic!("extreme HCS, {method:?}: expected a typed numerical error, got {other:?}"),
+        }
+    }
+}
+
+#[test]
+fn explicit_method_hitting_its_step_cap_is_a_typed_error() {
+    // DOP853 on the extreme tracer start: explicit methods need ~stiffness x time steps; with a small step cap it
+    // must stop with a typed error naming the cap, never return NaN.
+    let m = model(&scene(3, 0.00785, 1000.0, 0.01, "mole_fraction", 1e-6, 0.05, MD_BATH));
+    let t_s = steady::solve(&m, Approximation::Sonine).unwrap().temperature.unwrap();
+    let start = Initial { temperature: 1e-4 * t_s, ..Initial::PAPER };
+    let r = transient::run(
+        &m,
+        &start,
+        &[0.0, 1e4],
+        &Options { method: Method::Dop853, max_steps: 50, ..Options::default() },
+    );
+    let e = r.expect_err("50 explicit steps cannot cover the stiff start");
+    println!("DOP853 with a 50-step cap: {e}");
+    assert!(e.to_string().contains("step cap 50"), "{e}");
+}
+
+#[test]
+fn bad_input_is_a_typed_error_naming_the_field() {
+    let m = Scene::default_scene().to_model().unwrap();
+    let run1 = |i: Initial| transient::run(&m, &i, &[0.0, 1.0], &Options::default()).unwrap_err();
+    let field = |e: enskog::Error| match e {
+        enskog::Error::InvalidField { field, .. } => field,
+        other => panic!("expected InvalidField, got {other:?}"),
+    };
+    assert_eq!(field(run1(Initial { temperature: -1.0, ..Initial::PAPER })), "initial.temperature");
+    assert_eq!(field(run1(Initial { temperature: f64::INFINITY, ..Initial::PAPER })), "initial.temperature");
+    assert_eq!(field(run1(Initial { chi1: 2.0, ..Initial::PAPER })), "initial.chi1"); // x1 = 1/2
+    assert_eq!(field(run1(Initial { chi1: 0.0, ..Initial::PAPER })), "initial.chi1");
+    assert_eq!(field(run1(Initial { lambda: [f64::NAN, 0.0], ..Initial::PAPER })), "initial.lambda1");
+    assert_eq!(field(run1(Initial { lambda: [0.0, f64::NEG_INFINITY], ..Initial::PAPER })), "initial.lambda2");
+    let e = transient::run(&m, &Initial::PAPER, &[0.0, 2.0, 1.0], &Options::default()).unwrap_err();
+    assert_eq!(field(e), "times");
+    let e = transient::run(&m, &Initial::PAPER, &[0.0, 1.0], &Options { rtol: 0.0, ..Options::default() }).unwrap_err();
+    assert_eq!(field(e), "rtol");
+    // A collisionless scene has no collision clock.
+    let dry = model(&scene(3, 0.0, 2.0, 0.01, "mole_fraction", 0.5, 0.9, MD_BATH));
+    assert!(matches!(
+        transient::run(&dry, &Initial::PAPER, &[0.0, 1.0], &Options::default()),
+        Err(enskog::Error::Unsupported(_))
+    ));
+}
+
+mod cli {
+    use std::process::Command;
+
+    fn enskog(args: &[&str]) -> std::process::Output {
+        Command::new(env!("CARGO_BIN_EXE_enskog")).args(args).output().unwrap()
+    }
+
+    #[test]
+    fn flags_are_validated_with_exit_code_2() {
+        for (args, flag) in [
+            (vec!["transient", "--initial-temperature", "-1"], "--initial-temperature"),
+            (vec!["transient", "--initial-temperature", "0"], "--initial-temperature"),
+            (vec!["transient", "--initial-chi1", "2"], "--initial-chi1"),
+            (vec!["transient", "--initial-lambda1", "nan"], "--initial-lambda1"),
+            (vec!["transient", "--initial-lambda2", "inf"], "--initial-lambda2"),
+            (vec!["transient", "--until", "-5"], "--until"),
+            (vec!["transient", "--samples", "1"], "--samples"),
+            (vec!["transient", "--rtol", "2"], "--rtol"),
+        ] {
+            let out = enskog(&args);
+            let err = String::from_utf8_lossy(&out.stderr);
+            assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+            assert!(err.contains(flag), "{args:?}: error does not name {flag}: {err}");
+        }
+    }
+
+    #[test]
+    fn json_is_a_list_of_samples_and_table_and_plots_are_written() {
+        let out = enskog(&["transient", "--samples", "7", "--json"]);
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        let list = v.as_array().expect("a JSON list");
+        assert_eq!(list.len(), 7);
+        for s in list {
+            let keys: Vec<&str> = s.as_object().unwrap().keys().map(|k| k.as_str()).collect();
+            for k in ["t", "temperature", "xi_star", "chi1", "lambda1", "lambda2"] {
+                assert!(keys.contains(&k), "missing {k} in {s}");
+            }
+        }
+        // The defaults are the paper's start: T = T0, chi1 = 1, lambda_i = 0.3, xi* ~ 0.1 (Sec. IV.B).
+        assert_eq!(list[0]["t"], 0.0);
+        assert_eq!(list[0]["temperature"], 1.0);
+        assert_eq!(list[0]["lambda1"], 0.3);
+        assert!((list[0]["xi_star"].as_f64().unwrap() - 0.1).abs() < 0.002);
+        let last = &list[6];
+        let steady = enskog(&["steady", "--json"]);
+        let s: serde_json::Value = serde_json::from_slice(&steady.stdout).unwrap();
+        assert!((last["chi1"].as_f64().unwrap() - s["chi1"].as_f64().unwrap()).abs() < 1e-8);
+
+        let dir = std::env::temp_dir().join(format!("enskog-transient-cli-{}", std::process::id()));
+        let out = enskog(&["transient", "--samples", "5", "--plot", dir.to_str().unwrap()]);
+        let table = String::from_utf8_lossy(&out.stdout);
+        assert!(out.status.success());
+        assert!(table.contains("t/t0") && table.contains("Jacobian evaluations"), "{table}");
+        for stem in ["fig1-chi1", "fig1-lambda", "fig2-temperature"] {
+            for ext in ["svg", "png"] {
+                let f = dir.join(format!("{stem}.{ext}"));
+                assert!(std::fs::metadata(&f).map(|m| m.len() > 1000).unwrap_or(false), "{} missing", f.display());
+            }
+        }
+        std::fs::remove_dir_all(&dir).ok();
+    }
+}
