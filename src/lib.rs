@@ -25,7 +25,9 @@ pub mod pair_correlation;
 #[cfg(feature = "plot")]
 pub mod plot;
 pub mod scene;
+pub mod stability;
 pub mod steady;
+pub mod sweep;
 #[cfg(feature = "ode")]
 pub mod transient;
 

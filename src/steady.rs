@@ -27,8 +27,8 @@ pub enum Approximation {
     Maxwellian,
     /// First Sonine approximation, linear in lambda (eqs. 31, 31.1), with the audited equations.
     Sonine,
-    /// The paper's printed eqs. (lambda1), (lambda2), (Lambda1=0) with the printed Appendix: kept to show
-    /// the difference the audit makes.
+    /// The paper's printed eqs. (lambda1), (lambda2), (Lambda1=0) (drag term without chi_i) with the printed
+    /// Appendix: kept to show the difference the audit makes.
     Printed,
 }
 
@@ -84,7 +84,13 @@ pub fn solve_with(model: &Model, approximation: Approximation, options: &NewtonO
     let start = system.maxwellian_start();
     match system.driving {
         Some(_) => {
-            let max = newton_2(&system, SVector::from([start.0, start.1]), options);
+            // As a start for the Sonine stage the Maxwellian state need not be polished.
+            let stage = if approximation == Approximation::Maxwellian {
+                *options
+            } else {
+                NewtonOptions { tolerance: options.tolerance.max(1e-6), ..*options }
+            };
+            let max = newton_2(&system, SVector::from([start.0, start.1]), &stage);
             let max = check(max, "Newton (Maxwellian steady state)")?;
             if approximation == Approximation::Maxwellian {
                 return Ok(system.state(
@@ -113,7 +119,33 @@ pub fn solve_with(model: &Model, approximation: Approximation, options: &NewtonO
             if approximation == Approximation::Maxwellian {
                 return Ok(system.state(max.x[0], [0.0; 2], None, max.iterations, max.evaluations, max.residual));
             }
-            let full = newton_3(&system, SVector::from([max.x[0], 0.0, 0.0]), options);
+            let mut full = newton_3(&system, SVector::from([max.x[0], 0.0, 0.0]), options);
+            if !full.converged {
+                // Fallback: the HCS cumulant equations are linear in lambda, so the problem reduces exactly to one
+                // equation in ln(T1/T2); bracket its roots on a scan, then polish each with Newton.
+                let (roots, poles) = system.hcs_brackets(max.x[0]);
+                let n_roots = roots.len();
+                for start in roots.into_iter().chain(poles.iter().copied().take(4)) {
+                    let again = newton_3(&system, start, options);
+                    full = NewtonReport { iterations: full.iterations + again.iterations, ..again };
+                    if full.converged {
+                        break;
+                    }
+                }
+                if !full.converged && n_roots == 0 {
+                    return Err(Error::NoConvergence {
+                        solver: "Newton (Sonine HCS)",
+                        iterations: full.iterations,
+                        residual: full.residual,
+                        reason: format!(
+                            "the first-Sonine HCS equations have no root for T1/T2 in [e^-40, e^40] (the reduced \
+                             equation in T1/T2 changes sign only through {} poles of lambda(T1/T2)): the Sonine \
+                             approximation breaks down here",
+                            poles.len()
+                        ),
+                    });
+                }
+            }
             let full = check(full, "Newton (Sonine HCS)")?;
             Ok(system.state(
                 full.x[0],
@@ -146,6 +178,9 @@ pub struct Driving {
     pub omega_star: f64,
     pub beta: f64,
     pub lambda: f64,
+    /// M_i^beta and M_i^{lambda-1}, computed once.
+    pub m_beta: [f64; 2],
+    pub m_lambda1: [f64; 2],
 }
 
 /// The steady-state equations of one model, ready to be evaluated on any dual type.
@@ -162,7 +197,7 @@ pub struct System {
 pub struct Balance<D> {
     /// Lambda_i* of eq. (18), each divided by its positive scale xi*/M_i^{lambda-1} + chi_i nu_i.
     pub energy: [D; 2],
-    /// The steady cumulant equations, each divided by the same scale over chi_i.
+    /// The steady cumulant equations, each divided by its rate scale nu_i + gamma*/M_i^beta.
     pub cumulant: [D; 2],
     /// zeta_1* - zeta_2* over its scale (the HCS condition).
     pub hcs: D,
@@ -181,7 +216,14 @@ impl System {
                         b.bare_temperature(model.mixture.mass(1))
                     )));
                 }
-                Some(Driving { omega_star: b.omega_star(&model.mixture), beta: b.beta, lambda: b.lambda })
+                let big_m = [model.mixture.reduced_mass_ratio(0), model.mixture.reduced_mass_ratio(1)];
+                Some(Driving {
+                    omega_star: b.omega_star(&model.mixture),
+                    beta: b.beta,
+                    lambda: b.lambda,
+                    m_beta: big_m.map(|m| m.powf(b.beta)),
+                    m_lambda1: big_m.map(|m| m.powf(b.lambda - 1.0)),
+                })
             }
             None => None,
         };
@@ -237,11 +279,13 @@ impl System {
                 Some(dr) => {
                     let xi = ln_xi.exp();
                     let gamma = xi.cbrt() * dr.omega_star; // gamma* = omega* xi*^{1/3} (eq. omega)
-                    let drag = gamma / p.big_m[i].powf(dr.beta);
-                    let noise = xi / p.big_m[i].powf(dr.lambda - 1.0);
+                    let drag = gamma / dr.m_beta[i];
+                    let noise = xi / dr.m_lambda1[i];
                     let scale = noise + chi[i] * nu[i];
                     // eq. (18): Lambda_i* = 2 gamma* chi_i / M_i^beta - xi* / M_i^{lambda-1} + chi_i zeta_i*.
-                    energy[i] = (drag * chi[i] * 2.0 - noise + chi[i] * zeta[i]) / scale;
+                    // The printed eq. (Lambda1=0) drops the factor chi_i of the drag term (proofs/).
+                    let chi_drag = if self.approximation == Approximation::Printed { D::from(1.0) } else { chi[i] };
+                    energy[i] = (drag * chi_drag * 2.0 - noise + chi[i] * zeta[i]) / scale;
                     let eq = match self.approximation {
                         // eq. (28) with Lambda_i* = 0, exact given eqs. (31), (31.1): see the module docs.
                         Approximation::Sonine | Approximation::Maxwellian => zeta[i] - drag * lambda[i] + q * sigma[i],
@@ -251,7 +295,8 @@ impl System {
                                 + q * s.sigma0
                         }
                     };
-                    cumulant[i] = eq * chi[i] / scale;
+                    // Scale of the cumulant equation: its collisional and drag rates.
+                    cumulant[i] = eq / (nu[i] + drag);
                 }
                 None => {
                     energy[i] = D::from(0.0);
@@ -265,6 +310,58 @@ impl System {
             }
         }
         Balance { energy, cumulant, hcs }
+    }
+
+    /// lambda(ln tau) from the HCS cumulant equations, which are linear in lambda, and the HCS residual there.
+    fn hcs_profile(&self, ln_tau: f64) -> Option<(f64, [f64; 2])> {
+        let b0 = self.balance(ln_tau, [0.0; 2], 0.0);
+        let b1 = self.balance(ln_tau, [1.0, 0.0], 0.0);
+        let b2 = self.balance(ln_tau, [0.0, 1.0], 0.0);
+        let a = nalgebra::Matrix2::new(
+            b1.cumulant[0] - b0.cumulant[0],
+            b2.cumulant[0] - b0.cumulant[0],
+            b1.cumulant[1] - b0.cumulant[1],
+            b2.cumulant[1] - b0.cumulant[1],
+        );
+        let l = a.lu().solve(&nalgebra::Vector2::new(-b0.cumulant[0], -b0.cumulant[1]))?;
+        let lambda = [l[0], l[1]];
+        let h = self.balance(ln_tau, lambda, 0.0).hcs;
+        (h.is_finite() && lambda.iter().all(|v| v.is_finite())).then_some((h, lambda))
+    }
+
+    /// Scan ln(T1/T2) in [-40, 40] for sign changes of the reduced HCS equation and bisect each, nearest to the
+    /// Maxwellian root `ln_tau_max` first. Returns (roots, poles): a sign change through a pole of lambda(tau) is
+    /// not a root, but Newton may still find a root pair next to it that the scan stepped over.
+    fn hcs_brackets(&self, ln_tau_max: f64) -> (Vec<SVector<f64, 3>>, Vec<SVector<f64, 3>>) {
+        let grid: Vec<(f64, f64)> =
+            (-160..=160).filter_map(|k| self.hcs_profile(k as f64 * 0.25).map(|(h, _)| (k as f64 * 0.25, h))).collect();
+        let mut brackets: Vec<(f64, f64, f64)> =
+            grid.windows(2).filter(|w| w[0].1.signum() != w[1].1.signum()).map(|w| (w[0].0, w[1].0, w[0].1)).collect();
+        brackets.sort_by(|a, b| (a.0 - ln_tau_max).abs().total_cmp(&(b.0 - ln_tau_max).abs()));
+        let (mut roots, mut poles) = (Vec::new(), Vec::new());
+        for (mut lo, mut hi, mut f_lo) in brackets {
+            for _ in 0..200 {
+                let mid = 0.5 * (lo + hi);
+                match self.hcs_profile(mid) {
+                    Some((f, _)) if f.signum() == f_lo.signum() => {
+                        lo = mid;
+                        f_lo = f;
+                    }
+                    Some(_) => hi = mid,
+                    None => break,
+                }
+                if hi - lo < 1e-15 * (1.0 + lo.abs()) {
+                    break;
+                }
+            }
+            let ln_tau = 0.5 * (lo + hi);
+            match self.hcs_profile(ln_tau) {
+                Some((h, lambda)) if h.abs() < 1e-9 => roots.push(SVector::from([ln_tau, lambda[0], lambda[1]])),
+                Some((_, lambda)) => poles.push(SVector::from([ln_tau, lambda[0], lambda[1]])),
+                None => {}
+            }
+        }
+        (roots, poles)
     }
 
     /// Maxwellian start: tau = 1 and xi* from Lambda* = 0 at chi = 1, lambda = 0 (a cubic in xi*^{1/3}).
