@@ -12,6 +12,7 @@ fn model(toml: &str) -> Model {
 }
 
 /// A scene in the fig1.toml layout with the given parameters; `bath = None` gives the undriven HCS.
+#[allow(clippy::too_many_arguments)]
 fn scene(
     d: usize,
     phi: f64,
