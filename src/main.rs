@@ -24,6 +24,8 @@ enum Command {
     /// Time-dependent approach to the steady state (Figs. 1-2): T, xi*, chi1, lambda1, lambda2 against t/t0.
     #[cfg(feature = "ode")]
     Transient(cli::transient::TransientArgs),
+    /// Steady state against one parameter: the theory lines of Figs. 3-5.
+    Sweep(cli::sweep::SweepArgs),
     /// Audit the paper's algebra: run every check and print the verdict table.
     Audit(cli::audit::AuditArgs),
     /// Print the default scene (a starting point for your own scene files).
@@ -37,6 +39,7 @@ fn main() -> ExitCode {
         Some(Command::Steady(args)) => cli::steady::run(&args),
         #[cfg(feature = "ode")]
         Some(Command::Transient(args)) => cli::transient::run(&args),
+        Some(Command::Sweep(args)) => cli::sweep::run(&args),
         Some(Command::Audit(args)) => cli::audit::run(&args),
         Some(Command::Scene) => {
             print!("{}", enskog::scene::DEFAULT_SCENE);

@@ -108,7 +108,12 @@ pub fn values(from: f64, to: f64, points: usize, log: bool) -> Result<Vec<f64>> 
 
 /// Solve the steady state at every value. An invalid value (e.g. alpha > 1) is an error of the whole sweep; a
 /// value where the solver fails is kept as a point with its reason.
-pub fn run(scene: &Scene, parameter: Parameter, values: &[f64], approximation: Approximation) -> Result<Vec<SweepPoint>> {
+pub fn run(
+    scene: &Scene,
+    parameter: Parameter,
+    values: &[f64],
+    approximation: Approximation,
+) -> Result<Vec<SweepPoint>> {
     values
         .iter()
         .map(|&value| {

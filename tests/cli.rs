@@ -99,3 +99,17 @@ fn audit_json_lists_every_check_with_the_documented_keys() {
         assert!(["verified", "corrected", "inconsistent"].contains(&o["verdict"].as_str().unwrap()));
     }
 }
+
+#[test]
+fn sweep_json_lists_points_and_rejects_bad_ranges() {
+    let out = enskog(&["sweep", "--parameter", "alpha", "--from", "0.7", "--to", "1.0", "--points", "4", "--json"]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let list = v.as_array().unwrap();
+    assert_eq!(list.len(), 4);
+    // alpha = 1 with beta = 1, lambda = 2: equipartition.
+    assert!((list[3]["temperature_ratio"].as_f64().unwrap() - 1.0).abs() < 1e-10);
+    let out = enskog(&["sweep", "--parameter", "alpha", "--from", "0.7", "--to", "1.3", "--points", "4"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("restitution.alpha"));
+}

@@ -2,6 +2,7 @@
 
 pub mod audit;
 pub mod steady;
+pub mod sweep;
 #[cfg(feature = "ode")]
 pub mod transient;
 
