@@ -21,6 +21,11 @@ struct Cli {
 enum Command {
     /// Steady state (or homogeneous cooling state): T1/T2, chi1, lambda1, lambda2, xi*, omega*, T.
     Steady(cli::steady::SteadyArgs),
+    /// Time-dependent approach to the steady state (Figs. 1-2): T, xi*, chi1, lambda1, lambda2 against t/t0.
+    #[cfg(feature = "ode")]
+    Transient(cli::transient::TransientArgs),
+    /// Steady state against one parameter: the theory lines of Figs. 3-5.
+    Sweep(cli::sweep::SweepArgs),
     /// Audit the paper's algebra: run every check and print the verdict table.
     Audit(cli::audit::AuditArgs),
     /// Print the default scene (a starting point for your own scene files).
@@ -32,6 +37,9 @@ fn main() -> ExitCode {
     let outcome = match cli.command {
         None => cli::steady::run(&cli::steady::SteadyArgs::default()),
         Some(Command::Steady(args)) => cli::steady::run(&args),
+        #[cfg(feature = "ode")]
+        Some(Command::Transient(args)) => cli::transient::run(&args),
+        Some(Command::Sweep(args)) => cli::sweep::run(&args),
         Some(Command::Audit(args)) => cli::audit::run(&args),
         Some(Command::Scene) => {
             print!("{}", enskog::scene::DEFAULT_SCENE);

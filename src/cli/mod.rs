@@ -2,6 +2,9 @@
 
 pub mod audit;
 pub mod steady;
+pub mod sweep;
+#[cfg(feature = "ode")]
+pub mod transient;
 
 use std::path::PathBuf;
 
