@@ -222,6 +222,11 @@ pub fn pair_integrals_selected<T: Field>(
 /// The exact Sonine expansion of zeta_i* and Sigma_i for both species at temperatures (theta_1, theta_2).
 pub fn expansion<T: Field>(p: &ExactParameters<T>, theta: &[T; 2]) -> Result<[SpeciesExpansion<T>; 2]> {
     p.validate()?;
+    check_theta(theta)?;
+    Ok([species_expansion(p, theta, 0, &Want::ALL), species_expansion(p, theta, 1, &Want::ALL)])
+}
+
+fn check_theta<T: Field>(theta: &[T; 2]) -> Result<()> {
     for (k, t) in theta.iter().enumerate() {
         if !t.is_positive() {
             return Err(Error::field(
@@ -230,7 +235,7 @@ pub fn expansion<T: Field>(p: &ExactParameters<T>, theta: &[T; 2]) -> Result<[Sp
             ));
         }
     }
-    Ok([species_expansion(p, theta, 0, &Want::ALL), species_expansion(p, theta, 1, &Want::ALL)])
+    Ok(())
 }
 
 /// The expansion of species i alone, computing only the pair integrals in `want` (others are zero).
@@ -241,8 +246,9 @@ pub fn species_expansion_selected<T: Field>(
     want: &Want,
 ) -> Result<SpeciesExpansion<T>> {
     p.validate()?;
-    if i > 1 || !theta[0].is_positive() || !theta[1].is_positive() {
-        return Err(Error::Unsupported(format!("species {i} or non-positive theta")));
+    check_theta(theta)?;
+    if i > 1 {
+        return Err(Error::field("species", format!("a binary mixture has species 0 and 1, got {i}")));
     }
     Ok(species_expansion(p, theta, i, want))
 }
