@@ -638,17 +638,47 @@ pub fn scaled_kinetic_equation() -> Finding {
     judge(worst < 1e-9, false, format!("d = 2..4, three speeds, random bath and path: max relative error {worst:.1e}"))
 }
 
-/// Eqs. (eq:31), (eq:31.1): the linear forms. zeta_i* and Sigma_i of the Sonine form are linear in lambda_1,
-/// lambda_2 only after dropping quadratic terms; the closed forms are the linear parts (the exact expansion,
-/// with its quadratic terms, is checked by the Appendix audit).
-pub fn linear_forms_are_linear() -> Finding {
+/// Eqs. (eq:31), (eq:31.1): zeta_i* and Sigma_i of the Sonine distributions (23) are quadratic in lambda; the
+/// linear forms keep the constant and linear terms. Checked against the exact engine (independent of the
+/// Appendix): the closed-form coefficients are the exact linear terms, and the dropped quadratic terms are reported.
+#[cfg(feature = "exact")]
+pub fn linear_forms(sigma: bool) -> Finding {
+    use crate::moments::exact;
+    let model = crate::scene::Scene::default_scene().to_model().unwrap();
+    let p = model.collision_parameters();
+    let chi1 = 0.9;
+    let closed = crate::moments::closed::coefficients(&p, chi1, crate::moments::Form::Audited);
+    let exact_c = exact::coefficients(&p, chi1);
+    let worst = closed.values().iter().zip(exact_c.values()).map(|(a, b)| relative(*a, b)).fold(0.0f64, f64::max);
+    let lambda = [0.1, -0.05];
+    let full = exact::moments(&p, chi1, lambda);
+    let (name, linear, nonlinear) = if sigma {
+        ("Sigma_1", closed.sigma(0, lambda), full.sigma[0])
+    } else {
+        ("zeta_1*", closed.zeta(0, lambda), full.zeta[0])
+    };
+    judge(
+        worst < 1e-10,
+        false,
+        format!(
+            "Fig. 1 mixture, chi1 = 0.9: closed-form coefficients = exact linear terms to {worst:.1e}; at lambda = \
+             (0.1, -0.05) {name} = {nonlinear:.10} with the quadratic terms, {linear:.10} linearised (relative \
+             {:.1e})",
+            relative(linear, nonlinear)
+        ),
+    )
+}
+
+/// Without the exact engine: the linear forms are linear (a weaker check).
+#[cfg(not(feature = "exact"))]
+pub fn linear_forms(_sigma: bool) -> Finding {
     let model = crate::scene::Scene::default_scene().to_model().unwrap();
     let p = model.collision_parameters();
     let c = crate::moments::closed::coefficients(&p, 0.9f64, crate::moments::Form::Audited);
     let l: [f64; 2] = [0.13, -0.07];
     let z = c.zeta(0, l);
     let expected = c.species[0].zeta0 + c.species[0].zeta_self * l[0] + c.species[0].zeta_other * l[1];
-    judge((z - expected).abs() < 1e-15, false, format!("zeta_1* at lambda = (0.13, -0.07): {z:.15} = {expected:.15}"))
+    judge((z - expected).abs() < 1e-15, false, format!("built without `exact`: zeta_1* linear in lambda ({z:.15})"))
 }
 
 /// The Fig. 1 caption and Sec. IV.B: xi* ~ T^{-3/2}; initially xi* ~= 0.1 at T = T0 for the Fig. 1 mixture with

@@ -11,6 +11,12 @@ macro_rules! check {
     };
 }
 
+fn linear_zeta() -> Finding {
+    kin::linear_forms(false)
+}
+fn linear_sigma() -> Finding {
+    kin::linear_forms(true)
+}
 fn moment_divergence() -> Finding {
     kin::moment_identities(false)
 }
@@ -234,13 +240,13 @@ pub fn checks() -> Vec<Check> {
             "eq-31-linear-cooling-rate",
             "eq:31",
             "zeta_1* = zeta_10 + zeta_11 lambda_1 + zeta_12 lambda_2",
-            kin::linear_forms_are_linear
+            linear_zeta
         ),
         check!(
             "eq-31-1-linear-fourth-moment",
             "eq:31.1",
             "Sigma_1 = Sigma_10 + Sigma_11 lambda_1 + Sigma_12 lambda_2",
-            kin::linear_forms_are_linear
+            linear_sigma
         ),
         check!(
             "eq-lambda1-steady-cumulant-1",
