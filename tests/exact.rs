@@ -327,7 +327,7 @@ fn bad_input_is_an_error() {
     assert!(exact::expansion(&p, &[Q::zero(), theta[1].clone()]).is_err());
 }
 
-/// Every Appendix check runs and returns the verdict recorded in its proofs file ("**Verdict:** ...").
+/// Every Appendix check runs and returns the verdict recorded in its proofs file ("Verdict: **...**").
 #[test]
 fn appendix_checks_match_their_proofs() {
     let checks = audit::appendix::checks();
@@ -338,11 +338,9 @@ fn appendix_checks_match_their_proofs() {
         let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
         let recorded = text
             .lines()
-            .find_map(|l| l.strip_prefix("**Verdict:** "))
+            .find_map(|l| l.strip_prefix("Verdict: **"))
             .unwrap_or_else(|| panic!("{path}: no verdict line"))
-            .split_whitespace()
-            .next()
-            .unwrap()
+            .trim_end_matches("**")
             .to_string();
         let got = serde_json::to_string(&f.verdict).unwrap().trim_matches('"').to_string();
         assert_eq!(got, recorded, "{}: {}", c.id, f.detail);
