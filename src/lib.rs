@@ -16,6 +16,8 @@
 
 pub mod audit;
 pub mod bath;
+#[cfg(feature = "md")]
+pub mod edmd;
 pub mod error;
 pub mod mixture;
 pub mod model;

@@ -113,6 +113,14 @@ pub struct MdRecord {
     pub noise: NoiseKind,
     /// Temperature of the Gaussian start, in T0.
     pub initial_temperature: f64,
+    /// Collapse guard of the TC model, in t0: a collision of a particle that already collided less than `tc`
+    /// ago is elastic. Optional (default 1e-6 t0); 0 disables the guard.
+    #[serde(default = "default_tc")]
+    pub tc: f64,
+}
+
+fn default_tc() -> f64 {
+    1e-6
 }
 
 impl Scene {
@@ -295,7 +303,7 @@ impl MdRecord {
                 return Err(Error::field(k, format!("must be positive, got {v}")));
             }
         }
-        for (k, v) in [("md.equilibration", self.equilibration), ("md.duration", self.duration)] {
+        for (k, v) in [("md.equilibration", self.equilibration), ("md.duration", self.duration), ("md.tc", self.tc)] {
             finite(k, v)?;
             if v < 0.0 {
                 return Err(Error::field(k, format!("must be >= 0, got {v}")));

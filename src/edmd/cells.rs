@@ -1,0 +1,174 @@
+//! Cell lists: a regular grid of cells at least as wide as the largest σ_ij, so that two particles in contact
+//! are always in the same or adjacent cells. Cell membership is tracked by integer cell coordinates updated at
+//! cell-crossing events (never recomputed from floating positions inside a run), with intrusive doubly linked
+//! lists per cell.
+
+const NONE: u32 = u32::MAX;
+
+/// The grid and its membership lists.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Cells {
+    /// Cells per axis (1 along z for disks).
+    pub n: [usize; 3],
+    /// Cell width per axis.
+    pub width: [f64; 3],
+    /// First particle of each cell, `u32::MAX` when empty.
+    pub head: Vec<u32>,
+    pub next: Vec<u32>,
+    pub prev: Vec<u32>,
+    /// Integer cell coordinates of each particle.
+    pub coord: Vec<[u32; 3]>,
+    /// Neighbouring cells (itself included) of every cell, `stride` per cell: 27 in d = 3, 9 in d = 2.
+    pub neighbours: Vec<u32>,
+    pub stride: usize,
+}
+
+impl Cells {
+    /// A grid for box edge `l` with cells at least `min_width` wide (>= 3 per axis, checked by the config).
+    pub fn new(dimension: usize, l: f64, min_width: f64, particles: usize) -> Cells {
+        let per = ((l / min_width).floor() as usize).max(3);
+        let n = if dimension == 2 { [per, per, 1] } else { [per, per, per] };
+        let width = [l / n[0] as f64, l / n[1] as f64, if dimension == 2 { l } else { l / n[2] as f64 }];
+        let total = n[0] * n[1] * n[2];
+        let stride = if dimension == 2 { 9 } else { 27 };
+        let mut neighbours = Vec::with_capacity(total * stride);
+        let zr: &[i64] = if dimension == 2 { &[0] } else { &[-1, 0, 1] };
+        for cz in 0..n[2] {
+            for cy in 0..n[1] {
+                for cx in 0..n[0] {
+                    for &dz in zr {
+                        for dy in -1..=1i64 {
+                            for dx in -1..=1i64 {
+                                let c = [
+                                    wrap(cx as i64 + dx, n[0]),
+                                    wrap(cy as i64 + dy, n[1]),
+                                    wrap(cz as i64 + dz, n[2]),
+                                ];
+                                neighbours.push(Self::index_of(&n, c) as u32);
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        Cells {
+            n,
+            width,
+            head: vec![NONE; total],
+            next: vec![NONE; particles],
+            prev: vec![NONE; particles],
+            coord: vec![[0; 3]; particles],
+            neighbours,
+            stride,
+        }
+    }
+
+    #[inline]
+    fn index_of(n: &[usize; 3], c: [u32; 3]) -> usize {
+        (c[2] as usize * n[1] + c[1] as usize) * n[0] + c[0] as usize
+    }
+
+    /// Linear index of a cell.
+    #[inline]
+    pub fn index(&self, c: [u32; 3]) -> usize {
+        Self::index_of(&self.n, c)
+    }
+
+    /// Cell coordinates of a position (used only when (re)binning synchronised positions in [0, L)).
+    pub fn locate(&self, p: [f64; 3]) -> [u32; 3] {
+        let mut c = [0u32; 3];
+        for a in 0..3 {
+            let k = (p[a] / self.width[a]).floor() as i64;
+            c[a] = k.clamp(0, self.n[a] as i64 - 1) as u32;
+        }
+        c
+    }
+
+    /// Put particle i into cell `c`.
+    pub fn insert(&mut self, i: usize, c: [u32; 3]) {
+        let k = self.index(c);
+        let h = self.head[k];
+        self.next[i] = h;
+        self.prev[i] = NONE;
+        if h != NONE {
+            self.prev[h as usize] = i as u32;
+        }
+        self.head[k] = i as u32;
+        self.coord[i] = c;
+    }
+
+    /// Take particle i out of its cell.
+    pub fn remove(&mut self, i: usize) {
+        let k = self.index(self.coord[i]);
+        let (p, n) = (self.prev[i], self.next[i]);
+        if p != NONE {
+            self.next[p as usize] = n;
+        } else {
+            self.head[k] = n;
+        }
+        if n != NONE {
+            self.prev[n as usize] = p;
+        }
+        self.prev[i] = NONE;
+        self.next[i] = NONE;
+    }
+
+    /// Neighbouring cells (linear indices) of the cell of particle i.
+    #[inline]
+    pub fn neighbours_of(&self, c: [u32; 3]) -> &[u32] {
+        let k = self.index(c);
+        &self.neighbours[k * self.stride..(k + 1) * self.stride]
+    }
+
+    /// The slab of cells newly adjacent after a move from `old` into `c` along `axis` in direction `dir` (±1):
+    /// the cells at coordinate c[axis] + dir on that axis, all offsets on the others (9 in d = 3, 3 in d = 2).
+    pub fn slab(&self, c: [u32; 3], axis: usize, dir: i64, out: &mut Vec<u32>) {
+        out.clear();
+        let base = wrap(c[axis] as i64 + dir, self.n[axis]);
+        let ranges: [Vec<i64>; 3] =
+            std::array::from_fn(|a| if a == axis || self.n[a] == 1 { vec![0] } else { vec![-1, 0, 1] });
+        for &oz in &ranges[2] {
+            for &oy in &ranges[1] {
+                for &ox in &ranges[0] {
+                    let off = [ox, oy, oz];
+                    let mut q = [0u32; 3];
+                    for a in 0..3 {
+                        q[a] = if a == axis { base } else { wrap(c[a] as i64 + off[a], self.n[a]) };
+                    }
+                    out.push(self.index(q) as u32);
+                }
+            }
+        }
+    }
+
+    /// Iterate the particles of cell k.
+    #[inline]
+    pub fn members(&self, k: u32) -> Members<'_> {
+        Members { cells: self, cur: self.head[k as usize] }
+    }
+}
+
+/// Iterator over a cell's particles.
+pub struct Members<'a> {
+    cells: &'a Cells,
+    cur: u32,
+}
+
+impl Iterator for Members<'_> {
+    type Item = usize;
+    #[inline]
+    fn next(&mut self) -> Option<usize> {
+        if self.cur == NONE {
+            None
+        } else {
+            let i = self.cur as usize;
+            self.cur = self.cells.next[i];
+            Some(i)
+        }
+    }
+}
+
+#[inline]
+fn wrap(k: i64, n: usize) -> u32 {
+    k.rem_euclid(n as i64) as u32
+}

@@ -1,0 +1,617 @@
+//! The run loop: setup (lattice start, Gaussian velocities), propagation window by window (events inside the
+//! window, then synchronisation, the bath kick and a bulk rebuild of the queue), and the finish of a window.
+
+use rand::{Rng, RngExt, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use rand_distr::{Distribution, StandardNormal};
+use rayon::prelude::*;
+
+use crate::error::{Error, Result};
+
+use super::cells::Cells;
+use super::collision::{contact_time, resolve};
+use super::config::Config;
+use super::events::{Event, Queue};
+use super::kick::{self, CHUNK};
+use super::state::State;
+
+const NONE: u32 = u32::MAX;
+
+/// A particle's next collision and next cell crossing inside the current window (∞ when none).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Prediction {
+    pub t_collision: f64,
+    pub partner: u32,
+    /// The partner's collision counter when predicted; the prediction is stale once it changes.
+    pub partner_collisions: u64,
+    pub t_crossing: f64,
+    pub axis: u8,
+    pub direction: i8,
+}
+
+impl Prediction {
+    const EMPTY: Prediction = Prediction {
+        t_collision: f64::INFINITY,
+        partner: NONE,
+        partner_collisions: 0,
+        t_crossing: f64::INFINITY,
+        axis: 0,
+        direction: 0,
+    };
+
+    /// Time of the earlier of the two events.
+    #[inline]
+    pub fn time(&self) -> f64 {
+        self.t_collision.min(self.t_crossing)
+    }
+}
+
+/// Event and guard counters of a run (all windows so far).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Counters {
+    /// Binary collisions processed.
+    pub collisions: u64,
+    /// Cell crossings processed.
+    pub crossings: u64,
+    /// Popped entries found stale (own generation or partner's counter changed).
+    pub stale: u64,
+    /// Collisions made elastic by the TC collapse guard.
+    pub tc_events: u64,
+    /// Bath kicks applied (each to every particle).
+    pub kicks: u64,
+    /// Σ over collisions of J_ij |r_ij| (collisional virial, for the pressure).
+    pub virial: f64,
+    /// Σ over collisions of the kinetic energy lost.
+    pub dissipated: f64,
+}
+
+/// One replica's simulation.
+#[derive(Debug, Clone)]
+pub struct Simulation {
+    pub config: Config,
+    pub state: State,
+    pub cells: Cells,
+    pub(crate) queue: Queue,
+    pub(crate) predictions: Vec<Prediction>,
+    pub(crate) generation: Vec<u32>,
+    /// Completed windows; the current window starts at `windows * config.window`.
+    pub windows: u64,
+    pub counters: Counters,
+    /// Chunk streams of the kick (stream k + 1 of the replica key).
+    pub(crate) rngs: Vec<ChaCha8Rng>,
+    pub replica: u64,
+    sigma: Vec<f64>,
+    mass: Vec<f64>,
+    decay: Vec<f64>,
+    amplitude: Vec<f64>,
+    event_cap: u64,
+    slab: Vec<u32>,
+}
+
+/// The ChaCha8 generator of (seed, replica, stream): key from `seed + replica` (expanded by `seed_from_u64`),
+/// stream 0 for the initial condition, stream k + 1 for kick chunk k.
+pub fn replica_rng(seed: u64, replica: u64, stream: u64) -> ChaCha8Rng {
+    let mut r = ChaCha8Rng::seed_from_u64(seed.wrapping_add(replica));
+    r.set_stream(stream);
+    r
+}
+
+impl Simulation {
+    /// Set up replica `replica`: particles on a simple cubic (square) lattice of k^d >= N sites, the sites
+    /// shuffled; Gaussian velocities at `initial_temperature` for every species, total momentum removed.
+    pub fn new(config: Config, replica: u64) -> Result<Simulation> {
+        config.validate()?;
+        let d = config.dimension;
+        let n = config.particles();
+        let l = config.box_length;
+        let mut rng = replica_rng(config.seed, replica, 0);
+        let k = (n as f64).powf(1.0 / d as f64).ceil() as usize;
+        let k = if k.pow(d as u32) < n { k + 1 } else { k };
+        let a = l / k as f64;
+        if a <= config.max_sigma() * (1.0 + 1e-9) {
+            return Err(Error::field(
+                "volume_fraction",
+                format!(
+                    "too dense for the lattice start: spacing {a:.4} <= sigma_max {:.4} (N = {n}, L = {l:.4})",
+                    config.max_sigma()
+                ),
+            ));
+        }
+        let sites = k.pow(d as u32);
+        let mut order: Vec<usize> = (0..sites).collect();
+        for s in (1..sites).rev() {
+            let j = rng.random_range(0..=s);
+            order.swap(s, j);
+        }
+        let mut x = [vec![0.0; n], vec![0.0; n], vec![0.0; n]];
+        let mut v = [vec![0.0; n], vec![0.0; n], vec![0.0; n]];
+        let mut species = Vec::with_capacity(n);
+        for (s, &c) in config.counts.iter().enumerate() {
+            species.extend(std::iter::repeat_n(s as u16, c));
+        }
+        for i in 0..n {
+            let site = order[i];
+            let idx = [site % k, (site / k) % k, site / (k * k)];
+            for ax in 0..d {
+                x[ax][i] = (idx[ax] as f64 + 0.5) * a;
+            }
+            let m = config.species[species[i] as usize].mass;
+            let s = (config.initial_temperature / m).sqrt();
+            for vv in v.iter_mut().take(d) {
+                let z: f64 = StandardNormal.sample(&mut rng);
+                vv[i] = s * z;
+            }
+        }
+        let total_mass: f64 = species.iter().map(|&s| config.species[s as usize].mass).sum();
+        for vv in v.iter_mut().take(d) {
+            let p: f64 = (0..n).map(|i| config.species[species[i] as usize].mass * vv[i]).sum();
+            let u = p / total_mass;
+            for c in vv.iter_mut() {
+                *c -= u;
+            }
+        }
+        let state = State {
+            dimension: d,
+            box_length: l,
+            x,
+            v,
+            species,
+            t: vec![0.0; n],
+            collisions: vec![0; n],
+            last_collision: vec![f64::NEG_INFINITY; n],
+        };
+        let rngs = (0..n.div_ceil(CHUNK)).map(|c| replica_rng(config.seed, replica, c as u64 + 1)).collect();
+        Self::assemble(config, state, rngs, replica, 0, Counters::default(), None)
+    }
+
+    /// Build the derived tables, the cells (from `coord` when restoring, else from positions) and the queue.
+    pub(crate) fn assemble(
+        config: Config,
+        state: State,
+        rngs: Vec<ChaCha8Rng>,
+        replica: u64,
+        windows: u64,
+        counters: Counters,
+        coord: Option<Vec<[u32; 3]>>,
+    ) -> Result<Simulation> {
+        let ns = config.species.len();
+        let n = state.len();
+        let mut sigma = vec![0.0; ns * ns];
+        for i in 0..ns {
+            for j in 0..ns {
+                sigma[i * ns + j] = config.sigma(i, j);
+            }
+        }
+        let mass = config.species.iter().map(|s| s.mass).collect::<Vec<_>>();
+        let (decay, amplitude) = match &config.bath {
+            Some(b) => config.species.iter().map(|s| kick::factors(b, s.mass, config.window)).unzip(),
+            None => (vec![1.0; ns], vec![0.0; ns]),
+        };
+        let mut cells = Cells::new(config.dimension, config.box_length, config.max_sigma(), n);
+        for i in 0..n {
+            let c = match &coord {
+                Some(c) => c[i],
+                None => cells.locate(state.position_at(i, 0.0)),
+            };
+            cells.insert(i, c);
+        }
+        let mut sim = Simulation {
+            config,
+            state,
+            cells,
+            queue: Queue::default(),
+            predictions: vec![Prediction::EMPTY; n],
+            generation: vec![0; n],
+            windows,
+            counters,
+            rngs,
+            replica,
+            sigma,
+            mass,
+            decay,
+            amplitude,
+            event_cap: 0,
+            slab: Vec::with_capacity(9),
+        };
+        sim.rebuild();
+        Ok(sim)
+    }
+
+    /// Simulated time in code units (start of the current window).
+    pub fn time(&self) -> f64 {
+        self.windows as f64 * self.config.window
+    }
+
+    /// Number of particles.
+    pub fn len(&self) -> usize {
+        self.state.len()
+    }
+
+    /// No particles.
+    pub fn is_empty(&self) -> bool {
+        self.state.is_empty()
+    }
+
+    /// Mass of particle i.
+    #[inline]
+    pub fn mass_of(&self, i: usize) -> f64 {
+        self.mass[self.state.species[i] as usize]
+    }
+
+    /// Total kinetic energy Σ m v²/2 (lab frame).
+    pub fn kinetic_energy(&self) -> f64 {
+        (0..self.len()).map(|i| 0.5 * self.mass_of(i) * dot(self.state.velocity(i), self.state.velocity(i))).sum()
+    }
+
+    /// Total momentum Σ m v.
+    pub fn momentum(&self) -> [f64; 3] {
+        let mut p = [0.0; 3];
+        for i in 0..self.len() {
+            for (a, pa) in p.iter_mut().enumerate() {
+                *pa += self.mass_of(i) * self.state.v[a][i];
+            }
+        }
+        p
+    }
+
+    /// Advance one window: [`Simulation::propagate`] then [`Simulation::finish`].
+    pub fn step(&mut self) -> Result<()> {
+        self.propagate()?;
+        self.finish();
+        Ok(())
+    }
+
+    /// Process every event before the window end and synchronise all particles to it (velocities are then
+    /// the pre-kick velocities of the window end, which is where samples are taken).
+    pub fn propagate(&mut self) -> Result<()> {
+        let window = self.config.window;
+        let mut events = 0u64;
+        while let Some(ev) = self.queue.pop() {
+            let i = ev.particle as usize;
+            if ev.generation != self.generation[i] {
+                self.counters.stale += 1;
+                continue;
+            }
+            events += 1;
+            if events > self.event_cap {
+                return Err(Error::Numerical {
+                    method: "event-driven MD",
+                    reason: format!(
+                        "more than {} events in window {} (t = {:.6}): event-count explosion (inelastic collapse?); \
+                         enable or lengthen the TC guard `md.tc`",
+                        self.event_cap,
+                        self.windows,
+                        self.time()
+                    ),
+                });
+            }
+            let now = ev.t;
+            let p = self.predictions[i];
+            if p.t_collision <= p.t_crossing {
+                let j = p.partner as usize;
+                if self.state.collisions[j] != p.partner_collisions {
+                    self.counters.stale += 1;
+                    self.repredict(i, now);
+                    continue;
+                }
+                self.collide(i, j, now)?;
+                self.repredict(i, now);
+                self.repredict(j, now);
+            } else {
+                self.cross(i, now, p);
+            }
+        }
+        // Synchronise every particle to the window end; the next window starts at local time 0.
+        let st = &mut self.state;
+        for a in 0..st.dimension {
+            let (x, v) = (&mut st.x[a], &st.v[a]);
+            for i in 0..x.len() {
+                x[i] += v[i] * (window - st.t[i]);
+            }
+        }
+        st.t.iter_mut().for_each(|t| *t = 0.0);
+        self.windows += 1;
+        Ok(())
+    }
+
+    /// Close the window: the kick of eqs. (v1)-(v2) (with a bath), then the bulk rebuild of the queue.
+    pub fn finish(&mut self) {
+        if self.config.bath.is_some() {
+            kick::kick(
+                self.config.dimension,
+                &mut self.state.v,
+                &self.state.species,
+                &self.decay,
+                &self.amplitude,
+                self.config.noise,
+                &mut self.rngs,
+            );
+            self.counters.kicks += 1;
+        }
+        self.rebuild();
+    }
+
+    /// Bulk re-prediction of every particle (parallel) and an O(N) heapify of the queue.
+    fn rebuild(&mut self) {
+        let window = self.config.window;
+        let (st, cells, sigma) = (&self.state, &self.cells, &self.sigma);
+        self.predictions
+            .par_iter_mut()
+            .enumerate()
+            .with_min_len(512)
+            .for_each(|(i, p)| *p = predict(st, cells, sigma, i, 0.0, window));
+        let mut events = Vec::with_capacity(self.len());
+        for (i, p) in self.predictions.iter().enumerate() {
+            self.generation[i] = self.generation[i].wrapping_add(1);
+            if p.time() < window {
+                events.push(Event { t: p.time(), particle: i as u32, generation: self.generation[i] });
+            }
+        }
+        self.queue.rebuild(events);
+        // Cap on the events of one window: 100x a generous free-flight estimate (every particle crossing a
+        // cell of width sigma_min at the largest rms speed), so a run in trouble stops instead of hanging.
+        let n = self.len() as f64;
+        let vmax = (0..self.config.species.len())
+            .map(|s| {
+                let (mut s2, mut c) = (0.0, 0usize);
+                for i in 0..self.len() {
+                    if self.state.species[i] as usize == s {
+                        s2 += dot(self.state.velocity(i), self.state.velocity(i));
+                        c += 1;
+                    }
+                }
+                (s2 / c.max(1) as f64).sqrt()
+            })
+            .fold(0.0, f64::max);
+        let smin = self.config.species.iter().map(|s| s.diameter).fold(f64::INFINITY, f64::min);
+        self.event_cap = (10_000.0 + 100.0 * n * (1.0 + 4.0 * window * vmax / smin)).min(9e18) as u64;
+    }
+
+    /// Re-predict particle i at window time `now` (after it collided or its partner changed).
+    fn repredict(&mut self, i: usize, now: f64) {
+        let window = self.config.window;
+        self.state.advance(i, now);
+        let p = predict(&self.state, &self.cells, &self.sigma, i, now, window);
+        self.schedule(i, p);
+    }
+
+    fn schedule(&mut self, i: usize, p: Prediction) {
+        self.predictions[i] = p;
+        self.generation[i] = self.generation[i].wrapping_add(1);
+        if p.time() < self.config.window {
+            self.queue.push(Event { t: p.time(), particle: i as u32, generation: self.generation[i] });
+        }
+    }
+
+    /// Process a cell crossing: move i into the next cell (wrapping position and cell across the periodic
+    /// boundary), keep its collision candidate if still valid and scan only the newly adjacent slab.
+    fn cross(&mut self, i: usize, now: f64, p: Prediction) {
+        self.counters.crossings += 1;
+        let window = self.config.window;
+        self.state.advance(i, now);
+        let a = p.axis as usize;
+        let dir = p.direction as i64;
+        let n = self.cells.n[a] as i64;
+        let mut c = self.cells.coord[i];
+        let k = c[a] as i64 + dir;
+        if k >= n {
+            self.state.x[a][i] -= self.config.box_length;
+        } else if k < 0 {
+            self.state.x[a][i] += self.config.box_length;
+        }
+        c[a] = k.rem_euclid(n) as u32;
+        self.cells.remove(i);
+        self.cells.insert(i, c);
+        let keep = p.partner != NONE && self.state.collisions[p.partner as usize] == p.partner_collisions;
+        let mut q = if keep {
+            let mut q = p;
+            let mut slab = std::mem::take(&mut self.slab);
+            self.cells.slab(c, a, dir, &mut slab);
+            scan(&self.state, &self.cells, &self.sigma, i, now, window, &slab, &mut q);
+            self.slab = slab;
+            q
+        } else {
+            predict(&self.state, &self.cells, &self.sigma, i, now, window)
+        };
+        crossing(&self.state, &self.cells, i, now, &mut q);
+        self.schedule(i, q);
+    }
+
+    /// Collide i and j at window time `now` with α_ij (or α = 1 when the TC guard acts).
+    fn collide(&mut self, i: usize, j: usize, now: f64) -> Result<()> {
+        self.state.advance(i, now);
+        self.state.advance(j, now);
+        let (si, sj) = (self.state.species[i] as usize, self.state.species[j] as usize);
+        let ns = self.config.species.len();
+        let sigma = self.sigma[si * ns + sj];
+        let r = self.state.minimum_image(self.state.position_at(i, now), self.state.position_at(j, now));
+        let dist = dot(r, r).sqrt();
+        if dist < sigma * (1.0 - self.config.overlap_tolerance) {
+            return Err(Error::Numerical {
+                method: "event-driven MD",
+                reason: format!(
+                    "particles {i} and {j} overlap at a collision: |r| = {dist:.12} < sigma = {sigma:.12} (relative {:.3e}, \
+                     tolerance {:.1e}) at t = {:.9}",
+                    1.0 - dist / sigma,
+                    self.config.overlap_tolerance,
+                    self.time() + now
+                ),
+            });
+        }
+        let abs_now = self.time() + now;
+        let tc = self.config.tc;
+        let mut alpha = self.config.alpha[si * ns + sj];
+        if tc > 0.0
+            && alpha < 1.0
+            && (abs_now - self.state.last_collision[i] < tc || abs_now - self.state.last_collision[j] < tc)
+        {
+            alpha = 1.0;
+            self.counters.tc_events += 1;
+        }
+        let mut vi = self.state.velocity(i);
+        let mut vj = self.state.velocity(j);
+        let out = resolve(&mut vi, &mut vj, self.mass[si], self.mass[sj], r, alpha);
+        if !(vi.iter().chain(vj.iter()).all(|x| x.is_finite()) && out.impulse.is_finite()) {
+            return Err(Error::Numerical {
+                method: "event-driven MD",
+                reason: format!("non-finite velocity after the collision of {i} and {j} at t = {abs_now:.9}"),
+            });
+        }
+        for a in 0..3 {
+            self.state.v[a][i] = vi[a];
+            self.state.v[a][j] = vj[a];
+        }
+        self.state.collisions[i] += 1;
+        self.state.collisions[j] += 1;
+        self.state.last_collision[i] = abs_now;
+        self.state.last_collision[j] = abs_now;
+        self.counters.collisions += 1;
+        self.counters.virial += out.impulse * out.distance;
+        self.counters.dissipated += out.energy_loss;
+        Ok(())
+    }
+
+    /// Largest relative overlap 1 - |r_ij|/σ_ij over all pairs at the current window start (0 if none), and
+    /// the pair; O(N) with the cells. Used by the tests and [`Simulation::check_overlaps`].
+    pub fn max_overlap(&self) -> (f64, usize, usize) {
+        let ns = self.config.species.len();
+        let mut worst = (0.0, 0, 0);
+        for i in 0..self.len() {
+            let pi = self.state.position_at(i, 0.0);
+            for &k in self.cells.neighbours_of(self.cells.coord[i]) {
+                for j in self.cells.members(k) {
+                    if j <= i {
+                        continue;
+                    }
+                    let r = self.state.minimum_image(pi, self.state.position_at(j, 0.0));
+                    let s = self.sigma[self.state.species[i] as usize * ns + self.state.species[j] as usize];
+                    let ov = 1.0 - dot(r, r).sqrt() / s;
+                    if ov > worst.0 {
+                        worst = (ov, i, j);
+                    }
+                }
+            }
+        }
+        worst
+    }
+
+    /// Error if any pair overlaps by more than `tolerance` (relative to σ_ij).
+    pub fn check_overlaps(&self, tolerance: f64) -> Result<()> {
+        let (ov, i, j) = self.max_overlap();
+        if ov > tolerance {
+            Err(Error::Numerical {
+                method: "event-driven MD",
+                reason: format!("particles {i} and {j} overlap by {ov:.3e} sigma (tolerance {tolerance:.1e})"),
+            })
+        } else {
+            Ok(())
+        }
+    }
+
+    /// Check that every particle sits in the cell it is filed under (bookkeeping invariant).
+    pub fn check_cells(&self) -> Result<()> {
+        for i in 0..self.len() {
+            let p = self.state.position_at(i, 0.0);
+            let c = self.cells.coord[i];
+            for a in 0..self.config.dimension {
+                let lo = c[a] as f64 * self.cells.width[a];
+                let hi = lo + self.cells.width[a];
+                let eps = 1e-9 * self.config.box_length;
+                if p[a] < lo - eps || p[a] > hi + eps {
+                    return Err(Error::Numerical {
+                        method: "event-driven MD",
+                        reason: format!("particle {i} at {:?} is outside its cell {:?}", p, c),
+                    });
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// Total number of random words drawn by each kick stream (for checkpoints).
+    pub(crate) fn rng_positions(&self) -> Vec<u128> {
+        self.rngs.iter().map(|r| r.get_word_pos()).collect()
+    }
+
+    /// Mass table per species.
+    pub fn masses(&self) -> &[f64] {
+        &self.mass
+    }
+
+    /// Draw one u64 from stream 0 of this replica without disturbing the run (sanity helper for tests).
+    pub fn probe_rng(&self) -> u64 {
+        let mut r = replica_rng(self.config.seed, self.replica, 0);
+        r.next_u64()
+    }
+}
+
+#[inline]
+fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+/// Full prediction for particle i at window time `now`: earliest collision with any particle of the adjacent
+/// cells (ties to the lower index) and earliest cell crossing; events at or after `window` are dropped.
+fn predict(st: &State, cells: &Cells, sigma: &[f64], i: usize, now: f64, window: f64) -> Prediction {
+    let mut p = Prediction::EMPTY;
+    scan(st, cells, sigma, i, now, window, cells.neighbours_of(cells.coord[i]), &mut p);
+    crossing(st, cells, i, now, &mut p);
+    p
+}
+
+/// Improve p's collision candidate with the particles of `list` (cells).
+#[allow(clippy::too_many_arguments)]
+#[inline]
+fn scan(st: &State, cells: &Cells, sigma: &[f64], i: usize, now: f64, window: f64, list: &[u32], p: &mut Prediction) {
+    let ns = (sigma.len() as f64).sqrt().round() as usize;
+    let pi = st.position_at(i, now);
+    let vi = st.velocity(i);
+    let si = st.species[i] as usize * ns;
+    let (mut best_t, mut best_j) = (p.t_collision.min(window), p.partner);
+    for &k in list {
+        for j in cells.members(k) {
+            if j == i {
+                continue;
+            }
+            let r = st.minimum_image(pi, st.position_at(j, now));
+            let w = [st.v[0][j] - vi[0], st.v[1][j] - vi[1], st.v[2][j] - vi[2]];
+            if let Some(dt) = contact_time(r, w, sigma[si + st.species[j] as usize]) {
+                let t = now + dt;
+                if t < best_t || (t == best_t && (j as u32) < best_j && t < window) {
+                    best_t = t;
+                    best_j = j as u32;
+                }
+            }
+        }
+    }
+    if best_j != p.partner {
+        p.t_collision = best_t;
+        p.partner = best_j;
+        p.partner_collisions = st.collisions[best_j as usize];
+    }
+}
+
+/// Earliest cell-wall crossing of particle i after `now`.
+#[inline]
+fn crossing(st: &State, cells: &Cells, i: usize, now: f64, p: &mut Prediction) {
+    let pi = st.position_at(i, now);
+    let c = cells.coord[i];
+    p.t_crossing = f64::INFINITY;
+    for a in 0..st.dimension {
+        let v = st.v[a][i];
+        let lo = c[a] as f64 * cells.width[a];
+        let (dt, dir) = if v > 0.0 {
+            ((lo + cells.width[a] - pi[a]) / v, 1)
+        } else if v < 0.0 {
+            ((lo - pi[a]) / v, -1)
+        } else {
+            continue;
+        };
+        let t = now + dt.max(0.0);
+        if t < p.t_crossing {
+            p.t_crossing = t;
+            p.axis = a as u8;
+            p.direction = dir;
+        }
+    }
+}

@@ -1,0 +1,42 @@
+//! Event-driven molecular dynamics (EDMD) of smooth inelastic hard spheres (d = 3) and disks (d = 2) in a
+//! periodic box, driven by the stochastic bath with friction of eqs. (v1)-(v2) of Khalil & Garzó (2014).
+//!
+//! Design ("step to the next kick"): time is cut into *windows* that end at every bath kick (every Δt of
+//! eq. eq:5) and, without a bath, at every sampling time. Inside a window particles fly freely and collide;
+//! only events inside the window are ever predicted. At the end of a window every particle is synchronised to
+//! the window end, the kick of eqs. (v1)-(v2) is applied in one O(N) pass over structure-of-arrays velocities
+//! (parallel over fixed chunks, each with its own ChaCha stream), and the event queue is rebuilt in bulk
+//! (one prediction per particle, parallel, then an O(N) heapify).
+//!
+//! Inside a window the scheduler keeps one live event per particle: its earliest collision and its earliest
+//! cell crossing. Stale events are recognised cheaply: every entry carries the particle's *generation*
+//! (bumped at each re-prediction) and the predicted partner's *collision counter* (bumped at each of its
+//! collisions). After a collision both partners are re-predicted; after a cell crossing only the newly
+//! adjacent slab of cells is scanned.
+//!
+//! Units: m0 = σ0 = T0 = 1 in code, so code time is τ = σ0 (m0/T0)^{1/2}. The paper's time unit (Sec. IV.A) is
+//! t0 = σ0 (m0/(2T0))^{1/2} = τ/√2, i.e. t/t0 = √2 t/τ. The `[md]` table gives times in t0; they are converted
+//! once, in [`Config::from_scene`]. The bath constants γ_b, ξ_b² of eq. (35) are the same numbers in both
+//! systems of units built on m0, σ0, T0 (their unit is written with (T0/m0)^{1/2}, not with t0).
+//!
+//! Modules: [`state`] (positions, velocities, counters), [`cells`] (cell lists), [`events`] (queue),
+//! [`collision`] (prediction and the collision rule), [`kick`] (the bath), [`observables`] (samples and
+//! statistics), [`engine`] (setup, propagation, finish), [`checkpoint`] (bit-exact save and restore),
+//! [`config`] (from a scene).
+
+pub mod cells;
+pub mod checkpoint;
+pub mod collision;
+pub mod config;
+pub mod engine;
+pub mod events;
+pub mod kick;
+pub mod observables;
+pub mod state;
+
+pub use config::{Config, SpeciesParams};
+pub use engine::{Counters, Simulation};
+pub use observables::{Estimate, MdReport, ReplicaSeries, Sample, run_replicas};
+
+/// t/t0 = √2 · t/τ: paper time units per code time unit.
+pub const T0_PER_CODE_TIME: f64 = std::f64::consts::SQRT_2;

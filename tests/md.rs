@@ -1,0 +1,228 @@
+//! Validation of the event-driven MD engine (fast tests; the long ones are `#[ignore]`, see docs/md.md).
+
+use enskog::bath::Bath;
+use enskog::edmd::collision::{contact_time, resolve};
+use enskog::edmd::kick::discrete_fixed_point;
+use enskog::edmd::{Config, Simulation, SpeciesParams};
+use enskog::pair_correlation::{carnahan_starling, henderson};
+use enskog::scene::NoiseKind;
+
+fn mono(d: usize, n: usize, phi: f64, alpha: f64, window: f64) -> Config {
+    Config::new(d, vec![SpeciesParams { mass: 1.0, diameter: 1.0 }], vec![n], vec![alpha], phi, window).unwrap()
+}
+
+fn run_collisions(sim: &mut Simulation, target: u64) {
+    while sim.counters.collisions < target {
+        sim.step().unwrap();
+    }
+}
+
+#[test]
+fn single_collision_loses_the_stated_energy_and_conserves_momentum() {
+    let (mi, mj, alpha) = (4.0, 1.0, 0.7);
+    let mut vi = [0.3, -0.2, 0.1];
+    let mut vj = [-0.5, -0.4, 0.2];
+    let r = [0.6, 0.8, 0.0];
+    let e0 = 0.5 * mi * vi.iter().map(|x| x * x).sum::<f64>() + 0.5 * mj * vj.iter().map(|x| x * x).sum::<f64>();
+    let p0: Vec<f64> = (0..3).map(|a| mi * vi[a] + mj * vj[a]).collect();
+    let gn = (0..3).map(|a| (vi[a] - vj[a]) * r[a]).sum::<f64>();
+    assert!(gn > 0.5, "an approaching pair");
+    let out = resolve(&mut vi, &mut vj, mi, mj, r, alpha);
+    let e1 = 0.5 * mi * vi.iter().map(|x| x * x).sum::<f64>() + 0.5 * mj * vj.iter().map(|x| x * x).sum::<f64>();
+    let expected = mi * mj / (2.0 * (mi + mj)) * (1.0 - alpha * alpha) * gn * gn;
+    assert!((e0 - e1 - expected).abs() < 1e-15, "lost {} expected {}", e0 - e1, expected);
+    assert!((out.energy_loss - expected).abs() < 1e-15);
+    for a in 0..3 {
+        assert!((mi * vi[a] + mj * vj[a] - p0[a]).abs() < 1e-15);
+    }
+    // The normal relative velocity is reversed and scaled by alpha: receding afterwards.
+    let gn1 = (0..3).map(|a| (vi[a] - vj[a]) * r[a]).sum::<f64>();
+    assert!((gn1 + alpha * gn).abs() < 1e-15);
+    // A receding pair is never predicted to collide; an approaching overlapped pair collides at once.
+    assert_eq!(contact_time(r, [vj[0] - vi[0], vj[1] - vi[1], vj[2] - vi[2]], 1.0), None);
+    assert_eq!(contact_time([0.9, 0.0, 0.0], [-1.0, 0.0, 0.0], 1.0), Some(0.0));
+    assert_eq!(contact_time([0.9, 0.0, 0.0], [1.0, 0.0, 0.0], 1.0), None);
+    let t = contact_time([2.0, 0.0, 0.0], [-1.0, 0.0, 0.0], 1.0).unwrap();
+    assert!((t - 1.0).abs() < 1e-15);
+}
+
+/// alpha = 1 without bath: energy to 1e-10 relative and momentum to 1e-12 over 1e5 collisions, no overlaps.
+#[test]
+fn elastic_run_conserves_energy_and_momentum() {
+    conservation(100_000, 1000);
+}
+
+#[test]
+#[ignore = "long: 1e6 collisions"]
+fn elastic_run_conserves_energy_and_momentum_long() {
+    conservation(1_000_000, 2000);
+}
+
+fn conservation(collisions: u64, n: usize) {
+    let mut sim = Simulation::new(mono(3, n, 0.2, 1.0, 1.0), 0).unwrap();
+    let e0 = sim.kinetic_energy();
+    let scale = (2.0 * e0 * n as f64).sqrt(); // ~ sum m |v|
+    run_collisions(&mut sim, collisions);
+    let e1 = sim.kinetic_energy();
+    let p = sim.momentum();
+    assert!(((e1 - e0) / e0).abs() < 1e-10, "relative energy drift {:e}", (e1 - e0) / e0);
+    for pa in p {
+        assert!(pa.abs() / scale < 1e-12, "momentum {p:?} (scale {scale})");
+    }
+    sim.check_overlaps(1e-9).unwrap();
+    sim.check_cells().unwrap();
+    assert_eq!(sim.counters.tc_events, 0);
+}
+
+/// Inelastic, no bath (cooling): the kinetic energy lost equals the sum of the per-collision losses, and no
+/// pair overlaps.
+#[test]
+fn inelastic_energy_budget_closes() {
+    let cfg = Config::new(
+        3,
+        vec![SpeciesParams { mass: 4.0, diameter: 1.0 }, SpeciesParams { mass: 1.0, diameter: 1.0 }],
+        vec![500, 500],
+        vec![0.8, 0.9, 0.9, 0.7],
+        0.2,
+        0.5,
+    )
+    .unwrap();
+    let mut sim = Simulation::new(cfg, 3).unwrap();
+    let e0 = sim.kinetic_energy();
+    run_collisions(&mut sim, 50_000);
+    let e1 = sim.kinetic_energy();
+    let lost = sim.counters.dissipated;
+    assert!(((e0 - e1) - lost).abs() < 1e-10 * e0, "energy change {} vs losses {}", e0 - e1, lost);
+    assert!(lost > 0.1 * e0, "the gas must have cooled noticeably ({lost} of {e0})");
+    sim.check_overlaps(1e-9).unwrap();
+    sim.check_cells().unwrap();
+}
+
+#[test]
+fn same_seed_same_trajectory_bit_for_bit() {
+    let mut cfg = mono(3, 600, 0.2, 0.85, 0.02);
+    cfg.bath = Some(Bath { gamma_b: 0.5, xi_b2: 1.0, beta: 1.0, lambda: 2.0 });
+    let run = |c: &Config| {
+        let mut s = Simulation::new(c.clone(), 2).unwrap();
+        for _ in 0..200 {
+            s.step().unwrap();
+        }
+        s
+    };
+    let (a, b) = (run(&cfg), run(&cfg));
+    assert!(a.counters.collisions > 1000);
+    assert_eq!(a.state, b.state);
+    assert_eq!(a.counters, b.counters);
+    // Another replica is another trajectory.
+    let mut c = Simulation::new(cfg.clone(), 3).unwrap();
+    c.step().unwrap();
+    assert_ne!(a.state.v[0][..10], c.state.v[0][..10]);
+}
+
+#[test]
+fn kick_results_do_not_depend_on_the_thread_count() {
+    let mut cfg = mono(3, 5000, 0.1, 0.9, 0.02);
+    cfg.bath = Some(Bath { gamma_b: 0.5, xi_b2: 1.0, beta: 1.0, lambda: 2.0 });
+    let run = |threads: usize| {
+        let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
+        pool.install(|| {
+            let mut s = Simulation::new(cfg.clone(), 0).unwrap();
+            for _ in 0..20 {
+                s.step().unwrap();
+            }
+            s.state
+        })
+    };
+    assert_eq!(run(1), run(2));
+}
+
+/// Pressure from the collisional virial against the equation of state p/(nT) = 1 + 2^{d-1} phi g(sigma).
+fn pressure_mono(d: usize, phi: f64, n: usize, collisions: u64) -> (f64, f64, f64) {
+    let mut sim = Simulation::new(mono(d, n, phi, 1.0, 0.5), 0).unwrap();
+    run_collisions(&mut sim, 20 * n as u64); // melt the lattice
+    let a = sim.sample();
+    let target = sim.counters.collisions + collisions;
+    run_collisions(&mut sim, target);
+    let b = sim.sample();
+    let dt = b.time - a.time;
+    let t = b.mixture_temperature; // energy is conserved: T is constant
+    let z = 1.0 + (b.virial - a.virial) / (d as f64 * n as f64 * t * dt);
+    let rate = 2.0 * (b.collisions - a.collisions) as f64 / (n as f64 * dt);
+    (z, rate, t)
+}
+
+#[test]
+fn pressure_and_collision_rate_of_hard_spheres() {
+    let phi = 0.2;
+    let (z, rate, t) = pressure_mono(3, phi, 2000, 1_000_000);
+    let g = carnahan_starling(phi);
+    let z_cs = 1.0 + 4.0 * phi * g;
+    // Enskog collision frequency nu = n sigma^{d-1} g pi^{(d-1)/2}/Gamma(d/2) sqrt(2T/mbar), mbar = m/2.
+    let n = 6.0 * phi / std::f64::consts::PI;
+    let nu = n * g * 2.0 * std::f64::consts::PI.sqrt() * (4.0 * t).sqrt();
+    eprintln!("spheres: Z = {z:.5} (CS {z_cs:.5}), rate = {rate:.5} (Enskog {nu:.5})");
+    assert!((z / z_cs - 1.0).abs() < 0.005, "Z = {z}, CS {z_cs}");
+    assert!((rate / nu - 1.0).abs() < 0.01, "rate {rate}, Enskog {nu}");
+}
+
+#[test]
+fn pressure_and_collision_rate_of_hard_disks() {
+    let phi = 0.2;
+    let (z, rate, t) = pressure_mono(2, phi, 2000, 1_000_000);
+    let g = henderson(phi);
+    let z_h = 1.0 + 2.0 * phi * g;
+    // d = 2: pi^{1/2}/Gamma(1) = sqrt(pi).
+    let n = 4.0 * phi / std::f64::consts::PI;
+    let nu = n * g * std::f64::consts::PI.sqrt() * (4.0 * t).sqrt();
+    eprintln!("disks: Z = {z:.5} (Henderson {z_h:.5}), rate = {rate:.5} (Enskog {nu:.5})");
+    assert!((z / z_h - 1.0).abs() < 0.005, "Z = {z}, Henderson {z_h}");
+    assert!((rate / nu - 1.0).abs() < 0.01, "rate {rate}, Enskog {nu}");
+}
+
+/// alpha = 1 with the bath (beta = 1, lambda = 2, equal masses): T relaxes to the exact fixed point of the
+/// discrete kick times (N-1)/N (the centre-of-mass subtraction: Var(P) = N m T exactly, since collisions
+/// conserve P and the kicks are independent), and lambda to its exact finite-N Gaussian value -4/((N-1)d + 2)
+/// (E[N S4/S2^2] = N(d+2)/(Nd+2) for isotropic Gaussian vectors); bounds: 3 standard errors over 20 blocks.
+#[test]
+fn elastic_gas_with_bath_relaxes_to_the_discrete_fixed_point() {
+    let bath = Bath { gamma_b: 1.0, xi_b2: 2.0, beta: 1.0, lambda: 2.0 };
+    let dt = 0.05;
+    let n = 1000;
+    let mut cfg = mono(3, n, 0.1, 1.0, dt);
+    cfg.bath = Some(bath);
+    cfg.noise = NoiseKind::Gaussian;
+    cfg.initial_temperature = 0.5;
+    let mut sim = Simulation::new(cfg, 0).unwrap();
+    for _ in 0..200 {
+        sim.step().unwrap(); // 10 relaxation times 1/(2 gamma)
+    }
+    let blocks = 20;
+    let mut tb = Vec::new();
+    let mut lb = Vec::new();
+    for _ in 0..blocks {
+        let (mut st, mut sl, mut k) = (0.0, 0.0, 0);
+        for _ in 0..100 {
+            sim.propagate().unwrap();
+            let s = sim.sample();
+            sim.finish();
+            st += s.mixture_temperature;
+            sl += s.lambda[0];
+            k += 1;
+        }
+        tb.push(st / k as f64);
+        lb.push(sl / k as f64);
+    }
+    let t = enskog::edmd::Estimate::from_values(&tb);
+    let l = enskog::edmd::Estimate::from_values(&lb);
+    let exact = discrete_fixed_point(&bath, NoiseKind::Gaussian, 1.0, dt) * (n as f64 - 1.0) / n as f64;
+    let continuum = bath.xi_b2 / (2.0 * bath.gamma_b);
+    eprintln!(
+        "bath: T = {:.5} ± {:.5}, discrete fixed point {exact:.5}, continuum {continuum:.5}; lambda = {:.5} ± {:.5}",
+        t.mean, t.err, l.mean, l.err
+    );
+    // The discrete bias (here +2.5 %) is far larger than the error bar: the test tells them apart.
+    assert!((exact / continuum - 1.0) > 5.0 * t.err / t.mean);
+    assert!((t.mean - exact).abs() < 3.0 * t.std_err, "T = {} ± {}, exact {exact}", t.mean, t.std_err);
+    let l_exact = -4.0 / ((n as f64 - 1.0) * 3.0 + 2.0);
+    assert!((l.mean - l_exact).abs() < 3.0 * l.std_err, "lambda = {} ± {} vs {l_exact}", l.mean, l.std_err);
+}
