@@ -1,1 +1,131 @@
-fn main() {}
+//! EDMD performance (single core unless stated): `cargo bench --bench edmd`.
+//!
+//! * `elastic/phi=...`: N = 8000 elastic spheres, no bath, 2 windows of 2 time units each, from an
+//!   equilibrated state; throughput = collisions (deterministic for the fixed seed, counted beforehand).
+//! * `kicked/...`: N = 8000, phi = 0.2, alpha = 0.85, kick interval 0.01 (code units sigma sqrt(m/T)), the bath
+//!   scaled so that T is close to 1; one iteration = 100 windows = 1 unit of simulated time, on 1 and 2 threads.
+//! * `kick_pass`: the kick of eqs. (v1)-(v2) alone; throughput = particles.
+//! * `rebuild`: the bulk re-prediction of all particles and the heapify; throughput = particles.
+
+use criterion::{BatchSize, Criterion, Throughput, criterion_group, criterion_main};
+use enskog::bath::Bath;
+use enskog::edmd::kick::{CHUNK, factors, kick};
+use enskog::edmd::{Config, Simulation, SpeciesParams};
+use enskog::scene::NoiseKind;
+
+const N: usize = 8000;
+
+fn mono(phi: f64, alpha: f64, window: f64) -> Config {
+    Config::new(3, vec![SpeciesParams { mass: 1.0, diameter: 1.0 }], vec![N], vec![alpha], phi, window).unwrap()
+}
+
+fn pool(threads: usize) -> rayon::ThreadPool {
+    rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap()
+}
+
+fn elastic(c: &mut Criterion) {
+    let one = pool(1);
+    let mut g = c.benchmark_group("elastic");
+    g.sample_size(10);
+    for phi in [0.2, 0.1, 0.00785] {
+        let sim = one.install(|| {
+            let mut s = Simulation::new(mono(phi, 1.0, 2.0), 0).unwrap();
+            while s.counters.collisions < 20 * N as u64 {
+                s.step().unwrap();
+            }
+            s
+        });
+        let mut probe = sim.clone();
+        one.install(|| {
+            probe.step().unwrap();
+            probe.step().unwrap();
+        });
+        let coll = probe.counters.collisions - sim.counters.collisions;
+        g.throughput(Throughput::Elements(coll));
+        g.bench_function(format!("phi={phi}"), |b| {
+            b.iter_batched(
+                || sim.clone(),
+                |mut s| {
+                    one.install(|| {
+                        s.step().unwrap();
+                        s.step().unwrap();
+                    });
+                    s
+                },
+                BatchSize::LargeInput,
+            )
+        });
+    }
+    g.finish();
+}
+
+/// The kicked scene, equilibrated; the bath's xi_b^2 chosen so that the steady T is near 1.
+fn kicked_sim() -> Simulation {
+    let mut cfg = mono(0.2, 0.85, 0.01);
+    cfg.bath = Some(Bath { gamma_b: 0.1, xi_b2: 25.0, beta: 1.0, lambda: 2.0 });
+    cfg.noise = NoiseKind::Gaussian;
+    let mut s = Simulation::new(cfg, 0).unwrap();
+    for _ in 0..3000 {
+        s.step().unwrap();
+    }
+    s
+}
+
+fn kicked(c: &mut Criterion) {
+    let sim = pool(1).install(kicked_sim);
+    eprintln!(
+        "kicked scene: T = {:.4} after {} kicks, {} collisions",
+        sim.sample().mixture_temperature,
+        sim.counters.kicks,
+        sim.counters.collisions
+    );
+    let mut g = c.benchmark_group("kicked");
+    g.sample_size(10);
+    for threads in [1, 2] {
+        let p = pool(threads);
+        g.bench_function(format!("unit_time/threads={threads}"), |b| {
+            b.iter_batched(
+                || sim.clone(),
+                |mut s| {
+                    p.install(|| {
+                        for _ in 0..100 {
+                            s.step().unwrap();
+                        }
+                    });
+                    s
+                },
+                BatchSize::LargeInput,
+            )
+        });
+    }
+    g.finish();
+}
+
+fn kick_pass(c: &mut Criterion) {
+    let sim = pool(1).install(kicked_sim);
+    let bath = sim.config.bath.unwrap();
+    let (a, s) = factors(&bath, 1.0, 0.01);
+    let mut g = c.benchmark_group("kick_pass");
+    g.throughput(Throughput::Elements(N as u64));
+    for threads in [1, 2] {
+        let p = pool(threads);
+        let mut v = sim.state.v.clone();
+        let mut rngs: Vec<_> =
+            (0..N.div_ceil(CHUNK)).map(|k| enskog::edmd::engine::replica_rng(1, 0, k as u64 + 1)).collect();
+        g.bench_function(format!("threads={threads}"), |b| {
+            b.iter(|| p.install(|| kick(3, &mut v, &sim.state.species, &[a], &[s], NoiseKind::Gaussian, &mut rngs)))
+        });
+    }
+    g.finish();
+    let mut g = c.benchmark_group("rebuild");
+    g.throughput(Throughput::Elements(N as u64));
+    for threads in [1, 2] {
+        let p = pool(threads);
+        let mut s = sim.clone();
+        g.bench_function(format!("threads={threads}"), |b| b.iter(|| p.install(|| s.rebuild_queue())));
+    }
+    g.finish();
+}
+
+criterion_group!(benches, elastic, kicked, kick_pass);
+criterion_main!(benches);

@@ -21,6 +21,9 @@ struct Cli {
 enum Command {
     /// Steady state (or homogeneous cooling state): T1/T2, chi1, lambda1, lambda2, xi*, omega*, T.
     Steady(cli::steady::SteadyArgs),
+    /// Event-driven MD of the scene's `[md]` table, next to the steady-state theory.
+    #[cfg(feature = "md")]
+    Md(cli::md::MdArgs),
     /// Print the default scene (a starting point for your own scene files).
     Scene,
 }
@@ -30,6 +33,8 @@ fn main() -> ExitCode {
     let outcome = match cli.command {
         None => cli::steady::run(&cli::steady::SteadyArgs::default()),
         Some(Command::Steady(args)) => cli::steady::run(&args),
+        #[cfg(feature = "md")]
+        Some(Command::Md(args)) => cli::md::run(&args),
         Some(Command::Scene) => {
             print!("{}", enskog::scene::DEFAULT_SCENE);
             Ok(())

@@ -1,5 +1,7 @@
 //! Subcommands of the `enskog` binary; each reads a scene, calls the library and prints.
 
+#[cfg(feature = "md")]
+pub mod md;
 pub mod steady;
 
 use std::path::PathBuf;

@@ -331,6 +331,11 @@ impl Simulation {
         self.rebuild();
     }
 
+    /// Bulk re-prediction at the window start (public for the benchmark; a no-op on the trajectory).
+    pub fn rebuild_queue(&mut self) {
+        self.rebuild();
+    }
+
     /// Bulk re-prediction of every particle (parallel) and an O(N) heapify of the queue.
     fn rebuild(&mut self) {
         let window = self.config.window;
