@@ -62,7 +62,7 @@ fn elastic(c: &mut Criterion) {
 /// The kicked scene, equilibrated; the bath's xi_b^2 chosen so that the steady T is near 1.
 fn kicked_sim() -> Simulation {
     let mut cfg = mono(0.2, 0.85, 0.01);
-    cfg.bath = Some(Bath { gamma_b: 0.1, xi_b2: 25.0, beta: 1.0, lambda: 2.0 });
+    cfg.bath = Some(Bath { gamma_b: 0.1, xi_b2: 0.5, beta: 1.0, lambda: 2.0 });
     cfg.noise = NoiseKind::Gaussian;
     let mut s = Simulation::new(cfg, 0).unwrap();
     for _ in 0..3000 {

@@ -181,8 +181,8 @@ fn pressure_and_collision_rate_of_hard_disks() {
 
 /// alpha = 1 with the bath (beta = 1, lambda = 2, equal masses): T relaxes to the exact fixed point of the
 /// discrete kick times (N-1)/N (the centre-of-mass subtraction: Var(P) = N m T exactly, since collisions
-/// conserve P and the kicks are independent), and lambda to its exact finite-N Gaussian value -4/((N-1)d + 2)
-/// (E[N S4/S2^2] = N(d+2)/(Nd+2) for isotropic Gaussian vectors); bounds: 3 standard errors over 20 blocks.
+/// conserve P and the kicks are independent), and lambda to 0 (up to the exact finite-N value of the estimator);
+/// bounds: 3 standard errors over 20 blocks.
 #[test]
 fn elastic_gas_with_bath_relaxes_to_the_discrete_fixed_point() {
     let bath = Bath { gamma_b: 1.0, xi_b2: 2.0, beta: 1.0, lambda: 2.0 };
@@ -223,6 +223,211 @@ fn elastic_gas_with_bath_relaxes_to_the_discrete_fixed_point() {
     // The discrete bias (here +2.5 %) is far larger than the error bar: the test tells them apart.
     assert!((exact / continuum - 1.0) > 5.0 * t.err / t.mean);
     assert!((t.mean - exact).abs() < 3.0 * t.std_err, "T = {} ± {}, exact {exact}", t.mean, t.std_err);
-    let l_exact = -4.0 / ((n as f64 - 1.0) * 3.0 + 2.0);
+    // Expected lambda estimator for Gaussian velocities relative to the centre of mass (sample dimension
+    // D = (N-1)d): 2[(D/(D+2)) (Nd+2)/(Nd) - 1], -2.2e-7 here.
+    let (dd, nd) = ((n as f64 - 1.0) * 3.0, n as f64 * 3.0);
+    let l_exact = 2.0 * (dd / (dd + 2.0) * (nd + 2.0) / nd - 1.0);
     assert!((l.mean - l_exact).abs() < 3.0 * l.std_err, "lambda = {} ± {} vs {l_exact}", l.mean, l.std_err);
+}
+
+/// BMCSL mixture at phi = 0.2: Z = 1 + (2 pi / 3) n sum_ij x_i x_j sigma_ij^3 g_ij (the virial route with the
+/// contact values of eq. (gij); in d dimensions the prefactor is S_d/(2d), S_d = 2 pi^{d/2}/Gamma(d/2)).
+#[test]
+fn pressure_of_a_binary_sphere_mixture_matches_bmcsl() {
+    use enskog::mixture::{Composition, Mixture, Species};
+    let phi = 0.2;
+    let (s1, s2) = (1.0, 0.5);
+    let cfg = Config::new(
+        3,
+        vec![SpeciesParams { mass: 1.0, diameter: s1 }, SpeciesParams { mass: 0.5, diameter: s2 }],
+        vec![1000, 1000],
+        vec![1.0; 4],
+        phi,
+        0.5,
+    )
+    .unwrap();
+    let n = cfg.number_density();
+    let mix = Mixture::new(
+        3,
+        [Species { mass: 1.0, diameter: s1 }, Species { mass: 0.5, diameter: s2 }],
+        Composition::MoleFraction([0.5, 0.5]),
+        phi,
+        [[1.0; 2]; 2],
+    );
+    assert!((mix.number_density / n - 1.0).abs() < 1e-12);
+    let mut z_th = 1.0;
+    for i in 0..2 {
+        for j in 0..2 {
+            let g = enskog::pair_correlation::bmcsl(&mix, i, j);
+            z_th += 2.0 * std::f64::consts::PI / 3.0 * n * 0.25 * mix.sigma(i, j).powi(3) * g;
+        }
+    }
+    let mut sim = Simulation::new(cfg, 0).unwrap();
+    run_collisions(&mut sim, 40_000);
+    let a = sim.sample();
+    run_collisions(&mut sim, 1_040_000);
+    let b = sim.sample();
+    let z = 1.0 + (b.virial - a.virial) / (3.0 * 2000.0 * b.mixture_temperature * (b.time - a.time));
+    eprintln!("BMCSL mixture: Z = {z:.5} (BMCSL {z_th:.5})");
+    assert!((z / z_th - 1.0).abs() < 0.005, "Z = {z}, BMCSL {z_th}");
+    sim.check_overlaps(1e-9).unwrap();
+}
+
+#[test]
+fn checkpoint_resume_continues_bit_for_bit() {
+    use enskog::edmd::checkpoint::{Checkpoint, fingerprint};
+    let mut cfg = Config::new(
+        3,
+        vec![SpeciesParams { mass: 2.0, diameter: 1.0 }, SpeciesParams { mass: 1.0, diameter: 0.8 }],
+        vec![300, 300],
+        vec![0.8, 0.85, 0.85, 0.9],
+        0.15,
+        0.02,
+    )
+    .unwrap();
+    cfg.bath = Some(Bath { gamma_b: 0.3, xi_b2: 2.0, beta: 1.0, lambda: 2.0 });
+    cfg.noise = NoiseKind::PaperUniform;
+    cfg.tc = 1e-7;
+    let mut whole = Simulation::new(cfg.clone(), 1).unwrap();
+    for _ in 0..300 {
+        whole.step().unwrap();
+    }
+    let mut first = Simulation::new(cfg.clone(), 1).unwrap();
+    for _ in 0..150 {
+        first.step().unwrap();
+    }
+    let series = enskog::edmd::ReplicaSeries::start(1, &first);
+    let bytes =
+        Checkpoint { fingerprint: fingerprint(&cfg), finished: vec![], current: Some((first, series)) }.to_bytes();
+    let back = Checkpoint::from_bytes(&bytes, &cfg, "memory").unwrap();
+    let (mut resumed, _) = back.current.unwrap();
+    for _ in 0..150 {
+        resumed.step().unwrap();
+    }
+    assert!(whole.counters.collisions > 2000, "{} collisions", whole.counters.collisions);
+    assert_eq!(whole.state, resumed.state);
+    assert_eq!(whole.counters, resumed.counters);
+    assert_eq!(whole.sample(), resumed.sample());
+    // Another scene is refused.
+    let mut other = cfg.clone();
+    other.seed += 1;
+    assert!(Checkpoint::from_bytes(&bytes, &other, "memory").is_err());
+    assert!(Checkpoint::from_bytes(&bytes[..bytes.len() / 2], &cfg, "memory").is_err());
+}
+
+/// The TC guard: a strongly inelastic dense gas without bath. With the guard the run proceeds and the guard
+/// acts; every run either finishes or stops with a typed error, never hangs.
+#[test]
+fn collapse_guard_acts_and_is_counted() {
+    let mut cfg = mono(3, 1000, 0.3, 0.2, 0.5);
+    cfg.tc = 1e-4;
+    let mut sim = Simulation::new(cfg, 0).unwrap();
+    for _ in 0..40 {
+        sim.step().unwrap();
+    }
+    eprintln!("TC guard: {} of {} collisions elastic", sim.counters.tc_events, sim.counters.collisions);
+    assert!(sim.counters.tc_events > 0);
+    sim.check_overlaps(1e-9).unwrap();
+}
+
+fn dilute_scene(particles: usize, eq: f64, dur: f64, replicas: usize) -> String {
+    format!(
+        r#"
+dimension = 3
+volume_fraction = 0.00785
+[[species]]
+mass = 4.0
+diameter = 0.01
+volume_share = 0.5
+[[species]]
+mass = 1.0
+diameter = 0.01
+volume_share = 0.5
+[restitution]
+alpha = 0.9
+[bath]
+gamma_b = 0.1
+xi_b2 = 0.2
+beta = 1.0
+lambda = 2.0
+[contact]
+model = "bmcsl"
+[md]
+particles = {particles}
+dt = 0.02
+equilibration = {eq}
+duration = {dur}
+sample_every = 0.5
+replicas = {replicas}
+seed = 5
+noise = "gaussian"
+initial_temperature = 1.0
+"#
+    )
+}
+
+/// Dilute inelastic binary mixture (phi = 0.00785, alpha = 0.9, m1/m2 = 4) against the Sonine theory:
+/// |T1/T2 (MD) - theory| <= k * (95 % half-width) + 1 % of theory.
+fn dilute_against_theory(text: &str, k: f64) {
+    use enskog::scene::Scene;
+    use enskog::steady::{Approximation, solve};
+    let scene = Scene::from_toml(text).unwrap();
+    let model = scene.to_model().unwrap();
+    let md = scene.md.clone().unwrap();
+    let cfg = Config::from_scene(&model, &md).unwrap();
+    let th = solve(&model, Approximation::Sonine).unwrap();
+    let r = enskog::edmd::run_replicas(&cfg, &md, &mut |_| {}).unwrap();
+    eprintln!(
+        "dilute: T1/T2 = {:.5} ± {:.5} ({}; theory {:.5}); lambda1 = {:.4} ± {:.4} ({:.4}); lambda2 = {:.4} ± {:.4} ({:.4}); T = {:.5} ± {:.5} ({:.5})",
+        r.temperature_ratio.mean,
+        r.temperature_ratio.err,
+        r.error_method,
+        th.temperature_ratio,
+        r.lambda[0].mean,
+        r.lambda[0].err,
+        th.lambda[0],
+        r.lambda[1].mean,
+        r.lambda[1].err,
+        th.lambda[1],
+        r.temperature.mean,
+        r.temperature.err,
+        th.temperature.unwrap()
+    );
+    let dev = (r.temperature_ratio.mean - th.temperature_ratio).abs();
+    assert!(dev <= k * r.temperature_ratio.err + 0.01 * th.temperature_ratio, "T1/T2 off by {dev}");
+    let dev_t = (r.temperature.mean - th.temperature.unwrap()).abs();
+    assert!(dev_t <= k * r.temperature.err + 0.01 * th.temperature.unwrap(), "T off by {dev_t}");
+}
+
+/// Short version (one replica, block errors over 10 blocks of 15 t0): blocks this short are not fully
+/// independent of each other, so the bound uses the 99.9 % Student-t width (k = t_{0.9995,9}/t_{0.975,9} = 2.1)
+/// instead of the 95 % one.
+#[test]
+fn dilute_binary_temperature_ratio_matches_theory_short() {
+    dilute_against_theory(&dilute_scene(1000, 100.0, 150.0, 1), 2.1);
+}
+
+#[test]
+#[ignore = "long: 8 replicas of N = 2000 over 500 t0"]
+fn dilute_binary_temperature_ratio_matches_theory_long() {
+    dilute_against_theory(&dilute_scene(2000, 200.0, 500.0, 8), 1.0);
+}
+
+#[test]
+fn bad_md_input_is_a_typed_error_naming_the_field() {
+    use enskog::scene::Scene;
+    let text = dilute_scene(1000, 10.0, 10.0, 1).replace("sample_every = 0.5", "sample_every = 0.03");
+    let scene = Scene::from_toml(&text).unwrap();
+    let model = scene.to_model().unwrap();
+    let cfg = Config::from_scene(&model, scene.md.as_ref().unwrap()).unwrap();
+    let err = enskog::edmd::observables::Plan::from_record(scene.md.as_ref().unwrap(), &cfg).unwrap_err();
+    assert!(err.to_string().contains("md.sample_every"), "{err}");
+    // N = 2 spheres of diameter 1 at phi = 0.3: L = 1.52 < 3 sigma, too small for the cell lists.
+    let tiny = dilute_scene(2, 10.0, 10.0, 1)
+        .replace("diameter = 0.01", "diameter = 1.0")
+        .replace("volume_fraction = 0.00785", "volume_fraction = 0.3");
+    let scene = Scene::from_toml(&tiny).unwrap();
+    let model = scene.to_model().unwrap();
+    let err = Config::from_scene(&model, scene.md.as_ref().unwrap()).unwrap_err();
+    assert!(err.to_string().contains("md.particles"), "{err}");
 }

@@ -187,7 +187,10 @@ impl Simulation {
             Some(b) => config.species.iter().map(|s| kick::factors(b, s.mass, config.window)).unzip(),
             None => (vec![1.0; ns], vec![0.0; ns]),
         };
-        let mut cells = Cells::new(config.dimension, config.box_length, config.max_sigma(), n);
+        // Cells at least sigma_max wide and holding about one particle on average (wider cells in dilute
+        // systems mean fewer crossings per collision).
+        let width = config.max_sigma().max((1.0 / config.number_density()).powf(1.0 / config.dimension as f64));
+        let mut cells = Cells::new(config.dimension, config.box_length, width, n);
         for i in 0..n {
             let c = match &coord {
                 Some(c) => c[i],
@@ -328,7 +331,51 @@ impl Simulation {
             );
             self.counters.kicks += 1;
         }
+        self.sort_by_cell();
         self.rebuild();
+    }
+
+    /// Renumber the particles in cell order (a stable counting sort), so that the particles of neighbouring
+    /// cells are close in memory during the bulk re-prediction. Done at window boundaries only (all particles
+    /// synchronised); the trajectory stays a deterministic function of the seed because every tie is broken
+    /// by the (new) particle index.
+    fn sort_by_cell(&mut self) {
+        let n = self.len();
+        let ncell = self.cells.head.len();
+        let mut start = vec![0u32; ncell + 1];
+        for c in &self.cells.coord {
+            start[self.cells.index(*c) + 1] += 1;
+        }
+        for k in 0..ncell {
+            start[k + 1] += start[k];
+        }
+        let mut order = vec![0usize; n];
+        for i in 0..n {
+            let k = self.cells.index(self.cells.coord[i]);
+            order[start[k] as usize] = i;
+            start[k] += 1;
+        }
+        if order.iter().enumerate().all(|(a, &b)| a == b) {
+            return;
+        }
+        fn permute<T: Copy>(v: &mut Vec<T>, order: &[usize]) {
+            let p: Vec<T> = order.iter().map(|&i| v[i]).collect();
+            *v = p;
+        }
+        let st = &mut self.state;
+        for a in 0..3 {
+            permute(&mut st.x[a], &order);
+            permute(&mut st.v[a], &order);
+        }
+        permute(&mut st.species, &order);
+        permute(&mut st.t, &order);
+        permute(&mut st.collisions, &order);
+        permute(&mut st.last_collision, &order);
+        let coord: Vec<[u32; 3]> = order.iter().map(|&i| self.cells.coord[i]).collect();
+        self.cells.head.iter_mut().for_each(|h| *h = NONE);
+        for i in (0..n).rev() {
+            self.cells.insert(i, coord[i]);
+        }
     }
 
     /// Bulk re-prediction at the window start (public for the benchmark; a no-op on the trajectory).

@@ -26,7 +26,8 @@ pub struct Sample {
     pub time: f64,
     /// T_i = m_i ⟨c²⟩_i / d, c = v - V_cm.
     pub temperature: Vec<f64>,
-    /// λ_i = 2 [d ⟨c⁴⟩_i / ((d + 2) ⟨c²⟩_i²) - 1] (eq. 26).
+    /// λ_i = 2 [d ⟨c⁴⟩_i / ((d + 2) ⟨c²⟩_i²) - 1] (eq. 26), with the ratio of sample moments multiplied by
+    /// (N_i d + 2)/(N_i d), which removes its finite-N_i bias exactly for Gaussian velocities.
     pub lambda: Vec<f64>,
     /// T = Σ_i x_i T_i.
     pub mixture_temperature: f64,
@@ -69,7 +70,10 @@ impl Simulation {
             let k = cnt[s].max(1) as f64;
             let (m2, m4) = (s2[s] / k, s4[s] / k);
             temperature[s] = self.config.species[s].mass * m2 / d as f64;
-            lambda[s] = 2.0 * (d as f64 * m4 / ((d as f64 + 2.0) * m2 * m2) - 1.0);
+            // Finite-sample correction (N_i d + 2)/(N_i d): for N_i isotropic Gaussian vectors
+            // E[N_i S4/S2²] = N_i (d+2)/(N_i d + 2) exactly, so the plain ratio is biased by -4/(N_i d + 2).
+            let kd = k * d as f64;
+            lambda[s] = 2.0 * (d as f64 * m4 / ((d as f64 + 2.0) * m2 * m2) * (kd + 2.0) / kd - 1.0);
             tmix += cnt[s] as f64 / n as f64 * temperature[s];
         }
         Sample {
