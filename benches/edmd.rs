@@ -1,4 +1,5 @@
-//! EDMD performance (single core unless stated): `cargo bench --bench edmd`.
+//! EDMD performance: `cargo bench --bench edmd`. Groups `elastic`, `kicked_cpu`, `cpu_*` measure process CPU
+//! time on one thread; `kicked_wall`, `wall_*` measure wall time on 1 and 2 threads (the 2-core speed-up).
 //!
 //! * `elastic/phi=...`: N = 8000 elastic spheres, no bath, 2 windows of 2 time units each, from an
 //!   equilibrated state; throughput = collisions (deterministic for the fixed seed, counted beforehand).
@@ -7,6 +8,7 @@
 //! * `kick_pass`: the kick of eqs. (v1)-(v2) alone; throughput = particles.
 //! * `rebuild`: the bulk re-prediction of all particles and the heapify; throughput = particles.
 
+use criterion::measurement::{Measurement, ValueFormatter, WallTime};
 use criterion::{BatchSize, Criterion, Throughput, criterion_group, criterion_main};
 use enskog::bath::Bath;
 use enskog::edmd::kick::{CHUNK, factors, kick};
@@ -14,6 +16,40 @@ use enskog::edmd::{Config, Simulation, SpeciesParams};
 use enskog::scene::NoiseKind;
 
 const N: usize = 8000;
+
+/// CPU time of the whole process (all threads), in nanoseconds: the machine is shared, so wall time of a
+/// single-threaded run overstates its cost whenever another process competes for the core.
+pub struct ProcessCpu(WallTime);
+
+fn cpu_now() -> f64 {
+    let mut ts = libc::timespec { tv_sec: 0, tv_nsec: 0 };
+    // SAFETY: clock_gettime writes into the timespec we own.
+    unsafe { libc::clock_gettime(libc::CLOCK_PROCESS_CPUTIME_ID, &mut ts) };
+    ts.tv_sec as f64 * 1e9 + ts.tv_nsec as f64
+}
+
+impl Measurement for ProcessCpu {
+    type Intermediate = f64;
+    type Value = f64;
+    fn start(&self) -> f64 {
+        cpu_now()
+    }
+    fn end(&self, i: f64) -> f64 {
+        cpu_now() - i
+    }
+    fn add(&self, a: &f64, b: &f64) -> f64 {
+        a + b
+    }
+    fn zero(&self) -> f64 {
+        0.0
+    }
+    fn to_f64(&self, v: &f64) -> f64 {
+        *v
+    }
+    fn formatter(&self) -> &dyn ValueFormatter {
+        self.0.formatter()
+    }
+}
 
 fn mono(phi: f64, alpha: f64, window: f64) -> Config {
     Config::new(3, vec![SpeciesParams { mass: 1.0, diameter: 1.0 }], vec![N], vec![alpha], phi, window).unwrap()
@@ -23,7 +59,7 @@ fn pool(threads: usize) -> rayon::ThreadPool {
     rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap()
 }
 
-fn elastic(c: &mut Criterion) {
+fn elastic(c: &mut Criterion<ProcessCpu>) {
     let one = pool(1);
     let mut g = c.benchmark_group("elastic");
     g.sample_size(10);
@@ -71,7 +107,7 @@ fn kicked_sim() -> Simulation {
     s
 }
 
-fn kicked(c: &mut Criterion) {
+fn kicked<M: Measurement>(c: &mut Criterion<M>, name: &str, threads: &[usize]) {
     let sim = pool(1).install(kicked_sim);
     eprintln!(
         "kicked scene: T = {:.4} after {} kicks, {} collisions",
@@ -79,9 +115,9 @@ fn kicked(c: &mut Criterion) {
         sim.counters.kicks,
         sim.counters.collisions
     );
-    let mut g = c.benchmark_group("kicked");
+    let mut g = c.benchmark_group(name);
     g.sample_size(10);
-    for threads in [1, 2] {
+    for &threads in threads {
         let p = pool(threads);
         g.bench_function(format!("unit_time/threads={threads}"), |b| {
             b.iter_batched(
@@ -101,13 +137,13 @@ fn kicked(c: &mut Criterion) {
     g.finish();
 }
 
-fn kick_pass(c: &mut Criterion) {
+fn kick_pass<M: Measurement>(c: &mut Criterion<M>, name: &str, threads: &[usize]) {
     let sim = pool(1).install(kicked_sim);
     let bath = sim.config.bath.unwrap();
     let (a, s) = factors(&bath, 1.0, 0.01);
-    let mut g = c.benchmark_group("kick_pass");
+    let mut g = c.benchmark_group(format!("{name}kick_pass"));
     g.throughput(Throughput::Elements(N as u64));
-    for threads in [1, 2] {
+    for &threads in threads {
         let p = pool(threads);
         let mut v = sim.state.v.clone();
         let mut rngs: Vec<_> =
@@ -117,9 +153,9 @@ fn kick_pass(c: &mut Criterion) {
         });
     }
     g.finish();
-    let mut g = c.benchmark_group("rebuild");
+    let mut g = c.benchmark_group(format!("{name}rebuild"));
     g.throughput(Throughput::Elements(N as u64));
-    for threads in [1, 2] {
+    for &threads in threads {
         let p = pool(threads);
         let mut s = sim.clone();
         g.bench_function(format!("threads={threads}"), |b| b.iter(|| p.install(|| s.rebuild_queue())));
@@ -127,5 +163,18 @@ fn kick_pass(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, elastic, kicked, kick_pass);
-criterion_main!(benches);
+fn cpu_single(c: &mut Criterion<ProcessCpu>) {
+    elastic(c);
+    kicked(c, "kicked_cpu", &[1]);
+    kick_pass(c, "cpu_", &[1]);
+}
+
+/// Wall time on 1 and 2 threads: the speed-up from the second core (meaningful only on an idle machine).
+fn wall_threads(c: &mut Criterion) {
+    kicked(c, "kicked_wall", &[1, 2]);
+    kick_pass(c, "wall_", &[1, 2]);
+}
+
+criterion_group! { name = cpu; config = Criterion::default().with_measurement(ProcessCpu(WallTime)); targets = cpu_single }
+criterion_group!(wall, wall_threads);
+criterion_main!(cpu, wall);

@@ -30,6 +30,10 @@ pub struct MdArgs {
     /// Continue the run saved in FILE (same scene); the trajectory continues bit for bit.
     #[arg(long, value_name = "FILE")]
     pub resume: Option<PathBuf>,
+    /// Stop at the first sample after this many windows (kicks; counted over all replicas from the start),
+    /// writing the checkpoint (needs --checkpoint): for runs split into several jobs.
+    #[arg(long, value_name = "WINDOWS", requires = "checkpoint")]
+    pub stop_after: Option<u64>,
 }
 
 pub fn run(args: &MdArgs) -> enskog::Result<()> {
@@ -68,9 +72,19 @@ pub fn run(args: &MdArgs) -> enskog::Result<()> {
         }
     };
     let started = Instant::now();
-    let report =
-        run_resumable(&config, &md, resume, args.checkpoint.as_deref(), &mut due, &mut |w| bar.set_position(w))?;
+    let outcome =
+        run_resumable(&config, &md, resume, args.checkpoint.as_deref(), args.stop_after, &mut due, &mut |w| {
+            bar.set_position(w)
+        })?;
     bar.finish_and_clear();
+    let Some(report) = outcome else {
+        let file = args.checkpoint.as_ref().expect("--stop-after requires --checkpoint").display();
+        eprintln!(
+            "stopped after {} windows; checkpoint in `{file}`: continue with --resume {file}",
+            args.stop_after.unwrap_or(0)
+        );
+        return Ok(());
+    };
     let wall = started.elapsed().as_secs_f64();
     let xi_star = |t: f64| effective.bath.map(|b| b.xi_star(&effective.mixture, t));
     if args.json {

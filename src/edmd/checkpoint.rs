@@ -170,15 +170,18 @@ pub fn write_atomically(path: &Path, bytes: &[u8]) -> Result<()> {
 }
 
 /// Run (or continue, from `resume`) every replica of the `[md]` table; `due()` is asked after every sample
-/// whether to write a checkpoint to `checkpoint`.
+/// whether to write a checkpoint to `checkpoint`. With `stop_after = Some(w)` the run stops at the first sample
+/// after w windows (counted over all replicas, from the start of the run), writes the checkpoint and returns
+/// `None`; continue it with `resume`.
 pub fn run_resumable(
     config: &Config,
     md: &crate::scene::MdRecord,
     resume: Option<Checkpoint>,
     checkpoint: Option<&Path>,
+    stop_after: Option<u64>,
     due: &mut dyn FnMut() -> bool,
     progress: &mut dyn FnMut(u64),
-) -> Result<super::observables::MdReport> {
+) -> Result<Option<super::observables::MdReport>> {
     use super::observables::{Plan, continue_replica, summarise};
     let plan = Plan::from_record(md, config)?;
     let fp = fingerprint(config);
@@ -198,16 +201,24 @@ pub fn run_resumable(
         };
         let base = r * plan.total_windows;
         let done = finished.clone();
-        continue_replica(&mut sim, &mut series, &plan, &mut |w| progress(base + w), &mut |s, ser| match checkpoint {
-            Some(p) if due() => write_atomically(p, &encode(fp, &done, Some((s, ser)))),
-            _ => Ok(()),
+        let complete = continue_replica(&mut sim, &mut series, &plan, &mut |w| progress(base + w), &mut |s, ser| {
+            let stop = stop_after.is_some_and(|w| base + s.windows >= w);
+            if let Some(p) = checkpoint
+                && (stop || due())
+            {
+                write_atomically(p, &encode(fp, &done, Some((s, ser))))?;
+            }
+            Ok(stop)
         })?;
+        if !complete {
+            return Ok(None);
+        }
         finished.push(series);
     }
     if let Some(p) = checkpoint {
         write_atomically(p, &encode(fp, &finished, None))?;
     }
-    summarise(config, &finished)
+    summarise(config, &finished).map(Some)
 }
 
 impl Checkpoint {

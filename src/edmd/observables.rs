@@ -136,7 +136,7 @@ pub struct ReplicaSeries {
 pub fn run_replica(config: &Config, plan: &Plan, replica: u64, progress: &mut dyn FnMut(u64)) -> Result<ReplicaSeries> {
     let mut sim = Simulation::new(config.clone(), replica)?;
     let mut series = ReplicaSeries::start(replica, &sim);
-    continue_replica(&mut sim, &mut series, plan, progress, &mut |_, _| Ok(()))?;
+    continue_replica(&mut sim, &mut series, plan, progress, &mut |_, _| Ok(false))?;
     Ok(series)
 }
 
@@ -154,14 +154,15 @@ impl ReplicaSeries {
     }
 }
 
-/// Continue a replica to the end of the plan; `hook(sim, series)` runs after each sample (checkpoints).
+/// Continue a replica to the end of the plan; `hook(sim, series)` runs after each sample (checkpoints) and
+/// returns true to stop early. Returns true when the replica is complete.
 pub fn continue_replica(
     sim: &mut Simulation,
     series: &mut ReplicaSeries,
     plan: &Plan,
     progress: &mut dyn FnMut(u64),
-    hook: &mut dyn FnMut(&Simulation, &ReplicaSeries) -> Result<()>,
-) -> Result<()> {
+    hook: &mut dyn FnMut(&Simulation, &ReplicaSeries) -> Result<bool>,
+) -> Result<bool> {
     if sim.windows == 0 && plan.equilibration_windows == 0 {
         series.steady_from = 0;
     }
@@ -184,10 +185,12 @@ pub fn continue_replica(
             series.collisions = sim.counters.collisions;
             series.tc_events = sim.counters.tc_events;
             series.kinetic_energy_lost = sim.counters.dissipated;
-            hook(sim, series)?;
+            if hook(sim, series)? && sim.windows < plan.total_windows {
+                return Ok(false);
+            }
         }
     }
-    Ok(())
+    Ok(true)
 }
 
 /// A mean with its 95 % confidence half-width.
