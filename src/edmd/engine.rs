@@ -85,7 +85,6 @@ pub struct Simulation {
     decay: Vec<f64>,
     amplitude: Vec<f64>,
     event_cap: u64,
-    slab: Vec<u32>,
 }
 
 /// The ChaCha8 generator of (seed, replica, stream): key from `seed + replica` (expanded by `seed_from_u64`),
@@ -187,9 +186,9 @@ impl Simulation {
             Some(b) => config.species.iter().map(|s| kick::factors(b, s.mass, config.window)).unzip(),
             None => (vec![1.0; ns], vec![0.0; ns]),
         };
-        // Cells at least sigma_max wide and holding about one particle on average (wider cells in dilute
+        // Cells at least sigma_max wide and holding about half a particle on average (wider cells in dilute
         // systems mean fewer crossings per collision).
-        let width = config.max_sigma().max((1.0 / config.number_density()).powf(1.0 / config.dimension as f64));
+        let width = config.max_sigma().max((0.5 / config.number_density()).powf(1.0 / config.dimension as f64));
         let mut cells = Cells::new(config.dimension, config.box_length, width, n);
         for i in 0..n {
             let c = match &coord {
@@ -214,7 +213,6 @@ impl Simulation {
             decay,
             amplitude,
             event_cap: 0,
-            slab: Vec::with_capacity(9),
         };
         sim.rebuild();
         Ok(sim)
@@ -457,10 +455,10 @@ impl Simulation {
         let keep = p.partner != NONE && self.state.collisions[p.partner as usize] == p.partner_collisions;
         let mut q = if keep {
             let mut q = p;
-            let mut slab = std::mem::take(&mut self.slab);
-            self.cells.slab(c, a, dir, &mut slab);
-            scan(&self.state, &self.cells, &self.sigma, i, now, window, &slab, &mut q);
-            self.slab = slab;
+            let mut off =
+                [Offsets::ALL, Offsets::ALL, if self.config.dimension == 2 { Offsets::ZERO } else { Offsets::ALL }];
+            off[a] = Offsets::one(dir);
+            scan_offsets(&self.state, &self.cells, &self.sigma, i, now, window, off, &mut q);
             q
         } else {
             predict(&self.state, &self.cells, &self.sigma, i, now, window)
@@ -606,32 +604,101 @@ fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
 /// cells (ties to the lower index) and earliest cell crossing; events at or after `window` are dropped.
 fn predict(st: &State, cells: &Cells, sigma: &[f64], i: usize, now: f64, window: f64) -> Prediction {
     let mut p = Prediction::EMPTY;
-    scan(st, cells, sigma, i, now, window, cells.neighbours_of(cells.coord[i]), &mut p);
+    let z = if st.dimension == 2 { Offsets::ZERO } else { Offsets::ALL };
+    scan_offsets(st, cells, sigma, i, now, window, [Offsets::ALL, Offsets::ALL, z], &mut p);
     crossing(st, cells, i, now, &mut p);
     p
 }
 
-/// Improve p's collision candidate with the particles of `list` (cells).
+/// Offsets to scan along one axis (at most 3).
+#[derive(Clone, Copy)]
+struct Offsets {
+    v: [i64; 3],
+    len: usize,
+}
+
+impl Offsets {
+    const ALL: Offsets = Offsets { v: [-1, 0, 1], len: 3 };
+    const ZERO: Offsets = Offsets { v: [0, 0, 0], len: 1 };
+    fn one(d: i64) -> Offsets {
+        Offsets { v: [d, 0, 0], len: 1 }
+    }
+}
+
+/// Improve p's collision candidate with the particles of the cells at the given offsets from i's cell.
+/// The periodic image of each neighbouring cell follows from its offset (a wrapped offset shifts by ±L),
+/// so no minimum-image branches are needed per pair; a pair is only solved for its contact time when the
+/// necessary condition c <= -2 b h (contact within the horizon h) holds.
 #[allow(clippy::too_many_arguments)]
 #[inline]
-fn scan(st: &State, cells: &Cells, sigma: &[f64], i: usize, now: f64, window: f64, list: &[u32], p: &mut Prediction) {
+fn scan_offsets(
+    st: &State,
+    cells: &Cells,
+    sigma: &[f64],
+    i: usize,
+    now: f64,
+    window: f64,
+    off: [Offsets; 3],
+    p: &mut Prediction,
+) {
     let ns = (sigma.len() as f64).sqrt().round() as usize;
     let pi = st.position_at(i, now);
     let vi = st.velocity(i);
     let si = st.species[i] as usize * ns;
+    let c = cells.coord[i];
+    let l = st.box_length;
     let (mut best_t, mut best_j) = (p.t_collision.min(window), p.partner);
-    for &k in list {
-        for j in cells.members(k) {
-            if j == i {
-                continue;
-            }
-            let r = st.minimum_image(pi, st.position_at(j, now));
-            let w = [st.v[0][j] - vi[0], st.v[1][j] - vi[1], st.v[2][j] - vi[2]];
-            if let Some(dt) = contact_time(r, w, sigma[si + st.species[j] as usize]) {
-                let t = now + dt;
-                if t < best_t || (t == best_t && (j as u32) < best_j && t < window) {
-                    best_t = t;
-                    best_j = j as u32;
+    // Per axis: wrapped cell coordinate and image shift of each offset.
+    let mut coord = [[0u32; 3]; 3];
+    let mut shift = [[0.0f64; 3]; 3];
+    for a in 0..3 {
+        let n = cells.n[a] as i64;
+        for k in 0..off[a].len {
+            let q = c[a] as i64 + off[a].v[k];
+            coord[a][k] = q.rem_euclid(n) as u32;
+            shift[a][k] = if n == 1 {
+                0.0
+            } else if q >= n {
+                l
+            } else if q < 0 {
+                -l
+            } else {
+                0.0
+            };
+        }
+    }
+    for kz in 0..off[2].len {
+        for ky in 0..off[1].len {
+            for kx in 0..off[0].len {
+                let cell = cells.index([coord[0][kx], coord[1][ky], coord[2][kz]]) as u32;
+                let base = [shift[0][kx] - pi[0], shift[1][ky] - pi[1], shift[2][kz] - pi[2]];
+                for j in cells.members(cell) {
+                    if j == i {
+                        continue;
+                    }
+                    let dt = now - st.t[j];
+                    let w = [st.v[0][j] - vi[0], st.v[1][j] - vi[1], st.v[2][j] - vi[2]];
+                    let r = [
+                        st.x[0][j] + st.v[0][j] * dt + base[0],
+                        st.x[1][j] + st.v[1][j] * dt + base[1],
+                        st.x[2][j] + st.v[2][j] * dt + base[2],
+                    ];
+                    let b = r[0] * w[0] + r[1] * w[1] + r[2] * w[2];
+                    if b >= 0.0 {
+                        continue;
+                    }
+                    let sg = sigma[si + st.species[j] as usize];
+                    let cc = r[0] * r[0] + r[1] * r[1] + r[2] * r[2] - sg * sg;
+                    if cc > -2.0 * b * (best_t - now) {
+                        continue;
+                    }
+                    if let Some(dt) = contact_time(r, w, sg) {
+                        let t = now + dt;
+                        if t < best_t || (t == best_t && (j as u32) < best_j && t < window) {
+                            best_t = t;
+                            best_j = j as u32;
+                        }
+                    }
                 }
             }
         }
