@@ -384,12 +384,13 @@ impl Simulation {
     /// Bulk re-prediction of every particle (parallel) and an O(N) heapify of the queue.
     fn rebuild(&mut self) {
         let window = self.config.window;
+        let snap = Snapshot::new(&self.state, &self.cells);
         let (st, cells, sigma) = (&self.state, &self.cells, &self.sigma);
-        self.predictions
-            .par_iter_mut()
-            .enumerate()
-            .with_min_len(512)
-            .for_each(|(i, p)| *p = predict(st, cells, sigma, i, 0.0, window));
+        self.predictions.par_iter_mut().enumerate().with_min_len(512).for_each(|(i, p)| {
+            *p = Prediction::EMPTY;
+            snap.scan(st, cells, sigma, i, window, p);
+            crossing(st, cells, i, 0.0, p);
+        });
         let mut events = Vec::with_capacity(self.len());
         for (i, p) in self.predictions.iter().enumerate() {
             self.generation[i] = self.generation[i].wrapping_add(1);
@@ -608,6 +609,116 @@ fn predict(st: &State, cells: &Cells, sigma: &[f64], i: usize, now: f64, window:
     scan_offsets(st, cells, sigma, i, now, window, [Offsets::ALL, Offsets::ALL, z], &mut p);
     crossing(st, cells, i, now, &mut p);
     p
+}
+
+/// The window-start state packed for the bulk re-prediction: particles grouped by cell (compressed rows,
+/// `start[k]..start[k+1]`), each as one 64-byte record (x, y, z, vx, vy, vz, species, index), so scanning a cell
+/// reads contiguous memory. Valid only at the window start, where every particle is synchronised (t_i = 0).
+struct Snapshot {
+    start: Vec<u32>,
+    rec: Vec<[f64; 8]>,
+}
+
+impl Snapshot {
+    fn new(st: &State, cells: &Cells) -> Snapshot {
+        let ncell = cells.head.len();
+        let mut start = vec![0u32; ncell + 1];
+        for c in &cells.coord {
+            start[cells.index(*c) + 1] += 1;
+        }
+        for k in 0..ncell {
+            start[k + 1] += start[k];
+        }
+        let mut fill = start.clone();
+        let mut rec = vec![[0.0; 8]; st.len()];
+        for i in 0..st.len() {
+            let k = cells.index(cells.coord[i]);
+            let slot = fill[k] as usize;
+            fill[k] += 1;
+            rec[slot] = [
+                st.x[0][i],
+                st.x[1][i],
+                st.x[2][i],
+                st.v[0][i],
+                st.v[1][i],
+                st.v[2][i],
+                st.species[i] as f64,
+                i as f64,
+            ];
+        }
+        Snapshot { start, rec }
+    }
+
+    /// The bulk counterpart of [`scan_offsets`] at window time 0 over all neighbouring cells; the same
+    /// arithmetic and the same order-independent (time, index) minimum, so it predicts the same event.
+    #[inline]
+    fn scan(&self, st: &State, cells: &Cells, sigma: &[f64], i: usize, window: f64, p: &mut Prediction) {
+        let ns = (sigma.len() as f64).sqrt().round() as usize;
+        let pi = [st.x[0][i], st.x[1][i], st.x[2][i]];
+        let vi = st.velocity(i);
+        let si = st.species[i] as usize * ns;
+        let c = cells.coord[i];
+        let l = st.box_length;
+        let (mut best_t, mut best_j) = (window, NONE);
+        let zr = if st.dimension == 2 { 1 } else { 3 };
+        let mut coord = [[0u32; 3]; 3];
+        let mut shift = [[0.0f64; 3]; 3];
+        for a in 0..3 {
+            let n = cells.n[a] as i64;
+            let m = if a == 2 { zr } else { 3 };
+            for k in 0..m {
+                let o = if m == 1 { 0 } else { k as i64 - 1 };
+                let q = c[a] as i64 + o;
+                coord[a][k] = q.rem_euclid(n) as u32;
+                shift[a][k] = if n == 1 {
+                    0.0
+                } else if q >= n {
+                    l
+                } else if q < 0 {
+                    -l
+                } else {
+                    0.0
+                };
+            }
+        }
+        for kz in 0..zr {
+            for ky in 0..3 {
+                for kx in 0..3 {
+                    let cell = cells.index([coord[0][kx], coord[1][ky], coord[2][kz]]);
+                    let base = [shift[0][kx] - pi[0], shift[1][ky] - pi[1], shift[2][kz] - pi[2]];
+                    let (a, b) = (self.start[cell] as usize, self.start[cell + 1] as usize);
+                    for q in &self.rec[a..b] {
+                        let j = q[7] as usize;
+                        if j == i {
+                            continue;
+                        }
+                        let w = [q[3] - vi[0], q[4] - vi[1], q[5] - vi[2]];
+                        let r = [q[0] + base[0], q[1] + base[1], q[2] + base[2]];
+                        let bb = r[0] * w[0] + r[1] * w[1] + r[2] * w[2];
+                        if bb >= 0.0 {
+                            continue;
+                        }
+                        let sg = sigma[si + q[6] as usize];
+                        let cc = r[0] * r[0] + r[1] * r[1] + r[2] * r[2] - sg * sg;
+                        if cc > -2.0 * bb * best_t {
+                            continue;
+                        }
+                        if let Some(dt) = contact_time(r, w, sg)
+                            && (dt < best_t || (dt == best_t && (j as u32) < best_j && dt < window))
+                        {
+                            best_t = dt;
+                            best_j = j as u32;
+                        }
+                    }
+                }
+            }
+        }
+        if best_j != NONE {
+            p.t_collision = best_t;
+            p.partner = best_j;
+            p.partner_collisions = st.collisions[best_j as usize];
+        }
+    }
 }
 
 /// Offsets to scan along one axis (at most 3).
