@@ -65,6 +65,13 @@ fn conservation(collisions: u64, n: usize) {
     run_collisions(&mut sim, collisions);
     let e1 = sim.kinetic_energy();
     let p = sim.momentum();
+    let pmax = p.iter().fold(0.0f64, |a, b| a.max(b.abs())) / scale;
+    eprintln!(
+        "{} collisions: relative energy drift {:.2e}, momentum {:.2e} of sum m|v|",
+        sim.counters.collisions,
+        (e1 - e0) / e0,
+        pmax
+    );
     assert!(((e1 - e0) / e0).abs() < 1e-10, "relative energy drift {:e}", (e1 - e0) / e0);
     for pa in p {
         assert!(pa.abs() / scale < 1e-12, "momentum {p:?} (scale {scale})");
