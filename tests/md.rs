@@ -438,3 +438,23 @@ fn bad_md_input_is_a_typed_error_naming_the_field() {
     let err = Config::from_scene(&model, scene.md.as_ref().unwrap()).unwrap_err();
     assert!(err.to_string().contains("md.particles"), "{err}");
 }
+
+/// Without the guard the same strongly inelastic dense gas undergoes inelastic collapse; the event cap turns
+/// it into a typed error instead of a hang.
+#[test]
+fn inelastic_collapse_without_guard_stops_with_a_typed_error() {
+    let cfg = mono(3, 1000, 0.3, 0.2, 0.5);
+    assert_eq!(cfg.tc, 0.0);
+    let mut sim = Simulation::new(cfg, 0).unwrap();
+    let mut outcome = Ok(());
+    for _ in 0..40 {
+        outcome = sim.step();
+        if outcome.is_err() {
+            break;
+        }
+    }
+    let err = outcome.expect_err("collapse expected without the TC guard");
+    eprintln!("{err}");
+    assert!(matches!(err, enskog::Error::Numerical { .. }));
+    assert!(err.to_string().contains("event-count explosion") || err.to_string().contains("overlap"), "{err}");
+}
