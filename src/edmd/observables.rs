@@ -168,7 +168,7 @@ pub fn continue_replica(
     }
     while sim.windows < plan.total_windows {
         sim.propagate()?;
-        let sample = if sim.windows % plan.sample_every == 0 { Some(sim.sample()) } else { None };
+        let sample = if sim.windows.is_multiple_of(plan.sample_every) { Some(sim.sample()) } else { None };
         sim.finish();
         progress(sim.windows);
         if let Some(s) = sample {
