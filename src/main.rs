@@ -28,6 +28,9 @@ enum Command {
     Sweep(cli::sweep::SweepArgs),
     /// Audit the paper's algebra: run every check and print the verdict table.
     Audit(cli::audit::AuditArgs),
+    /// Event-driven MD of the scene's `[md]` table, next to the steady-state theory.
+    #[cfg(feature = "md")]
+    Md(cli::md::MdArgs),
     /// Print the default scene (a starting point for your own scene files).
     Scene,
 }
@@ -41,6 +44,8 @@ fn main() -> ExitCode {
         Some(Command::Transient(args)) => cli::transient::run(&args),
         Some(Command::Sweep(args)) => cli::sweep::run(&args),
         Some(Command::Audit(args)) => cli::audit::run(&args),
+        #[cfg(feature = "md")]
+        Some(Command::Md(args)) => cli::md::run(&args),
         Some(Command::Scene) => {
             print!("{}", enskog::scene::DEFAULT_SCENE);
             Ok(())

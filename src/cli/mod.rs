@@ -1,6 +1,8 @@
 //! Subcommands of the `enskog` binary; each reads a scene, calls the library and prints.
 
 pub mod audit;
+#[cfg(feature = "md")]
+pub mod md;
 pub mod steady;
 pub mod sweep;
 #[cfg(feature = "ode")]

@@ -1,0 +1,460 @@
+//! Validation of the event-driven MD engine (fast tests; the long ones are `#[ignore]`, see docs/md.md).
+
+use enskog::bath::Bath;
+use enskog::edmd::collision::{contact_time, resolve};
+use enskog::edmd::kick::discrete_fixed_point;
+use enskog::edmd::{Config, Simulation, SpeciesParams};
+use enskog::pair_correlation::{carnahan_starling, henderson};
+use enskog::scene::NoiseKind;
+
+fn mono(d: usize, n: usize, phi: f64, alpha: f64, window: f64) -> Config {
+    Config::new(d, vec![SpeciesParams { mass: 1.0, diameter: 1.0 }], vec![n], vec![alpha], phi, window).unwrap()
+}
+
+fn run_collisions(sim: &mut Simulation, target: u64) {
+    while sim.counters.collisions < target {
+        sim.step().unwrap();
+    }
+}
+
+#[test]
+fn single_collision_loses_the_stated_energy_and_conserves_momentum() {
+    let (mi, mj, alpha) = (4.0, 1.0, 0.7);
+    let mut vi = [0.3, -0.2, 0.1];
+    let mut vj = [-0.5, -0.4, 0.2];
+    let r = [0.6, 0.8, 0.0];
+    let e0 = 0.5 * mi * vi.iter().map(|x| x * x).sum::<f64>() + 0.5 * mj * vj.iter().map(|x| x * x).sum::<f64>();
+    let p0: Vec<f64> = (0..3).map(|a| mi * vi[a] + mj * vj[a]).collect();
+    let gn = (0..3).map(|a| (vi[a] - vj[a]) * r[a]).sum::<f64>();
+    assert!(gn > 0.5, "an approaching pair");
+    let out = resolve(&mut vi, &mut vj, mi, mj, r, alpha);
+    let e1 = 0.5 * mi * vi.iter().map(|x| x * x).sum::<f64>() + 0.5 * mj * vj.iter().map(|x| x * x).sum::<f64>();
+    let expected = mi * mj / (2.0 * (mi + mj)) * (1.0 - alpha * alpha) * gn * gn;
+    assert!((e0 - e1 - expected).abs() < 1e-15, "lost {} expected {}", e0 - e1, expected);
+    assert!((out.energy_loss - expected).abs() < 1e-15);
+    for a in 0..3 {
+        assert!((mi * vi[a] + mj * vj[a] - p0[a]).abs() < 1e-15);
+    }
+    // The normal relative velocity is reversed and scaled by alpha: receding afterwards.
+    let gn1 = (0..3).map(|a| (vi[a] - vj[a]) * r[a]).sum::<f64>();
+    assert!((gn1 + alpha * gn).abs() < 1e-15);
+    // A receding pair is never predicted to collide; an approaching overlapped pair collides at once.
+    assert_eq!(contact_time(r, [vj[0] - vi[0], vj[1] - vi[1], vj[2] - vi[2]], 1.0), None);
+    assert_eq!(contact_time([0.9, 0.0, 0.0], [-1.0, 0.0, 0.0], 1.0), Some(0.0));
+    assert_eq!(contact_time([0.9, 0.0, 0.0], [1.0, 0.0, 0.0], 1.0), None);
+    let t = contact_time([2.0, 0.0, 0.0], [-1.0, 0.0, 0.0], 1.0).unwrap();
+    assert!((t - 1.0).abs() < 1e-15);
+}
+
+/// alpha = 1 without bath: energy to 1e-10 relative and momentum to 1e-12 over 1e5 collisions, no overlaps.
+#[test]
+fn elastic_run_conserves_energy_and_momentum() {
+    conservation(100_000, 1000);
+}
+
+#[test]
+#[ignore = "long: 1e6 collisions"]
+fn elastic_run_conserves_energy_and_momentum_long() {
+    conservation(1_000_000, 2000);
+}
+
+fn conservation(collisions: u64, n: usize) {
+    let mut sim = Simulation::new(mono(3, n, 0.2, 1.0, 1.0), 0).unwrap();
+    let e0 = sim.kinetic_energy();
+    let scale = (2.0 * e0 * n as f64).sqrt(); // ~ sum m |v|
+    run_collisions(&mut sim, collisions);
+    let e1 = sim.kinetic_energy();
+    let p = sim.momentum();
+    let pmax = p.iter().fold(0.0f64, |a, b| a.max(b.abs())) / scale;
+    eprintln!(
+        "{} collisions: relative energy drift {:.2e}, momentum {:.2e} of sum m|v|",
+        sim.counters.collisions,
+        (e1 - e0) / e0,
+        pmax
+    );
+    assert!(((e1 - e0) / e0).abs() < 1e-10, "relative energy drift {:e}", (e1 - e0) / e0);
+    for pa in p {
+        assert!(pa.abs() / scale < 1e-12, "momentum {p:?} (scale {scale})");
+    }
+    sim.check_overlaps(1e-9).unwrap();
+    sim.check_cells().unwrap();
+    assert_eq!(sim.counters.tc_events, 0);
+}
+
+/// Inelastic, no bath (cooling): the kinetic energy lost equals the sum of the per-collision losses, and no
+/// pair overlaps.
+#[test]
+fn inelastic_energy_budget_closes() {
+    let cfg = Config::new(
+        3,
+        vec![SpeciesParams { mass: 4.0, diameter: 1.0 }, SpeciesParams { mass: 1.0, diameter: 1.0 }],
+        vec![500, 500],
+        vec![0.8, 0.9, 0.9, 0.7],
+        0.2,
+        0.5,
+    )
+    .unwrap();
+    let mut sim = Simulation::new(cfg, 3).unwrap();
+    let e0 = sim.kinetic_energy();
+    run_collisions(&mut sim, 50_000);
+    let e1 = sim.kinetic_energy();
+    let lost = sim.counters.dissipated;
+    assert!(((e0 - e1) - lost).abs() < 1e-10 * e0, "energy change {} vs losses {}", e0 - e1, lost);
+    assert!(lost > 0.1 * e0, "the gas must have cooled noticeably ({lost} of {e0})");
+    sim.check_overlaps(1e-9).unwrap();
+    sim.check_cells().unwrap();
+}
+
+#[test]
+fn same_seed_same_trajectory_bit_for_bit() {
+    let mut cfg = mono(3, 600, 0.2, 0.85, 0.02);
+    cfg.bath = Some(Bath { gamma_b: 0.5, xi_b2: 1.0, beta: 1.0, lambda: 2.0 });
+    let run = |c: &Config| {
+        let mut s = Simulation::new(c.clone(), 2).unwrap();
+        for _ in 0..200 {
+            s.step().unwrap();
+        }
+        s
+    };
+    let (a, b) = (run(&cfg), run(&cfg));
+    assert!(a.counters.collisions > 1000);
+    assert_eq!(a.state, b.state);
+    assert_eq!(a.counters, b.counters);
+    // Another replica is another trajectory.
+    let mut c = Simulation::new(cfg.clone(), 3).unwrap();
+    c.step().unwrap();
+    assert_ne!(a.state.v[0][..10], c.state.v[0][..10]);
+}
+
+#[test]
+fn kick_results_do_not_depend_on_the_thread_count() {
+    let mut cfg = mono(3, 5000, 0.1, 0.9, 0.02);
+    cfg.bath = Some(Bath { gamma_b: 0.5, xi_b2: 1.0, beta: 1.0, lambda: 2.0 });
+    let run = |threads: usize| {
+        let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
+        pool.install(|| {
+            let mut s = Simulation::new(cfg.clone(), 0).unwrap();
+            for _ in 0..20 {
+                s.step().unwrap();
+            }
+            s.state
+        })
+    };
+    assert_eq!(run(1), run(2));
+}
+
+/// Pressure from the collisional virial against the equation of state p/(nT) = 1 + 2^{d-1} phi g(sigma).
+fn pressure_mono(d: usize, phi: f64, n: usize, collisions: u64) -> (f64, f64, f64) {
+    let mut sim = Simulation::new(mono(d, n, phi, 1.0, 0.5), 0).unwrap();
+    run_collisions(&mut sim, 20 * n as u64); // melt the lattice
+    let a = sim.sample();
+    let target = sim.counters.collisions + collisions;
+    run_collisions(&mut sim, target);
+    let b = sim.sample();
+    let dt = b.time - a.time;
+    let t = b.mixture_temperature; // energy is conserved: T is constant
+    let z = 1.0 + (b.virial - a.virial) / (d as f64 * n as f64 * t * dt);
+    let rate = 2.0 * (b.collisions - a.collisions) as f64 / (n as f64 * dt);
+    (z, rate, t)
+}
+
+#[test]
+fn pressure_and_collision_rate_of_hard_spheres() {
+    let phi = 0.2;
+    let (z, rate, t) = pressure_mono(3, phi, 2000, 1_000_000);
+    let g = carnahan_starling(phi);
+    let z_cs = 1.0 + 4.0 * phi * g;
+    // Enskog collision frequency nu = n sigma^{d-1} g pi^{(d-1)/2}/Gamma(d/2) sqrt(2T/mbar), mbar = m/2.
+    let n = 6.0 * phi / std::f64::consts::PI;
+    let nu = n * g * 2.0 * std::f64::consts::PI.sqrt() * (4.0 * t).sqrt();
+    eprintln!("spheres: Z = {z:.5} (CS {z_cs:.5}), rate = {rate:.5} (Enskog {nu:.5})");
+    assert!((z / z_cs - 1.0).abs() < 0.005, "Z = {z}, CS {z_cs}");
+    assert!((rate / nu - 1.0).abs() < 0.01, "rate {rate}, Enskog {nu}");
+}
+
+#[test]
+fn pressure_and_collision_rate_of_hard_disks() {
+    let phi = 0.2;
+    let (z, rate, t) = pressure_mono(2, phi, 2000, 1_000_000);
+    let g = henderson(phi);
+    let z_h = 1.0 + 2.0 * phi * g;
+    // d = 2: pi^{1/2}/Gamma(1) = sqrt(pi).
+    let n = 4.0 * phi / std::f64::consts::PI;
+    let nu = n * g * std::f64::consts::PI.sqrt() * (4.0 * t).sqrt();
+    eprintln!("disks: Z = {z:.5} (Henderson {z_h:.5}), rate = {rate:.5} (Enskog {nu:.5})");
+    assert!((z / z_h - 1.0).abs() < 0.005, "Z = {z}, Henderson {z_h}");
+    assert!((rate / nu - 1.0).abs() < 0.01, "rate {rate}, Enskog {nu}");
+}
+
+/// alpha = 1 with the bath (beta = 1, lambda = 2, equal masses): T relaxes to the exact fixed point of the
+/// discrete kick times (N-1)/N (the centre-of-mass subtraction: Var(P) = N m T exactly, since collisions
+/// conserve P and the kicks are independent), and lambda to 0 (up to the exact finite-N value of the estimator);
+/// bounds: 3 standard errors over 20 blocks.
+#[test]
+fn elastic_gas_with_bath_relaxes_to_the_discrete_fixed_point() {
+    let bath = Bath { gamma_b: 1.0, xi_b2: 2.0, beta: 1.0, lambda: 2.0 };
+    let dt = 0.05;
+    let n = 1000;
+    let mut cfg = mono(3, n, 0.1, 1.0, dt);
+    cfg.bath = Some(bath);
+    cfg.noise = NoiseKind::Gaussian;
+    cfg.initial_temperature = 0.5;
+    let mut sim = Simulation::new(cfg, 0).unwrap();
+    for _ in 0..200 {
+        sim.step().unwrap(); // 10 relaxation times 1/(2 gamma)
+    }
+    let blocks = 20;
+    let mut tb = Vec::new();
+    let mut lb = Vec::new();
+    for _ in 0..blocks {
+        let (mut st, mut sl, mut k) = (0.0, 0.0, 0);
+        for _ in 0..100 {
+            sim.propagate().unwrap();
+            let s = sim.sample();
+            sim.finish();
+            st += s.mixture_temperature;
+            sl += s.lambda[0];
+            k += 1;
+        }
+        tb.push(st / k as f64);
+        lb.push(sl / k as f64);
+    }
+    let t = enskog::edmd::Estimate::from_values(&tb);
+    let l = enskog::edmd::Estimate::from_values(&lb);
+    let exact = discrete_fixed_point(&bath, NoiseKind::Gaussian, 1.0, dt) * (n as f64 - 1.0) / n as f64;
+    let continuum = bath.xi_b2 / (2.0 * bath.gamma_b);
+    eprintln!(
+        "bath: T = {:.5} ± {:.5}, discrete fixed point {exact:.5}, continuum {continuum:.5}; lambda = {:.5} ± {:.5}",
+        t.mean, t.err, l.mean, l.err
+    );
+    // The discrete bias (here +2.5 %) is far larger than the error bar: the test tells them apart.
+    assert!((exact / continuum - 1.0) > 5.0 * t.err / t.mean);
+    assert!((t.mean - exact).abs() < 3.0 * t.std_err, "T = {} ± {}, exact {exact}", t.mean, t.std_err);
+    // Expected lambda estimator for Gaussian velocities relative to the centre of mass (sample dimension
+    // D = (N-1)d): 2[(D/(D+2)) (Nd+2)/(Nd) - 1], -2.2e-7 here.
+    let (dd, nd) = ((n as f64 - 1.0) * 3.0, n as f64 * 3.0);
+    let l_exact = 2.0 * (dd / (dd + 2.0) * (nd + 2.0) / nd - 1.0);
+    assert!((l.mean - l_exact).abs() < 3.0 * l.std_err, "lambda = {} ± {} vs {l_exact}", l.mean, l.std_err);
+}
+
+/// BMCSL mixture at phi = 0.2: Z = 1 + (2 pi / 3) n sum_ij x_i x_j sigma_ij^3 g_ij (the virial route with the
+/// contact values of eq. (gij); in d dimensions the prefactor is S_d/(2d), S_d = 2 pi^{d/2}/Gamma(d/2)).
+#[test]
+fn pressure_of_a_binary_sphere_mixture_matches_bmcsl() {
+    use enskog::mixture::{Composition, Mixture, Species};
+    let phi = 0.2;
+    let (s1, s2) = (1.0, 0.5);
+    let cfg = Config::new(
+        3,
+        vec![SpeciesParams { mass: 1.0, diameter: s1 }, SpeciesParams { mass: 0.5, diameter: s2 }],
+        vec![1000, 1000],
+        vec![1.0; 4],
+        phi,
+        0.5,
+    )
+    .unwrap();
+    let n = cfg.number_density();
+    let mix = Mixture::new(
+        3,
+        [Species { mass: 1.0, diameter: s1 }, Species { mass: 0.5, diameter: s2 }],
+        Composition::MoleFraction([0.5, 0.5]),
+        phi,
+        [[1.0; 2]; 2],
+    );
+    assert!((mix.number_density / n - 1.0).abs() < 1e-12);
+    let mut z_th = 1.0;
+    for i in 0..2 {
+        for j in 0..2 {
+            let g = enskog::pair_correlation::bmcsl(&mix, i, j);
+            z_th += 2.0 * std::f64::consts::PI / 3.0 * n * 0.25 * mix.sigma(i, j).powi(3) * g;
+        }
+    }
+    let mut sim = Simulation::new(cfg, 0).unwrap();
+    run_collisions(&mut sim, 40_000);
+    let a = sim.sample();
+    run_collisions(&mut sim, 1_040_000);
+    let b = sim.sample();
+    let z = 1.0 + (b.virial - a.virial) / (3.0 * 2000.0 * b.mixture_temperature * (b.time - a.time));
+    eprintln!("BMCSL mixture: Z = {z:.5} (BMCSL {z_th:.5})");
+    assert!((z / z_th - 1.0).abs() < 0.005, "Z = {z}, BMCSL {z_th}");
+    sim.check_overlaps(1e-9).unwrap();
+}
+
+#[test]
+fn checkpoint_resume_continues_bit_for_bit() {
+    use enskog::edmd::checkpoint::{Checkpoint, fingerprint};
+    let mut cfg = Config::new(
+        3,
+        vec![SpeciesParams { mass: 2.0, diameter: 1.0 }, SpeciesParams { mass: 1.0, diameter: 0.8 }],
+        vec![300, 300],
+        vec![0.8, 0.85, 0.85, 0.9],
+        0.15,
+        0.02,
+    )
+    .unwrap();
+    cfg.bath = Some(Bath { gamma_b: 0.3, xi_b2: 2.0, beta: 1.0, lambda: 2.0 });
+    cfg.noise = NoiseKind::PaperUniform;
+    cfg.tc = 1e-7;
+    let mut whole = Simulation::new(cfg.clone(), 1).unwrap();
+    for _ in 0..300 {
+        whole.step().unwrap();
+    }
+    let mut first = Simulation::new(cfg.clone(), 1).unwrap();
+    for _ in 0..150 {
+        first.step().unwrap();
+    }
+    let series = enskog::edmd::ReplicaSeries::start(1, &first);
+    let bytes =
+        Checkpoint { fingerprint: fingerprint(&cfg), finished: vec![], current: Some((first, series)) }.to_bytes();
+    let back = Checkpoint::from_bytes(&bytes, &cfg, "memory").unwrap();
+    let (mut resumed, _) = back.current.unwrap();
+    for _ in 0..150 {
+        resumed.step().unwrap();
+    }
+    assert!(whole.counters.collisions > 2000, "{} collisions", whole.counters.collisions);
+    assert_eq!(whole.state, resumed.state);
+    assert_eq!(whole.counters, resumed.counters);
+    assert_eq!(whole.sample(), resumed.sample());
+    // Another scene is refused.
+    let mut other = cfg.clone();
+    other.seed += 1;
+    assert!(Checkpoint::from_bytes(&bytes, &other, "memory").is_err());
+    assert!(Checkpoint::from_bytes(&bytes[..bytes.len() / 2], &cfg, "memory").is_err());
+}
+
+/// The TC guard: a strongly inelastic dense gas without bath. With the guard the run proceeds and the guard
+/// acts; every run either finishes or stops with a typed error, never hangs.
+#[test]
+fn collapse_guard_acts_and_is_counted() {
+    let mut cfg = mono(3, 1000, 0.3, 0.2, 0.5);
+    cfg.tc = 1e-4;
+    let mut sim = Simulation::new(cfg, 0).unwrap();
+    for _ in 0..40 {
+        sim.step().unwrap();
+    }
+    eprintln!("TC guard: {} of {} collisions elastic", sim.counters.tc_events, sim.counters.collisions);
+    assert!(sim.counters.tc_events > 0);
+    sim.check_overlaps(1e-9).unwrap();
+}
+
+fn dilute_scene(particles: usize, eq: f64, dur: f64, replicas: usize) -> String {
+    format!(
+        r#"
+dimension = 3
+volume_fraction = 0.00785
+[[species]]
+mass = 4.0
+diameter = 0.01
+volume_share = 0.5
+[[species]]
+mass = 1.0
+diameter = 0.01
+volume_share = 0.5
+[restitution]
+alpha = 0.9
+[bath]
+gamma_b = 0.1
+xi_b2 = 0.2
+beta = 1.0
+lambda = 2.0
+[contact]
+model = "bmcsl"
+[md]
+particles = {particles}
+dt = 0.02
+equilibration = {eq}
+duration = {dur}
+sample_every = 0.5
+replicas = {replicas}
+seed = 5
+noise = "gaussian"
+initial_temperature = 1.0
+"#
+    )
+}
+
+/// Dilute inelastic binary mixture (phi = 0.00785, alpha = 0.9, m1/m2 = 4) against the Sonine theory:
+/// |T1/T2 (MD) - theory| <= k * (95 % half-width) + 1 % of theory.
+fn dilute_against_theory(text: &str, k: f64) {
+    use enskog::scene::Scene;
+    use enskog::steady::{Approximation, solve};
+    let scene = Scene::from_toml(text).unwrap();
+    let model = scene.to_model().unwrap();
+    let md = scene.md.clone().unwrap();
+    let cfg = Config::from_scene(&model, &md).unwrap();
+    let th = solve(&model, Approximation::Sonine).unwrap();
+    let r = enskog::edmd::run_replicas(&cfg, &md, &mut |_| {}).unwrap();
+    eprintln!(
+        "dilute: T1/T2 = {:.5} ± {:.5} ({}; theory {:.5}); lambda1 = {:.4} ± {:.4} ({:.4}); lambda2 = {:.4} ± {:.4} ({:.4}); T = {:.5} ± {:.5} ({:.5})",
+        r.temperature_ratio.mean,
+        r.temperature_ratio.err,
+        r.error_method,
+        th.temperature_ratio,
+        r.lambda[0].mean,
+        r.lambda[0].err,
+        th.lambda[0],
+        r.lambda[1].mean,
+        r.lambda[1].err,
+        th.lambda[1],
+        r.temperature.mean,
+        r.temperature.err,
+        th.temperature.unwrap()
+    );
+    let dev = (r.temperature_ratio.mean - th.temperature_ratio).abs();
+    assert!(dev <= k * r.temperature_ratio.err + 0.01 * th.temperature_ratio, "T1/T2 off by {dev}");
+    let dev_t = (r.temperature.mean - th.temperature.unwrap()).abs();
+    assert!(dev_t <= k * r.temperature.err + 0.01 * th.temperature.unwrap(), "T off by {dev_t}");
+}
+
+/// Short version (one replica, block errors over 10 blocks of 15 t0): blocks this short are not fully
+/// independent of each other, so the bound uses the 99.9 % Student-t width (k = t_{0.9995,9}/t_{0.975,9} = 2.1)
+/// instead of the 95 % one.
+#[test]
+fn dilute_binary_temperature_ratio_matches_theory_short() {
+    dilute_against_theory(&dilute_scene(1000, 100.0, 150.0, 1), 2.1);
+}
+
+#[test]
+#[ignore = "long: 8 replicas of N = 2000 over 500 t0"]
+fn dilute_binary_temperature_ratio_matches_theory_long() {
+    dilute_against_theory(&dilute_scene(2000, 200.0, 500.0, 8), 1.0);
+}
+
+#[test]
+fn bad_md_input_is_a_typed_error_naming_the_field() {
+    use enskog::scene::Scene;
+    let text = dilute_scene(1000, 10.0, 10.0, 1).replace("sample_every = 0.5", "sample_every = 0.03");
+    let scene = Scene::from_toml(&text).unwrap();
+    let model = scene.to_model().unwrap();
+    let cfg = Config::from_scene(&model, scene.md.as_ref().unwrap()).unwrap();
+    let err = enskog::edmd::observables::Plan::from_record(scene.md.as_ref().unwrap(), &cfg).unwrap_err();
+    assert!(err.to_string().contains("md.sample_every"), "{err}");
+    // N = 2 spheres of diameter 1 at phi = 0.3: L = 1.52 < 3 sigma, too small for the cell lists.
+    let tiny = dilute_scene(2, 10.0, 10.0, 1)
+        .replace("diameter = 0.01", "diameter = 1.0")
+        .replace("volume_fraction = 0.00785", "volume_fraction = 0.3");
+    let scene = Scene::from_toml(&tiny).unwrap();
+    let model = scene.to_model().unwrap();
+    let err = Config::from_scene(&model, scene.md.as_ref().unwrap()).unwrap_err();
+    assert!(err.to_string().contains("md.particles"), "{err}");
+}
+
+/// Without the guard the same strongly inelastic dense gas undergoes inelastic collapse; the event cap turns
+/// it into a typed error instead of a hang.
+#[test]
+fn inelastic_collapse_without_guard_stops_with_a_typed_error() {
+    let cfg = mono(3, 1000, 0.3, 0.2, 0.5);
+    assert_eq!(cfg.tc, 0.0);
+    let mut sim = Simulation::new(cfg, 0).unwrap();
+    let mut outcome = Ok(());
+    for _ in 0..40 {
+        outcome = sim.step();
+        if outcome.is_err() {
+            break;
+        }
+    }
+    let err = outcome.expect_err("collapse expected without the TC guard");
+    eprintln!("{err}");
+    assert!(matches!(err, enskog::Error::Numerical { .. }));
+    assert!(err.to_string().contains("event-count explosion") || err.to_string().contains("overlap"), "{err}");
+}
