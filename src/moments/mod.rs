@@ -5,6 +5,12 @@
 //! Monte Carlo / quasi-Monte Carlo quadrature and exact rational evaluation.
 
 pub mod closed;
+#[cfg(feature = "quadrature")]
+pub mod monte_carlo;
+#[cfg(feature = "quadrature")]
+pub mod qmc;
+#[cfg(feature = "quadrature")]
+pub mod sampling;
 
 use serde::Serialize;
 

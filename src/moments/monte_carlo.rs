@@ -1,0 +1,284 @@
+//! Monte Carlo quadrature of the reduced Enskog collision integrals: ζ_i* (eq. zetaired) and Σ_i (eq. 29)
+//! for the full first-Sonine distributions (eq. 23) at any λ, and the twelve Appendix coefficients
+//! (eqs. 31, 31.1, a11–a13, a17–a19) with standard errors, in any dimension d ≥ 2.
+//!
+//! Reproducibility: the samples of each pair are cut into chunks of [`CHUNK`] collisions; chunk k draws
+//! from its own ChaCha8 stream (key from the seed, stream number k), chunks run in parallel with rayon and
+//! their moment sums are merged in chunk order, so a result depends on the seed only, never on the
+//! number of threads.
+//!
+//! Variance reductions ([`Variant`]): the σ̂-integral done analytically, importance sampling of the
+//! relative speed (density ∝ g³ × Maxwellian) and antithetic centre-of-mass deviates. Error bars come
+//! with diagnostics (kurtosis-based precision of the variance, share of the largest chunk); a flagged
+//! estimate carries a warning rather than a confident number.
+
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use rand_distr::{Distribution, StandardNormal};
+use rayon::prelude::*;
+use serde::Serialize;
+
+use super::sampling::{self, Assembled, Central, PAIRS, PairKernel, PowerSums, Q, QuantityStat};
+use super::{Coefficients, SpeciesCoefficients};
+use crate::error::{Error, Result};
+use crate::model::CollisionParameters;
+
+pub use super::sampling::Variant;
+
+/// Collision samples per pair in one chunk (the unit of parallel work and of the RNG streams).
+pub const CHUNK: u64 = 8192;
+/// Fewest collision samples per pair accepted (error bars need a few thousand samples).
+pub const MIN_SAMPLES: u64 = 4096;
+/// Most collision samples per pair accepted (2^40; beyond, a run takes days).
+pub const MAX_SAMPLES: u64 = 1 << 40;
+/// Domain tag of the Monte Carlo streams.
+const DOMAIN_MC: u64 = 1;
+
+/// A value with its standard error.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]
+pub struct Estimate {
+    pub value: f64,
+    pub error: f64,
+}
+
+/// The terms the Appendix drops: ζ_i* and Σ_i are bilinear in (λ_1, λ_2), and for species i the
+/// non-linear parts are `self_self` λ_i² (like collisions) and `self_other` λ_iλ_j (cross collisions).
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]
+pub struct Quadratic {
+    pub zeta_self_self: Estimate,
+    pub zeta_self_other: Estimate,
+    pub sigma_self_self: Estimate,
+    pub sigma_self_other: Estimate,
+}
+
+/// A quadrature result.
+#[derive(Debug, Clone, Serialize)]
+pub struct Quadrature {
+    /// "mc" or "qmc".
+    pub method: &'static str,
+    pub variant: Variant,
+    /// The twelve Appendix coefficients (linear in λ).
+    pub coefficients: Coefficients<Estimate>,
+    /// The quadratic terms of each species.
+    pub quadratic: [Quadratic; 2],
+    /// ζ_i* at the requested λ, full first-Sonine value (not linearised).
+    pub zeta: [Estimate; 2],
+    /// Σ_i at the requested λ, full first-Sonine value (not linearised).
+    pub sigma: [Estimate; 2],
+    /// θ_i = M_i/χ_i used.
+    pub theta: [f64; 2],
+    pub lambda: [f64; 2],
+    /// Collision samples per pair (11, 22, 12) actually drawn.
+    pub samples_per_pair: u64,
+    /// Degrees of freedom of the error bars: `None` for large-sample normal (MC), R − 1 for QMC.
+    pub degrees_of_freedom: Option<usize>,
+    /// Worst relative uncertainty of any variance estimate behind the outputs.
+    pub worst_variance_precision: f64,
+    /// Worst share of the sum of squares in one chunk / randomisation.
+    pub worst_dominance: f64,
+    /// Unreliable error bars, by output name; empty when all diagnostics pass.
+    pub warnings: Vec<String>,
+}
+
+impl Quadrature {
+    /// The twelve coefficients with their names, in the order of [`super::COEFFICIENT_NAMES`].
+    pub fn named_coefficients(&self) -> Vec<(&'static str, Estimate)> {
+        let v = |c: &SpeciesCoefficients<Estimate>| {
+            [c.zeta0, c.zeta_self, c.zeta_other, c.sigma0, c.sigma_self, c.sigma_other]
+        };
+        let [a, b] = &self.coefficients.species;
+        super::COEFFICIENT_NAMES.iter().copied().zip(v(a).into_iter().chain(v(b))).collect()
+    }
+}
+
+/// Monte Carlo settings.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Config {
+    /// Collision samples per pair; rounded up to a multiple of [`CHUNK`].
+    pub samples: u64,
+    pub seed: u64,
+    pub variant: Variant,
+}
+
+impl Default for Config {
+    fn default() -> Self {
+        Config { samples: 1 << 20, seed: 0, variant: Variant::Importance }
+    }
+}
+
+/// Check (χ_1, λ) and return (θ_1, θ_2).
+pub fn validate_state(p: &CollisionParameters, chi1: f64, lambda: [f64; 2]) -> Result<[f64; 2]> {
+    let upper = 1.0 / p.x[0];
+    if !(chi1.is_finite() && chi1 > 0.0 && chi1 < upper) {
+        return Err(Error::field("chi1", format!("must be finite and in (0, 1/x1) = (0, {upper}), got {chi1}")));
+    }
+    for (k, l) in lambda.iter().enumerate() {
+        if !l.is_finite() {
+            return Err(Error::field(format!("lambda{}", k + 1), format!("must be finite, got {l}")));
+        }
+    }
+    let chi2 = p.chi2(chi1);
+    let theta = [p.big_m[0] / chi1, p.big_m[1] / chi2];
+    if !(theta[0].is_finite() && theta[1].is_finite() && theta[0] > 0.0 && theta[1] > 0.0) {
+        return Err(Error::field("chi1", format!("gives non-finite theta = {theta:?}")));
+    }
+    Ok(theta)
+}
+
+pub(crate) fn validate_samples(samples: u64, min: u64) -> Result<()> {
+    if samples < min || samples > MAX_SAMPLES {
+        return Err(Error::field("samples", format!("must be in [{min}, {MAX_SAMPLES}] per pair, got {samples}")));
+    }
+    Ok(())
+}
+
+/// Monte Carlo estimate of the collision moments at temperature ratio χ_1 and cumulants λ.
+pub fn estimate(p: &CollisionParameters, chi1: f64, lambda: [f64; 2], config: &Config) -> Result<Quadrature> {
+    let theta = validate_state(p, chi1, lambda)?;
+    estimate_at_theta(p, theta, lambda, config)
+}
+
+/// As [`estimate`] at given (θ_1, θ_2) (for stiff cases given directly by θ_1/θ_2).
+pub fn estimate_at_theta(
+    p: &CollisionParameters,
+    theta: [f64; 2],
+    lambda: [f64; 2],
+    config: &Config,
+) -> Result<Quadrature> {
+    validate_samples(config.samples, MIN_SAMPLES)?;
+    for (k, t) in theta.iter().enumerate() {
+        if !(t.is_finite() && *t > 0.0) {
+            return Err(Error::field(format!("theta{}", k + 1), format!("must be finite and positive, got {t}")));
+        }
+    }
+    let kernels: Vec<PairKernel> =
+        PAIRS.iter().map(|&pair| PairKernel::new(p, theta, lambda, pair, config.variant)).collect();
+    let chunks = config.samples.div_ceil(CHUNK);
+    let key = sampling::chacha_key(config.seed, DOMAIN_MC);
+    let per_chunk: Vec<[[Central; Q]; 3]> = (0..chunks)
+        .into_par_iter()
+        .map(|c| {
+            let mut rng = ChaCha8Rng::from_seed(key);
+            rng.set_stream(c);
+            std::array::from_fn(|k| run_chunk(&kernels[k], &mut rng))
+        })
+        .collect();
+    let stats = std::array::from_fn(|pair| {
+        let mut total = [Central::default(); Q];
+        for chunk in &per_chunk {
+            for (t, c) in total.iter_mut().zip(chunk[pair].iter()) {
+                t.merge(c);
+            }
+        }
+        std::array::from_fn(|q| {
+            let t = &total[q];
+            let max_m2 = per_chunk.iter().map(|c| c[pair][q].m2).fold(0.0, f64::max);
+            QuantityStat {
+                mean: t.mean,
+                se: (t.variance() / t.n).sqrt(),
+                precision: t.variance_precision(),
+                dominance: if t.m2 > 0.0 { max_m2 / t.m2 } else { 0.0 },
+                groups: per_chunk.len(),
+            }
+        })
+    });
+    Ok(finish("mc", config.variant, p.dimension, theta, lambda, chunks * CHUNK, None, &stats))
+}
+
+/// One chunk of one pair.
+fn run_chunk(kernel: &PairKernel, rng: &mut ChaCha8Rng) -> [Central; Q] {
+    let mut normals = vec![0.0; kernel.normals()];
+    let mut out = [0.0; Q];
+    let mut sums = PowerSums::new();
+    for _ in 0..CHUNK {
+        for z in normals.iter_mut() {
+            *z = StandardNormal.sample(rng);
+        }
+        kernel.eval(&normals, &mut out);
+        sums.add(&out);
+    }
+    sums.central()
+}
+
+/// Build the result from per-pair statistics.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn finish(
+    method: &'static str,
+    variant: Variant,
+    d: usize,
+    theta: [f64; 2],
+    lambda: [f64; 2],
+    samples_per_pair: u64,
+    dof: Option<usize>,
+    stats: &[[QuantityStat; Q]; 3],
+) -> Quadrature {
+    let mut warnings = Vec::new();
+    let mut worst_p: f64 = 0.0;
+    let mut worst_d: f64 = 0.0;
+    let est = |a: &Assembled| Estimate { value: a.value, error: a.error };
+    let mut species = [SpeciesCoefficients::<Estimate>::default(); 2];
+    let mut quadratic = [Quadratic::default(); 2];
+    let mut zeta = [Estimate::default(); 2];
+    let mut sigma = [Estimate::default(); 2];
+    for s in 0..2 {
+        let (me, other) = (s + 1, 2 - s);
+        let z = sampling::assemble(stats, d, theta, s, 0);
+        let g = sampling::assemble(stats, d, theta, s, 1);
+        let names = [
+            (format!("zeta{me}0"), &z[0]),
+            (format!("zeta{me}{me}"), &z[1]),
+            (format!("zeta{me}{other}"), &z[2]),
+            (format!("zeta{me} quadratic lambda{me}^2"), &z[3]),
+            (format!("zeta{me} quadratic lambda{me}*lambda{other}"), &z[4]),
+            (format!("zeta{me}"), &z[5]),
+            (format!("Sigma{me}0"), &g[0]),
+            (format!("Sigma{me}{me}"), &g[1]),
+            (format!("Sigma{me}{other}"), &g[2]),
+            (format!("Sigma{me} quadratic lambda{me}^2"), &g[3]),
+            (format!("Sigma{me} quadratic lambda{me}*lambda{other}"), &g[4]),
+            (format!("Sigma{me}"), &g[5]),
+        ];
+        for (name, a) in names {
+            worst_p = worst_p.max(a.precision);
+            worst_d = worst_d.max(a.dominance);
+            if a.flagged || !a.value.is_finite() || !a.error.is_finite() {
+                warnings.push(format!(
+                    "{name}: error bar unreliable (variance-estimate precision {:.2}, largest group share {:.2}): \
+                     heavy-tailed integrand, do not trust this value",
+                    a.precision, a.dominance
+                ));
+            }
+        }
+        species[s] = SpeciesCoefficients {
+            zeta0: est(&z[0]),
+            zeta_self: est(&z[1]),
+            zeta_other: est(&z[2]),
+            sigma0: est(&g[0]),
+            sigma_self: est(&g[1]),
+            sigma_other: est(&g[2]),
+        };
+        quadratic[s] = Quadratic {
+            zeta_self_self: est(&z[3]),
+            zeta_self_other: est(&z[4]),
+            sigma_self_self: est(&g[3]),
+            sigma_self_other: est(&g[4]),
+        };
+        zeta[s] = est(&z[5]);
+        sigma[s] = est(&g[5]);
+    }
+    Quadrature {
+        method,
+        variant,
+        coefficients: Coefficients { species },
+        quadratic,
+        zeta,
+        sigma,
+        theta,
+        lambda,
+        samples_per_pair,
+        degrees_of_freedom: dof,
+        worst_variance_precision: worst_p,
+        worst_dominance: worst_d,
+        warnings,
+    }
+}
