@@ -21,6 +21,8 @@ struct Cli {
 enum Command {
     /// Steady state (or homogeneous cooling state): T1/T2, chi1, lambda1, lambda2, xi*, omega*, T.
     Steady(cli::steady::SteadyArgs),
+    /// Collision moments zeta_i*, Sigma_i and the twelve Appendix coefficients at (chi1, lambda1, lambda2).
+    Moments(cli::moments::MomentsArgs),
     /// Print the default scene (a starting point for your own scene files).
     Scene,
 }
@@ -30,6 +32,7 @@ fn main() -> ExitCode {
     let outcome = match cli.command {
         None => cli::steady::run(&cli::steady::SteadyArgs::default()),
         Some(Command::Steady(args)) => cli::steady::run(&args),
+        Some(Command::Moments(args)) => cli::moments::run(&args),
         Some(Command::Scene) => {
             print!("{}", enskog::scene::DEFAULT_SCENE);
             Ok(())

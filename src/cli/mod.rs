@@ -1,5 +1,6 @@
 //! Subcommands of the `enskog` binary; each reads a scene, calls the library and prints.
 
+pub mod moments;
 pub mod steady;
 
 use std::path::PathBuf;

@@ -76,7 +76,8 @@ pub struct Quadrature {
     pub worst_variance_precision: f64,
     /// Worst share of the sum of squares in one chunk / randomisation.
     pub worst_dominance: f64,
-    /// Unreliable error bars, by output name; empty when all diagnostics pass.
+    /// Unreliable error bars of the twelve coefficients and the four full moments, by name; empty when all
+    /// diagnostics pass.
     pub warnings: Vec<String>,
 }
 
@@ -239,6 +240,11 @@ pub(crate) fn finish(
             (format!("Sigma{me}"), &g[5]),
         ];
         for (name, a) in names {
+            // The quadratic parts are reported but not warned about: the full moments at the requested λ
+            // carry their own diagnostics.
+            if name.contains("quadratic") {
+                continue;
+            }
             worst_p = worst_p.max(a.precision);
             worst_d = worst_d.max(a.dominance);
             if a.flagged || !a.value.is_finite() || !a.error.is_finite() {
