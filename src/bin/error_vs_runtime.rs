@@ -1,0 +1,309 @@
+//! Report: error of the collision-integral quadratures against run time and sample count.
+//!
+//! For each method (plain MC, each variance reduction, randomised QMC, the closed form; the exact module
+//! when built) this measures, on a one-thread rayon pool, the wall time and the error of the twelve
+//! Appendix coefficients (eqs. a11–a13, a17–a19 and their 1 ↔ 2 images) against a reference: the closed
+//! form at θ_1 = θ_2, where the printed sums are known right. It fits the convergence slope of
+//! log(error) against log(N), extrapolates the one-core time to a relative standard error of 1e-4 on every
+//! coefficient, checks stiff and extreme cases, probes the closed form away from θ_1 = θ_2, and writes
+//! `docs/error-vs-runtime.md` and `docs/error-vs-runtime.csv`.
+//!
+//! Run: `cargo run --release --bin error_vs_runtime [--quick]`.
+
+use std::fmt::Write as _;
+use std::time::Instant;
+
+use enskog::mixture::appendix_prefactor;
+use enskog::model::CollisionParameters;
+use enskog::moments::monte_carlo::{self, Quadrature, Variant};
+use enskog::moments::{Form, closed, qmc};
+
+/// Collision parameters from masses, diameters, x1, contact values (g11, g22, g12), restitution (a11, a22, a12).
+fn params(d: usize, m: [f64; 2], s: [f64; 2], x1: f64, g: [f64; 3], a: [f64; 3]) -> CollisionParameters {
+    let mbar = m[0] * m[1] / (m[0] + m[1]);
+    let s12 = 0.5 * (s[0] + s[1]);
+    let mut mu = [[0.0; 2]; 2];
+    let mut sf = [[0.0; 2]; 2];
+    for i in 0..2 {
+        for j in 0..2 {
+            mu[i][j] = m[i] / (m[i] + m[j]);
+            sf[i][j] = (0.5 * (s[i] + s[j]) / s12).powi(d as i32 - 1);
+        }
+    }
+    CollisionParameters {
+        dimension: d,
+        prefactor: appendix_prefactor(d),
+        x: [x1, 1.0 - x1],
+        big_m: [m[0] / mbar, m[1] / mbar],
+        mu,
+        g: [[g[0], g[2]], [g[2], g[1]]],
+        size_factor: sf,
+        alpha: [[a[0], a[2]], [a[2], a[1]]],
+    }
+}
+
+/// χ_1 giving θ_1/θ_2 = ratio under x1 χ1 + x2 χ2 = 1.
+fn chi_for_ratio(p: &CollisionParameters, ratio: f64) -> f64 {
+    1.0 / (p.x[0] + p.x[1] * ratio * p.big_m[1] / p.big_m[0])
+}
+
+/// One measured run.
+struct Row {
+    method: String,
+    samples: u64,
+    seconds: f64,
+    /// Largest relative standard error over the twelve coefficients.
+    max_rel_se: f64,
+    /// Root mean square of the relative actual errors against the reference.
+    rms_rel_err: f64,
+    /// Largest relative actual error.
+    max_rel_err: f64,
+    /// Relative standard errors of each coefficient.
+    rel_se: [f64; 12],
+}
+
+fn measure(method: &str, r: &Quadrature, reference: &[f64; 12], seconds: f64) -> Row {
+    let est = r.named_coefficients();
+    let mut rel_se = [0.0; 12];
+    let (mut sq, mut max_err): (f64, f64) = (0.0, 0.0);
+    for (k, ((_, e), rf)) in est.iter().zip(reference.iter()).enumerate() {
+        rel_se[k] = e.error / rf.abs();
+        let err = (e.value - rf).abs() / rf.abs();
+        sq += err * err;
+        max_err = max_err.max(err);
+    }
+    Row {
+        method: method.to_string(),
+        samples: r.samples_per_pair,
+        seconds,
+        max_rel_se: rel_se.iter().copied().fold(0.0, f64::max),
+        rms_rel_err: (sq / 12.0).sqrt(),
+        max_rel_err: max_err,
+        rel_se,
+    }
+}
+
+/// Least-squares slope and intercept of y against x.
+fn fit(points: &[(f64, f64)]) -> (f64, f64) {
+    let n = points.len() as f64;
+    let mx = points.iter().map(|p| p.0).sum::<f64>() / n;
+    let my = points.iter().map(|p| p.1).sum::<f64>() / n;
+    let sxy: f64 = points.iter().map(|p| (p.0 - mx) * (p.1 - my)).sum();
+    let sxx: f64 = points.iter().map(|p| (p.0 - mx).powi(2)).sum();
+    let b = sxy / sxx;
+    (b, my - b * mx)
+}
+
+fn main() -> std::process::ExitCode {
+    let quick = std::env::args().any(|a| a == "--quick");
+    let pool = rayon::ThreadPoolBuilder::new().num_threads(1).build().expect("a one-thread pool");
+    let p = params(3, [1.0, 2.5], [1.0, 1.3], 0.35, [1.3, 1.6, 1.4], [0.85, 0.75, 0.8]);
+    let chi1 = chi_for_ratio(&p, 1.0);
+    let lambda = [0.1, -0.05];
+    let t = Instant::now();
+    let reference = closed::coefficients(&p, chi1, Form::Audited).values();
+    let closed_seconds = t.elapsed().as_secs_f64();
+    let mut rows: Vec<Row> = Vec::new();
+
+    let mc_sizes: Vec<u64> = (12..=if quick { 18 } else { 23 }).step_by(1).map(|k| 1u64 << k).collect();
+    for v in Variant::ALL {
+        for &n in &mc_sizes {
+            let cfg = monte_carlo::Config { samples: n, seed: 17, variant: v };
+            let t = Instant::now();
+            let r = pool.install(|| monte_carlo::estimate(&p, chi1, lambda, &cfg)).expect("valid input");
+            let s = t.elapsed().as_secs_f64();
+            rows.push(measure(&format!("mc-{}", v.name()), &r, &reference, s));
+            eprintln!("mc-{} N={n}: {s:.3} s", v.name());
+        }
+    }
+    let qmc_points: Vec<u64> = (8..=if quick { 12 } else { 16 }).map(|k| 1u64 << k).collect();
+    for v in [Variant::Hemisphere, Variant::Importance, Variant::Antithetic] {
+        for &n in &qmc_points {
+            let cfg = qmc::Config { samples: 16 * n, randomisations: Some(16), seed: 17, variant: v };
+            let t = Instant::now();
+            let r = pool.install(|| qmc::estimate(&p, chi1, lambda, &cfg)).expect("valid input");
+            let s = t.elapsed().as_secs_f64();
+            rows.push(measure(&format!("qmc-{}", v.name()), &r, &reference, s));
+            eprintln!("qmc-{} N={}: {s:.3} s", v.name(), 16 * n);
+        }
+    }
+
+    let mut md = String::new();
+    let mut csv = String::from(
+        "method,samples_per_pair,seconds,collision_samples_per_second,max_rel_se,rms_rel_err,max_rel_err\n",
+    );
+    writeln!(md, "# Error of the collision-integral quadratures against run time").unwrap();
+    writeln!(md).unwrap();
+    writeln!(
+        md,
+        "Generated by `cargo run --release --bin error_vs_runtime` (src/bin/error_vs_runtime.rs){}. \
+         One thread (rayon pool of 1), so seconds are per core; ratios below come from this one run.",
+        if quick { " with `--quick`" } else { "" }
+    )
+    .unwrap();
+    writeln!(md).unwrap();
+    writeln!(
+        md,
+        "Reference point: d = 3, m2/m1 = 2.5, sigma2/sigma1 = 1.3, x1 = 0.35, (g11, g22, g12) = (1.3, 1.6, 1.4), \
+         (alpha11, alpha22, alpha12) = (0.85, 0.75, 0.8), theta1 = theta2 (chi1 = {chi1:.6}), lambda = (0.1, -0.05). \
+         Reference values: the closed form (Appendix A) at theta1 = theta2, where the printed sums are known right. \
+         The exact module (`enskog::moments::exact`) is not on this branch: its row is skipped."
+    )
+    .unwrap();
+    writeln!(md).unwrap();
+    writeln!(md, "N is the number of collision samples per pair (three pairs: 11, 22, 12); QMC uses R = 16 randomisations of N/16 Sobol points. `max rel SE` is the largest relative standard error over the twelve coefficients, `rms rel err` and `max rel err` the actual relative errors against the reference.").unwrap();
+    writeln!(md).unwrap();
+    writeln!(md, "| method | N | seconds | collision samples/s/core | max rel SE | rms rel err | max rel err |")
+        .unwrap();
+    writeln!(md, "|---|---:|---:|---:|---:|---:|---:|").unwrap();
+    writeln!(md, "| closed | - | {closed_seconds:.2e} | - | 0 | 0 (reference) | 0 |").unwrap();
+    for r in &rows {
+        let rate = 3.0 * r.samples as f64 / r.seconds;
+        writeln!(
+            md,
+            "| {} | {} | {:.4} | {:.3e} | {:.3e} | {:.3e} | {:.3e} |",
+            r.method, r.samples, r.seconds, rate, r.max_rel_se, r.rms_rel_err, r.max_rel_err
+        )
+        .unwrap();
+        writeln!(
+            csv,
+            "{},{},{},{},{},{},{}",
+            r.method, r.samples, r.seconds, rate, r.max_rel_se, r.rms_rel_err, r.max_rel_err
+        )
+        .unwrap();
+    }
+    writeln!(md).unwrap();
+
+    // Slopes, throughput, extrapolated time to 1e-4 and efficiency relative to plain MC.
+    let methods: Vec<String> = {
+        let mut m: Vec<String> = rows.iter().map(|r| r.method.clone()).collect();
+        m.dedup();
+        m
+    };
+    let last = |m: &str| rows.iter().filter(|r| r.method == m).last().expect("rows");
+    let plain = last("mc-plain");
+    writeln!(md, "## Convergence slopes and cost").unwrap();
+    writeln!(md).unwrap();
+    writeln!(md, "Slopes are least-squares fits of log(error) against log(N) over all N above. Time to 1e-4 extrapolates the fitted max-rel-SE line to 1e-4 and scales the time of the largest run linearly in N. Efficiency gain = (SE² × time) of plain MC / (SE² × time) of the method at the largest N, median and smallest over the twelve coefficients (zero-variance coefficients excluded from the minimum only if their SE is below 1e-12).").unwrap();
+    writeln!(md).unwrap();
+    writeln!(md, "| method | slope max rel SE | slope rms rel err | samples/s/core (largest N) | one-core time to max rel SE 1e-4 | efficiency gain vs plain (median, min) |").unwrap();
+    writeln!(md, "|---|---:|---:|---:|---:|---|").unwrap();
+    for m in &methods {
+        let pts: Vec<&Row> = rows.iter().filter(|r| &r.method == m).collect();
+        let (b_se, a_se) = fit(&pts.iter().map(|r| ((r.samples as f64).ln(), r.max_rel_se.ln())).collect::<Vec<_>>());
+        let (b_err, _) = fit(&pts.iter().map(|r| ((r.samples as f64).ln(), r.rms_rel_err.ln())).collect::<Vec<_>>());
+        let l = last(m);
+        let n_target = ((1e-4f64).ln() - a_se) / b_se;
+        let t_target = l.seconds * n_target.exp() / l.samples as f64;
+        let mut gains: Vec<f64> = (0..12)
+            .filter(|&k| l.rel_se[k] > 1e-12)
+            .map(|k| (plain.rel_se[k].powi(2) * plain.seconds) / (l.rel_se[k].powi(2) * l.seconds))
+            .collect();
+        gains.sort_by(f64::total_cmp);
+        let median = gains[gains.len() / 2];
+        writeln!(
+            md,
+            "| {m} | {b_se:.3} | {b_err:.3} | {:.3e} | {:.3e} s | {median:.3}, {:.3} |",
+            3.0 * l.samples as f64 / l.seconds,
+            t_target,
+            gains[0]
+        )
+        .unwrap();
+    }
+    writeln!(md).unwrap();
+
+    // Stiff and extreme cases.
+    writeln!(md, "## Stiff and extreme cases").unwrap();
+    writeln!(md).unwrap();
+    writeln!(md, "MC, antithetic variant, 2^20 collision samples per pair, seed 5; z = (MC − closed)/SE for each coefficient (the closed form is the audited Appendix; away from theta1 = theta2 it is itself under audit). `flagged` lists coefficients whose error bar the diagnostics mark as unreliable; `worst precision` is the largest relative uncertainty of a variance estimate (limit 0.5).").unwrap();
+    writeln!(md).unwrap();
+    writeln!(md, "| case | theta1/theta2 | max abs z | coefficient | worst precision | worst group share | flagged |")
+        .unwrap();
+    writeln!(md, "|---|---:|---:|---|---:|---:|---|").unwrap();
+    let stiff: Vec<(&str, CollisionParameters, f64)> = vec![
+        ("d=3, alpha=0.9", params(3, [1.0, 2.0], [1.0, 1.2], 0.5, [1.3, 1.4, 1.5], [0.9; 3]), 1e4),
+        ("d=3, alpha=0.9", params(3, [1.0, 2.0], [1.0, 1.2], 0.5, [1.3, 1.4, 1.5], [0.9; 3]), 1e2),
+        ("d=3, alpha=0.9", params(3, [1.0, 2.0], [1.0, 1.2], 0.5, [1.3, 1.4, 1.5], [0.9; 3]), 1e-2),
+        ("d=3, alpha=0.9", params(3, [1.0, 2.0], [1.0, 1.2], 0.5, [1.3, 1.4, 1.5], [0.9; 3]), 1e-4),
+        ("d=3, alpha=1e-3", params(3, [1.0, 2.0], [1.0, 1.2], 0.5, [1.3, 1.4, 1.5], [1e-3; 3]), 1.0),
+        ("d=2, alpha=1e-3", params(2, [1.0, 2.0], [1.0, 1.2], 0.5, [1.3, 1.4, 1.5], [1e-3; 3]), 1.0),
+        ("d=6, alpha=(0.8,0.7,0.9)", params(6, [1.0, 2.0], [1.0, 1.2], 0.5, [1.3, 1.4, 1.5], [0.8, 0.7, 0.9]), 1.0),
+        ("d=6, alpha=(0.8,0.7,0.9)", params(6, [1.0, 2.0], [1.0, 1.2], 0.5, [1.3, 1.4, 1.5], [0.8, 0.7, 0.9]), 1e3),
+        ("m2/m1=1e3, d=3", params(3, [1.0, 1e3], [1.0, 1.0], 0.5, [1.2, 1.2, 1.2], [0.9; 3]), 1.0),
+    ];
+    let big = if quick { 1 << 16 } else { 1 << 20 };
+    for (label, q, ratio) in &stiff {
+        let c1 = chi_for_ratio(q, *ratio);
+        let r = pool
+            .install(|| {
+                monte_carlo::estimate(
+                    q,
+                    c1,
+                    [0.0, 0.0],
+                    &monte_carlo::Config { samples: big, seed: 5, variant: Variant::Antithetic },
+                )
+            })
+            .expect("valid input");
+        let c = closed::coefficients(q, c1, Form::Audited).values();
+        let (mut zmax, mut which) = (0.0f64, "");
+        for ((name, e), cv) in r.named_coefficients().iter().zip(c.iter()) {
+            let floor = 1e-12 * cv.abs();
+            let z = (e.value - cv) / (e.error.powi(2) + floor * floor).sqrt();
+            if z.abs() > zmax.abs() {
+                zmax = z;
+                which = name;
+            }
+        }
+        let flagged: Vec<&str> = r.warnings.iter().map(|w| w.split(':').next().unwrap_or("")).collect();
+        writeln!(
+            md,
+            "| {label} | {ratio:e} | {zmax:.2} | {which} | {:.3} | {:.3} | {} |",
+            r.worst_variance_precision,
+            r.worst_dominance,
+            if flagged.is_empty() { "-".to_string() } else { flagged.join(", ") }
+        )
+        .unwrap();
+    }
+    writeln!(md).unwrap();
+
+    // Probe of the closed form away from theta1 = theta2 with many samples.
+    writeln!(md, "## Closed form away from theta1 = theta2").unwrap();
+    writeln!(md).unwrap();
+    let probe = if quick { 1 << 18 } else { 1 << 22 };
+    writeln!(md, "MC antithetic, {probe} collision samples per pair, seed 9, reference-point mixture; z-scores of MC − audited closed form for every coefficient.").unwrap();
+    writeln!(md).unwrap();
+    write!(md, "| theta1/theta2 |").unwrap();
+    for n in enskog::moments::COEFFICIENT_NAMES {
+        write!(md, " {n} |").unwrap();
+    }
+    writeln!(md).unwrap();
+    writeln!(md, "|---|{}", "---:|".repeat(12)).unwrap();
+    for ratio in [0.1, 0.3, 3.0, 10.0] {
+        let c1 = chi_for_ratio(&p, ratio);
+        let r = pool
+            .install(|| {
+                monte_carlo::estimate(
+                    &p,
+                    c1,
+                    lambda,
+                    &monte_carlo::Config { samples: probe, seed: 9, variant: Variant::Antithetic },
+                )
+            })
+            .expect("valid input");
+        let c = closed::coefficients(&p, c1, Form::Audited).values();
+        write!(md, "| {ratio} |").unwrap();
+        for ((_, e), cv) in r.named_coefficients().iter().zip(c.iter()) {
+            let floor = 1e-12 * cv.abs();
+            write!(md, " {:.2} |", (e.value - cv) / (e.error.powi(2) + floor * floor).sqrt()).unwrap();
+        }
+        writeln!(md).unwrap();
+    }
+    writeln!(md).unwrap();
+    writeln!(md, "Figures: `enskog::plot` is not on main yet; the data are in `docs/error-vs-runtime.csv`.").unwrap();
+
+    std::fs::create_dir_all("docs").expect("docs/ writable");
+    std::fs::write("docs/error-vs-runtime.md", md).expect("write docs/error-vs-runtime.md");
+    std::fs::write("docs/error-vs-runtime.csv", csv).expect("write docs/error-vs-runtime.csv");
+    eprintln!("wrote docs/error-vs-runtime.md and docs/error-vs-runtime.csv");
+    std::process::ExitCode::SUCCESS
+}
