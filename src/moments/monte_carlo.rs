@@ -191,12 +191,13 @@ fn run_chunk(kernel: &PairKernel, rng: &mut ChaCha8Rng) -> [Central; Q] {
     let mut normals = vec![0.0; kernel.normals()];
     let mut out = [0.0; Q];
     let mut sums = PowerSums::new();
+    let live = kernel.live();
     for _ in 0..CHUNK {
         for z in normals.iter_mut() {
             *z = StandardNormal.sample(rng);
         }
         kernel.eval(&normals, &mut out);
-        sums.add(&out);
+        sums.add(&out, live);
     }
     sums.central()
 }

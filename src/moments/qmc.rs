@@ -130,6 +130,7 @@ fn run_sequence(kernel: &PairKernel, n: u64, scramble: u32, rng: &mut ChaCha8Rng
     let mut normals = vec![0.0; sets * 4];
     let mut out = [0.0; Q];
     let mut sums = PowerSums::new();
+    let live = kernel.live();
     for i in 0..n as u32 {
         for set in 0..sets {
             let u4 = sobol_burley::sample_4d(i, set as u32, scramble);
@@ -139,7 +140,7 @@ fn run_sequence(kernel: &PairKernel, n: u64, scramble: u32, rng: &mut ChaCha8Rng
             }
         }
         kernel.eval(&normals[..dims], &mut out);
-        sums.add(&out);
+        sums.add(&out, live);
     }
     let central = sums.central();
     (std::array::from_fn(|q| central[q].mean), central)

@@ -154,6 +154,11 @@ impl PairKernel {
         }
     }
 
+    /// Number of quantities that can be non-zero: 10 for like pairs (slot 0 only), [`Q`] for cross pairs.
+    pub(crate) fn live(&self) -> usize {
+        if self.like { Q / 2 } else { Q }
+    }
+
     /// Standard normal deviates per sample.
     pub(crate) fn normals(&self) -> usize {
         self.variant.normals(self.d)
@@ -203,13 +208,11 @@ impl PairKernel {
                 }
                 let inv = e2.sqrt().recip();
                 let (mut ec1, mut ec2) = (ec1 * inv, ec2 * inv);
-                let mut s = ec1 - ec2;
-                if s < 0.0 {
-                    // σ̂ → −σ̂: uniform on the hemisphere σ̂·g > 0.
-                    s = -s;
-                    ec1 = -ec1;
-                    ec2 = -ec2;
-                }
+                // σ̂ → −σ̂ when σ̂·g < 0: uniform on the hemisphere σ̂·g > 0 (branch-free).
+                let sign = (ec1 - ec2).signum();
+                ec1 *= sign;
+                ec2 *= sign;
+                let s = ec1 - ec2;
                 let [a1, a2] = self.a;
                 let n1 = c1c1 - 2.0 * a1 * s * ec1 + a1 * a1 * s * s;
                 let n2 = c2c2 + 2.0 * a2 * s * ec2 + a2 * a2 * s * s;
@@ -342,13 +345,15 @@ impl PowerSums {
         PowerSums { n: 0, shift: [0.0; Q], s: [[0.0; Q]; 4] }
     }
 
+    /// Add one sample; only the first `len` quantities are tallied (10 for like pairs, whose second slot
+    /// is identically zero).
     #[inline]
-    pub(crate) fn add(&mut self, x: &[f64; Q]) {
+    pub(crate) fn add(&mut self, x: &[f64; Q], len: usize) {
         if self.n == 0 {
             self.shift = *x;
         }
         self.n += 1;
-        for k in 0..Q {
+        for k in 0..len.min(Q) {
             let v = x[k] - self.shift[k];
             let v2 = v * v;
             self.s[0][k] += v;
