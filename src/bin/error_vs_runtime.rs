@@ -47,11 +47,24 @@ fn chi_for_ratio(p: &CollisionParameters, ratio: f64) -> f64 {
     1.0 / (p.x[0] + p.x[1] * ratio * p.big_m[1] / p.big_m[0])
 }
 
+/// CPU seconds (user + system) of this process so far, from /proc/self/stat (clock ticks of 10 ms);
+/// `None` off Linux. On a shared machine wall time includes waiting for a core; CPU time does not.
+fn cpu_seconds() -> Option<f64> {
+    let stat = std::fs::read_to_string("/proc/self/stat").ok()?;
+    // Fields after the parenthesised command name; utime and stime are fields 14 and 15.
+    let rest = stat.rsplit_once(')')?.1;
+    let f: Vec<&str> = rest.split_whitespace().collect();
+    let ticks: f64 = f.get(11)?.parse::<f64>().ok()? + f.get(12)?.parse::<f64>().ok()?;
+    Some(ticks / 100.0)
+}
+
 /// One measured run.
 struct Row {
     method: String,
     samples: u64,
     seconds: f64,
+    /// CPU seconds of the run (10 ms resolution).
+    cpu: f64,
     /// Largest relative standard error over the twelve coefficients.
     max_rel_se: f64,
     /// Root mean square of the relative actual errors against the reference.
@@ -62,7 +75,7 @@ struct Row {
     rel_se: [f64; 12],
 }
 
-fn measure(method: &str, r: &Quadrature, reference: &[f64; 12], seconds: f64) -> Row {
+fn measure(method: &str, r: &Quadrature, reference: &[f64; 12], seconds: f64, cpu: f64) -> Row {
     let est = r.named_coefficients();
     let mut rel_se = [0.0; 12];
     let (mut sq, mut max_err): (f64, f64) = (0.0, 0.0);
@@ -76,6 +89,7 @@ fn measure(method: &str, r: &Quadrature, reference: &[f64; 12], seconds: f64) ->
         method: method.to_string(),
         samples: r.samples_per_pair,
         seconds,
+        cpu,
         max_rel_se: rel_se.iter().copied().fold(0.0, f64::max),
         rms_rel_err: (sq / 12.0).sqrt(),
         max_rel_err: max_err,
@@ -105,14 +119,15 @@ fn main() -> std::process::ExitCode {
     let closed_seconds = t.elapsed().as_secs_f64();
     let mut rows: Vec<Row> = Vec::new();
 
-    let mc_sizes: Vec<u64> = (12..=if quick { 18 } else { 23 }).step_by(1).map(|k| 1u64 << k).collect();
+    let mc_sizes: Vec<u64> = (13..=if quick { 18 } else { 23 }).step_by(1).map(|k| 1u64 << k).collect();
     for v in Variant::ALL {
         for &n in &mc_sizes {
             let cfg = monte_carlo::Config { samples: n, seed: 17, variant: v };
-            let t = Instant::now();
+            let (t, c0) = (Instant::now(), cpu_seconds().unwrap_or(f64::NAN));
             let r = pool.install(|| monte_carlo::estimate(&p, chi1, lambda, &cfg)).expect("valid input");
             let s = t.elapsed().as_secs_f64();
-            rows.push(measure(&format!("mc-{}", v.name()), &r, &reference, s));
+            let cpu = cpu_seconds().unwrap_or(f64::NAN) - c0;
+            rows.push(measure(&format!("mc-{}", v.name()), &r, &reference, s, cpu));
             eprintln!("mc-{} N={n}: {s:.3} s", v.name());
         }
     }
@@ -120,10 +135,11 @@ fn main() -> std::process::ExitCode {
     for v in [Variant::Hemisphere, Variant::Importance, Variant::Antithetic] {
         for &n in &qmc_points {
             let cfg = qmc::Config { samples: 16 * n, randomisations: Some(16), seed: 17, variant: v };
-            let t = Instant::now();
+            let (t, c0) = (Instant::now(), cpu_seconds().unwrap_or(f64::NAN));
             let r = pool.install(|| qmc::estimate(&p, chi1, lambda, &cfg)).expect("valid input");
             let s = t.elapsed().as_secs_f64();
-            rows.push(measure(&format!("qmc-{}", v.name()), &r, &reference, s));
+            let cpu = cpu_seconds().unwrap_or(f64::NAN) - c0;
+            rows.push(measure(&format!("qmc-{}", v.name()), &r, &reference, s, cpu));
             eprintln!("qmc-{} N={}: {s:.3} s", v.name(), 16 * n);
         }
     }
@@ -161,14 +177,14 @@ fn main() -> std::process::ExitCode {
         let rate = 3.0 * r.samples as f64 / r.seconds;
         writeln!(
             md,
-            "| {} | {} | {:.4} | {:.3e} | {:.3e} | {:.3e} | {:.3e} |",
-            r.method, r.samples, r.seconds, rate, r.max_rel_se, r.rms_rel_err, r.max_rel_err
+            "| {} | {} | {:.4} | {:.2} | {:.3e} | {:.3e} | {:.3e} | {:.3e} |",
+            r.method, r.samples, r.seconds, r.cpu, rate, r.max_rel_se, r.rms_rel_err, r.max_rel_err
         )
         .unwrap();
         writeln!(
             csv,
-            "{},{},{},{},{},{},{}",
-            r.method, r.samples, r.seconds, rate, r.max_rel_se, r.rms_rel_err, r.max_rel_err
+            "{},{},{},{},{},{},{},{}",
+            r.method, r.samples, r.seconds, r.cpu, rate, r.max_rel_se, r.rms_rel_err, r.max_rel_err
         )
         .unwrap();
     }
@@ -184,31 +200,59 @@ fn main() -> std::process::ExitCode {
     let plain = last("mc-plain");
     writeln!(md, "## Convergence slopes and cost").unwrap();
     writeln!(md).unwrap();
-    writeln!(md, "Slopes are least-squares fits of log(error) against log(N) over all N above. Time to 1e-4 extrapolates the fitted max-rel-SE line to 1e-4 and scales the time of the largest run linearly in N. Efficiency gain = (SE² × time) of plain MC / (SE² × time) of the method at the largest N, median and smallest over the twelve coefficients (zero-variance coefficients excluded from the minimum only if their SE is below 1e-12).").unwrap();
+    writeln!(md, "Slopes are least-squares fits of log(error) against log(N) over all N above. Time to 1e-4 extrapolates the fitted max-rel-SE line to 1e-4 and scales the CPU time of the largest run linearly in N. Efficiency gain = (SE² × CPU time) of plain MC / (SE² × CPU time) of the method at the largest N (CPU time, not wall time, because the machine is shared), median and smallest over the twelve coefficients (zero-variance coefficients excluded from the minimum only if their SE is below 1e-12).").unwrap();
     writeln!(md).unwrap();
-    writeln!(md, "| method | slope max rel SE | slope rms rel err | samples/s/core (largest N) | one-core time to max rel SE 1e-4 | efficiency gain vs plain (median, min) |").unwrap();
-    writeln!(md, "|---|---:|---:|---:|---:|---|").unwrap();
+    writeln!(md, "| method | slope max rel SE | slope rms rel err | samples/s/core wall (largest N) | samples/s per CPU second (largest N) | one-core time to max rel SE 1e-4 | efficiency gain vs plain (median, min) |").unwrap();
+    writeln!(md, "|---|---:|---:|---:|---:|---:|---|").unwrap();
     for m in &methods {
         let pts: Vec<&Row> = rows.iter().filter(|r| &r.method == m).collect();
         let (b_se, a_se) = fit(&pts.iter().map(|r| ((r.samples as f64).ln(), r.max_rel_se.ln())).collect::<Vec<_>>());
         let (b_err, _) = fit(&pts.iter().map(|r| ((r.samples as f64).ln(), r.rms_rel_err.ln())).collect::<Vec<_>>());
         let l = last(m);
         let n_target = ((1e-4f64).ln() - a_se) / b_se;
-        let t_target = l.seconds * n_target.exp() / l.samples as f64;
+        let t_target = l.cpu * n_target.exp() / l.samples as f64;
         let mut gains: Vec<f64> = (0..12)
             .filter(|&k| l.rel_se[k] > 1e-12)
-            .map(|k| (plain.rel_se[k].powi(2) * plain.seconds) / (l.rel_se[k].powi(2) * l.seconds))
+            .map(|k| (plain.rel_se[k].powi(2) * plain.cpu) / (l.rel_se[k].powi(2) * l.cpu))
             .collect();
         gains.sort_by(f64::total_cmp);
         let median = gains[gains.len() / 2];
         writeln!(
             md,
-            "| {m} | {b_se:.3} | {b_err:.3} | {:.3e} | {:.3e} s | {median:.3}, {:.3} |",
+            "| {m} | {b_se:.3} | {b_err:.3} | {:.3e} | {:.3e} | {:.3e} s | {median:.3}, {:.3} |",
             3.0 * l.samples as f64 / l.seconds,
+            3.0 * l.samples as f64 / l.cpu,
             t_target,
             gains[0]
         )
         .unwrap();
+    }
+    writeln!(md).unwrap();
+    writeln!(
+        md,
+        "Per-coefficient slopes of the relative standard error, and the relative standard error at the largest N:"
+    )
+    .unwrap();
+    writeln!(md).unwrap();
+    write!(md, "| method |").unwrap();
+    for n in enskog::moments::COEFFICIENT_NAMES {
+        write!(md, " {n} |").unwrap();
+    }
+    writeln!(md).unwrap();
+    writeln!(md, "|---|{}", "---|".repeat(12)).unwrap();
+    for m in &methods {
+        let pts: Vec<&Row> = rows.iter().filter(|r| &r.method == m).collect();
+        let l = last(m);
+        write!(md, "| {m} |").unwrap();
+        for k in 0..12 {
+            if l.rel_se[k] <= 1e-12 {
+                write!(md, " exact ({:.0e}) |", l.rel_se[k]).unwrap();
+                continue;
+            }
+            let (b, _) = fit(&pts.iter().map(|r| ((r.samples as f64).ln(), r.rel_se[k].ln())).collect::<Vec<_>>());
+            write!(md, " {b:.2} ({:.1e}) |", l.rel_se[k]).unwrap();
+        }
+        writeln!(md).unwrap();
     }
     writeln!(md).unwrap();
 
