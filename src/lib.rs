@@ -22,7 +22,13 @@ pub mod model;
 pub mod moments;
 pub mod newton;
 pub mod pair_correlation;
+#[cfg(feature = "plot")]
+pub mod plot;
 pub mod scene;
+pub mod stability;
 pub mod steady;
+pub mod sweep;
+#[cfg(feature = "ode")]
+pub mod transient;
 
 pub use error::{Error, Result};

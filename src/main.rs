@@ -23,6 +23,11 @@ enum Command {
     Steady(cli::steady::SteadyArgs),
     /// Collision moments zeta_i*, Sigma_i and the twelve Appendix coefficients at (chi1, lambda1, lambda2).
     Moments(cli::moments::MomentsArgs),
+    /// Time-dependent approach to the steady state (Figs. 1-2): T, xi*, chi1, lambda1, lambda2 against t/t0.
+    #[cfg(feature = "ode")]
+    Transient(cli::transient::TransientArgs),
+    /// Audit the paper's algebra: run every check and print the verdict table.
+    Audit(cli::audit::AuditArgs),
     /// Print the default scene (a starting point for your own scene files).
     Scene,
 }
@@ -33,6 +38,9 @@ fn main() -> ExitCode {
         None => cli::steady::run(&cli::steady::SteadyArgs::default()),
         Some(Command::Steady(args)) => cli::steady::run(&args),
         Some(Command::Moments(args)) => cli::moments::run(&args),
+        #[cfg(feature = "ode")]
+        Some(Command::Transient(args)) => cli::transient::run(&args),
+        Some(Command::Audit(args)) => cli::audit::run(&args),
         Some(Command::Scene) => {
             print!("{}", enskog::scene::DEFAULT_SCENE);
             Ok(())

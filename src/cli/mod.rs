@@ -1,7 +1,10 @@
 //! Subcommands of the `enskog` binary; each reads a scene, calls the library and prints.
 
+pub mod audit;
 pub mod moments;
 pub mod steady;
+#[cfg(feature = "ode")]
+pub mod transient;
 
 use std::path::PathBuf;
 
