@@ -3,6 +3,7 @@
 pub mod audit;
 pub mod moments;
 pub mod steady;
+pub mod sweep;
 #[cfg(feature = "ode")]
 pub mod transient;
 
