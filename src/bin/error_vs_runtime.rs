@@ -108,6 +108,71 @@ fn fit(points: &[(f64, f64)]) -> (f64, f64) {
     (b, my - b * mx)
 }
 
+/// Error against N and against CPU time, one series per method, as SVG and PNG under docs/figures/.
+#[cfg(feature = "plot")]
+fn figures(rows: &[Row], methods: &[String]) -> String {
+    use enskog::plot::{Chart, Series, Style, write_chart};
+    let series = |f: &dyn Fn(&Row) -> (f64, f64)| -> Vec<Series> {
+        methods
+            .iter()
+            .map(|m| Series {
+                label: m.clone(),
+                points: rows.iter().filter(|r| &r.method == m).map(f).collect(),
+                style: if m.starts_with("qmc") { Style::Dashed } else { Style::Line },
+            })
+            .collect()
+    };
+    let charts = [
+        (
+            "error-vs-samples",
+            Chart {
+                title: "Largest relative standard error of the twelve coefficients".into(),
+                x_label: "collision samples per pair N".into(),
+                y_label: "max relative standard error".into(),
+                log_x: true,
+                log_y: true,
+                series: series(&|r| (r.samples as f64, r.max_rel_se)),
+            },
+        ),
+        (
+            "error-vs-time",
+            Chart {
+                title: "Largest relative standard error against one-core run time".into(),
+                x_label: "wall seconds (one thread)".into(),
+                y_label: "max relative standard error".into(),
+                log_x: true,
+                log_y: true,
+                series: series(&|r| (r.seconds, r.max_rel_se)),
+            },
+        ),
+        (
+            "rms-error-vs-samples",
+            Chart {
+                title: "RMS relative error against the closed form (theta1 = theta2)".into(),
+                x_label: "collision samples per pair N".into(),
+                y_label: "rms relative error".into(),
+                log_x: true,
+                log_y: true,
+                series: series(&|r| (r.samples as f64, r.rms_rel_err)),
+            },
+        ),
+    ];
+    let mut out = String::new();
+    std::fs::create_dir_all("docs/figures").expect("docs/figures writable");
+    for (stem, chart) in &charts {
+        match write_chart(chart, &std::path::Path::new("docs/figures").join(stem)) {
+            Ok(_) => writeln!(out, "![{}](figures/{stem}.svg)\n", chart.title).unwrap(),
+            Err(e) => writeln!(out, "(figure {stem} not written: {e})\n").unwrap(),
+        }
+    }
+    out
+}
+
+#[cfg(not(feature = "plot"))]
+fn figures(_: &[Row], _: &[String]) -> String {
+    "Figures need the `plot` feature; this build has none.\n".to_string()
+}
+
 fn main() -> std::process::ExitCode {
     let quick = std::env::args().any(|a| a == "--quick");
     let pool = rayon::ThreadPoolBuilder::new().num_threads(1).build().expect("a one-thread pool");
@@ -343,7 +408,10 @@ fn main() -> std::process::ExitCode {
         writeln!(md).unwrap();
     }
     writeln!(md).unwrap();
-    writeln!(md, "Figures: `enskog::plot` is not on main yet; the data are in `docs/error-vs-runtime.csv`.").unwrap();
+    writeln!(md, "## Figures").unwrap();
+    writeln!(md).unwrap();
+    writeln!(md, "{}", figures(&rows, &methods)).unwrap();
+    writeln!(md, "Data: `docs/error-vs-runtime.csv`.").unwrap();
 
     std::fs::create_dir_all("docs").expect("docs/ writable");
     std::fs::write("docs/error-vs-runtime.md", md).expect("write docs/error-vs-runtime.md");
