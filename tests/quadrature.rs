@@ -22,7 +22,7 @@ const EQUAL_THETA: usize = 3 * 3 * 12;
 const UNEQUAL_THETA: usize = 3 * 3 * 12;
 const QMC_VS_MC: usize = 3 * 12;
 const ELASTIC: usize = 3 * 2 * 2;
-const VARIANTS: usize = 3 * 12;
+const VARIANTS: usize = 4 * 12;
 const STIFF: usize = STIFF_POINTS * 12;
 const STIFF_POINTS: usize = 6;
 
@@ -213,7 +213,7 @@ fn variants_agree() {
     let reference = mc(&p, chi1, 1 << 19, 9, Variant::Antithetic);
     let mut n = 0;
     let mut bad = Vec::new();
-    for v in [Variant::Plain, Variant::Hemisphere, Variant::Importance] {
+    for v in [Variant::Plain, Variant::Hemisphere, Variant::Importance, Variant::Control] {
         let r = mc(&p, chi1, 1 << 18, 10, v);
         for ((name, e), (_, f)) in r.named_coefficients().iter().zip(reference.named_coefficients().iter()) {
             n += 1;
@@ -307,6 +307,7 @@ fn results_do_not_depend_on_the_thread_count() {
         let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
         pool.install(|| {
             let a = mc(&p, 0.8, 1 << 16, 11, Variant::Importance);
+            let c = mc(&p, 0.8, 1 << 16, 11, Variant::Control);
             let b = qmc::estimate(
                 &p,
                 0.8,
@@ -314,7 +315,7 @@ fn results_do_not_depend_on_the_thread_count() {
                 &qmc::Config { samples: 1 << 14, randomisations: None, seed: 11, variant: Variant::Hemisphere },
             )
             .unwrap();
-            (bits(&a), bits(&b))
+            (bits(&a), bits(&b), bits(&c))
         })
     };
     assert_eq!(run(1), run(2));

@@ -36,6 +36,8 @@ pub enum VariantArg {
     Importance,
     /// As importance, with antithetic centre-of-mass deviates.
     Antithetic,
+    /// As antithetic, with control variates fitted on a pilot run.
+    Control,
 }
 
 /// Fewest collision samples per pair for `mc` and `qmc`.
@@ -188,6 +190,7 @@ fn quadrature(p: &CollisionParameters, args: &MomentsArgs, lambda: [f64; 2]) -> 
         VariantArg::Hemisphere => Variant::Hemisphere,
         VariantArg::Importance => Variant::Importance,
         VariantArg::Antithetic => Variant::Antithetic,
+        VariantArg::Control => Variant::Control,
     };
     let r = if args.method == Method::Mc {
         monte_carlo::estimate(

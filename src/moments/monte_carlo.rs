@@ -152,8 +152,7 @@ pub fn estimate_at_theta(
             return Err(Error::field(format!("theta{}", k + 1), format!("must be finite and positive, got {t}")));
         }
     }
-    let kernels: Vec<PairKernel> =
-        PAIRS.iter().map(|&pair| PairKernel::new(p, theta, lambda, pair, config.variant)).collect();
+    let kernels = kernels(p, theta, lambda, config.variant, config.samples, config.seed);
     let chunks = config.samples.div_ceil(CHUNK);
     let key = sampling::chacha_key(config.seed, DOMAIN_MC);
     let per_chunk: Vec<[[Central; Q]; 3]> = (0..chunks)
@@ -184,6 +183,37 @@ pub fn estimate_at_theta(
         })
     });
     Ok(finish("mc", config.variant, p.dimension, theta, lambda, chunks * CHUNK, None, &stats))
+}
+
+/// Domain tag of the control-variate pilot streams.
+const DOMAIN_PILOT: u64 = 3;
+
+/// Pilot samples per pair for [`Variant::Control`]: a sixteenth of the run, between one and 128 chunks.
+pub fn pilot_samples(samples: u64) -> u64 {
+    (samples / 16).clamp(CHUNK, 128 * CHUNK)
+}
+
+/// The three pair kernels; for [`Variant::Control`] their control coefficients are fitted on a pilot
+/// run from its own streams (key (seed, pilot tag), stream = pair), so the main estimate stays unbiased.
+pub(crate) fn kernels(
+    p: &CollisionParameters,
+    theta: [f64; 2],
+    lambda: [f64; 2],
+    variant: Variant,
+    samples: u64,
+    seed: u64,
+) -> Vec<PairKernel> {
+    let mut kernels: Vec<PairKernel> =
+        PAIRS.iter().map(|&pair| PairKernel::new(p, theta, lambda, pair, variant)).collect();
+    if variant == Variant::Control {
+        let key = sampling::chacha_key(seed, DOMAIN_PILOT);
+        kernels.par_iter_mut().enumerate().for_each(|(k, kernel)| {
+            let mut rng = ChaCha8Rng::from_seed(key);
+            rng.set_stream(k as u64);
+            kernel.fit_controls(&mut rng, pilot_samples(samples));
+        });
+    }
+    kernels
 }
 
 /// One chunk of one pair.

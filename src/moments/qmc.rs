@@ -17,7 +17,7 @@ use rand_chacha::ChaCha8Rng;
 use rayon::prelude::*;
 
 use super::monte_carlo::{Quadrature, Variant, finish, validate_samples, validate_state};
-use super::sampling::{self, Central, PAIRS, PairKernel, PowerSums, Q, QuantityStat, inverse_normal_cdf};
+use super::sampling::{self, Central, PairKernel, PowerSums, Q, QuantityStat, inverse_normal_cdf};
 use crate::error::{Error, Result};
 use crate::model::CollisionParameters;
 
@@ -79,8 +79,7 @@ pub fn estimate_at_theta(
 ) -> Result<Quadrature> {
     validate_samples(config.samples, MIN_SAMPLES)?;
     let (r, n) = layout(config.samples, config.randomisations)?;
-    let kernels: Vec<PairKernel> =
-        PAIRS.iter().map(|&pair| PairKernel::new(p, theta, lambda, pair, config.variant)).collect();
+    let kernels = super::monte_carlo::kernels(p, theta, lambda, config.variant, config.samples, config.seed);
     let dims = kernels[0].normals();
     if dims > 4 * sobol_burley::NUM_DIMENSION_SETS_4D as usize {
         return Err(Error::Unsupported(format!("QMC needs {dims} Sobol dimensions, more than sobol_burley's 256")));

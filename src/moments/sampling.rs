@@ -49,24 +49,29 @@ pub enum Variant {
     Importance,
     /// As [`Variant::Importance`] with the antithetic pair (g, z) and (g, −z) of the centre-of-mass deviate.
     Antithetic,
+    /// As [`Variant::Antithetic`] with control variates of known mean zero: w·S_i, w·S_j, w·S_iS_j,
+    /// w·[(1+λ_iS_i)(1+λ_jS_j) − 1] and w − 1 (w the importance weight; E_M[S_i] = 0 by eq. 23), one fixed
+    /// regression coefficient per tallied quantity fitted on an independent pilot run.
+    Control,
 }
 
 impl Variant {
     /// All variants, in the order of the reports.
-    pub const ALL: [Variant; 4] = [Variant::Plain, Variant::Hemisphere, Variant::Importance, Variant::Antithetic];
+    pub const ALL: [Variant; 5] =
+        [Variant::Plain, Variant::Hemisphere, Variant::Importance, Variant::Antithetic, Variant::Control];
 
     /// Standard normal deviates consumed per collision sample in d dimensions.
     pub fn normals(self, d: usize) -> usize {
         match self {
             Variant::Plain => 3 * d,
             Variant::Hemisphere => 2 * d,
-            Variant::Importance | Variant::Antithetic => 2 * d + IMPORTANCE_POWER,
+            Variant::Importance | Variant::Antithetic | Variant::Control => 2 * d + IMPORTANCE_POWER,
         }
     }
 
     /// Integrand evaluations per collision sample (2 for the antithetic pair).
     pub fn evaluations(self) -> usize {
-        if self == Variant::Antithetic { 2 } else { 1 }
+        if matches!(self, Variant::Antithetic | Variant::Control) { 2 } else { 1 }
     }
 
     /// Short name used in reports and on the command line.
@@ -76,6 +81,7 @@ impl Variant {
             Variant::Hemisphere => "hemisphere",
             Variant::Importance => "importance",
             Variant::Antithetic => "antithetic",
+            Variant::Control => "control",
         }
     }
 }
@@ -116,6 +122,8 @@ pub(crate) struct PairKernel {
     tau: f64,
     sqrt_v: f64,
     mean_g3: f64,
+    /// Control-variate coefficients ([`Variant::Control`]); zero otherwise.
+    beta: [f64; Q],
 }
 
 impl PairKernel {
@@ -151,6 +159,7 @@ impl PairKernel {
             tau: (var[0] * var[1] / vsum).sqrt(),
             sqrt_v: vsum.sqrt(),
             mean_g3: (2.0 * vsum).powf(k as f64 / 2.0) * gamma_half(d + k) / gamma_half(d),
+            beta: [0.0; Q],
         }
     }
 
@@ -188,9 +197,49 @@ impl PairKernel {
     }
 
     /// Fill `out` with the per-sample values of the [`Q`] tallied quantities from the standard normal
-    /// deviates `n` (length [`PairKernel::normals`]).
+    /// deviates `n` (length [`PairKernel::normals`]); for [`Variant::Control`] the fitted multiples of the
+    /// zero-mean controls are subtracted.
     #[inline]
     pub(crate) fn eval(&self, n: &[f64], out: &mut [f64; Q]) {
+        let mut ctl = [0.0; Q];
+        self.eval_raw(n, out, &mut ctl);
+        if self.variant == Variant::Control {
+            for k in 0..Q {
+                out[k] -= self.beta[k] * ctl[k];
+            }
+        }
+    }
+
+    /// Fit the control-variate coefficients β = Cov(T, C)/Var(C) of every quantity on `n` pilot samples
+    /// drawn from `rng` (independent of the main run, so the main estimate stays unbiased).
+    pub(crate) fn fit_controls<R: rand::Rng>(&mut self, rng: &mut R, n: u64) {
+        use rand_distr::{Distribution, StandardNormal};
+        let mut z = vec![0.0; self.normals()];
+        let (mut out, mut ctl) = ([0.0; Q], [0.0; Q]);
+        // Online means and co-moments (Welford).
+        let (mut mt, mut mc, mut ctc, mut cc) = ([0.0; Q], [0.0; Q], [0.0; Q], [0.0; Q]);
+        for k in 0..n {
+            for v in z.iter_mut() {
+                *v = StandardNormal.sample(rng);
+            }
+            self.eval_raw(&z, &mut out, &mut ctl);
+            let kf = (k + 1) as f64;
+            for q in 0..Q {
+                let dc = ctl[q] - mc[q];
+                mt[q] += (out[q] - mt[q]) / kf;
+                mc[q] += dc / kf;
+                ctc[q] += dc * (out[q] - mt[q]);
+                cc[q] += dc * (ctl[q] - mc[q]);
+            }
+        }
+        for q in 0..Q {
+            self.beta[q] = if cc[q] > 1e-300 { ctc[q] / cc[q] } else { 0.0 };
+        }
+    }
+
+    /// The tallied quantities `out` and their zero-mean controls `ctl`.
+    #[inline]
+    fn eval_raw(&self, n: &[f64], out: &mut [f64; Q], ctl: &mut [f64; Q]) {
         let d = self.d;
         match self.variant {
             Variant::Plain => {
@@ -219,7 +268,7 @@ impl PairKernel {
                 let h = self.half_sphere * s;
                 let ch1 = [h * (n1 - c1c1), h * (n1 * n1 - c1c1 * c1c1)];
                 let ch2 = [h * (n2 - c2c2), h * (n2 * n2 - c2c2 * c2c2)];
-                self.tally(c1c1, c2c2, ch1, ch2, 1.0, out);
+                self.tally(c1c1, c2c2, ch1, ch2, 1.0, out, ctl);
             }
             Variant::Hemisphere => {
                 let (z1, z2) = n.split_at(d);
@@ -234,6 +283,7 @@ impl PairKernel {
                 let g2 = c1c1 + c2c2 - 2.0 * c1c2;
                 if g2 <= 0.0 {
                     *out = [0.0; Q];
+                    *ctl = [0.0; Q];
                     return;
                 }
                 let big_g = g2.sqrt();
@@ -241,9 +291,9 @@ impl PairKernel {
                 let p2 = (c2c2 - c1c2) / big_g;
                 let ch1 = self.hemisphere_changes(self.a[0], big_g, p1, c1c1);
                 let ch2 = self.hemisphere_changes(self.a[1], big_g, p2, c2c2);
-                self.tally(c1c1, c2c2, ch1, ch2, 1.0, out);
+                self.tally(c1c1, c2c2, ch1, ch2, 1.0, out, ctl);
             }
-            Variant::Importance | Variant::Antithetic => {
+            Variant::Importance | Variant::Antithetic | Variant::Control => {
                 let k = IMPORTANCE_POWER;
                 let (y, z) = n.split_at(d + k);
                 let (mut yd2, mut ytail2, mut yz, mut z2) = (0.0, 0.0, 0.0, 0.0);
@@ -257,12 +307,13 @@ impl PairKernel {
                 }
                 if yd2 <= 0.0 {
                     *out = [0.0; Q];
+                    *ctl = [0.0; Q];
                     return;
                 }
                 let big_g = self.sqrt_v * (yd2 + ytail2).sqrt();
                 let gz = yz / yd2.sqrt(); // ĝ·z
                 let iw = self.mean_g3 / (big_g * big_g * big_g);
-                let one = |gz: f64, out: &mut [f64; Q]| {
+                let one = |gz: f64, out: &mut [f64; Q], ctl: &mut [f64; Q]| {
                     let (w, t) = (self.w, self.tau);
                     let t2z2 = t * t * z2;
                     let c1c1 = w * w * big_g * big_g + 2.0 * w * t * big_g * gz + t2z2;
@@ -272,30 +323,51 @@ impl PairKernel {
                     let p2 = -(wm * big_g + t * gz);
                     let ch1 = self.hemisphere_changes(self.a[0], big_g, p1, c1c1);
                     let ch2 = self.hemisphere_changes(self.a[1], big_g, p2, c2c2);
-                    self.tally(c1c1, c2c2, ch1, ch2, iw, out);
+                    self.tally(c1c1, c2c2, ch1, ch2, iw, out, ctl);
                 };
-                if self.variant == Variant::Antithetic {
-                    let mut other = [0.0; Q];
-                    one(gz, out);
-                    one(-gz, &mut other);
-                    for (o, b) in out.iter_mut().zip(other.iter()) {
-                        *o = 0.5 * (*o + b);
+                if matches!(self.variant, Variant::Antithetic | Variant::Control) {
+                    let (mut other, mut other_ctl) = ([0.0; Q], [0.0; Q]);
+                    one(gz, out, ctl);
+                    one(-gz, &mut other, &mut other_ctl);
+                    for k in 0..Q {
+                        out[k] = 0.5 * (out[k] + other[k]);
+                        ctl[k] = 0.5 * (ctl[k] + other_ctl[k]);
                     }
                 } else {
-                    one(gz, out);
+                    one(gz, out, ctl);
                 }
             }
         }
     }
 
     /// Per-sample values from the squared speeds, the σ̂-integrated changes of both particles and the
-    /// importance weight.
+    /// importance weight, and the zero-mean controls (the same for ψ = c² and c⁴).
     #[inline]
-    fn tally(&self, c1c1: f64, c2c2: f64, ch1: [f64; 2], ch2: [f64; 2], iw: f64, out: &mut [f64; Q]) {
+    #[allow(clippy::too_many_arguments)]
+    fn tally(
+        &self,
+        c1c1: f64,
+        c2c2: f64,
+        ch1: [f64; 2],
+        ch2: [f64; 2],
+        iw: f64,
+        out: &mut [f64; Q],
+        ctl: &mut [f64; Q],
+    ) {
         let sa = self.sonine(0, c1c1);
         let sb = self.sonine(1, c2c2);
         let full = (1.0 + self.lambda[0] * sa) * (1.0 + self.lambda[1] * sb);
         let quad = sa * sb;
+        for psi in 0..2 {
+            for slot in 0..2 {
+                let (own, other) = if slot == 0 { (sa, sb) } else { (sb, sa) };
+                ctl[qi(slot, psi, F_CONST)] = iw - 1.0;
+                ctl[qi(slot, psi, F_SELF)] = iw * if self.like { sa + sb } else { own };
+                ctl[qi(slot, psi, F_OTHER)] = if self.like { 0.0 } else { iw * other };
+                ctl[qi(slot, psi, F_QUAD)] = iw * quad;
+                ctl[qi(slot, psi, F_FULL)] = iw * (full - 1.0);
+            }
+        }
         if self.like {
             // Both particles are species i: average their (equal-in-mean) changes.
             let w = 0.5 * self.weight[0] * iw;
