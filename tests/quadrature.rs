@@ -22,7 +22,7 @@ const EQUAL_THETA: usize = 3 * 3 * 12;
 const UNEQUAL_THETA: usize = 3 * 3 * 12;
 const QMC_VS_MC: usize = 3 * 12;
 const ELASTIC: usize = 3 * 2 * 2;
-const VARIANTS: usize = 4 * 12;
+const VARIANTS: usize = 5 * 12;
 const STIFF: usize = STIFF_POINTS * 12;
 const STIFF_POINTS: usize = 6;
 
@@ -213,7 +213,7 @@ fn variants_agree() {
     let reference = mc(&p, chi1, 1 << 19, 9, Variant::Antithetic);
     let mut n = 0;
     let mut bad = Vec::new();
-    for v in [Variant::Plain, Variant::Hemisphere, Variant::Importance, Variant::Control] {
+    for v in [Variant::Plain, Variant::Hemisphere, Variant::Importance, Variant::Control, Variant::Widened] {
         let r = mc(&p, chi1, 1 << 18, 10, v);
         for ((name, e), (_, f)) in r.named_coefficients().iter().zip(reference.named_coefficients().iter()) {
             n += 1;

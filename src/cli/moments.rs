@@ -38,6 +38,8 @@ pub enum VariantArg {
     Antithetic,
     /// As antithetic, with control variates fitted on a pilot run.
     Control,
+    /// As antithetic, with a widened proposal (best for the lambda-coefficients).
+    Widened,
 }
 
 /// Fewest collision samples per pair for `mc` and `qmc`.
@@ -191,6 +193,7 @@ fn quadrature(p: &CollisionParameters, args: &MomentsArgs, lambda: [f64; 2]) -> 
         VariantArg::Importance => Variant::Importance,
         VariantArg::Antithetic => Variant::Antithetic,
         VariantArg::Control => Variant::Control,
+        VariantArg::Widened => Variant::Widened,
     };
     let r = if args.method == Method::Mc {
         monte_carlo::estimate(

@@ -53,25 +53,41 @@ pub enum Variant {
     /// w·[(1+λ_iS_i)(1+λ_jS_j) − 1] and w − 1 (w the importance weight; E_M[S_i] = 0 by eq. 23), one fixed
     /// regression coefficient per tallied quantity fitted on an independent pilot run.
     Control,
+    /// As [`Variant::Antithetic`] with a widened proposal: the (d+3)-dimensional deviate of the relative
+    /// velocity scaled by [`WIDEN_G`], the centre-of-mass deviate by [`WIDEN_Z`], and the Gaussian likelihood
+    /// ratios in the weight, so the tails that the degree-8 Sonine weights of the λ-coefficients reach are
+    /// sampled more often. (ζ_i0 is then no longer a zero-variance estimate.)
+    Widened,
 }
+
+/// Scale of the relative-velocity deviate in [`Variant::Widened`] (tuned on the report's reference point).
+pub const WIDEN_G: f64 = 1.15;
+/// Scale of the centre-of-mass deviate in [`Variant::Widened`].
+pub const WIDEN_Z: f64 = 1.2;
 
 impl Variant {
     /// All variants, in the order of the reports.
-    pub const ALL: [Variant; 5] =
-        [Variant::Plain, Variant::Hemisphere, Variant::Importance, Variant::Antithetic, Variant::Control];
+    pub const ALL: [Variant; 6] = [
+        Variant::Plain,
+        Variant::Hemisphere,
+        Variant::Importance,
+        Variant::Antithetic,
+        Variant::Control,
+        Variant::Widened,
+    ];
 
     /// Standard normal deviates consumed per collision sample in d dimensions.
     pub fn normals(self, d: usize) -> usize {
         match self {
             Variant::Plain => 3 * d,
             Variant::Hemisphere => 2 * d,
-            Variant::Importance | Variant::Antithetic | Variant::Control => 2 * d + IMPORTANCE_POWER,
+            Variant::Importance | Variant::Antithetic | Variant::Control | Variant::Widened => 2 * d + IMPORTANCE_POWER,
         }
     }
 
     /// Integrand evaluations per collision sample (2 for the antithetic pair).
     pub fn evaluations(self) -> usize {
-        if matches!(self, Variant::Antithetic | Variant::Control) { 2 } else { 1 }
+        if matches!(self, Variant::Antithetic | Variant::Control | Variant::Widened) { 2 } else { 1 }
     }
 
     /// Short name used in reports and on the command line.
@@ -82,6 +98,7 @@ impl Variant {
             Variant::Importance => "importance",
             Variant::Antithetic => "antithetic",
             Variant::Control => "control",
+            Variant::Widened => "widened",
         }
     }
 }
@@ -293,7 +310,7 @@ impl PairKernel {
                 let ch2 = self.hemisphere_changes(self.a[1], big_g, p2, c2c2);
                 self.tally(c1c1, c2c2, ch1, ch2, 1.0, out, ctl);
             }
-            Variant::Importance | Variant::Antithetic | Variant::Control => {
+            Variant::Importance | Variant::Antithetic | Variant::Control | Variant::Widened => {
                 let k = IMPORTANCE_POWER;
                 let (y, z) = n.split_at(d + k);
                 let (mut yd2, mut ytail2, mut yz, mut z2) = (0.0, 0.0, 0.0, 0.0);
@@ -310,9 +327,16 @@ impl PairKernel {
                     *ctl = [0.0; Q];
                     return;
                 }
+                let (kg, kz) = if self.variant == Variant::Widened { (WIDEN_G, WIDEN_Z) } else { (1.0, 1.0) };
+                let (yd2, ytail2, yz, z2) = (yd2 * kg * kg, ytail2 * kg * kg, yz * kg * kz, z2 * kz * kz);
                 let big_g = self.sqrt_v * (yd2 + ytail2).sqrt();
                 let gz = yz / yd2.sqrt(); // ĝ·z
-                let iw = self.mean_g3 / (big_g * big_g * big_g);
+                let mut iw = self.mean_g3 / (big_g * big_g * big_g);
+                if self.variant == Variant::Widened {
+                    // Likelihood ratios N(0, 1)/N(0, k²) of the scaled deviates.
+                    iw *= (kg.powi((d + k) as i32) * kz.powi(d as i32))
+                        * (-0.5 * ((yd2 + ytail2) * (1.0 - 1.0 / (kg * kg)) + z2 * (1.0 - 1.0 / (kz * kz)))).exp();
+                }
                 let one = |gz: f64, out: &mut [f64; Q], ctl: &mut [f64; Q]| {
                     let (w, t) = (self.w, self.tau);
                     let t2z2 = t * t * z2;
@@ -325,7 +349,7 @@ impl PairKernel {
                     let ch2 = self.hemisphere_changes(self.a[1], big_g, p2, c2c2);
                     self.tally(c1c1, c2c2, ch1, ch2, iw, out, ctl);
                 };
-                if matches!(self.variant, Variant::Antithetic | Variant::Control) {
+                if matches!(self.variant, Variant::Antithetic | Variant::Control | Variant::Widened) {
                     let (mut other, mut other_ctl) = ([0.0; Q], [0.0; Q]);
                     one(gz, out, ctl);
                     one(-gz, &mut other, &mut other_ctl);
