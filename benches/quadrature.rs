@@ -32,7 +32,7 @@ fn bench(c: &mut Criterion) {
             })
         });
     }
-    for v in [Variant::Hemisphere, Variant::Antithetic] {
+    for v in [Variant::Hemisphere, Variant::Antithetic, Variant::Widened] {
         group.bench_function(format!("qmc_{}", v.name()), |b| {
             b.iter(|| {
                 pool.install(|| {

@@ -197,7 +197,7 @@ fn main() -> std::process::ExitCode {
         }
     }
     let qmc_points: Vec<u64> = (8..=if quick { 12 } else { 16 }).map(|k| 1u64 << k).collect();
-    for v in [Variant::Hemisphere, Variant::Importance, Variant::Antithetic] {
+    for v in [Variant::Hemisphere, Variant::Importance, Variant::Antithetic, Variant::Widened] {
         for &n in &qmc_points {
             let cfg = qmc::Config { samples: 16 * n, randomisations: Some(16), seed: 17, variant: v };
             let (t, c0) = (Instant::now(), cpu_seconds().unwrap_or(f64::NAN));
@@ -324,7 +324,7 @@ fn main() -> std::process::ExitCode {
     // Stiff and extreme cases.
     writeln!(md, "## Stiff and extreme cases").unwrap();
     writeln!(md).unwrap();
-    writeln!(md, "MC, antithetic variant, 2^20 collision samples per pair, seed 5; z = (MC − closed)/SE for each coefficient (the closed form is the audited Appendix; away from theta1 = theta2 it is itself under audit). `flagged` lists coefficients whose error bar the diagnostics mark as unreliable; `worst precision` is the largest relative uncertainty of a variance estimate (limit 0.5).").unwrap();
+    writeln!(md, "MC, antithetic variant (its Maxwellian parts are exact, so any bias shows), 2^20 collision samples per pair, seed 5; z = (MC − closed)/SE for each coefficient (the closed form is the audited Appendix; away from theta1 = theta2 it is itself under audit). `flagged` lists coefficients whose error bar the diagnostics mark as unreliable; `worst precision` is the largest relative uncertainty of a variance estimate (limit 0.5).").unwrap();
     writeln!(md).unwrap();
     writeln!(md, "| case | theta1/theta2 | max abs z | coefficient | worst precision | worst group share | flagged |")
         .unwrap();
