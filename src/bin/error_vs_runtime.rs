@@ -261,7 +261,7 @@ fn main() -> std::process::ExitCode {
         m.dedup();
         m
     };
-    let last = |m: &str| rows.iter().filter(|r| r.method == m).last().expect("rows");
+    let last = |m: &str| rows.iter().rfind(|r| r.method == m).expect("rows");
     let plain = last("mc-plain");
     writeln!(md, "## Convergence slopes and cost").unwrap();
     writeln!(md).unwrap();

@@ -319,8 +319,8 @@ impl PairKernel {
                     yz += y[m] * z[m];
                     z2 += z[m] * z[m];
                 }
-                for m in d..d + k {
-                    ytail2 += y[m] * y[m];
+                for v in &y[d..d + k] {
+                    ytail2 += v * v;
                 }
                 if yd2 <= 0.0 {
                     *out = [0.0; Q];
@@ -444,6 +444,7 @@ impl PowerSums {
     /// Add one sample; only the first `len` quantities are tallied (10 for like pairs, whose second slot
     /// is identically zero).
     #[inline]
+    #[allow(clippy::needless_range_loop)] // five parallel arrays indexed together
     pub(crate) fn add(&mut self, x: &[f64; Q], len: usize) {
         if self.n == 0 {
             self.shift = *x;
@@ -540,7 +541,8 @@ fn horner(c: &[f64; 8], r: f64) -> f64 {
 }
 
 /// Inverse of the standard normal CDF, Wichura's algorithm AS 241 (PPND16), relative accuracy about 1e-16.
-/// `p` must lie in (0, 1).
+/// `p` must lie in (0, 1). The coefficients are Wichura's, digit for digit.
+#[allow(clippy::excessive_precision)]
 pub fn inverse_normal_cdf(p: f64) -> f64 {
     const A: [f64; 8] = [
         3.387132872796366608,
