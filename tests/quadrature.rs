@@ -396,3 +396,69 @@ fn bad_input_is_a_typed_error_naming_the_field() {
     let q = qmc::Config { samples: 100, randomisations: None, seed: 0, variant: Variant::Plain };
     assert_eq!(field(qmc::estimate(&p, 1.0, [0.0, 0.0], &q)), "samples");
 }
+
+/// `enskog moments`: JSON layout, error bars, exit codes.
+#[cfg(feature = "cli")]
+mod cli {
+    use std::process::Command;
+
+    fn run(args: &[&str]) -> std::process::Output {
+        Command::new(env!("CARGO_BIN_EXE_enskog")).arg("moments").args(args).output().expect("the binary runs")
+    }
+
+    #[test]
+    fn json_has_every_coefficient_with_an_error_bar() {
+        for (method, zero_errors) in [("closed", true), ("mc", false), ("qmc", false)] {
+            let out = run(&[
+                "--chi1",
+                "0.9",
+                "--lambda1",
+                "0.1",
+                "--lambda2",
+                "-0.05",
+                "--method",
+                method,
+                "--samples",
+                "8192",
+                "--json",
+            ]);
+            assert!(out.status.success(), "{method}: {}", String::from_utf8_lossy(&out.stderr));
+            let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+            for name in enskog::moments::COEFFICIENT_NAMES {
+                let c = &v["coefficients"][name];
+                assert!(c["value"].as_f64().unwrap().is_finite(), "{method} {name}");
+                let e = c["error"].as_f64().unwrap();
+                assert!(if zero_errors { e == 0.0 } else { e >= 0.0 && e.is_finite() }, "{method} {name}: error {e}");
+            }
+            for key in ["zeta1", "zeta2", "Sigma1", "Sigma2"] {
+                assert!(v[key]["value"].as_f64().unwrap().is_finite(), "{method} {key}");
+            }
+            assert!(v["seconds"].as_f64().unwrap() >= 0.0);
+        }
+    }
+
+    #[test]
+    fn bad_flags_exit_2_and_name_the_flag() {
+        for (args, flag) in [
+            (vec!["--chi1", "2.5"], "--chi1"),
+            (vec!["--chi1", "0"], "--chi1"),
+            (vec!["--chi1", "0.9", "--lambda2", "inf"], "--lambda2"),
+            (vec!["--chi1", "0.9", "--method", "mc", "--samples", "100"], "--samples"),
+        ] {
+            let out = run(&args);
+            assert_eq!(out.status.code(), Some(2), "{args:?}");
+            assert!(
+                String::from_utf8_lossy(&out.stderr).contains(flag),
+                "{args:?}: {}",
+                String::from_utf8_lossy(&out.stderr)
+            );
+        }
+    }
+
+    #[test]
+    fn exact_is_reported_as_not_built_in() {
+        let out = run(&["--chi1", "0.9", "--method", "exact"]);
+        assert_eq!(out.status.code(), Some(1));
+        assert!(String::from_utf8_lossy(&out.stderr).contains("exact evaluation is not built in"));
+    }
+}
