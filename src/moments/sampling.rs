@@ -382,7 +382,8 @@ impl PairKernel {
         let sb = self.sonine(1, c2c2);
         let full = (1.0 + self.lambda[0] * sa) * (1.0 + self.lambda[1] * sb);
         let quad = sa * sb;
-        for psi in 0..2 {
+        // Controls only where they are used (they cost a fifth of the tally).
+        for psi in 0..if self.variant == Variant::Control { 2 } else { 0 } {
             for slot in 0..2 {
                 let (own, other) = if slot == 0 { (sa, sb) } else { (sb, sa) };
                 ctl[qi(slot, psi, F_CONST)] = iw - 1.0;
