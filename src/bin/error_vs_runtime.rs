@@ -234,10 +234,22 @@ fn main() -> std::process::ExitCode {
     writeln!(md).unwrap();
     writeln!(md, "N is the number of collision samples per pair (three pairs: 11, 22, 12); QMC uses R = 16 randomisations of N/16 Sobol points. `max rel SE` is the largest relative standard error over the twelve coefficients, `rms rel err` and `max rel err` the actual relative errors against the reference.").unwrap();
     writeln!(md).unwrap();
-    writeln!(md, "| method | N | seconds | collision samples/s/core | max rel SE | rms rel err | max rel err |")
-        .unwrap();
-    writeln!(md, "|---|---:|---:|---:|---:|---:|---:|").unwrap();
-    writeln!(md, "| closed | - | {closed_seconds:.2e} | - | 0 | 0 (reference) | 0 |").unwrap();
+    let load = std::fs::read_to_string("/proc/loadavg").unwrap_or_default();
+    writeln!(
+        md,
+        "Load average when the tables were written (2 shared cores; wall seconds include waiting for a core, \
+         CPU seconds do not): `{}`.",
+        load.trim()
+    )
+    .unwrap();
+    writeln!(md).unwrap();
+    writeln!(
+        md,
+        "| method | N | wall seconds | CPU seconds | collision samples/s (wall) | max rel SE | rms rel err | max rel err |"
+    )
+    .unwrap();
+    writeln!(md, "|---|---:|---:|---:|---:|---:|---:|---:|").unwrap();
+    writeln!(md, "| closed | - | {closed_seconds:.2e} | - | - | 0 | 0 (reference) | 0 |").unwrap();
     for r in &rows {
         let rate = 3.0 * r.samples as f64 / r.seconds;
         writeln!(
