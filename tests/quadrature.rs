@@ -17,7 +17,7 @@ use statrs::distribution::{ContinuousCDF, Normal, StudentsT};
 const FWER: f64 = 1e-3;
 
 /// Every z-comparison of the suite, counted per test (each test asserts its own count), for Bonferroni.
-const COMPARISONS: usize = EQUAL_THETA + UNEQUAL_THETA + QMC_VS_MC + ELASTIC + VARIANTS + STIFF;
+const COMPARISONS: usize = EQUAL_THETA + UNEQUAL_THETA + QMC_VS_MC + ELASTIC + VARIANTS + STIFF + EXACT;
 const EQUAL_THETA: usize = 3 * 3 * 12;
 const UNEQUAL_THETA: usize = 3 * 3 * 12;
 const QMC_VS_MC: usize = 3 * 12;
@@ -25,6 +25,9 @@ const ELASTIC: usize = 3 * 2 * 2;
 const VARIANTS: usize = 5 * 12;
 const STIFF: usize = STIFF_POINTS * 12;
 const STIFF_POINTS: usize = 6;
+/// MC against the exact engine: twelve coefficients, four full moments and the eight quadratic terms
+/// (through the full moments) at three points.
+const EXACT: usize = 3 * (12 + 4);
 
 /// Two-sided normal threshold for one comparison at the Bonferroni level FWER / COMPARISONS.
 fn z_threshold() -> f64 {
@@ -455,10 +458,64 @@ mod cli {
         }
     }
 
+    #[cfg(feature = "exact")]
+    #[test]
+    fn exact_method_prints_zero_error_bars() {
+        let out = run(&["--chi1", "0.9", "--lambda1", "0.1", "--method", "exact", "--json"]);
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        for name in enskog::moments::COEFFICIENT_NAMES {
+            assert_eq!(v["coefficients"][name]["error"].as_f64(), Some(0.0));
+            assert!(v["coefficients"][name]["value"].as_f64().unwrap().is_finite());
+        }
+    }
+
+    #[cfg(not(feature = "exact"))]
     #[test]
     fn exact_is_reported_as_not_built_in() {
         let out = run(&["--chi1", "0.9", "--method", "exact"]);
         assert_eq!(out.status.code(), Some(1));
         assert!(String::from_utf8_lossy(&out.stderr).contains("exact evaluation is not built in"));
     }
+}
+
+/// MC against the exact engine away from theta_1 = theta_2: the twelve coefficients and the full
+/// (non-linearised) moments at lambda, which include the lambda_i^2 and lambda_i lambda_j terms.
+#[cfg(feature = "exact")]
+#[test]
+fn monte_carlo_matches_the_exact_engine_including_the_quadratic_terms() {
+    use enskog::moments::exact;
+    let mut rng = ChaCha8Rng::seed_from_u64(4242);
+    let mut n = 0;
+    let mut bad = Vec::new();
+    for d in [2, 3, 4] {
+        let p = random_params(d, &mut rng);
+        let chi1 = (chi_equal(&p) * rng.random_range(0.3..2.0)).min(0.9 / p.x[0]);
+        // Large cumulants so that the quadratic terms matter.
+        let lambda = [0.4, -0.3];
+        let r =
+            monte_carlo::estimate(&p, chi1, lambda, &Config { samples: 1 << 18, seed: 400, variant: Variant::Widened })
+                .unwrap();
+        let c = exact::try_coefficients(&p, chi1).unwrap().values();
+        let m = exact::try_moments(&p, chi1, lambda).unwrap();
+        let reference = c.iter().copied().chain(m.zeta).chain(m.sigma);
+        let estimates = r.named_coefficients().into_iter().chain([
+            ("zeta1", r.zeta[0]),
+            ("zeta2", r.zeta[1]),
+            ("Sigma1", r.sigma[0]),
+            ("Sigma2", r.sigma[1]),
+        ]);
+        for ((name, e), x) in estimates.zip(reference) {
+            n += 1;
+            let zz = z(&e, x, 0.0);
+            if zz.abs() > z_threshold() {
+                bad.push(format!(
+                    "d={d} theta={:?} {name}: mc {} +- {} exact {x} z = {zz:.2}",
+                    r.theta, e.value, e.error
+                ));
+            }
+        }
+    }
+    assert_eq!(n, EXACT);
+    assert!(bad.is_empty(), "{bad:#?}");
 }

@@ -134,9 +134,7 @@ pub fn run(args: &MomentsArgs) -> enskog::Result<()> {
             }
         }
         Method::Mc | Method::Qmc => quadrature(&p, args, lambda)?,
-        Method::Exact => {
-            return Err(Error::Unsupported("exact evaluation is not built in".into()));
-        }
+        Method::Exact => exact(&p, args.chi1, lambda)?,
     };
     let seconds = start.elapsed().as_secs_f64();
     for w in &outcome.warnings {
@@ -181,6 +179,29 @@ pub fn run(args: &MomentsArgs) -> enskog::Result<()> {
         println!("  WARNING: {} error bar(s) flagged unreliable (see stderr)", outcome.warnings.len());
     }
     Ok(())
+}
+
+/// The exact engine (`enskog::moments::exact`): coefficients and full first-Sonine moments, error 0.
+#[cfg(feature = "exact")]
+fn exact(p: &CollisionParameters, chi1: f64, lambda: [f64; 2]) -> enskog::Result<Outcome> {
+    use enskog::moments::exact;
+    let c = exact::try_coefficients(p, chi1)?;
+    let m = exact::try_moments(p, chi1, lambda)?;
+    let exact = |value: f64| Pm { value, error: 0.0 };
+    Ok(Outcome {
+        coefficients: COEFFICIENT_NAMES.iter().copied().zip(c.values().map(exact)).collect(),
+        zeta: m.zeta.map(exact),
+        sigma: m.sigma.map(exact),
+        note: "exact evaluation of the collision integrals (enskog::moments::exact); full first-Sonine moments \
+               (not linearised)"
+            .into(),
+        warnings: Vec::new(),
+    })
+}
+
+#[cfg(not(feature = "exact"))]
+fn exact(_: &CollisionParameters, _: f64, _: [f64; 2]) -> enskog::Result<Outcome> {
+    Err(Error::Unsupported("exact evaluation is not built in".into()))
 }
 
 #[cfg(feature = "quadrature")]

@@ -5,6 +5,8 @@
 //! Monte Carlo / quasi-Monte Carlo quadrature and exact rational evaluation.
 
 pub mod closed;
+#[cfg(feature = "exact")]
+pub mod exact;
 #[cfg(feature = "quadrature")]
 pub mod monte_carlo;
 #[cfg(feature = "quadrature")]
