@@ -58,6 +58,19 @@ fn cpu_seconds() -> Option<f64> {
     Some(ticks / 100.0)
 }
 
+/// The exact engine's twelve coefficients and the seconds they took.
+#[cfg(feature = "exact")]
+fn exact_reference(p: &CollisionParameters, chi1: f64) -> Option<([f64; 12], f64)> {
+    let t = Instant::now();
+    let c = enskog::moments::exact::try_coefficients(p, chi1).ok()?.values();
+    Some((c, t.elapsed().as_secs_f64()))
+}
+
+#[cfg(not(feature = "exact"))]
+fn exact_reference(_: &CollisionParameters, _: f64) -> Option<([f64; 12], f64)> {
+    None
+}
+
 /// One measured run.
 struct Row {
     method: String,
@@ -180,8 +193,13 @@ fn main() -> std::process::ExitCode {
     let chi1 = chi_for_ratio(&p, 1.0);
     let lambda = [0.1, -0.05];
     let t = Instant::now();
-    let reference = closed::coefficients(&p, chi1, Form::Audited).values();
+    let closed_values = closed::coefficients(&p, chi1, Form::Audited).values();
     let closed_seconds = t.elapsed().as_secs_f64();
+    // The exact engine, when built, is the reference; otherwise the closed form (right at theta1 = theta2).
+    let exact = exact_reference(&p, chi1);
+    let reference = exact.as_ref().map_or(closed_values, |e| e.0);
+    let closed_vs_reference =
+        closed_values.iter().zip(reference.iter()).map(|(c, r)| ((c - r) / r).abs()).fold(0.0, f64::max);
     let mut rows: Vec<Row> = Vec::new();
 
     let mc_sizes: Vec<u64> = (13..=if quick { 18 } else { 23 }).step_by(1).map(|k| 1u64 << k).collect();
@@ -227,8 +245,13 @@ fn main() -> std::process::ExitCode {
         md,
         "Reference point: d = 3, m2/m1 = 2.5, sigma2/sigma1 = 1.3, x1 = 0.35, (g11, g22, g12) = (1.3, 1.6, 1.4), \
          (alpha11, alpha22, alpha12) = (0.85, 0.75, 0.8), theta1 = theta2 (chi1 = {chi1:.6}), lambda = (0.1, -0.05). \
-         Reference values: the closed form (Appendix A) at theta1 = theta2, where the printed sums are known right. \
-         The exact module (`enskog::moments::exact`) is not on this branch: its row is skipped."
+         Reference values: {}."
+    ,
+        if exact.is_some() {
+            "the exact engine (`enskog::moments::exact`); the closed form at theta1 = theta2 agrees with it"
+        } else {
+            "the closed form (Appendix A) at theta1 = theta2, where the printed sums are known right; the exact engine is not built in"
+        }
     )
     .unwrap();
     writeln!(md).unwrap();
@@ -249,7 +272,11 @@ fn main() -> std::process::ExitCode {
     )
     .unwrap();
     writeln!(md, "|---|---:|---:|---:|---:|---:|---:|---:|").unwrap();
-    writeln!(md, "| closed | - | {closed_seconds:.2e} | - | - | 0 | 0 (reference) | 0 |").unwrap();
+    writeln!(md, "| closed | - | {closed_seconds:.2e} | - | - | 0 | {closed_vs_reference:.1e} (max) | {closed_vs_reference:.1e} |")
+        .unwrap();
+    if let Some((_, seconds)) = &exact {
+        writeln!(md, "| exact | - | {seconds:.2e} | - | - | 0 | 0 (reference) | 0 |").unwrap();
+    }
     for r in &rows {
         let rate = 3.0 * r.samples as f64 / r.seconds;
         writeln!(
