@@ -21,6 +21,8 @@ struct Cli {
 enum Command {
     /// Steady state (or homogeneous cooling state): T1/T2, chi1, lambda1, lambda2, xi*, omega*, T.
     Steady(cli::steady::SteadyArgs),
+    /// Collision moments zeta_i*, Sigma_i and the twelve Appendix coefficients at (chi1, lambda1, lambda2).
+    Moments(cli::moments::MomentsArgs),
     /// Time-dependent approach to the steady state (Figs. 1-2): T, xi*, chi1, lambda1, lambda2 against t/t0.
     #[cfg(feature = "ode")]
     Transient(cli::transient::TransientArgs),
@@ -40,6 +42,7 @@ fn main() -> ExitCode {
     let outcome = match cli.command {
         None => cli::steady::run(&cli::steady::SteadyArgs::default()),
         Some(Command::Steady(args)) => cli::steady::run(&args),
+        Some(Command::Moments(args)) => cli::moments::run(&args),
         #[cfg(feature = "ode")]
         Some(Command::Transient(args)) => cli::transient::run(&args),
         Some(Command::Sweep(args)) => cli::sweep::run(&args),

@@ -3,6 +3,7 @@
 pub mod audit;
 #[cfg(feature = "md")]
 pub mod md;
+pub mod moments;
 pub mod steady;
 pub mod sweep;
 #[cfg(feature = "ode")]

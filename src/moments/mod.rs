@@ -7,6 +7,12 @@
 pub mod closed;
 #[cfg(feature = "exact")]
 pub mod exact;
+#[cfg(feature = "quadrature")]
+pub mod monte_carlo;
+#[cfg(feature = "quadrature")]
+pub mod qmc;
+#[cfg(feature = "quadrature")]
+pub mod sampling;
 
 use serde::Serialize;
 
