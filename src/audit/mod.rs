@@ -65,20 +65,22 @@ pub fn registry() -> Vec<Check> {
     checks
 }
 
+impl Check {
+    /// Run the check and pair its finding with the statement.
+    pub fn outcome(&self) -> Outcome {
+        let f = (self.run)();
+        Outcome {
+            id: self.id,
+            equation: self.equation,
+            claim: self.claim,
+            proof: self.proof,
+            verdict: f.verdict,
+            detail: f.detail,
+        }
+    }
+}
+
 /// Run every check.
 pub fn run_all() -> Vec<Outcome> {
-    registry()
-        .into_iter()
-        .map(|c| {
-            let f = (c.run)();
-            Outcome {
-                id: c.id,
-                equation: c.equation,
-                claim: c.claim,
-                proof: c.proof,
-                verdict: f.verdict,
-                detail: f.detail,
-            }
-        })
-        .collect()
+    registry().iter().map(Check::outcome).collect()
 }

@@ -18,20 +18,7 @@ pub fn run(args: &AuditArgs) -> enskog::Result<()> {
         .into_iter()
         .filter(|c| args.only.as_ref().is_none_or(|s| c.id.contains(s.as_str()) || c.equation.contains(s.as_str())))
         .collect();
-    let outcomes: Vec<_> = selected
-        .iter()
-        .map(|c| {
-            let f = (c.run)();
-            audit::Outcome {
-                id: c.id,
-                equation: c.equation,
-                claim: c.claim,
-                proof: c.proof,
-                verdict: f.verdict,
-                detail: f.detail,
-            }
-        })
-        .collect();
+    let outcomes: Vec<_> = selected.iter().map(|c| c.outcome()).collect();
     if args.json {
         println!("{}", serde_json::to_string_pretty(&outcomes).expect("plain JSON"));
         return Ok(());
