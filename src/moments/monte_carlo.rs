@@ -126,6 +126,21 @@ pub fn validate_state(p: &CollisionParameters, chi1: f64, lambda: [f64; 2]) -> R
     Ok(theta)
 }
 
+/// Check (theta_1, theta_2) and lambda given directly (the `*_at_theta` entry points of MC and QMC).
+pub(crate) fn validate_input_at_theta(theta: [f64; 2], lambda: [f64; 2]) -> Result<()> {
+    for (k, t) in theta.iter().enumerate() {
+        if !(t.is_finite() && *t > 0.0) {
+            return Err(Error::field(format!("theta{}", k + 1), format!("must be finite and positive, got {t}")));
+        }
+    }
+    for (k, l) in lambda.iter().enumerate() {
+        if !l.is_finite() {
+            return Err(Error::field(format!("lambda{}", k + 1), format!("must be finite, got {l}")));
+        }
+    }
+    Ok(())
+}
+
 pub(crate) fn validate_samples(samples: u64, min: u64) -> Result<()> {
     if samples < min || samples > MAX_SAMPLES {
         return Err(Error::field("samples", format!("must be in [{min}, {MAX_SAMPLES}] per pair, got {samples}")));
@@ -147,11 +162,7 @@ pub fn estimate_at_theta(
     config: &Config,
 ) -> Result<Quadrature> {
     validate_samples(config.samples, MIN_SAMPLES)?;
-    for (k, t) in theta.iter().enumerate() {
-        if !(t.is_finite() && *t > 0.0) {
-            return Err(Error::field(format!("theta{}", k + 1), format!("must be finite and positive, got {t}")));
-        }
-    }
+    validate_input_at_theta(theta, lambda)?;
     let kernels = kernels(p, theta, lambda, config.variant, config.samples, config.seed);
     let chunks = config.samples.div_ceil(CHUNK);
     let key = sampling::chacha_key(config.seed, DOMAIN_MC);

@@ -78,6 +78,7 @@ pub fn estimate_at_theta(
     config: &Config,
 ) -> Result<Quadrature> {
     validate_samples(config.samples, MIN_SAMPLES)?;
+    super::monte_carlo::validate_input_at_theta(theta, lambda)?;
     let (r, n) = layout(config.samples, config.randomisations)?;
     let kernels = super::monte_carlo::kernels(p, theta, lambda, config.variant, config.samples, config.seed);
     let dims = kernels[0].normals();
