@@ -1,6 +1,7 @@
 //! `enskog md`: event-driven MD of the scene's `[md]` table next to the Enskog theory of `steady::solve`.
 
 use std::path::PathBuf;
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
 
 use clap::Args;
@@ -21,7 +22,8 @@ pub struct MdArgs {
     /// Print one JSON object instead of the table.
     #[arg(long)]
     pub json: bool,
-    /// Write a checkpoint to FILE periodically (and at the end), to continue later with --resume.
+    /// Write a checkpoint to FILE periodically (and at the end), to continue later with --resume. Without it,
+    /// Ctrl-C still saves the run, to SCENE with the extension `.ckpt`.
     #[arg(long, value_name = "FILE")]
     pub checkpoint: Option<PathBuf>,
     /// Seconds of wall time between checkpoints.
@@ -35,6 +37,9 @@ pub struct MdArgs {
     #[arg(long, value_name = "WINDOWS", requires = "checkpoint")]
     pub stop_after: Option<u64>,
 }
+
+/// Set by Ctrl-C; the run stops at its next sample and saves a checkpoint.
+static INTERRUPTED: AtomicBool = AtomicBool::new(false);
 
 pub fn run(args: &MdArgs) -> enskog::Result<()> {
     let scene = Scene::from_path(&args.scene)?;
@@ -71,20 +76,41 @@ pub fn run(args: &MdArgs) -> enskog::Result<()> {
             false
         }
     };
+    // Ctrl-C stops at the next sample and saves; without --checkpoint the state goes to SCENE.ckpt.
+    let _ = ctrlc::set_handler(|| INTERRUPTED.store(true, Ordering::SeqCst));
+    let explicit = args.checkpoint.is_some();
+    let checkpoint_path = args.checkpoint.clone().unwrap_or_else(|| args.scene.with_extension("ckpt"));
+    let mut due_if_asked = || explicit && due();
     let started = Instant::now();
-    let outcome =
-        run_resumable(&config, &md, resume, args.checkpoint.as_deref(), args.stop_after, &mut due, &mut |w| {
-            bar.set_position(w)
-        })?;
+    let outcome = run_resumable(
+        &config,
+        &md,
+        resume,
+        Some(&checkpoint_path),
+        args.stop_after,
+        &mut due_if_asked,
+        &|| INTERRUPTED.load(Ordering::SeqCst),
+        &mut |w| bar.set_position(w),
+    )?;
     bar.finish_and_clear();
+    let file = checkpoint_path.display();
     let Some(report) = outcome else {
-        let file = args.checkpoint.as_ref().expect("--stop-after requires --checkpoint").display();
+        if INTERRUPTED.load(Ordering::SeqCst) {
+            return Err(Error::Unsupported(format!(
+                "interrupted: the run is saved in `{file}`; continue it with `enskog md {} --resume {file}`",
+                args.scene.display()
+            )));
+        }
         eprintln!(
             "stopped after {} windows; checkpoint in `{file}`: continue with --resume {file}",
             args.stop_after.unwrap_or(0)
         );
         return Ok(());
     };
+    if !explicit {
+        // Nothing was interrupted: the automatic checkpoint is not needed.
+        let _ = std::fs::remove_file(&checkpoint_path);
+    }
     let wall = started.elapsed().as_secs_f64();
     let xi_star = |t: f64| effective.bath.map(|b| b.xi_star(&effective.mixture, t));
     if args.json {

@@ -172,7 +172,8 @@ pub fn write_atomically(path: &Path, bytes: &[u8]) -> Result<()> {
 /// Run (or continue, from `resume`) every replica of the `[md]` table; `due()` is asked after every sample
 /// whether to write a checkpoint to `checkpoint`. With `stop_after = Some(w)` the run stops at the first sample
 /// after w windows (counted over all replicas, from the start of the run), writes the checkpoint and returns
-/// `None`; continue it with `resume`.
+/// `None`; continue it with `resume`. `interrupted` is polled at every sample: when it turns true the run stops
+/// the same way (the CLI sets it from Ctrl-C).
 pub fn run_resumable(
     config: &Config,
     md: &crate::scene::MdRecord,
@@ -180,6 +181,7 @@ pub fn run_resumable(
     checkpoint: Option<&Path>,
     stop_after: Option<u64>,
     due: &mut dyn FnMut() -> bool,
+    interrupted: &dyn Fn() -> bool,
     progress: &mut dyn FnMut(u64),
 ) -> Result<Option<super::observables::MdReport>> {
     use super::observables::{Plan, continue_replica, summarise};
@@ -202,7 +204,7 @@ pub fn run_resumable(
         let base = r * plan.total_windows;
         let done = finished.clone();
         let complete = continue_replica(&mut sim, &mut series, &plan, &mut |w| progress(base + w), &mut |s, ser| {
-            let stop = stop_after.is_some_and(|w| base + s.windows >= w);
+            let stop = stop_after.is_some_and(|w| base + s.windows >= w) || interrupted();
             if let Some(p) = checkpoint
                 && (stop || due())
             {
