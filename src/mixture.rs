@@ -42,7 +42,7 @@ pub fn unit_ball_volume(d: usize) -> f64 {
 /// Gamma(k/2) for a positive integer k, exactly up to rounding (no series).
 pub fn gamma_half(k: usize) -> f64 {
     assert!(k > 0, "Gamma(0) is undefined");
-    if k % 2 == 0 {
+    if k.is_multiple_of(2) {
         (1..k / 2).map(|j| j as f64).product()
     } else {
         // Gamma(n + 1/2) = sqrt(pi) * prod_{j=1}^{n} (j - 1/2)

@@ -204,10 +204,8 @@ impl Scene {
         use crate::mixture::Composition;
         let shares: Vec<Option<f64>> = self.species.iter().map(|s| s.volume_share).collect();
         let moles: Vec<Option<f64>> = self.species.iter().map(|s| s.mole_fraction).collect();
-        let (values, name, make): (Vec<Option<f64>>, &str, fn([f64; 2]) -> Composition) = match (
-            shares.iter().all(|v| v.is_some()),
-            moles.iter().all(|v| v.is_some()),
-        ) {
+        type Pick = (Vec<Option<f64>>, &'static str, fn([f64; 2]) -> Composition);
+        let (values, name, make): Pick = match (shares.iter().all(|v| v.is_some()), moles.iter().all(|v| v.is_some())) {
             (true, false) if moles.iter().all(|v| v.is_none()) => (shares, "volume_share", Composition::VolumeShare),
             (false, true) if shares.iter().all(|v| v.is_none()) => (moles, "mole_fraction", Composition::MoleFraction),
             _ => {

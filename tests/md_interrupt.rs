@@ -47,7 +47,7 @@ fn sigint_saves_the_run_and_resume_matches_an_uninterrupted_run() {
     assert!(full.status.success(), "{}", String::from_utf8_lossy(&full.stderr));
     assert!(!scene.with_extension("ckpt").exists(), "an uninterrupted run leaves no automatic checkpoint");
 
-    let mut child = Command::new(exe)
+    let child = Command::new(exe)
         .args(["md", scene_arg, "--json"])
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())

@@ -261,7 +261,7 @@ pub fn moment_identities(laplacian: bool) -> Finding {
         let df = d as f64;
         for p in 1..=3 {
             let s = Sonine { d, theta: 1.4, lambda: 0.25 };
-            let k = 2 * p as i32;
+            let k: i32 = 2 * p;
             let (lhs, rhs) = if laplacian {
                 (
                     radial_integral(d, s.r_max(), |c| {

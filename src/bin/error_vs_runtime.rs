@@ -13,33 +13,18 @@
 use std::fmt::Write as _;
 use std::time::Instant;
 
-use enskog::mixture::appendix_prefactor;
 use enskog::model::CollisionParameters;
 use enskog::moments::monte_carlo::{self, Quadrature, Variant};
 use enskog::moments::{Form, closed, qmc};
 
 /// Collision parameters from masses, diameters, x1, contact values (g11, g22, g12), restitution (a11, a22, a12).
 fn params(d: usize, m: [f64; 2], s: [f64; 2], x1: f64, g: [f64; 3], a: [f64; 3]) -> CollisionParameters {
-    let mbar = m[0] * m[1] / (m[0] + m[1]);
-    let s12 = 0.5 * (s[0] + s[1]);
-    let mut mu = [[0.0; 2]; 2];
-    let mut sf = [[0.0; 2]; 2];
-    for i in 0..2 {
-        for j in 0..2 {
-            mu[i][j] = m[i] / (m[i] + m[j]);
-            sf[i][j] = (0.5 * (s[i] + s[j]) / s12).powi(d as i32 - 1);
-        }
-    }
-    CollisionParameters {
-        dimension: d,
-        prefactor: appendix_prefactor(d),
-        x: [x1, 1.0 - x1],
-        big_m: [m[0] / mbar, m[1] / mbar],
-        mu,
-        g: [[g[0], g[2]], [g[2], g[1]]],
-        size_factor: sf,
-        alpha: [[a[0], a[2]], [a[2], a[1]]],
-    }
+    use enskog::mixture::{Composition, Mixture, Species};
+    let species = [Species { mass: m[0], diameter: s[0] }, Species { mass: m[1], diameter: s[1] }];
+    // The density does not enter the reduced collision integrals (g is given).
+    let mixture =
+        Mixture::new(d, species, Composition::MoleFraction([x1, 1.0 - x1]), 0.0, [[a[0], a[2]], [a[2], a[1]]]);
+    CollisionParameters::new(&mixture, [[g[0], g[2]], [g[2], g[1]]])
 }
 
 /// χ_1 giving θ_1/θ_2 = ratio under x1 χ1 + x2 χ2 = 1.

@@ -174,6 +174,7 @@ pub fn write_atomically(path: &Path, bytes: &[u8]) -> Result<()> {
 /// after w windows (counted over all replicas, from the start of the run), writes the checkpoint and returns
 /// `None`; continue it with `resume`. `interrupted` is polled at every sample: when it turns true the run stops
 /// the same way (the CLI sets it from Ctrl-C).
+#[allow(clippy::too_many_arguments)] // every argument is an independent knob of the CLI
 pub fn run_resumable(
     config: &Config,
     md: &crate::scene::MdRecord,
