@@ -110,10 +110,12 @@ fn kicked_sim() -> Simulation {
 fn kicked<M: Measurement>(c: &mut Criterion<M>, name: &str, threads: &[usize]) {
     let sim = pool(1).install(kicked_sim);
     eprintln!(
-        "kicked scene: T = {:.4} after {} kicks, {} collisions",
+        "kicked scene: T = {:.4} after {} kicks, {} collisions, {} crossings, (list builds, hot now) = {:?}",
         sim.sample().mixture_temperature,
         sim.counters.kicks,
-        sim.counters.collisions
+        sim.counters.collisions,
+        sim.counters.crossings,
+        sim.list_stats()
     );
     let mut g = c.benchmark_group(name);
     g.sample_size(10);

@@ -14,6 +14,7 @@ use super::config::Config;
 use super::events::{Event, Queue};
 use super::kick::{self, CHUNK};
 use super::state::State;
+use super::verlet::{self, Verlet};
 
 const NONE: u32 = u32::MAX;
 
@@ -85,6 +86,8 @@ pub struct Simulation {
     decay: Vec<f64>,
     amplitude: Vec<f64>,
     event_cap: u64,
+    /// Neighbour list for the bulk re-prediction (a cache: not part of the trajectory or of a checkpoint).
+    pub(crate) verlet: Verlet,
 }
 
 /// The ChaCha8 generator of (seed, replica, stream): key from `seed + replica` (expanded by `seed_from_u64`),
@@ -197,6 +200,7 @@ impl Simulation {
             };
             cells.insert(i, c);
         }
+        let max_sigma = config.max_sigma();
         let mut sim = Simulation {
             config,
             state,
@@ -213,6 +217,7 @@ impl Simulation {
             decay,
             amplitude,
             event_cap: 0,
+            verlet: Verlet::new(verlet::SKIN * max_sigma, n),
         };
         sim.rebuild();
         Ok(sim)
@@ -369,6 +374,7 @@ impl Simulation {
         permute(&mut st.t, &order);
         permute(&mut st.collisions, &order);
         permute(&mut st.last_collision, &order);
+        self.verlet.permute(&order);
         let coord: Vec<[u32; 3]> = order.iter().map(|&i| self.cells.coord[i]).collect();
         self.cells.head.iter_mut().for_each(|h| *h = NONE);
         for i in (0..n).rev() {
@@ -376,21 +382,41 @@ impl Simulation {
         }
     }
 
+    /// Verlet-list builds so far and the hot particles of the current window (diagnostics).
+    pub fn list_stats(&self) -> (u64, usize) {
+        (self.verlet.builds, self.verlet.hot.len())
+    }
+
     /// Bulk re-prediction at the window start (public for the benchmark; a no-op on the trajectory).
     pub fn rebuild_queue(&mut self) {
         self.rebuild();
     }
 
-    /// Bulk re-prediction of every particle (parallel) and an O(N) heapify of the queue.
+    /// Bulk re-prediction of every particle (parallel) and an O(N) heapify of the queue: from the Verlet list
+    /// when it covers the window (see [`verlet`]), else against all neighbouring cells.
     fn rebuild(&mut self) {
         let window = self.config.window;
-        let snap = Snapshot::new(&self.state, &self.cells);
-        let (st, cells, sigma) = (&self.state, &self.cells, &self.sigma);
-        self.predictions.par_iter_mut().enumerate().with_min_len(512).for_each(|(i, p)| {
-            *p = Prediction::EMPTY;
-            snap.scan(st, cells, sigma, i, window, p);
-            crossing(st, cells, i, 0.0, p);
-        });
+        if self.verlet.prepare(&self.state, &self.sigma, self.config.max_sigma(), window) {
+            self.predict_from_list();
+        } else {
+            let snap = Snapshot::new(&self.state, &self.cells);
+            let (st, cells, sigma) = (&self.state, &self.cells, &self.sigma);
+            self.predictions.par_iter_mut().enumerate().with_min_len(512).for_each(|(i, p)| {
+                *p = Prediction::EMPTY;
+                snap.scan(st, cells, sigma, i, window, p);
+                crossing(st, cells, i, 0.0, p);
+            });
+        }
+        #[cfg(debug_assertions)]
+        {
+            let snap = Snapshot::new(&self.state, &self.cells);
+            for i in 0..self.len() {
+                let mut p = Prediction::EMPTY;
+                snap.scan(&self.state, &self.cells, &self.sigma, i, window, &mut p);
+                crossing(&self.state, &self.cells, i, 0.0, &mut p);
+                assert_eq!(p, self.predictions[i], "prediction of {i} (hot {})", self.verlet.is_hot[i]);
+            }
+        }
         let mut events = Vec::with_capacity(self.len());
         for (i, p) in self.predictions.iter().enumerate() {
             self.generation[i] = self.generation[i].wrapping_add(1);
@@ -416,6 +442,60 @@ impl Simulation {
             .fold(0.0, f64::max);
         let smin = self.config.species.iter().map(|s| s.diameter).fold(f64::INFINITY, f64::min);
         self.event_cap = (10_000.0 + 100.0 * n * (1.0 + 4.0 * window * vmax / smin)).min(9e18) as u64;
+    }
+
+    /// The bulk re-prediction from the Verlet list: a cold particle against its listed neighbours that sit in
+    /// adjacent cells, a hot one against all neighbouring cells; then every hot particle's pairs are offered to
+    /// its cold neighbours. Every pair that can collide in the window is evaluated from both sides with the
+    /// arithmetic of [`Snapshot::scan`], so the predictions equal those of the full cell scan.
+    fn predict_from_list(&mut self) {
+        let window = self.config.window;
+        let ns = self.config.species.len();
+        let (st, cells, sigma, vl) = (&self.state, &self.cells, &self.sigma, &self.verlet);
+        let z = if st.dimension == 2 { Offsets::ZERO } else { Offsets::ALL };
+        self.predictions.par_iter_mut().enumerate().with_min_len(512).for_each(|(i, p)| {
+            *p = Prediction::EMPTY;
+            if vl.is_hot[i] {
+                scan_offsets(st, cells, sigma, i, 0.0, window, [Offsets::ALL, Offsets::ALL, z], p);
+            } else {
+                let pi = [st.x[0][i], st.x[1][i], st.x[2][i]];
+                let vi = st.velocity(i);
+                let si = st.species[i] as usize * ns;
+                let (mut best_t, mut best_j) = (window, NONE);
+                for &j in vl.neighbours(i) {
+                    if let Some(shift) = cell_shift(st, cells, i, j as usize) {
+                        consider(st, sigma, si, pi, vi, j as usize, shift, window, &mut best_t, &mut best_j);
+                    }
+                }
+                if best_j != NONE {
+                    p.t_collision = best_t;
+                    p.partner = best_j;
+                    p.partner_collisions = st.collisions[best_j as usize];
+                }
+            }
+            crossing(st, cells, i, 0.0, p);
+        });
+        for &h in &vl.hot {
+            let h = h as usize;
+            for &k in cells.neighbours_of(cells.coord[h]) {
+                for j in cells.members(k) {
+                    if j == h || vl.is_hot[j] {
+                        continue;
+                    }
+                    let p = &mut self.predictions[j];
+                    let (mut best_t, mut best_j) = (p.t_collision.min(window), p.partner);
+                    let shift = cell_shift(st, cells, j, h).expect("adjacent cells");
+                    let pj = [st.x[0][j], st.x[1][j], st.x[2][j]];
+                    let sj = st.species[j] as usize * ns;
+                    consider(st, sigma, sj, pj, st.velocity(j), h, shift, window, &mut best_t, &mut best_j);
+                    if best_j != p.partner {
+                        p.t_collision = best_t;
+                        p.partner = best_j;
+                        p.partner_collisions = st.collisions[best_j as usize];
+                    }
+                }
+            }
+        }
     }
 
     /// Re-predict particle i at window time `now` (after it collided or its partner changed).
@@ -718,6 +798,76 @@ impl Snapshot {
             p.partner = best_j;
             p.partner_collisions = st.collisions[best_j as usize];
         }
+    }
+}
+
+/// Image shift of particle j as seen from particle i when their cells are adjacent (None otherwise): the shift
+/// [`Snapshot::scan`] applies to j's cell (offset -1, 0 or +1 per axis from i's cell, ±L across the boundary).
+#[inline]
+fn cell_shift(st: &State, cells: &Cells, i: usize, j: usize) -> Option<[f64; 3]> {
+    let (ci, cj) = (cells.coord[i], cells.coord[j]);
+    let l = st.box_length;
+    let mut shift = [0.0f64; 3];
+    for a in 0..3 {
+        let n = cells.n[a] as i64;
+        if n == 1 {
+            continue;
+        }
+        let d = cj[a] as i64 - ci[a] as i64;
+        let o = if d == 0 {
+            0
+        } else if d == 1 || d == 1 - n {
+            1
+        } else if d == -1 || d == n - 1 {
+            -1
+        } else {
+            return None;
+        };
+        let q = ci[a] as i64 + o;
+        shift[a] = if q >= n {
+            l
+        } else if q < 0 {
+            -l
+        } else {
+            0.0
+        };
+    }
+    Some(shift)
+}
+
+/// One pair of the bulk re-prediction at window time 0 (i at `pi` with velocity `vi`, species row `si`; j
+/// shifted by `shift`): the arithmetic and the (time, index) minimum of [`Snapshot::scan`].
+#[allow(clippy::too_many_arguments)]
+#[inline]
+fn consider(
+    st: &State,
+    sigma: &[f64],
+    si: usize,
+    pi: [f64; 3],
+    vi: [f64; 3],
+    j: usize,
+    shift: [f64; 3],
+    window: f64,
+    best_t: &mut f64,
+    best_j: &mut u32,
+) {
+    let base = [shift[0] - pi[0], shift[1] - pi[1], shift[2] - pi[2]];
+    let w = [st.v[0][j] - vi[0], st.v[1][j] - vi[1], st.v[2][j] - vi[2]];
+    let r = [st.x[0][j] + base[0], st.x[1][j] + base[1], st.x[2][j] + base[2]];
+    let bb = r[0] * w[0] + r[1] * w[1] + r[2] * w[2];
+    if bb >= 0.0 {
+        return;
+    }
+    let sg = sigma[si + st.species[j] as usize];
+    let cc = r[0] * r[0] + r[1] * r[1] + r[2] * r[2] - sg * sg;
+    if cc > -2.0 * bb * *best_t {
+        return;
+    }
+    if let Some(dt) = contact_time(r, w, sg)
+        && (dt < *best_t || (dt == *best_t && (j as u32) < *best_j && dt < window))
+    {
+        *best_t = dt;
+        *best_j = j as u32;
     }
 }
 

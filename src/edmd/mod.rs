@@ -33,6 +33,7 @@ pub mod events;
 pub mod kick;
 pub mod observables;
 pub mod state;
+pub mod verlet;
 
 pub use config::{Config, SpeciesParams};
 pub use engine::{Counters, Simulation};
