@@ -414,7 +414,20 @@ impl Simulation {
                 let mut p = Prediction::EMPTY;
                 snap.scan(&self.state, &self.cells, &self.sigma, i, window, &mut p);
                 crossing(&self.state, &self.cells, i, 0.0, &mut p);
-                assert_eq!(p, self.predictions[i], "prediction of {i} (hot {})", self.verlet.is_hot[i]);
+                let q = self.predictions[i];
+                assert_eq!(
+                    (p.t_collision, p.partner, p.partner_collisions),
+                    (q.t_collision, q.partner, q.partner_collisions),
+                    "collision of {i} (hot {})",
+                    self.verlet.is_hot[i]
+                );
+                if p.t_crossing < window || q.t_crossing < window {
+                    assert_eq!(
+                        (p.t_crossing, p.axis, p.direction),
+                        (q.t_crossing, q.axis, q.direction),
+                        "crossing of {i}"
+                    );
+                }
             }
         }
         let mut events = Vec::with_capacity(self.len());
@@ -473,7 +486,7 @@ impl Simulation {
                     p.partner_collisions = st.collisions[best_j as usize];
                 }
             }
-            crossing(st, cells, i, 0.0, p);
+            crossing_in_window(st, cells, i, window, p);
         });
         for &h in &vl.hot {
             let h = h as usize;
@@ -803,7 +816,7 @@ impl Snapshot {
 
 /// Image shift of particle j as seen from particle i when their cells are adjacent (None otherwise): the shift
 /// [`Snapshot::scan`] applies to j's cell (offset -1, 0 or +1 per axis from i's cell, ±L across the boundary).
-#[inline]
+#[inline(always)]
 fn cell_shift(st: &State, cells: &Cells, i: usize, j: usize) -> Option<[f64; 3]> {
     let (ci, cj) = (cells.coord[i], cells.coord[j]);
     let l = st.box_length;
@@ -838,7 +851,7 @@ fn cell_shift(st: &State, cells: &Cells, i: usize, j: usize) -> Option<[f64; 3]>
 /// One pair of the bulk re-prediction at window time 0 (i at `pi` with velocity `vi`, species row `si`; j
 /// shifted by `shift`): the arithmetic and the (time, index) minimum of [`Snapshot::scan`].
 #[allow(clippy::too_many_arguments)]
-#[inline]
+#[inline(always)]
 fn consider(
     st: &State,
     sigma: &[f64],
@@ -968,6 +981,38 @@ fn scan_offsets(
         p.t_collision = best_t;
         p.partner = best_j;
         p.partner_collisions = st.collisions[best_j as usize];
+    }
+}
+
+/// [`crossing`] at window time 0 when only a crossing inside the window matters (the bulk re-prediction): a wall
+/// farther than |v| × window (with a relative margin of 1e-9) is not solved for, and when no wall is nearer the
+/// crossing is left at ∞. A crossing inside the window gets the same time, axis and direction as from
+/// [`crossing`]; a crossing at or after the window end is never queued, and its value is never read.
+#[inline(always)]
+fn crossing_in_window(st: &State, cells: &Cells, i: usize, window: f64, p: &mut Prediction) {
+    let c = cells.coord[i];
+    p.t_crossing = f64::INFINITY;
+    let reach = window * (1.0 + 1e-9);
+    for a in 0..st.dimension {
+        let v = st.v[a][i];
+        let x = st.x[a][i];
+        let lo = c[a] as f64 * cells.width[a];
+        let (gap, dir) = if v > 0.0 {
+            (lo + cells.width[a] - x, 1)
+        } else if v < 0.0 {
+            (lo - x, -1)
+        } else {
+            continue;
+        };
+        if gap.abs() > v.abs() * reach && gap * v > 0.0 {
+            continue;
+        }
+        let t = (gap / v).max(0.0);
+        if t < p.t_crossing {
+            p.t_crossing = t;
+            p.axis = a as u8;
+            p.direction = dir;
+        }
     }
 }
 

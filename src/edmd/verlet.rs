@@ -18,7 +18,7 @@ use rayon::prelude::*;
 use super::state::State;
 
 /// The list is rebuilt (or not used) when more than N / HOT_SHARE particles are hot.
-pub const HOT_SHARE: usize = 32;
+pub const HOT_SHARE: usize = 16;
 
 /// Skin width in units of σ_max.
 pub const SKIN: f64 = 0.3;
