@@ -821,31 +821,20 @@ fn cell_shift(st: &State, cells: &Cells, i: usize, j: usize) -> Option<[f64; 3]>
     let (ci, cj) = (cells.coord[i], cells.coord[j]);
     let l = st.box_length;
     let mut shift = [0.0f64; 3];
+    let mut adjacent = true;
+    // Written with selects instead of branches: the offsets are unpredictable.
     for a in 0..3 {
         let n = cells.n[a] as i64;
-        if n == 1 {
-            continue;
-        }
         let d = cj[a] as i64 - ci[a] as i64;
-        let o = if d == 0 {
-            0
-        } else if d == 1 || d == 1 - n {
-            1
-        } else if d == -1 || d == n - 1 {
-            -1
-        } else {
-            return None;
-        };
+        let dd = if d < 0 { d + n } else { d };
+        let o = if dd == n - 1 { -1 } else { dd };
+        adjacent &= n == 1 || o <= 1;
         let q = ci[a] as i64 + o;
-        shift[a] = if q >= n {
-            l
-        } else if q < 0 {
-            -l
-        } else {
-            0.0
-        };
+        let up = if q >= n { l } else { 0.0 };
+        let down = if q < 0 { l } else { 0.0 };
+        shift[a] = if n == 1 { 0.0 } else { up - down };
     }
-    Some(shift)
+    if adjacent { Some(shift) } else { None }
 }
 
 /// One pair of the bulk re-prediction at window time 0 (i at `pi` with velocity `vi`, species row `si`; j
