@@ -977,6 +977,7 @@ fn scan_offsets(
 /// farther than |v| × window (with a relative margin of 1e-9) is not solved for, and when no wall is nearer the
 /// crossing is left at ∞. A crossing inside the window gets the same time, axis and direction as from
 /// [`crossing`]; a crossing at or after the window end is never queued, and its value is never read.
+#[allow(clippy::needless_range_loop)]
 #[inline(always)]
 fn crossing_in_window(st: &State, cells: &Cells, i: usize, window: f64, p: &mut Prediction) {
     let c = cells.coord[i];

@@ -21,7 +21,8 @@
 //!
 //! Modules: [`state`] (positions, velocities, counters), [`cells`] (cell lists), [`events`] (queue),
 //! [`collision`] (prediction and the collision rule), [`kick`] (the bath), [`observables`] (samples and
-//! statistics), [`engine`] (setup, propagation, finish), [`checkpoint`] (bit-exact save and restore),
+//! statistics), [`engine`] (setup, propagation, finish), [`verlet`] (neighbour list for the bulk re-prediction),
+//! [`checkpoint`] (bit-exact save and restore),
 //! [`config`] (from a scene).
 
 pub mod cells;

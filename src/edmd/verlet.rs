@@ -17,6 +17,9 @@ use rayon::prelude::*;
 
 use super::state::State;
 
+/// Neighbour counts and neighbours of one block of particles during a build.
+type Block = (Vec<u32>, Vec<u32>);
+
 /// The list is rebuilt (or not used) when more than N / HOT_SHARE particles are hot.
 pub const HOT_SHARE: usize = 16;
 
@@ -100,7 +103,7 @@ impl Verlet {
                 }
                 e += d2.sqrt();
             }
-            let hot = !(e < th);
+            let hot = e.is_nan() || e >= th;
             self.is_hot[i] = hot;
             if hot {
                 self.hot.push(i as u32);
@@ -142,8 +145,8 @@ impl Verlet {
         }
         let mut fill = cstart.clone();
         let mut rec = vec![[0.0f64; 4]; n];
-        for i in 0..n {
-            let k = index(coords[i]);
+        for (i, c) in coords.iter().enumerate() {
+            let k = index(*c);
             rec[fill[k] as usize] = [st.x[0][i], st.x[1][i], st.x[2][i], i as f64];
             fill[k] += 1;
         }
@@ -152,14 +155,13 @@ impl Verlet {
         let cut: Vec<f64> = sigma.iter().map(|sg| (sg + s) * (sg + s)).collect();
         let zr = if d == 2 { 1 } else { 3 };
         const BLOCK: usize = 512;
-        let parts: Vec<(Vec<u32>, Vec<u32>)> = (0..n.div_ceil(BLOCK))
+        let parts: Vec<Block> = (0..n.div_ceil(BLOCK))
             .into_par_iter()
             .map(|b| {
                 let mut counts = Vec::with_capacity(BLOCK);
                 let mut nb = Vec::with_capacity(BLOCK * 8);
-                for i in b * BLOCK..((b + 1) * BLOCK).min(n) {
+                for (i, &c) in coords.iter().enumerate().take(((b + 1) * BLOCK).min(n)).skip(b * BLOCK) {
                     let before = nb.len();
-                    let c = coords[i];
                     let pi = [st.x[0][i], st.x[1][i], st.x[2][i]];
                     let si = st.species[i] as usize * ns;
                     let mut cc = [[0usize; 3]; 3];
