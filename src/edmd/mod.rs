@@ -21,7 +21,8 @@
 //!
 //! Modules: [`state`] (positions, velocities, counters), [`cells`] (cell lists), [`events`] (queue),
 //! [`collision`] (prediction and the collision rule), [`kick`] (the bath), [`observables`] (samples and
-//! statistics), [`engine`] (setup, propagation, finish), [`checkpoint`] (bit-exact save and restore),
+//! statistics), [`engine`] (setup, propagation, finish), [`verlet`] (neighbour list for the bulk re-prediction),
+//! [`checkpoint`] (bit-exact save and restore),
 //! [`config`] (from a scene).
 
 pub mod cells;
@@ -33,6 +34,7 @@ pub mod events;
 pub mod kick;
 pub mod observables;
 pub mod state;
+pub mod verlet;
 
 pub use config::{Config, SpeciesParams};
 pub use engine::{Counters, Simulation};
