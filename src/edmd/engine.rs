@@ -754,30 +754,12 @@ impl Snapshot {
         let l = st.box_length;
         let (mut best_t, mut best_j) = (window, NONE);
         let zr = if st.dimension == 2 { 1 } else { 3 };
-        let mut coord = [[0u32; 3]; 3];
-        let mut shift = [[0.0f64; 3]; 3];
-        for a in 0..3 {
-            let n = cells.n[a] as i64;
-            let m = if a == 2 { zr } else { 3 };
-            for k in 0..m {
-                let o = if m == 1 { 0 } else { k as i64 - 1 };
-                let q = c[a] as i64 + o;
-                coord[a][k] = q.rem_euclid(n) as u32;
-                shift[a][k] = if n == 1 {
-                    0.0
-                } else if q >= n {
-                    l
-                } else if q < 0 {
-                    -l
-                } else {
-                    0.0
-                };
-            }
-        }
+        let (coord, shift) =
+            super::cells::neighbour_axes([c[0] as usize, c[1] as usize, c[2] as usize], cells.n, l, zr);
         for kz in 0..zr {
             for ky in 0..3 {
                 for kx in 0..3 {
-                    let cell = cells.index([coord[0][kx], coord[1][ky], coord[2][kz]]);
+                    let cell = cells.index([coord[0][kx] as u32, coord[1][ky] as u32, coord[2][kz] as u32]);
                     let base = [shift[0][kx] - pi[0], shift[1][ky] - pi[1], shift[2][kz] - pi[2]];
                     let (a, b) = (self.start[cell] as usize, self.start[cell + 1] as usize);
                     for q in &self.rec[a..b] {
@@ -917,17 +899,9 @@ fn scan_offsets(
     for a in 0..3 {
         let n = cells.n[a] as i64;
         for k in 0..off[a].len {
-            let q = c[a] as i64 + off[a].v[k];
-            coord[a][k] = q.rem_euclid(n) as u32;
-            shift[a][k] = if n == 1 {
-                0.0
-            } else if q >= n {
-                l
-            } else if q < 0 {
-                -l
-            } else {
-                0.0
-            };
+            let (q, shift_k) = super::cells::wrap_image(c[a] as i64 + off[a].v[k], n, l);
+            coord[a][k] = q as u32;
+            shift[a][k] = shift_k;
         }
     }
     for kz in 0..off[2].len {

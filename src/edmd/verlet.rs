@@ -164,26 +164,7 @@ impl Verlet {
                     let before = nb.len();
                     let pi = [st.x[0][i], st.x[1][i], st.x[2][i]];
                     let si = st.species[i] as usize * ns;
-                    let mut cc = [[0usize; 3]; 3];
-                    let mut shift = [[0.0f64; 3]; 3];
-                    for a in 0..3 {
-                        let m = if a == 2 { zr } else { 3 };
-                        for k in 0..m {
-                            let o = if m == 1 { 0 } else { k as i64 - 1 };
-                            let q = c[a] as i64 + o;
-                            let nn = nc[a] as i64;
-                            cc[a][k] = q.rem_euclid(nn) as usize;
-                            shift[a][k] = if nn == 1 {
-                                0.0
-                            } else if q >= nn {
-                                l
-                            } else if q < 0 {
-                                -l
-                            } else {
-                                0.0
-                            };
-                        }
-                    }
+                    let (cc, shift) = super::cells::neighbour_axes(c, nc, l, zr);
                     for kz in 0..zr {
                         for ky in 0..3 {
                             for kx in 0..3 {
