@@ -26,8 +26,11 @@ pub mod newton;
 pub mod pair_correlation;
 #[cfg(feature = "plot")]
 pub mod plot;
+#[cfg(feature = "replicas")]
+pub mod run;
 pub mod scene;
 pub mod stability;
+pub mod stats;
 pub mod steady;
 pub mod sweep;
 #[cfg(feature = "ode")]
