@@ -19,6 +19,7 @@ pub mod bath;
 #[cfg(feature = "md")]
 pub mod edmd;
 pub mod error;
+pub mod kinetics;
 pub mod mixture;
 pub mod model;
 pub mod moments;

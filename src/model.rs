@@ -2,6 +2,7 @@
 
 use crate::bath::Bath;
 use crate::error::{Error, Result};
+use crate::kinetics::{Closure, Kinetics};
 use crate::mixture::{Mixture, appendix_prefactor};
 use crate::pair_correlation::ContactModel;
 
@@ -43,6 +44,11 @@ impl Model {
             contact: [[g[1][1], g[0][1]], [g[1][0], g[0][0]]],
             bath: self.bath,
         }
+    }
+
+    /// The reduced kinetics of this model (eqs. (18) [eq:18], (28) [eq:28]) with a collision-moment closure.
+    pub fn kinetics(&self, closure: Closure) -> Kinetics {
+        Kinetics::new(self.collision_parameters(), self.bath.as_ref().map(|b| (b, &self.mixture)), closure)
     }
 
     /// The state-independent inputs of the collision moments.

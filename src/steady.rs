@@ -15,8 +15,9 @@ use serde::Serialize;
 
 use crate::bath::Bath;
 use crate::error::{Error, Result};
+use crate::kinetics::{Closure, Drive, Kinetics, Product};
 use crate::model::{CollisionParameters, Model};
-use crate::moments::{Coefficients, Form, closed};
+use crate::moments::{Coefficients, closed};
 use crate::newton::{self, NewtonOptions, NewtonReport};
 
 /// Which approximation to the scaled distributions.
@@ -172,30 +173,25 @@ fn check<const N: usize>(r: NewtonReport<N>, solver: &'static str) -> Result<New
     }
 }
 
-/// Bath exponents and omega*, the fixed inputs of the driven problem.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Driving {
-    pub omega_star: f64,
-    pub beta: f64,
-    pub lambda: f64,
-    /// M_i^beta and M_i^{lambda-1}, computed once.
-    pub m_beta: [f64; 2],
-    pub m_lambda1: [f64; 2],
-}
+/// Bath exponents and omega*, the fixed inputs of the driven problem (one struct with the transient's).
+pub type Driving = Drive;
 
-/// The steady-state equations of one model, ready to be evaluated on any dual type.
+/// The steady-state equations of one model, ready to be evaluated on any dual type: the fixed point of the
+/// reduced kinetics ([`crate::kinetics`]), or, for [`Approximation::Printed`], the paper's printed steady
+/// equations ([`printed`]).
 #[derive(Debug, Clone)]
 pub struct System {
     pub params: CollisionParameters,
     pub driving: Option<Driving>,
     pub approximation: Approximation,
+    kinetics: Kinetics,
     bath: Option<(Bath, crate::mixture::Mixture)>,
 }
 
 /// Reduced balance quantities at one state, generic over the number type.
 #[derive(Debug, Clone, Copy)]
 pub struct Balance<D> {
-    /// Lambda_i* of eq. (18), each divided by its positive scale xi*/M_i^{lambda-1} + chi_i nu_i.
+    /// Lambda_i* of eq. (18) [eq:18], each divided by its positive scale xi*/M_i^{lambda-1} + chi_i nu_i.
     pub energy: [D; 2],
     /// The steady cumulant equations, each divided by its rate scale nu_i + gamma*/M_i^beta.
     pub cumulant: [D; 2],
@@ -203,50 +199,59 @@ pub struct Balance<D> {
     pub hcs: D,
 }
 
+/// The paper's printed steady equations, kept to show the difference the audit makes (`proofs/`); the only
+/// place where "printed" and "derived" differ.
+pub mod printed {
+    use num_dual::DualNum;
+
+    use crate::kinetics::Rates;
+
+    /// Eq. (Lambda1=0) [Lambda1=0] as printed: 2 omega* xi*^{1/3}/M_i^beta - xi*/M_i^{lambda-1} + chi_i zeta_i*, the
+    /// drag term without the factor chi_i of eq. (18) [eq:18].
+    pub fn energy_rate<D: DualNum<Primitive = f64> + Copy>(r: &Rates<D>, i: usize) -> D {
+        r.drag[i] * 2.0 - r.noise[i] + r.chi[i] * r.moments.zeta[i]
+    }
+
+    /// Eq. (lambda1) [lambda1] (and (lambda2) [lambda2] by 1 <-> 2) as printed, as a residual:
+    /// (zeta_i0/2 + q Sigma_ii) lambda_i + q Sigma_ij lambda_j - 2 gamma*/M_i^beta + q Sigma_i0, q = 2 theta_i^2/(d(d+2)).
+    pub fn steady_cumulant<D: DualNum<Primitive = f64> + Copy>(r: &Rates<D>, i: usize) -> D {
+        let j = 1 - i;
+        let dd = r.dimension as f64 * (r.dimension as f64 + 2.0);
+        let q = r.theta[i] * r.theta[i] * (2.0 / dd);
+        let s = &r.moments.coefficients.species[i];
+        (s.zeta0 * 0.5 + q * s.sigma_self) * r.lambda[i] + q * s.sigma_other * r.lambda[j] - r.drag[i] * 2.0
+            + q * s.sigma0
+    }
+}
+
 impl System {
     /// Set up the equations; fails for a driven scene without collisions (phi = 0).
     pub fn new(model: &Model, approximation: Approximation) -> Result<System> {
-        let driving = match model.bath {
-            Some(b) => {
-                if model.mixture.number_density <= 0.0 {
-                    return Err(Error::Unsupported(format!(
-                        "volume_fraction = 0: no collisions, so the reduced variables xi*, omega* are undefined; \
-                         each species sits at its bath temperature T_i = xi_b^2 m_i^(1+beta-lambda)/(2 gamma_b) = [{:.6e}, {:.6e}]",
-                        b.bare_temperature(model.mixture.mass(0)),
-                        b.bare_temperature(model.mixture.mass(1))
-                    )));
-                }
-                let big_m = [model.mixture.reduced_mass_ratio(0), model.mixture.reduced_mass_ratio(1)];
-                Some(Driving {
-                    omega_star: b.omega_star(&model.mixture),
-                    beta: b.beta,
-                    lambda: b.lambda,
-                    m_beta: big_m.map(|m| m.powf(b.beta)),
-                    m_lambda1: big_m.map(|m| m.powf(b.lambda - 1.0)),
-                })
-            }
-            None => None,
+        if let (Some(b), true) = (model.bath, model.mixture.number_density <= 0.0) {
+            return Err(Error::Unsupported(format!(
+                "volume_fraction = 0: no collisions, so the reduced variables xi*, omega* are undefined; \
+                 each species sits at its bath temperature T_i = xi_b^2 m_i^(1+beta-lambda)/(2 gamma_b) = [{:.6e}, {:.6e}]",
+                b.bare_temperature(model.mixture.mass(0)),
+                b.bare_temperature(model.mixture.mass(1))
+            )));
+        }
+        let closure = match approximation {
+            Approximation::Maxwellian => Closure::Maxwellian,
+            Approximation::Sonine | Approximation::Printed => Closure::FirstSonineLinear,
         };
+        let kinetics = model.kinetics(closure);
         Ok(System {
-            params: model.collision_parameters(),
-            driving,
+            params: kinetics.params,
+            driving: kinetics.drive,
             approximation,
+            kinetics,
             bath: model.bath.map(|b| (b, model.mixture.clone())),
         })
     }
 
-    fn form(&self) -> Form {
-        match self.approximation {
-            Approximation::Printed => Form::Printed,
-            _ => Form::Audited,
-        }
-    }
-
-    /// chi_1, chi_2 from ln(T1/T2): chi_1 = tau/(x1 tau + x2), chi_2 = 1/(x1 tau + x2).
+    /// chi_1, chi_2 from ln(T1/T2) ([`crate::kinetics::chis`]).
     pub fn chis<D: DualNum<Primitive = f64> + Copy>(&self, ln_tau: D) -> [D; 2] {
-        let tau = ln_tau.exp();
-        let denom = tau * self.params.x[0] + self.params.x[1];
-        [tau / denom, denom.recip()]
+        self.kinetics.chis(ln_tau)
     }
 
     /// A positive collision-frequency scale of species i at (theta_i, theta_j), used to make residuals relative.
@@ -260,53 +265,27 @@ impl System {
 
     /// All balance equations at (ln tau, lambda, ln xi*); `ln_xi` is ignored for the HCS.
     pub fn balance<D: DualNum<Primitive = f64> + Copy>(&self, ln_tau: D, lambda: [D; 2], ln_xi: D) -> Balance<D> {
-        let p = &self.params;
-        let dd = p.dimension as f64 * (p.dimension as f64 + 2.0);
-        let chi = self.chis(ln_tau);
-        let theta = [chi[0].recip() * p.big_m[0], chi[1].recip() * p.big_m[1]];
-        let c = closed::coefficients_at_theta(p, theta, self.form());
-        let zeta = [c.zeta(0, lambda), c.zeta(1, lambda)];
-        let sigma = [c.sigma(0, lambda), c.sigma(1, lambda)];
+        let driven = self.driving.is_some();
+        let r = self.kinetics.rates(ln_tau, lambda, if driven { ln_xi.exp() } else { ln_xi });
+        let zeta = r.moments.zeta;
         let mut energy = [D::from(0.0); 2];
         let mut cumulant = [D::from(0.0); 2];
-        let nu = [self.frequency(0, theta), self.frequency(1, theta)];
+        let nu = [self.frequency(0, r.theta), self.frequency(1, r.theta)];
         let hcs = (zeta[0] - zeta[1]) / (nu[0] + nu[1]);
         for i in 0..2 {
-            let j = 1 - i;
-            let s = &c.species[i];
-            let q = theta[i] * theta[i] * (2.0 / dd); // 2 theta_i^2 / (d(d+2))
-            match self.driving {
-                Some(dr) => {
-                    let xi = ln_xi.exp();
-                    let gamma = xi.cbrt() * dr.omega_star; // gamma* = omega* xi*^{1/3} (eq. omega)
-                    let drag = gamma / dr.m_beta[i];
-                    let noise = xi / dr.m_lambda1[i];
-                    let scale = noise + chi[i] * nu[i];
-                    // eq. (18): Lambda_i* = 2 gamma* chi_i / M_i^beta - xi* / M_i^{lambda-1} + chi_i zeta_i*.
-                    // The printed eq. (Lambda1=0) drops the factor chi_i of the drag term (proofs/).
-                    let chi_drag = if self.approximation == Approximation::Printed { D::from(1.0) } else { chi[i] };
-                    energy[i] = (drag * chi_drag * 2.0 - noise + chi[i] * zeta[i]) / scale;
-                    let eq = match self.approximation {
-                        // eq. (28) with Lambda_i* = 0, exact given eqs. (31), (31.1): see the module docs.
-                        Approximation::Sonine | Approximation::Maxwellian => zeta[i] - drag * lambda[i] + q * sigma[i],
-                        // Printed eq. (lambda1): (zeta_i0/2 + q Sigma_ii) lambda_i + q Sigma_ij lambda_j = 2 gamma*/M^beta - q Sigma_i0.
-                        Approximation::Printed => {
-                            (s.zeta0 * 0.5 + q * s.sigma_self) * lambda[i] + q * s.sigma_other * lambda[j] - drag * 2.0
-                                + q * s.sigma0
-                        }
-                    };
-                    // Scale of the cumulant equation: its collisional and drag rates.
-                    cumulant[i] = eq / (nu[i] + drag);
-                }
-                None => {
-                    energy[i] = D::from(0.0);
-                    // eq. (28) with xi* = gamma* = 0, linearised in lambda.
-                    let eq = s.zeta0 * (lambda[i] * 0.5 + 1.0)
-                        + s.zeta_self * lambda[i]
-                        + s.zeta_other * lambda[j]
-                        + q * sigma[i];
-                    cumulant[i] = eq / nu[i];
-                }
+            if driven {
+                let scale = r.noise[i] + r.chi[i] * nu[i];
+                let (e, c) = match self.approximation {
+                    // The fixed point of eqs. (18) [eq:18], (28) [eq:28]: Lambda_i* = 0 and eq. (28) on it.
+                    Approximation::Sonine | Approximation::Maxwellian => (r.energy_rate(i), r.steady_cumulant(i)),
+                    Approximation::Printed => (printed::energy_rate(&r, i), printed::steady_cumulant(&r, i)),
+                };
+                energy[i] = e / scale;
+                // Scale of the cumulant equation: its collisional and drag rates.
+                cumulant[i] = c / (nu[i] + r.drag[i]);
+            } else {
+                // The HCS: eq. (28) [eq:28] without the bath, linearised in lambda.
+                cumulant[i] = r.hcs_cumulant(i, Product::Linearised) / nu[i];
             }
         }
         Balance { energy, cumulant, hcs }
@@ -369,7 +348,7 @@ impl System {
     pub fn maxwellian_start(&self) -> (f64, f64) {
         let Some(dr) = self.driving else { return (0.0, 0.0) };
         let p = &self.params;
-        let c = closed::coefficients_at_theta(p, [p.big_m[0], p.big_m[1]], self.form());
+        let c = closed::at_theta(p, [p.big_m[0], p.big_m[1]]);
         // sum_i x_i (2 omega* u / M_i^beta - u^3 / M_i^{lambda-1} + zeta_i0) = a u - b u^3 + c0 = 0.
         let a: f64 = (0..2).map(|i| p.x[i] * 2.0 * dr.omega_star / p.big_m[i].powf(dr.beta)).sum();
         let b: f64 = (0..2).map(|i| p.x[i] / p.big_m[i].powf(dr.lambda - 1.0)).sum();
@@ -399,7 +378,7 @@ impl System {
         residual: f64,
     ) -> SteadyState {
         let chi = self.chis(ln_tau);
-        let c = closed::coefficients(&self.params, chi[0], self.form());
+        let c = closed::at_chi1(&self.params, chi[0]);
         let zeta = [c.zeta(0, lambda), c.zeta(1, lambda)];
         let xi_star = ln_xi.map(f64::exp);
         let temperature = match (&self.bath, xi_star) {

@@ -3,26 +3,25 @@
 //! error-controlled implicit solver (feature `ode`).
 //!
 //! # Equations
-//! With the collision clock dτ = n σ_12^{d−1} v_0(t) dt, v_0 = sqrt(2T/m̄) (eq. 12), and χ_i = T_i/T:
-//! * d ln T_i/dτ = −Λ_i*/χ_i, with Λ_i* = 2γ*χ_i/M_i^β − ξ*/M_i^{λ−1} + χ_i ζ_i* (eq. 18), γ* = ω* ξ*^{1/3}
-//!   (eq. omega). This is eq. (balancei) divided by n σ_12^{d−1} v_0.
-//! * d ln T/dτ = −Λ*, Λ* = x_1Λ_1* + x_2Λ_2* (eq. 16); ξ* ∝ T^{−3/2} (eq. 15), so dξ*/dτ = (3/2)ξ*Λ*, and
-//!   d ln(T_1/T_2)/dτ = −Λ_1*/χ_1 + Λ_2*/χ_2 is eq. (21).
-//! * dλ_i/dτ = −2ξ*λ_i/(M_i^{λ−1}χ_i) + 4ζ_i*(1 + λ_i/2) + 8θ_i²Σ_i/(d(d+2)), θ_i = M_i/χ_i: eq. (28) with
-//!   (3/2)ξ*Λ* dλ_i/dξ* = dλ_i/dτ.
-//! * ζ_i* and Σ_i are linear in λ (eqs. 31, 31.1) with the audited Appendix A coefficients
-//!   ([`closed::coefficients_at_theta`] with [`Form::Audited`]).
+//! The time map of [`crate::kinetics`] (written there once, generic over `num_dual::DualNum`): with the
+//! collision clock dτ = n σ_12^{d−1} v_0(t) dt, v_0 = sqrt(2T/m̄) (eq. (12) [eq:12]), and χ_i = T_i/T,
+//! * d ln T_i/dτ = −Λ_i*/χ_i with Λ_i* of eq. (18) [eq:18];
+//! * d ln T/dτ = −Λ*, Λ* = x_1Λ_1* + x_2Λ_2* (eq. (16) [eq:16]); ξ* ∝ T^{−3/2} (eq. (15) [eq:15]), and
+//!   d ln(T_1/T_2)/dτ = −Λ_1*/χ_1 + Λ_2*/χ_2 is eq. (21) [eq:21];
+//! * dλ_i/dτ from eq. (28) [eq:28] with (3/2)ξ*Λ* dλ_i/dξ* = dλ_i/dτ;
+//! * ζ_i* and Σ_i linear in λ (eqs. (31) [eq:31], (31.1) [eq:31.1]) with the Appendix A coefficients
+//!   ([`Closure::FirstSonineLinear`]).
 //!
 //! The state is y = (ln T, ln(T_1/T_2), λ_1, λ_2), so T > 0 and χ_1 ∈ (0, 1/x_1) hold by construction. The
-//! right-hand side is written once, generic over `num_dual::DualNum`, and the solver's Jacobian is its exact
-//! derivative from `num_dual::jacobian`.
+//! solver's Jacobian is the exact derivative of the time map from `num_dual::jacobian`.
 //!
 //! # Fixed points
 //! With a bath, the fixed point is the steady state of [`steady::solve`] with [`Approximation::Sonine`]
 //! exactly: with Λ_i* = 0 the ξ*λ_i term cancels against the ζ_i*λ_i/2 term and the λ equation becomes the
 //! steady cumulant equation of `steady`. Without a bath (ξ* = γ* = 0, the homogeneous cooling state), T decays
 //! by Haff's law T(t) = T_H (1 + t/t_H)^{−2} while χ_1, λ_i tend to the fixed point of the last three equations;
-//! that fixed point keeps the product ζ_i*(1 + λ_i/2), whose O(λ²) part the steady solver's linearised HCS drops,
+//! that fixed point keeps the product ζ_i*(1 + λ_i/2) ([`crate::kinetics::Product::Full`]), whose O(λ²) part the
+//! steady solver's linearised HCS drops ([`crate::kinetics::Product::Linearised`]),
 //! so the two differ at O(λ²) ([`hcs_fixed_point`] returns this module's).
 //!
 //! # Units
@@ -39,8 +38,9 @@ use num_dual::{DualNum, jacobian};
 use serde::Serialize;
 
 use crate::error::{Error, Result};
-use crate::model::{CollisionParameters, Model};
-use crate::moments::{Form, closed};
+use crate::kinetics::Closure;
+use crate::kinetics::Kinetics;
+use crate::model::Model;
 use crate::newton::{self, NewtonOptions};
 use crate::steady::{self, Approximation};
 
@@ -183,21 +183,11 @@ pub struct Path {
     pub statistics: Statistics,
 }
 
-/// Bath constants of the reduced equations.
-#[derive(Debug, Clone, Copy, PartialEq)]
-struct Drive {
-    omega_star: f64,
-    beta: f64,
-    lambda: f64,
-    /// ξ* at T = 1: ξ* = xi_unit · T^{−3/2} (eq. 15).
-    xi_unit: f64,
-}
-
-/// The transient equations of one model, ready to be evaluated on any dual type.
+/// The transient equations of one model, ready to be evaluated on any dual type: the time map of the reduced
+/// kinetics ([`crate::kinetics::Kinetics::time_map`]) on the collision clock.
 #[derive(Debug, Clone)]
 pub struct Transient {
-    params: CollisionParameters,
-    drive: Option<Drive>,
+    kinetics: Kinetics,
     /// n σ_12^{d−1} sqrt(2/m̄): the collision clock is dτ/dt_code = clock · T^{1/2}.
     clock: f64,
 }
@@ -212,70 +202,20 @@ impl Transient {
                     .to_string(),
             ));
         }
-        let drive = model.bath.map(|b| Drive {
-            omega_star: b.omega_star(m),
-            beta: b.beta,
-            lambda: b.lambda,
-            xi_unit: b.xi_star(m, 1.0),
-        });
         Ok(Transient {
-            params: model.collision_parameters(),
-            drive,
+            kinetics: model.kinetics(Closure::FirstSonineLinear),
             clock: m.collision_density() * (2.0 / m.reduced_mass()).sqrt(),
         })
     }
 
     /// Whether the model is driven (has a bath).
     pub fn driven(&self) -> bool {
-        self.drive.is_some()
-    }
-
-    /// χ_1, χ_2 from ln(T_1/T_2): χ_1 = τ/(x_1τ + x_2), χ_2 = 1/(x_1τ + x_2).
-    fn chis<D: DualNum<Primitive = f64> + Copy>(&self, ln_tau: D) -> [D; 2] {
-        let tau = ln_tau.exp();
-        let denom = tau * self.params.x[0] + self.params.x[1];
-        [tau / denom, denom.recip()]
-    }
-
-    /// ln(T_1/T_2) from χ_1.
-    fn ln_tau(&self, chi1: f64) -> f64 {
-        let chi2 = self.params.chi2(chi1);
-        (chi1 / chi2).ln()
+        self.kinetics.drive.is_some()
     }
 
     /// d y/dτ in collision time τ, y = (ln T, ln(T_1/T_2), λ_1, λ_2); the equations of the module docs.
     pub fn reduced_rhs<D: DualNum<Primitive = f64> + Copy>(&self, y: [D; 4]) -> [D; 4] {
-        let p = &self.params;
-        let dd = p.dimension as f64 * (p.dimension as f64 + 2.0);
-        let chi = self.chis(y[1]);
-        let lambda = [y[2], y[3]];
-        let theta = [chi[0].recip() * p.big_m[0], chi[1].recip() * p.big_m[1]];
-        let c = closed::coefficients_at_theta(p, theta, Form::Audited);
-        let zeta = [c.zeta(0, lambda), c.zeta(1, lambda)];
-        let sigma = [c.sigma(0, lambda), c.sigma(1, lambda)];
-        let mut big_lambda = [D::from(0.0); 2];
-        let mut dlambda = [D::from(0.0); 2];
-        for i in 0..2 {
-            // 8 θ_i² Σ_i / (d(d+2)) + 4 ζ_i* (1 + λ_i/2)
-            let collisional = theta[i] * theta[i] * sigma[i] * (8.0 / dd) + zeta[i] * (lambda[i] * 0.5 + 1.0) * 4.0;
-            match self.drive {
-                Some(dr) => {
-                    let xi = (y[0] * -1.5).exp() * dr.xi_unit; // eq. (15)
-                    let gamma = xi.cbrt() * dr.omega_star; // eq. (omega)
-                    let noise = xi / p.big_m[i].powf(dr.lambda - 1.0);
-                    // eq. (18)
-                    big_lambda[i] = gamma * chi[i] * (2.0 / p.big_m[i].powf(dr.beta)) - noise + chi[i] * zeta[i];
-                    // eq. (28)
-                    dlambda[i] = collisional - noise * lambda[i] * 2.0 / chi[i];
-                }
-                None => {
-                    big_lambda[i] = chi[i] * zeta[i];
-                    dlambda[i] = collisional;
-                }
-            }
-        }
-        let total = big_lambda[0] * p.x[0] + big_lambda[1] * p.x[1];
-        [-total, big_lambda[1] / chi[1] - big_lambda[0] / chi[0], dlambda[0], dlambda[1]]
+        self.kinetics.time_map(y)
     }
 
     /// d y/dt in code time: the collision clock n σ_12^{d−1} v_0 times [`Transient::reduced_rhs`].
@@ -286,7 +226,7 @@ impl Transient {
 
     /// The state vector of an initial condition.
     pub fn state(&self, initial: &Initial) -> [f64; 4] {
-        [initial.temperature.ln(), self.ln_tau(initial.chi1), initial.lambda[0], initial.lambda[1]]
+        [initial.temperature.ln(), self.kinetics.ln_tau(initial.chi1), initial.lambda[0], initial.lambda[1]]
     }
 
     /// The reported sample of a state at time t (in t_0).
@@ -295,8 +235,8 @@ impl Transient {
         Sample {
             t,
             temperature,
-            xi_star: self.drive.map(|d| d.xi_unit * temperature.powf(-1.5)),
-            chi1: self.chis(y[1])[0],
+            xi_star: self.kinetics.drive.map(|d| d.xi_unit * temperature.powf(-1.5)),
+            chi1: self.kinetics.chis(y[1])[0],
             lambda1: y[2],
             lambda2: y[3],
         }
@@ -304,14 +244,15 @@ impl Transient {
 
     /// A one-line description of a state for error messages.
     fn describe(&self, t: f64, y: &[f64; 4]) -> String {
-        let chi = self.chis(y[1]);
+        let chi = self.kinetics.chis(y[1]);
+        let p = &self.kinetics.params;
         format!(
             "t/t0 = {t:.6e}, T = {:.6e}, chi1 = {:.6e}, x1 chi1 = {:.6e}, theta = [{:.3e}, {:.3e}], lambda = [{:.3e}, {:.3e}]",
             y[0].exp(),
             chi[0],
-            self.params.x[0] * chi[0],
-            self.params.big_m[0] / chi[0],
-            self.params.big_m[1] / chi[1],
+            p.x[0] * chi[0],
+            p.big_m[0] / chi[0],
+            p.big_m[1] / chi[1],
             y[2],
             y[3]
         )
@@ -608,7 +549,12 @@ pub fn hcs_fixed_point(model: &Model) -> Result<HcsFixedPoint> {
     let rate = slowest_rate(&j)?;
     let y = [0.0, r.x[0], r.x[1], r.x[2]];
     let cooling_rate = -system.reduced_rhs(y)[0];
-    Ok(HcsFixedPoint { chi1: system.chis(r.x[0])[0], lambda: [r.x[1], r.x[2]], cooling_rate, relaxation_rate: rate })
+    Ok(HcsFixedPoint {
+        chi1: system.kinetics.chis(r.x[0])[0],
+        lambda: [r.x[1], r.x[2]],
+        cooling_rate,
+        relaxation_rate: rate,
+    })
 }
 
 /// min |Re μ| over the eigenvalues μ of a Jacobian that must be stable (all Re μ < 0).

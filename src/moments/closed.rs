@@ -3,6 +3,11 @@
 //!
 //! Notation of the paper: theta_i = M_i / chi_i, theta = theta_1 / theta_2 (for species 1; for species 2,
 //! 1 <-> 2 and theta -> 1/theta, which here is "theta = theta_self / theta_other").
+//!
+//! The printed eqs. (a13) [a13] and (a19) [a19] contain an undefined theta_12; the only reading that agrees with
+//! the exact collision integrals is theta_12 = theta (`proofs/appendix-a13.md`, `proofs/appendix-a19.md`), so
+//! the printed and the audited Appendix are one function here. [`coefficients`] and [`coefficients_at_theta`]
+//! keep their `Form` argument for existing callers; it selects nothing.
 
 use std::f64::consts::SQRT_2;
 
@@ -11,28 +16,39 @@ use num_dual::DualNum;
 use super::{Coefficients, Form, SpeciesCoefficients};
 use crate::model::CollisionParameters;
 
-/// theta_i = M_i / chi_i for both species, with chi_2 = (1 - x1 chi1) / x2.
+/// theta_i = M_i / chi_i for both species (eq. (24) [eq:24]), with chi_2 = (1 - x1 chi1) / x2.
 pub fn thetas<D: DualNum<Primitive = f64> + Copy>(p: &CollisionParameters, chi1: D) -> [D; 2] {
     let chi2 = (-chi1 * p.x[0] + 1.0) / p.x[1];
-    [chi1.recip() * p.big_m[0], chi2.recip() * p.big_m[1]]
+    crate::kinetics::thetas(p.big_m, [chi1, chi2])
 }
 
-/// The twelve coefficients at temperature ratio chi_1 (eqs. a11-a13, a17-a19 and their 1 <-> 2 images).
-pub fn coefficients<D: DualNum<Primitive = f64> + Copy>(
-    p: &CollisionParameters,
-    chi1: D,
-    form: Form,
-) -> Coefficients<D> {
-    coefficients_at_theta(p, thetas(p, chi1), form)
+/// The twelve coefficients at temperature ratio chi_1 (eqs. (a11)-(a13) [a11]-[a13], (a17)-(a19) [a17]-[a19]
+/// and their 1 <-> 2 images).
+pub fn at_chi1<D: DualNum<Primitive = f64> + Copy>(p: &CollisionParameters, chi1: D) -> Coefficients<D> {
+    at_theta(p, thetas(p, chi1))
 }
 
 /// The twelve coefficients at given (theta_1, theta_2).
+pub fn at_theta<D: DualNum<Primitive = f64> + Copy>(p: &CollisionParameters, theta: [D; 2]) -> Coefficients<D> {
+    Coefficients { species: [species(p, 0, theta), species(p, 1, theta)] }
+}
+
+/// [`at_chi1`]; `form` selects nothing (module docs).
+pub fn coefficients<D: DualNum<Primitive = f64> + Copy>(
+    p: &CollisionParameters,
+    chi1: D,
+    _form: Form,
+) -> Coefficients<D> {
+    at_chi1(p, chi1)
+}
+
+/// [`at_theta`]; `form` selects nothing (module docs).
 pub fn coefficients_at_theta<D: DualNum<Primitive = f64> + Copy>(
     p: &CollisionParameters,
     theta: [D; 2],
-    form: Form,
+    _form: Form,
 ) -> Coefficients<D> {
-    Coefficients { species: [species(p, 0, theta, form), species(p, 1, theta, form)] }
+    at_theta(p, theta)
 }
 
 /// Coefficients of species i ("self"); j = 1 - i is the other species.
@@ -40,7 +56,6 @@ fn species<D: DualNum<Primitive = f64> + Copy>(
     p: &CollisionParameters,
     i: usize,
     theta: [D; 2],
-    form: Form,
 ) -> SpeciesCoefficients<D> {
     let j = 1 - i;
     let d = p.dimension as f64;
@@ -72,11 +87,7 @@ fn species<D: DualNum<Primitive = f64> + Copy>(
     let zeta_self = rs_i * (3.0 * a / (16.0 * SQRT_2 * d) * w_self * inelastic_self)
         + one_th_m32 * rs_th * rs_j * ((th * 4.0 + 3.0) * 2.0 - k * 3.0) * (a / (8.0 * d) * w_cross * m1a);
     // (a13); the printed theta_12 in the bracket is read as theta.
-    let zeta_other = match form {
-        Form::Printed | Form::Audited => {
-            -one_th_m32 * th * th.sqrt() * rs_j * (k * 3.0 + 2.0) * (a / (8.0 * d) * w_cross * m1a)
-        }
-    };
+    let zeta_other = -one_th_m32 * th * th.sqrt() * rs_j * (k * 3.0 + 2.0) * (a / (8.0 * d) * w_cross * m1a);
     // (a17); (d^2 + 5d + 6)/(d + 3) = d + 2.
     let sigma0 = th_i_m52 * (-a / SQRT_2 * w_self * (3.0 + 2.0 * d + 2.0 * aii * aii) / 2.0 * inelastic_self)
         + th_i_m52
