@@ -260,19 +260,24 @@ impl Kinetics {
             Some(dr) => dr.xi_star_at(y[0]),
             None => y[0] * 0.0,
         };
-        let r = self.rates(y[1], [y[2], y[3]], xi);
-        let big_lambda = [r.energy_rate(0), r.energy_rate(1)];
-        let total = big_lambda[0] * r.x[0] + big_lambda[1] * r.x[1];
-        [
-            -total,
-            big_lambda[1] / r.chi[1] - big_lambda[0] / r.chi[0],
-            r.cumulant_rate(0, Product::Full),
-            r.cumulant_rate(1, Product::Full),
-        ]
+        self.rates(y[1], [y[2], y[3]], xi).time_map()
     }
 }
 
 impl<D: DualNum<Primitive = f64> + Copy> Rates<D> {
+    /// The time map at this state: (d ln T/dτ, d ln(T_1/T_2)/dτ, dλ_1/dτ, dλ_2/dτ) = (−Λ*, Λ_2*/χ_2 − Λ_1*/χ_1,
+    /// eq. (28) [eq:28] for i = 1, 2), Λ* = x_1Λ_1* + x_2Λ_2* (eqs. (16) [eq:16], (18) [eq:18], (21) [eq:21]).
+    pub fn time_map(&self) -> [D; 4] {
+        let big_lambda = [self.energy_rate(0), self.energy_rate(1)];
+        let total = big_lambda[0] * self.x[0] + big_lambda[1] * self.x[1];
+        [
+            -total,
+            big_lambda[1] / self.chi[1] - big_lambda[0] / self.chi[0],
+            self.cumulant_rate(0, Product::Full),
+            self.cumulant_rate(1, Product::Full),
+        ]
+    }
+
     /// Λ_i* of eq. (18) [eq:18].
     pub fn energy_rate(&self, i: usize) -> D {
         energy_rate(self.chi[i], self.drag[i], self.noise[i], self.moments.zeta[i])

@@ -1,4 +1,8 @@
 //! Checks of Sec. III: balance equations, scaling, reduced equations (16)-(29), steady equations, contact values.
+//!
+//! The reduced equations (15), (18), (21), (28) and (omega) are checked on the lines the solvers run: the rates of
+//! `kinetics` (the steady solver's fixed point and the transient solver's time map), evaluated with arbitrary
+//! collision integrals and compared with the physical moment equations of eq. (11) [eq:11].
 
 use num_dual::{Dual64, DualNum, first_derivative};
 
@@ -6,6 +10,7 @@ use super::Finding;
 use super::bath_checks::judge;
 use super::toolkit::{Sonine, Stream, radial_integral, relative};
 use crate::bath::{Bath, thermal_speed};
+use crate::kinetics::{self, Closure, Drive, Rates};
 use crate::mixture::{Composition, Mixture, Species, appendix_prefactor};
 use crate::model::Model;
 use crate::pair_correlation::{self, ContactModel};
@@ -92,58 +97,92 @@ pub fn temperature_balance() -> Finding {
     judge(worst < 1e-13, false, format!("100 random states: max |sum_i x_i dT_i/dt - eq. (balance)| = {worst:.1e}"))
 }
 
-/// Reduced rates at a physical state: chi_i, xi*, gamma*, zeta_i* = zeta_i/(n sigma12^{d-1} v0), Lambda_i* (eq. 18).
+/// The core's rates (`kinetics::Rates`) at a physical state with arbitrary collision moments: chi_i = T_i/T,
+/// theta_i, xi*(T), the drag and noise rates of `kinetics::Drive`, and zeta_i*, Sigma_i as given (reduced by
+/// n sigma12^{d-1} v0). The Appendix coefficients are unused by these rates and left zero.
+fn core_rates(model: &Model, t_i: [f64; 2], lambda: [f64; 2], zeta_star: [f64; 2], sigma: [f64; 2]) -> Rates<f64> {
+    let m = &model.mixture;
+    let drive = Drive::new(model.bath.as_ref().expect("driven model"), m);
+    let x = m.mole_fraction;
+    let temperature = x[0] * t_i[0] + x[1] * t_i[1];
+    let chi = [t_i[0] / temperature, t_i[1] / temperature];
+    let big_m = [m.reduced_mass_ratio(0), m.reduced_mass_ratio(1)];
+    let (drag, noise) = drive.rates(drive.xi_star_at(temperature.ln()));
+    Rates {
+        dimension: m.dimension,
+        x,
+        chi,
+        theta: kinetics::thetas(big_m, chi),
+        lambda,
+        moments: kinetics::Moments { zeta: zeta_star, sigma, coefficients: Default::default() },
+        drag,
+        noise,
+    }
+}
+
+/// Reduced rates at a physical state: chi_i, xi*, Lambda_i* (eq. 18) from the core, and the clock n sigma12^{d-1} v0.
 struct Reduced {
     chi: [f64; 2],
     xi: f64,
     lambda_i: [f64; 2],
     big_lambda: f64,
     rate: f64,
+    /// The core's time map (d ln T/d tau, d ln(T1/T2)/d tau, ...) at the state (the lambda rates at lambda = 0, Sigma = 0).
+    map: [f64; 4],
 }
 
 fn reduced(model: &Model, s: &State) -> Reduced {
-    let (m, b) = (&model.mixture, model.bath.unwrap());
+    let m = &model.mixture;
     let x = m.mole_fraction;
     let temperature = x[0] * s.t[0] + x[1] * s.t[1];
-    let chi = [s.t[0] / temperature, s.t[1] / temperature];
     let rate = m.collision_density() * thermal_speed(m, temperature); // n sigma12^{d-1} v0
-    let xi = b.xi_star(m, temperature);
-    let gamma = b.omega_star(m) * xi.cbrt();
-    let big_m = [m.reduced_mass_ratio(0), m.reduced_mass_ratio(1)];
-    let mut lambda_i = [0.0; 2];
-    for i in 0..2 {
-        let zeta_star = s.zeta[i] / rate;
-        lambda_i[i] =
-            2.0 * gamma * chi[i] / big_m[i].powf(b.beta) - xi / big_m[i].powf(b.lambda - 1.0) + chi[i] * zeta_star;
-    }
-    Reduced { chi, xi, lambda_i, big_lambda: x[0] * lambda_i[0] + x[1] * lambda_i[1], rate }
+    let r = core_rates(model, s.t, [0.0; 2], [s.zeta[0] / rate, s.zeta[1] / rate], [0.0; 2]);
+    let xi = model.bath.unwrap().xi_star(m, temperature);
+    let lambda_i = [r.energy_rate(0), r.energy_rate(1)];
+    Reduced { chi: r.chi, xi, lambda_i, big_lambda: x[0] * lambda_i[0] + x[1] * lambda_i[1], rate, map: r.time_map() }
 }
 
-/// Eq. (18): d ln T_i / dt = -n sigma12^{d-1} v0 Lambda_i*/chi_i, with eq. (balancei) as the physical input.
+/// Eq. (18): d ln T_i / dt = -n sigma12^{d-1} v0 Lambda_i*/chi_i, with eq. (balancei) as the physical input; the
+/// core's Lambda_i* (`kinetics::energy_rate`) and the first component of its time map, d ln T/d tau = -Lambda*.
 pub fn reduced_partial_rates() -> Finding {
     let mut rng = Stream::new(18);
     let mut worst = 0.0f64;
+    let mut worst_map = 0.0f64;
     for d in [2, 3, 4] {
         for _ in 0..50 {
             let model = random_model(&mut rng, d);
             let (m, b) = (&model.mixture, model.bath.unwrap());
             let s = random_state(&mut rng);
             let r = reduced(&model, &s);
+            let x = m.mole_fraction;
+            let mut dlnt = 0.0;
             for i in 0..2 {
                 let dti = -2.0 * s.t[i] * b.gamma_b / m.mass(i).powf(b.beta) + b.xi_b2 / m.mass(i).powf(b.lambda - 1.0)
                     - s.zeta[i] * s.t[i];
+                dlnt += x[i] * dti;
                 let predicted = -r.rate * r.lambda_i[i] / r.chi[i];
                 worst = worst.max((dti / s.t[i] - predicted).abs() / (predicted.abs() + 1e-3));
             }
+            let temperature = x[0] * s.t[0] + x[1] * s.t[1];
+            let physical = dlnt / temperature / r.rate;
+            worst_map = worst_map.max((physical - r.map[0]).abs() / (physical.abs() + 1e-3));
         }
     }
-    judge(worst < 1e-12, false, format!("150 random states, d = 2..4: max relative error {worst:.1e}"))
+    judge(
+        worst < 1e-12 && worst_map < 1e-12,
+        false,
+        format!(
+            "150 random states, d = 2..4: max relative error {worst:.1e}; the time map's d ln T/d tau = -Lambda* vs eq. \
+             (balance): {worst_map:.1e}"
+        ),
+    )
 }
 
 /// Eq. (21): (3/2) Lambda* xi* d chi_i / d xi* = chi_i Lambda* - Lambda_i*, from eq. (balancei) and xi* ~ T^{-3/2}.
 pub fn chi_evolution() -> Finding {
     let mut rng = Stream::new(21);
     let mut worst = 0.0f64;
+    let mut worst_map = 0.0f64;
     for _ in 0..100 {
         let model = random_model(&mut rng, 3);
         let (m, b) = (&model.mixture, model.bath.unwrap());
@@ -167,12 +206,22 @@ pub fn chi_evolution() -> Finding {
         };
         let (_, dchi) = first_derivative(chi1, 0.0);
         let (_, dxi) = first_derivative(xi, 0.0);
+        let (_, dln_ratio) = first_derivative(|t: Dual64| (traj(t, 0) / traj(t, 1)).ln(), 0.0);
         let r = reduced(&model, &s);
         let lhs = 1.5 * r.big_lambda * r.xi * dchi / dxi;
         let rhs = r.chi[0] * r.big_lambda - r.lambda_i[0];
         worst = worst.max((lhs - rhs).abs() / (rhs.abs() + 1e-3));
+        let physical = dln_ratio / r.rate;
+        worst_map = worst_map.max((physical - r.map[1]).abs() / (physical.abs() + 1e-3));
     }
-    judge(worst < 1e-10, false, format!("100 random states: max relative error {worst:.1e}"))
+    judge(
+        worst < 1e-10 && worst_map < 1e-10,
+        false,
+        format!(
+            "100 random states: max relative error {worst:.1e}; the time map's d ln(T1/T2)/d tau vs eq. (balancei): \
+             {worst_map:.1e}"
+        ),
+    )
 }
 
 /// Eq. (28): the fourth-moment equation of eq. (11) in reduced form, checked against the physical moment
@@ -180,6 +229,7 @@ pub fn chi_evolution() -> Finding {
 pub fn cumulant_evolution() -> Finding {
     let mut rng = Stream::new(28);
     let mut worst = 0.0f64;
+    let mut worst_map = 0.0f64;
     for d in [2, 3, 5] {
         let df = d as f64;
         for _ in 0..50 {
@@ -218,39 +268,42 @@ pub fn cumulant_evolution() -> Finding {
                     * b.xi_b2
             };
             let temperature = temp_of(Dual64::from(0.0)).re;
-            let chi = [t_i[0] / temperature, t_i[1] / temperature];
             let v0 = thermal_speed(m, temperature);
             let rate = m.collision_density() * v0;
-            let xi = b.xi_star(m, temperature);
-            let gamma = b.omega_star(m) * xi.cbrt();
-            let big_m = [m.reduced_mass_ratio(0), m.reduced_mass_ratio(1)];
             let zeta_star = [0, 1].map(|i| -m.mass(i) * c2[i] / (df * t_i[i]) / rate);
-            let lam_i = [0, 1].map(|i| {
-                2.0 * gamma * chi[i] / big_m[i].powf(b.beta) - xi / big_m[i].powf(b.lambda - 1.0)
-                    + chi[i] * zeta_star[i]
-            });
+            // Sigma_i = (1/n_i) int v^4 J / (n sigma v0^5)
+            let sigma = [0, 1].map(|i| c4[i] / (rate * v0.powi(4)));
+            let core = core_rates(&model, t_i, lam0, zeta_star, sigma);
+            let xi = b.xi_star(m, temperature);
+            let lam_i = [core.energy_rate(0), core.energy_rate(1)];
+            let map = core.time_map();
             let big_lambda = x[0] * lam_i[0] + x[1] * lam_i[1];
             let (_, dxi) = first_derivative(xi_of, 0.0);
             for i in 0..2 {
                 let (_, dlam) = first_derivative(|t| lambda_of(t, i), 0.0);
                 let dl_dxi = dlam / dxi;
-                let theta = big_m[i] / chi[i];
-                let sigma = c4[i] / (rate * v0.powi(4)); // Sigma_i = (1/n_i) int v^4 J / (n sigma v0^5)
-                let noise = xi / (big_m[i].powf(b.lambda - 1.0) * chi[i]);
+                let theta = core.theta[i];
+                let noise = core.noise[i] / core.chi[i];
                 let l = lam0[i];
                 // Eq. (28) as printed.
                 let lhs = big_lambda * (1.0 + 0.5 * l - 0.375 * xi * dl_dxi)
                     - (big_lambda + noise - zeta_star[i]) * (1.0 + 0.5 * l)
                     + noise;
-                let rhs = -2.0 * theta * theta / (df * (df + 2.0)) * sigma;
+                let rhs = -2.0 * theta * theta / (df * (df + 2.0)) * sigma[i];
                 worst = worst.max((lhs - rhs).abs() / (rhs.abs() + lhs.abs() + 1e-3));
+                // The core's time map: d lambda_i/d tau = (d lambda_i/dt) / (n sigma v0).
+                let physical = dlam / rate;
+                worst_map = worst_map.max((physical - map[2 + i]).abs() / (physical.abs() + 1e-3));
             }
         }
     }
     judge(
-        worst < 1e-10,
+        worst < 1e-10 && worst_map < 1e-10,
         false,
-        format!("150 random states, d = 2, 3, 5, arbitrary collision integrals: max relative error {worst:.1e}"),
+        format!(
+            "150 random states, d = 2, 3, 5, arbitrary collision integrals: max relative error {worst:.1e}; the time \
+             map's d lambda_i/d tau (kinetics::cumulant_rate) vs the moment equations: {worst_map:.1e}"
+        ),
     )
 }
 
@@ -348,7 +401,7 @@ pub fn drag_parameter() -> Finding {
             let t = rng.uniform(0.05, 5.0);
             let v0 = thermal_speed(m, t);
             let xi = b.xi_star(m, t);
-            let from_omega = b.omega_star(m) * xi.cbrt();
+            let from_omega = Drive::new(&b, m).gamma_star(xi);
             let s = m.sigma(0, 1).powi(d as i32 - 1);
             let with_n = b.gamma_b / (m.number_density * s * m.reduced_mass().powf(b.beta) * v0);
             let with_n1 = b.gamma_b / (m.partial_density(0) * s * m.reduced_mass().powf(b.beta) * v0);
@@ -375,10 +428,13 @@ pub fn omega_relation() -> Finding {
         for _ in 0..20 {
             let t = rng.uniform(0.05, 5.0);
             let xi = b.xi_star(m, t);
+            let drive = Drive::new(&b, m);
             worst = worst.max(relative(b.xi_star(m, 2.0 * t), xi * 2f64.powf(-1.5)));
             worst = worst.max(relative(b.temperature(m, xi), t));
+            // The core's xi*(T) (the transient's), against eq. (15).
+            worst = worst.max(relative(drive.xi_star_at(t.ln()), xi));
             let gamma = b.gamma_b / (m.collision_density() * m.reduced_mass().powf(b.beta) * thermal_speed(m, t));
-            worst = worst.max(relative(gamma, b.omega_star(m) * xi.cbrt()));
+            worst = worst.max(relative(gamma, drive.gamma_star(xi)));
         }
     }
     judge(worst < 1e-12, false, format!("random mixtures and temperatures, d = 2..4: max relative error {worst:.1e}"))
@@ -427,7 +483,7 @@ fn cooling_rate_normalisations() -> (f64, f64) {
             );
             let model = Model::new(mixture, ContactModel::Dilute, None).unwrap();
             let p = model.collision_parameters();
-            let c = crate::moments::closed::coefficients(&p, 1.0, crate::moments::Form::Audited);
+            let c = crate::moments::closed::at_chi1(&p, 1.0);
             let m = &model.mixture;
             let t = 0.7;
             let scale = m.collision_density() * thermal_speed(m, t);
@@ -445,8 +501,9 @@ fn cooling_rate_normalisations() -> (f64, f64) {
 }
 
 /// Eqs. (lambda1)-(lambda2): the printed steady cumulant equations versus the form derived from eq. (28) with
-/// Lambda_i* = 0; judged on van Noije & Ernst's white-noise limit for mechanically equal species.
-pub fn steady_cumulant_equations() -> Finding {
+/// Lambda_i* = 0; judged on van Noije & Ernst's white-noise limit for mechanically equal species, on the cumulant
+/// lambda_i of species `i` (0 for eq. (lambda1), 1 for eq. (lambda2)).
+pub fn steady_cumulant_equations(i: usize) -> Finding {
     let mut detail = String::new();
     let (mut printed_ok, mut corrected_ok) = (true, true);
     for (d, alpha) in [(2usize, 0.8), (3, 0.8), (3, 0.5)] {
@@ -462,8 +519,8 @@ pub fn steady_cumulant_equations() -> Finding {
         );
         let bath = Bath { gamma_b: 0.0, xi_b2: 1.0, beta: 1.0, lambda: 2.0 };
         let model = Model::new(mixture, ContactModel::Dilute, Some(bath)).unwrap();
-        let corrected = steady::solve(&model, Approximation::Sonine).map(|s| s.lambda[0]).unwrap_or(f64::NAN);
-        let printed = steady::solve(&model, Approximation::Printed).map(|s| s.lambda[0]).unwrap_or(f64::NAN);
+        let corrected = steady::solve(&model, Approximation::Sonine).map(|s| s.lambda[i]).unwrap_or(f64::NAN);
+        let printed = steady::solve(&model, Approximation::Printed).map(|s| s.lambda[i]).unwrap_or(f64::NAN);
         printed_ok &= (printed - 2.0 * a2).abs() < 1e-10;
         corrected_ok &= (corrected - 2.0 * a2).abs() < 1e-10;
         detail += &format!(
@@ -475,32 +532,36 @@ pub fn steady_cumulant_equations() -> Finding {
 }
 
 /// Eq. (Lambda1=0) and the statement Lambda* = Lambda_1* = Lambda_2* = 0 of Sec. III.B, at the solver's steady state
-/// (Fig. 1 scene). The printed drag term 2 omega* xi*^{1/3}/M_1^beta lacks the factor chi_1 of eq. (18).
+/// (Fig. 1 scene). The printed drag term 2 omega* xi*^{1/3}/M_1^beta (`steady::printed::energy_rate`) lacks the
+/// factor chi_1 of eq. (18) (`kinetics::energy_rate`). The corrected statement also requires the steady state to
+/// be a fixed point of the transient time map (`kinetics::Kinetics::time_map`) and to zero the solver's own
+/// residuals (`steady::System::balance`).
 pub fn steady_energy_condition() -> Finding {
     let scene = crate::scene::Scene::default_scene();
     let model = scene.to_model().expect("default scene");
     let s = steady::solve(&model, Approximation::Sonine).expect("default scene converges");
-    let b = model.bath.unwrap();
-    let p = model.collision_parameters();
-    let c = crate::moments::closed::coefficients(&p, s.chi[0], crate::moments::Form::Audited);
     let xi = s.xi_star.unwrap();
-    let omega = s.omega_star.unwrap();
+    let k = model.kinetics(Closure::FirstSonineLinear);
+    let ln_tau = s.temperature_ratio.ln();
+    let r = k.rates(ln_tau, s.lambda, xi);
     let (mut printed, mut corrected) = (0.0f64, 0.0f64);
     for i in 0..2 {
-        let mi = p.big_m[i];
-        let k = &c.species[i];
-        let (li, lj) = (s.lambda[i], s.lambda[1 - i]);
-        let scale = xi / mi.powf(b.lambda - 1.0);
-        let collisions = s.chi[i] * (k.zeta0 + k.zeta_self * li + k.zeta_other * lj) - scale;
-        printed = printed.max((2.0 * omega * xi.cbrt() / mi.powf(b.beta) + collisions).abs() / scale);
-        corrected = corrected.max((2.0 * omega * xi.cbrt() * s.chi[i] / mi.powf(b.beta) + collisions).abs() / scale);
+        let scale = r.noise[i]; // xi*/M_i^(lambda-1)
+        printed = printed.max(steady::printed::energy_rate(&r, i).abs() / scale);
+        corrected = corrected.max(r.energy_rate(i).abs() / scale);
     }
+    let map = k.time_map([s.temperature.unwrap().ln(), ln_tau, s.lambda[0], s.lambda[1]]);
+    let fixed = map.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+    let system = steady::System::new(&model, Approximation::Sonine).expect("driven model");
+    let bal = system.balance(ln_tau, s.lambda, xi.ln());
+    let residual = bal.energy.iter().chain(&bal.cumulant).fold(0.0f64, |a, v| a.max(v.abs()));
     judge(
         printed < 1e-12,
-        corrected < 1e-12,
+        corrected < 1e-12 && fixed < 1e-12 && residual < 1e-12,
         format!(
             "Fig. 1 steady state (chi1 = {:.6}): printed form leaves |Lambda_i*|/(xi*/M_i^(lambda-1)) = {printed:.1e}; with \
-             the factor chi_i of eq. (18) on the drag term: {corrected:.1e}",
+             the factor chi_i of eq. (18) on the drag term: {corrected:.1e}; max |time map| there {fixed:.1e}, max \
+             |steady::System::balance| {residual:.1e}",
             s.chi[0]
         ),
     )
@@ -647,7 +708,7 @@ pub fn linear_forms(sigma: bool) -> Finding {
     let model = crate::scene::Scene::default_scene().to_model().unwrap();
     let p = model.collision_parameters();
     let chi1 = 0.9;
-    let closed = crate::moments::closed::coefficients(&p, chi1, crate::moments::Form::Audited);
+    let closed = crate::moments::closed::at_chi1(&p, chi1);
     let exact_c = exact::coefficients(&p, chi1);
     let worst = closed.values().iter().zip(exact_c.values()).map(|(a, b)| relative(*a, b)).fold(0.0f64, f64::max);
     let lambda = [0.1, -0.05];
@@ -674,7 +735,7 @@ pub fn linear_forms(sigma: bool) -> Finding {
 pub fn linear_forms(_sigma: bool) -> Finding {
     let model = crate::scene::Scene::default_scene().to_model().unwrap();
     let p = model.collision_parameters();
-    let c = crate::moments::closed::coefficients(&p, 0.9f64, crate::moments::Form::Audited);
+    let c = crate::moments::closed::at_chi1(&p, 0.9f64);
     let l: [f64; 2] = [0.13, -0.07];
     let z = c.zeta(0, l);
     let expected = c.species[0].zeta0 + c.species[0].zeta_self * l[0] + c.species[0].zeta_other * l[1];

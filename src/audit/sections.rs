@@ -11,6 +11,12 @@ macro_rules! check {
     };
 }
 
+fn steady_cumulant_1() -> Finding {
+    kin::steady_cumulant_equations(0)
+}
+fn steady_cumulant_2() -> Finding {
+    kin::steady_cumulant_equations(1)
+}
 fn linear_zeta() -> Finding {
     kin::linear_forms(false)
 }
@@ -252,9 +258,9 @@ pub fn checks() -> Vec<Check> {
             "eq-lambda1-steady-cumulant-1",
             "lambda1",
             "(zeta_10/2 + 2 theta_1^2 Sigma_11/(d(d+2))) lambda_1 + 2 theta_1^2 Sigma_12 lambda_2/(d(d+2)) = 2 omega* xi*^{1/3}/M_1^beta - 2 theta_1^2 Sigma_10/(d(d+2))",
-            kin::steady_cumulant_equations
+            steady_cumulant_1
         ),
-        check!("eq-lambda2-steady-cumulant-2", "lambda2", "eq. (lambda1) with 1 <-> 2", kin::steady_cumulant_equations),
+        check!("eq-lambda2-steady-cumulant-2", "lambda2", "eq. (lambda1) with 1 <-> 2", steady_cumulant_2),
         check!(
             "eq-Lambda1-0-steady-condition",
             "Lambda1=0",
