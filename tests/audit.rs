@@ -2,14 +2,6 @@
 
 use enskog::audit::{self, Verdict};
 
-fn verdict_word(v: Verdict) -> &'static str {
-    match v {
-        Verdict::Verified => "verified",
-        Verdict::Corrected => "corrected",
-        Verdict::Inconsistent => "inconsistent",
-    }
-}
-
 #[test]
 fn every_check_matches_its_proof_file() {
     let root = env!("CARGO_MANIFEST_DIR");
@@ -20,7 +12,7 @@ fn every_check_matches_its_proof_file() {
         assert!(ids.insert(o.id), "duplicate check id {}", o.id);
         let path = format!("{root}/{}", o.proof);
         let text = std::fs::read_to_string(&path).unwrap_or_else(|_| panic!("{}: missing write-up {path}", o.id));
-        let expected = format!("Verdict: **{}**", verdict_word(o.verdict));
+        let expected = format!("Verdict: **{}**", o.verdict.word());
         assert!(
             text.contains(&expected),
             "{}: the check says {:?} but {} does not record it ({})",
@@ -141,4 +133,43 @@ fn findings_are_stable() {
     for id in ["sec4-noise-distribution", "sec4-initial-state"] {
         assert_eq!(verdict(id), Some(Verdict::Inconsistent), "{id}");
     }
+    // Statements the paper gives no means to check (a definition, a value it never states).
+    for id in ["sec4-time-unit", "sec4-time-step", "sec4-simulation-box"] {
+        assert_eq!(verdict(id), Some(Verdict::Unverifiable), "{id}");
+    }
+}
+
+/// Every write-up that code, tests or docs cite as `proofs/<name>.md` exists.
+#[test]
+fn every_cited_proof_file_exists() {
+    fn walk(dir: &std::path::Path, files: &mut Vec<std::path::PathBuf>) {
+        for entry in std::fs::read_dir(dir).into_iter().flatten().flatten() {
+            let path = entry.path();
+            if path.is_dir() {
+                walk(&path, files);
+            } else if path.extension().is_some_and(|e| e == "rs" || e == "md") {
+                files.push(path);
+            }
+        }
+    }
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let mut files = Vec::new();
+    for dir in ["src", "tests", "benches", "examples", "docs", "proofs"] {
+        walk(&root.join(dir), &mut files);
+    }
+    let mut missing = Vec::new();
+    for file in &files {
+        let text = std::fs::read_to_string(file).unwrap_or_default();
+        for (at, _) in text.match_indices("proofs/") {
+            let rest = &text[at + 7..];
+            let name: String = rest.chars().take_while(|c| c.is_ascii_alphanumeric() || "-_.".contains(*c)).collect();
+            if let Some(stem) =
+                name.strip_suffix(".md").or_else(|| name.split(".md").next().filter(|_| name.contains(".md")))
+                && !root.join("proofs").join(format!("{stem}.md")).exists()
+            {
+                missing.push(format!("{} cites proofs/{stem}.md", file.display()));
+            }
+        }
+    }
+    assert!(missing.is_empty(), "missing write-ups: {missing:#?}");
 }

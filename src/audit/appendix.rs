@@ -149,6 +149,9 @@ mod imp {
     /// Schwartz-Zippel: total degree bound of the cleared identity and the per-point failure bound.
     pub const DEGREE_BOUND: u64 = 80;
 
+    /// The Schwartz-Zippel bound on the probability that a false identity survives `points` independent
+    /// points. Each dimension d is a different identity (a different polynomial), so the bound of a check is
+    /// per identity, with the points of that d only; points of other dimensions do not lower it.
     pub fn probability(points: usize) -> f64 {
         (DEGREE_BOUND as f64 / sample::SAMPLE_SET_SIZE as f64).powi(points as i32)
     }
@@ -159,11 +162,11 @@ mod imp {
             None => Finding {
                 verdict,
                 detail: format!(
-                    "{} of species {}: exact rational identity with the engine at {n} random points, d = 2..6 (self and cross parts separately); failure probability <= ({}/2^30)^{n} = {:.1e}.{note}",
+                    "{} of species {}: exact rational identity with the engine at {n} random points, {POINTS_PER_DIMENSION} for each d = 2..6 (self and cross parts separately); each d is its own identity, failure probability <= ({}/2^30)^{POINTS_PER_DIMENSION} = {:.1e} per d.{note}",
                     NAMES[k],
                     i + 1,
                     DEGREE_BOUND,
-                    probability(n)
+                    probability(POINTS_PER_DIMENSION)
                 ),
             },
             Some(m) => Finding {
@@ -185,14 +188,14 @@ mod imp {
         (other - good) / good
     }
 
-    /// Relative difference of zeta_12 under another reading of theta_12, exactly.
-    pub fn a13_alternative(theta12_of: fn(&BigRational) -> BigRational) -> (String, String) {
+    /// zeta_12 (cross part) under another reading of theta_12, exactly: (exact value, Appendix value, equal?).
+    pub fn a13_alternative(theta12_of: fn(&BigRational) -> BigRational) -> (String, String, bool) {
         let mut rng = sample::SplitMix(0xA13);
         let (p, th) = sample::point(&mut rng, 3);
         let e = exact_coefficient(&p, &th, 0, 2);
         let t12 = theta12_of(&th[0].div(&th[1]));
         let a = appendix::species_with_theta12(&p, &th, 0, &t12).zeta_other;
-        (format!("{:.6e}", e.cross_part.to_f64()), format!("{:.6e}", a.cross_part.to_f64()))
+        (format!("{:.6e}", e.cross_part.to_f64()), format!("{:.6e}", a.cross_part.to_f64()), e == a)
     }
 
     pub fn to_f64_params(p: &ExactParameters<BigRational>) -> ExactParameters<f64> {
@@ -225,10 +228,16 @@ fn run_a13() -> Finding {
     use num_traits::One;
     let mut f = imp::verified(2, 0, 0x13, " Corrected form: theta_12 -> theta = theta_1/theta_2.", Verdict::Corrected);
     if f.verdict == Verdict::Corrected {
-        let (e, inv) = imp::a13_alternative(|t| BigRational::one() / t);
-        let (_, one) = imp::a13_alternative(|_| BigRational::one());
+        let (e, inv, inv_equal) = imp::a13_alternative(|t| BigRational::one() / t);
+        let (_, one, one_equal) = imp::a13_alternative(|_| BigRational::one());
+        if inv_equal || one_equal {
+            // Another reading also matches: the correction is not unique.
+            f.verdict = Verdict::Inconsistent;
+        }
         f.detail.push_str(&format!(
-            " Other readings fail (d = 3 sample point, cross part): exact {e}; theta_12 = 1/theta gives {inv}; theta_12 = 1 gives {one}."
+            " Other readings (d = 3 sample point, cross part, compared exactly): exact {e}; theta_12 = 1/theta gives {inv} ({}); theta_12 = 1 gives {one} ({}).",
+            if inv_equal { "equal: the reading is not unique" } else { "fails" },
+            if one_equal { "equal: the reading is not unique" } else { "fails" },
         ));
     }
     f
@@ -256,8 +265,16 @@ fn run_a19() -> Finding {
     if f.verdict == Verdict::Corrected {
         let inv = imp::a19_alternative(|t| 1.0 / t);
         let one = imp::a19_alternative(|_| 1.0);
+        // The f64 evaluation of the surd form carries rounding errors of ~1e-15 relative; a reading that agrees
+        // to 1e-9 would be indistinguishable from the exact value.
+        let fails = |r: f64| r.abs() > 1e-9;
+        if !(fails(inv) && fails(one)) {
+            f.verdict = Verdict::Inconsistent;
+        }
         f.detail.push_str(&format!(
-            " Other readings fail (d = 3 sample point): relative error {inv:.3e} for theta_12 = 1/theta, {one:.3e} for theta_12 = 1."
+            " Other readings (d = 3 sample point, compared with threshold 1e-9): relative error {inv:.3e} for theta_12 = 1/theta ({}), {one:.3e} for theta_12 = 1 ({}).",
+            if fails(inv) { "fails" } else { "agrees: the reading is not unique" },
+            if fails(one) { "fails" } else { "agrees: the reading is not unique" },
         ));
     }
     f
@@ -269,7 +286,7 @@ fn run_species_2_rule() -> Finding {
     // species-1 lines under 1 <-> 2, theta -> 1/theta, one coefficient per dimension block.
     let mut total = 0;
     for k in 0..6 {
-        let (n, mismatch) = imp::identity(k, 1, crate::moments::Form::Printed, 1, 0x2000 + k as u64);
+        let (n, mismatch) = imp::identity(k, 1, crate::moments::Form::Printed, POINTS_PER_DIMENSION, 0x2000 + k as u64);
         total += n;
         if let Some(m) = mismatch {
             return Finding { verdict: Verdict::Inconsistent, detail: format!("{} of species 2: {m}", imp::NAMES[k]) };
@@ -278,9 +295,9 @@ fn run_species_2_rule() -> Finding {
     Finding {
         verdict: Verdict::Verified,
         detail: format!(
-            "All six species-2 coefficients equal the 1 <-> 2, theta -> 1/theta image of the audited species-1 lines (theta_12 -> theta, which becomes 1/theta) as exact identities: {total} coefficient-point pairs, d = 2..6; failure probability per coefficient <= ({}/2^30)^5 = {:.1e}.",
+            "All six species-2 coefficients equal the 1 <-> 2, theta -> 1/theta image of the audited species-1 lines (theta_12 -> theta, which becomes 1/theta) as exact identities: {total} coefficient-point pairs, {POINTS_PER_DIMENSION} per coefficient and d = 2..6; each (coefficient, d) is its own identity, failure probability <= ({}/2^30)^{POINTS_PER_DIMENSION} = {:.1e} per identity (the test exact_equals_audited_appendix_identically adds 3 points per d).",
             imp::DEGREE_BOUND,
-            imp::probability(5)
+            imp::probability(POINTS_PER_DIMENSION)
         ),
     }
 }

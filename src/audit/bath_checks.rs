@@ -159,7 +159,9 @@ pub fn fokker_planck_limit() -> Finding {
     let w4 = |var: f64, w4c: f64| d * w4c + d * (d - 1.0) * var * var;
     let mut ok = true;
     let mut detail = String::new();
-    for (name, var, w4c) in [("gaussian", 1.0, 3.0), ("uniform, unit variance", 1.0, 1.8)] {
+    // Moments of the uniform laws computed from their densities, not entered: unit variance is U(-sqrt3, sqrt3).
+    let (unit_var, unit_w4) = uniform_moments(3f64.sqrt());
+    for (name, var, w4c) in [("gaussian", 1.0, 3.0), ("uniform, unit variance", unit_var, unit_w4)] {
         let e = |dt: f64| {
             let (r2, r4) = kick(dt, var, w4(var, w4c));
             ((r2 - fp2).abs(), (r4 - fp4).abs())
@@ -170,11 +172,23 @@ pub fn fokker_planck_limit() -> Finding {
         ok &= (order2 - 1.0).abs() < 0.05 && (order4 - 1.0).abs() < 0.05;
         detail += &format!("{name}: error order in Delta t {order2:.3} (v^2), {order4:.3} (v^4); ");
     }
-    let (r2, _) = kick(1e-7, 1.0 / 3.0, w4(1.0 / 3.0, 0.2));
+    // The paper's law of Sec. IV.A, uniform on (-1, 1): its moments from its density, then the noise input of the
+    // kick relative to eq. (10)'s, against the variance 1/3 of U(-1, 1).
+    let (paper_var, paper_w4) = uniform_moments(1.0);
+    let (r2, _) = kick(1e-7, paper_var, w4(paper_var, paper_w4));
     let third = (r2 + 2.0 * gamma / m.powf(beta) * v2) / (d * xi2 / m.powf(lam));
     detail += &format!("uniform on (-1, 1): noise input {third:.4} of eq. (10)'s");
     ok &= (third - 1.0 / 3.0).abs() < 1e-6;
     judge(ok, false, detail)
+}
+
+/// (<w^2>, <w^4>) of one component uniform on (-a, a), by 3-point Gauss-Legendre quadrature of the density
+/// 1/(2a) (exact for polynomials of degree <= 5).
+fn uniform_moments(a: f64) -> (f64, f64) {
+    let nodes = [(-(0.6f64).sqrt(), 5.0 / 9.0), (0.0, 8.0 / 9.0), ((0.6f64).sqrt(), 5.0 / 9.0)];
+    // int_{-a}^{a} f(w) dw/(2a) = (1/2) sum_k weight_k f(a node_k).
+    let moment = |p: i32| nodes.iter().map(|(x, w)| 0.5 * w * (a * x).powi(p)).sum::<f64>();
+    (moment(2), moment(4))
 }
 
 /// Eq. (9): f((v - v_st)/(1 - eps))(1-eps)^{-d} - f = -v_st.df/dv + ...: the printed first-order term has a "+"

@@ -21,6 +21,21 @@ pub enum Verdict {
     /// The statement contradicts another statement of the paper (or a known limit) and no single
     /// correction is implied by the paper itself.
     Inconsistent,
+    /// The statement cannot be checked from the paper (a definition, or a value the paper does not give); the
+    /// detail says why and reports what can be computed.
+    Unverifiable,
+}
+
+impl Verdict {
+    /// The word used in reports and in the write-ups ("Verdict: **...**").
+    pub fn word(self) -> &'static str {
+        match self {
+            Verdict::Verified => "verified",
+            Verdict::Corrected => "corrected",
+            Verdict::Inconsistent => "inconsistent",
+            Verdict::Unverifiable => "unverifiable",
+        }
+    }
 }
 
 /// What a check found.

@@ -1,8 +1,8 @@
 //! Checks of the statements of Sec. IV about how the simulations were set up.
 
-use super::Finding;
 use super::bath_checks::judge;
 use super::toolkit::relative;
+use super::{Finding, Verdict};
 use crate::bath::Bath;
 use crate::mixture::{Composition, Mixture, Species};
 use crate::model::Model;
@@ -46,15 +46,16 @@ pub fn bath_units() -> Finding {
     )
 }
 
-/// Sec. IV.A: the time unit t0 = sqrt(m0/(2 T0)) sigma0 is sigma0 over the thermal speed v0 = sqrt(2 T0/m0).
+/// Sec. IV.A: "the unit of time t0 is t0 = sqrt(m0/(2 T0)) sigma0". A definition of the unit: no other statement
+/// of the paper constrains it, so nothing can be computed to check it. The toolkit adopts it (code time unit
+/// sigma0 sqrt(m0/T0), t/t0 = sqrt(2) t_code, `transient::T0_PER_CODE_TIME`).
 pub fn time_unit() -> Finding {
-    let t0 = (1.0f64 / 2.0).sqrt();
-    let v0 = (2.0f64 * 1.0 / 1.0).sqrt();
-    judge(
-        relative(t0, 1.0 / v0) < 1e-15,
-        false,
-        format!("t0 = {t0:.12} sigma0 sqrt(m0/T0) = sigma0 / v0 with v0 = {v0:.12}"),
-    )
+    Finding {
+        verdict: Verdict::Unverifiable,
+        detail: "a definition of the time unit, constrained by no other statement of the paper; adopted as t/t0 = \
+                 sqrt(2) t_code (code unit sigma0 sqrt(m0/T0))"
+            .to_string(),
+    }
 }
 
 /// Sec. IV.A says w is uniform on (-1, 1); Sec. II requires unit variance. The uniform law on (-1, 1) has variance
@@ -131,42 +132,41 @@ pub fn initial_state() -> Finding {
     )
 }
 
-/// Sec. IV.A: Delta t is the smallest time scale and satisfies Delta t << tau_i^(gamma) = m_i^beta/gamma_b and
-/// v_i^(xi) << sqrt(2T/m_i) (Sec. II). At the Fig. 1 steady state both hold for Delta t = 1e-3 t0.
+/// Sec. IV.A: "Delta t has been selected in all cases to ensure that it is the smallest time scale in the problem
+/// and fulfils the inequalities of Sec. II" (Delta t << tau_i^(gamma) = m_i^beta/gamma_b, v_i^(xi) << sqrt(2T/m_i)).
+/// The paper never gives Delta t, so the claim cannot be checked; the detail reports the bounds the inequalities
+/// put on Delta t at the Fig. 1 steady state, in t0.
 pub fn time_step_conditions() -> Finding {
     let model = Scene::default_scene().to_model().unwrap();
     let s = steady::solve(&model, Approximation::Sonine).unwrap();
     let b = model.bath.unwrap();
     let m = &model.mixture;
     let t = s.temperature.unwrap();
-    // Mean collision time of species i: 1/(zeta-free collision frequency) ~ 1/(n sigma^2 v0) (order of magnitude).
-    let collision_time = 1.0 / (m.collision_density() * crate::bath::thermal_speed(m, t));
-    let dt_code = 1e-3 / std::f64::consts::SQRT_2; // 1e-3 t0 in code time units
-    let mut ratios = Vec::new();
+    // Code time sigma0 sqrt(m0/T0) = sqrt(2) t0.
+    let in_t0 = std::f64::consts::SQRT_2;
+    // The collision time scale 1/(n sigma12^{d-1} v0) of the reduced equations.
+    let collision_time = in_t0 / (m.collision_density() * crate::bath::thermal_speed(m, t));
+    let mut bounds = Vec::new();
     for i in 0..2 {
-        let tau_gamma = m.mass(i).powf(b.beta) / b.gamma_b;
-        let v_xi = (b.xi_b2 / m.mass(i).powf(b.lambda) * dt_code).sqrt();
-        let thermal = (2.0 * s.chi[i] * t / m.mass(i)).sqrt();
-        ratios.push((dt_code / tau_gamma, v_xi / thermal));
+        let tau_gamma = m.mass(i).powf(b.beta) / b.gamma_b * in_t0;
+        // v_i^(xi) = (xi_b^2 Delta t/m_i^lambda)^{1/2} << sqrt(2 T_i/m_i)  <=>  Delta t << 2 T_i m_i^{lambda-1}/xi_b^2.
+        let noise_time = 2.0 * s.chi[i] * t * m.mass(i).powf(b.lambda - 1.0) / b.xi_b2 * in_t0;
+        bounds.push((tau_gamma, noise_time));
     }
-    let ok = ratios.iter().all(|(a, b)| *a < 1e-2 && *b < 1e-1) && dt_code / collision_time < 1e-2;
-    judge(
-        ok,
-        false,
-        format!(
-            "Fig. 1 steady state, Delta t = 1e-3 t0: Delta t/tau_gamma = [{:.1e}, {:.1e}], v_xi/v_thermal = [{:.1e}, {:.1e}], \
-             Delta t/collision time = {:.1e}",
-            ratios[0].0,
-            ratios[1].0,
-            ratios[0].1,
-            ratios[1].1,
-            dt_code / collision_time
+    Finding {
+        verdict: Verdict::Unverifiable,
+        detail: format!(
+            "the paper gives no value of Delta t; at the Fig. 1 steady state the inequalities require Delta t << \
+             tau_gamma = [{:.3e}, {:.3e}] t0 and Delta t << 2 T_i m_i^(lambda-1)/xi_b^2 = [{:.3e}, {:.3e}] t0; the \
+             collision time is {collision_time:.3e} t0",
+            bounds[0].0, bounds[1].0, bounds[0].1, bounds[1].1
         ),
-    )
+    }
 }
 
-/// Sec. IV.A: N = 20^3 spheres in a periodic box: for the Fig. 1 mixture the box is large against the diameter and
-/// spans several mean free paths.
+/// Sec. IV.A: "N = 20^3 inelastic hard spheres ... inside a box of size L ... periodic boundary conditions". The
+/// paper states neither L nor a criterion it should meet, so there is nothing to check: L follows from N and
+/// the density, L = (N/n)^{1/3}, reported for the Fig. 1 mixture.
 pub fn simulation_box() -> Finding {
     let model = Scene::default_scene().to_model().unwrap();
     let m = &model.mixture;
@@ -175,13 +175,13 @@ pub fn simulation_box() -> Finding {
     let g = model.contact[0][1];
     let mean_free_path =
         1.0 / (std::f64::consts::SQRT_2 * std::f64::consts::PI * m.number_density * m.sigma(0, 1).powi(2) * g);
-    judge(
-        side / m.sigma(0, 1) > 20.0 && side / mean_free_path > 1.0,
-        false,
-        format!(
-            "L = {side:.4} sigma0 = {:.1} sigma = {:.2} mean free paths",
+    Finding {
+        verdict: Verdict::Unverifiable,
+        detail: format!(
+            "the paper gives no L and no criterion for it; for the Fig. 1 mixture L = (N/n)^(1/3) = {side:.4} sigma0 = \
+             {:.1} sigma = {:.2} mean free paths",
             side / m.sigma(0, 1),
             side / mean_free_path
         ),
-    )
+    }
 }

@@ -30,15 +30,17 @@ pub fn run(args: &AuditArgs) -> enskog::Result<()> {
             Verdict::Verified => "verified",
             Verdict::Corrected => "CORRECTED",
             Verdict::Inconsistent => "INCONSISTENT",
+            Verdict::Unverifiable => "unverifiable",
         };
         println!("{:<42} {:<12} {:<12} {}", o.id, o.equation, verdict, o.detail);
     }
     let count = |v: Verdict| outcomes.iter().filter(|o| o.verdict == v).count();
     println!(
-        "\n{} verified, {} corrected, {} inconsistent",
+        "\n{} verified, {} corrected, {} inconsistent, {} unverifiable",
         count(Verdict::Verified),
         count(Verdict::Corrected),
-        count(Verdict::Inconsistent)
+        count(Verdict::Inconsistent),
+        count(Verdict::Unverifiable)
     );
     Ok(())
 }
