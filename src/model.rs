@@ -4,7 +4,9 @@ use crate::bath::Bath;
 use crate::error::{Error, Result};
 use crate::kinetics::{Closure, Kinetics};
 use crate::mixture::{Mixture, appendix_prefactor};
-use crate::pair_correlation::ContactModel;
+use serde::Serialize;
+
+use crate::pair_correlation::{ContactModel, FluidRange};
 
 /// Everything the methods need, and nothing of the scene file.
 #[derive(Debug, Clone, PartialEq)]
@@ -34,6 +36,27 @@ impl Model {
         Ok(Model { mixture, contact_model, contact, bath })
     }
 
+    /// What the model can compute but should not be trusted for: today, a volume fraction past the fluid range
+    /// of the contact closure ([`Warning::BeyondFluidRange`]). Bad values are errors of [`Model::new`] or the
+    /// scene, not warnings.
+    pub fn warnings(&self) -> Vec<Warning> {
+        let d = self.mixture.dimension;
+        let phi = self.mixture.volume_fraction;
+        let mut warnings = Vec::new();
+        if let Some(range) = self.contact_model.fluid_range(d)
+            && phi > range.freezing
+        {
+            warnings.push(Warning::BeyondFluidRange {
+                closure: self.contact_model,
+                dimension: d,
+                volume_fraction: phi,
+                range,
+                contact: self.contact,
+            });
+        }
+        warnings
+    }
+
     /// The same model with species 1 and 2 exchanged.
     pub fn relabelled(&self) -> Model {
         let mixture = self.mixture.relabelled();
@@ -54,6 +77,51 @@ impl Model {
     /// The state-independent inputs of the collision moments.
     pub fn collision_parameters(&self) -> CollisionParameters {
         CollisionParameters::new(&self.mixture, self.contact)
+    }
+}
+
+/// A typed warning about a model (printed by the CLI, kept in reports).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(tag = "kind", rename_all = "kebab-case")]
+pub enum Warning {
+    /// The volume fraction is past the freezing point of the hard-sphere (disk) fluid that the contact closure
+    /// describes: the contact values are extrapolated, and past random close packing no fluid exists at all.
+    BeyondFluidRange {
+        closure: ContactModel,
+        dimension: usize,
+        volume_fraction: f64,
+        range: FluidRange,
+        /// The extrapolated contact values g_ij.
+        contact: [[f64; 2]; 2],
+    },
+}
+
+impl std::fmt::Display for Warning {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Warning::BeyondFluidRange { closure, dimension, volume_fraction, range, contact } => {
+                let beyond = if *volume_fraction > range.random_close_packing {
+                    format!(
+                        "also past random close packing ({}), where no disordered state exists",
+                        range.random_close_packing
+                    )
+                } else {
+                    format!("below random close packing ({})", range.random_close_packing)
+                };
+                write!(
+                    f,
+                    "volume_fraction = {volume_fraction} is past the fluid range of the contact closure \"{}\" in d = \
+                     {dimension} (fluid up to phi = {}; {beyond}): the contact values g_11 = {:.4}, g_12 = {:.4}, g_22 = \
+                     {:.4} are extrapolated [{}]",
+                    closure.name(),
+                    range.freezing,
+                    contact[0][0],
+                    contact[0][1],
+                    contact[1][1],
+                    range.source
+                )
+            }
+        }
     }
 }
 

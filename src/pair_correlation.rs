@@ -41,6 +41,40 @@ impl ContactModel {
         }
     }
 
+    /// The name used in scenes (`[contact] model = "..."`).
+    pub fn name(&self) -> &'static str {
+        match self {
+            ContactModel::Bmcsl => "bmcsl",
+            ContactModel::Disks => "disks",
+            ContactModel::Dilute => "dilute",
+        }
+    }
+
+    /// The range of volume fractions in which the hard-sphere (d = 3) or hard-disk (d = 2) system this closure
+    /// describes is a fluid, or `None` where no reference values are recorded here (d >= 4). The closures are fits
+    /// to the fluid branch; past freezing they extrapolate (BMCSL stays finite up to phi = 1, e.g. g = 36 at the
+    /// densest packing 0.74). The values are those of one-component systems, a guide for mixtures, whose freezing
+    /// depends on the size ratio and composition.
+    pub fn fluid_range(&self, d: usize) -> Option<FluidRange> {
+        match d {
+            3 => Some(FluidRange {
+                freezing: 0.494,
+                random_close_packing: 0.64,
+                source: "hard spheres: freezing at phi = 0.494 (Hoover & Ree, J. Chem. Phys. 49, 3609 (1968)); random \
+                         close packing phi = 0.64 (Scott & Kilgour, J. Phys. D 2, 863 (1969); Berryman, Phys. Rev. A 27, \
+                         1053 (1983))",
+            }),
+            2 => Some(FluidRange {
+                freezing: 0.70,
+                random_close_packing: 0.82,
+                source: "hard disks: the liquid ends at phi = 0.70 (liquid-hexatic coexistence 0.700-0.716, Bernard & \
+                         Krauth, Phys. Rev. Lett. 107, 155704 (2011)); random close packing phi = 0.82 (Berryman, Phys. \
+                         Rev. A 27, 1053 (1983))",
+            }),
+            _ => None,
+        }
+    }
+
     /// The matrix g_ij.
     pub fn contact_values(&self, mixture: &Mixture) -> [[f64; 2]; 2] {
         let mut g = [[1.0; 2]; 2];
@@ -55,6 +89,17 @@ impl ContactModel {
         }
         g
     }
+}
+
+/// The fluid range of hard spheres or disks in which a contact closure applies ([`ContactModel::fluid_range`]).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct FluidRange {
+    /// Volume fraction at which the one-component fluid freezes (the end of the fluid branch).
+    pub freezing: f64,
+    /// Random close packing: no disordered state exists beyond it.
+    pub random_close_packing: f64,
+    /// Where the two numbers come from.
+    pub source: &'static str,
 }
 
 /// Eq. (gij): g_ij = 1/(1-phi) + (3/2) eta/(1-phi)^2 s + (1/2) eta^2/(1-phi)^3 s^2, s = sigma_i sigma_j / sigma_ij,

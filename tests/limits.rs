@@ -1,14 +1,16 @@
 //! Known limits of the steady-state theory (issue: Enskog theory core), as property tests.
 
+mod common;
+
+use common::{Composition, SceneSpec};
 use enskog::model::Model;
-use enskog::moments::{Form, closed};
+use enskog::moments::closed;
 use enskog::pair_correlation::{self, ContactModel};
-use enskog::scene::Scene;
 use enskog::steady::{self, Approximation, System};
 use nalgebra::SVector;
 use proptest::prelude::*;
 
-/// A binary scene from numbers (mole fractions, dilute or default contact model).
+/// A binary scene from numbers (mole fractions, dilute or default contact model), through the shared builder.
 #[allow(clippy::too_many_arguments)]
 fn scene_text(
     d: usize,
@@ -18,25 +20,23 @@ fn scene_text(
     x1: f64,
     alpha: [f64; 3],
     bath: Option<[f64; 4]>,
-    contact: Option<&str>,
+    contact: Option<&'static str>,
 ) -> String {
-    let mut s = format!("dimension = {d}\nvolume_fraction = {phi:e}\n");
-    for i in 0..2 {
-        let x = if i == 0 { x1 } else { 1.0 - x1 };
-        s += &format!("[[species]]\nmass = {:e}\ndiameter = {:e}\nmole_fraction = {x:e}\n", m[i], sigma[i]);
+    SceneSpec {
+        dimension: d,
+        volume_fraction: phi,
+        mass: m,
+        diameter: sigma,
+        composition: Composition::MoleFraction(x1),
+        alpha,
+        bath,
+        contact,
     }
-    s += &format!("[restitution]\na11 = {:e}\na22 = {:e}\na12 = {:e}\n", alpha[0], alpha[1], alpha[2]);
-    if let Some(b) = bath {
-        s += &format!("[bath]\ngamma_b = {:e}\nxi_b2 = {:e}\nbeta = {:e}\nlambda = {:e}\n", b[0], b[1], b[2], b[3]);
-    }
-    if let Some(c) = contact {
-        s += &format!("[contact]\nmodel = \"{c}\"\n");
-    }
-    s
+    .toml()
 }
 
 fn model(text: &str) -> Model {
-    Scene::from_toml(text).unwrap().to_model().unwrap()
+    common::model_from_toml(text)
 }
 
 /// van Noije & Ernst (1998): a2 of the one-component HCS.
@@ -164,7 +164,7 @@ proptest! {
 /// The num-dual Jacobian of the steady equations equals central differences (to their O(h^2) error).
 #[test]
 fn automatic_jacobian_matches_central_differences() {
-    let m = Scene::default_scene().to_model().unwrap();
+    let m = common::model("fig1");
     let sys = System::new(&m, Approximation::Sonine).unwrap();
     let f = |v: &SVector<f64, 4>| {
         let b = sys.balance(v[0], [v[1], v[2]], v[3]);
@@ -223,7 +223,7 @@ fn general_dimension_prefactors_match_dedicated_values() {
     let m = model(&scene_text(3, 0.1, [2.0, 1.0], [1.0, 1.0], 0.4, [0.8, 0.7, 0.6], None, None));
     let p = m.collision_parameters();
     let chi1: f64 = 1.2;
-    let c = closed::coefficients(&p, chi1, Form::Audited);
+    let c = closed::at_chi1(&p, chi1);
     let th: [f64; 2] = closed::thetas(&p, chi1);
     let t = th[0] / th[1];
     let mu21 = p.mu[1][0];

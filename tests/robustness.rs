@@ -1,6 +1,8 @@
 //! Bad or extreme input never panics and never yields a silent NaN (quickcheck over arbitrary numbers,
 //! including NaN, infinities and negatives).
 
+mod common;
+
 use enskog::scene::{BathRecord, RestitutionRecord, Scene, SpeciesRecord};
 use enskog::steady::{self, Approximation};
 use quickcheck::{QuickCheck, TestResult};
@@ -80,4 +82,36 @@ fn valid_extreme_scenes_never_return_nan() {
         never_panics_nor_nan(phi, m1, 1.0, s1, x1, alpha, 0.1, 0.2, driven)
     }
     QuickCheck::new().tests(3000).quickcheck(prop as fn(u16, u16, u16, u16, u16, bool) -> TestResult);
+}
+
+/// A scene past the fluid range of its contact closure runs, with a warning that names the closure and its range
+/// (phi = 0.74 gives g_ij ~ 36 from BMCSL); a fluid scene has none.
+#[test]
+fn dense_scenes_warn_that_the_contact_closure_is_extrapolated() {
+    use enskog::model::Warning;
+    let fig1 = common::scene("fig1");
+    assert!(fig1.to_model().unwrap().warnings().is_empty());
+    for (phi, past_rcp) in [(0.5, false), (0.74, true)] {
+        let model = Scene { volume_fraction: phi, ..fig1.clone() }.to_model().unwrap();
+        let warnings = model.warnings();
+        assert_eq!(warnings.len(), 1, "phi = {phi}: {warnings:?}");
+        let Warning::BeyondFluidRange { closure, range, .. } = &warnings[0];
+        assert_eq!(closure.name(), "bmcsl");
+        assert_eq!(range.freezing, 0.494);
+        let text = warnings[0].to_string();
+        assert!(text.contains("\"bmcsl\"") && text.contains("0.494") && text.contains("Hoover"), "{text}");
+        assert_eq!(text.contains("also past random close packing"), past_rcp, "{text}");
+        // The model still solves: a warning, not an error.
+        assert!(steady::solve(&model, Approximation::Sonine).is_ok());
+    }
+    // Just below freezing: no warning.
+    let below = Scene { volume_fraction: 0.49, ..fig1.clone() }.to_model().unwrap();
+    assert!(below.warnings().is_empty());
+    // Disks freeze later (0.70): 0.6 is a fluid, 0.75 is not.
+    let disks =
+        |phi: f64| Scene { dimension: 2, volume_fraction: phi, contact: None, ..fig1.clone() }.to_model().unwrap();
+    assert!(disks(0.6).warnings().is_empty());
+    let w = disks(0.75).warnings();
+    assert_eq!(w.len(), 1);
+    assert!(w[0].to_string().contains("\"disks\"") && w[0].to_string().contains("0.7"), "{}", w[0]);
 }

@@ -1,12 +1,13 @@
 //! Parameter sweeps (theory lines of Figs. 3-5).
 
-use enskog::scene::Scene;
+mod common;
+
 use enskog::steady::Approximation;
 use enskog::sweep::{self, Parameter};
 
 #[test]
 fn mass_ratio_sweep_passes_through_equal_species() {
-    let scene = Scene::default_scene();
+    let scene = common::scene("fig1");
     let values = sweep::values(0.5, 2.0, 3, true).unwrap();
     assert!((values[1] - 1.0).abs() < 1e-15);
     let points = sweep::run(&scene, Parameter::MassRatio, &values, Approximation::Sonine).unwrap();
@@ -19,7 +20,7 @@ fn mass_ratio_sweep_passes_through_equal_species() {
 
 #[test]
 fn sweep_points_equal_single_solves() {
-    let scene = Scene::default_scene();
+    let scene = common::scene("fig1");
     let points = sweep::run(&scene, Parameter::Alpha, &[0.8, 0.95], Approximation::Sonine).unwrap();
     let mut s = scene.clone();
     s.restitution.alpha = Some(0.8);
@@ -29,7 +30,7 @@ fn sweep_points_equal_single_solves() {
 
 #[test]
 fn invalid_sweep_values_name_the_field() {
-    let scene = Scene::default_scene();
+    let scene = common::scene("fig1");
     let err = sweep::run(&scene, Parameter::Alpha, &[1.2], Approximation::Sonine).unwrap_err();
     assert!(err.to_string().contains("restitution.alpha"), "{err}");
     assert!(sweep::values(0.0, 1.0, 5, true).is_err());

@@ -2,13 +2,15 @@
 //! integrator independence, universality of χ_1(ξ*), stiff and extreme starts, CLI validation.
 //! Measured figures are printed (`cargo test --test transient -- --nocapture`) and quoted in docs/transient.md.
 
+mod common;
+
+use common::{Composition, SceneSpec};
 use enskog::model::Model;
-use enskog::scene::Scene;
 use enskog::steady::{self, Approximation};
 use enskog::transient::{self, Initial, Method, Options, Path, T0_PER_CODE_TIME, Transient};
 
 fn model(toml: &str) -> Model {
-    Scene::from_toml(toml).unwrap().to_model().unwrap()
+    common::model_from_toml(toml)
 }
 
 /// A scene in the fig1.toml layout with the given parameters; `bath = None` gives the undriven HCS.
@@ -23,15 +25,20 @@ fn scene(
     alpha: f64,
     bath: Option<(f64, f64, f64, f64)>,
 ) -> String {
-    let bath = bath.map_or(String::new(), |(g, x, b, l)| {
-        format!("[bath]\ngamma_b = {g:e}\nxi_b2 = {x:e}\nbeta = {b:e}\nlambda = {l:e}\n")
-    });
-    let contact = if d == 3 { "[contact]\nmodel = \"bmcsl\"\n" } else { "" };
-    format!(
-        "dimension = {d}\nvolume_fraction = {phi:e}\n[[species]]\nmass = {m1:e}\ndiameter = {sigma1:e}\n{composition} = {c1:e}\n\
-         [[species]]\nmass = 1.0\ndiameter = 0.01\n{composition} = {:e}\n[restitution]\nalpha = {alpha:e}\n{bath}{contact}",
-        1.0 - c1
-    )
+    SceneSpec {
+        dimension: d,
+        volume_fraction: phi,
+        mass: [m1, 1.0],
+        diameter: [sigma1, 0.01],
+        composition: match composition {
+            "volume_share" => Composition::VolumeShare(c1),
+            _ => Composition::MoleFraction(c1),
+        },
+        alpha: [alpha; 3],
+        bath: bath.map(|(g, x, b, l)| [g, x, b, l]),
+        contact: (d == 3).then_some("bmcsl"),
+    }
+    .toml()
 }
 
 const MD_BATH: Option<(f64, f64, f64, f64)> = Some((0.1, 0.2, 1.0, 2.0));
@@ -78,7 +85,7 @@ fn end_vs_steady(m: &Model, p: &Path) -> [f64; 4] {
 #[test]
 fn driven_end_state_is_the_steady_state() {
     let scenes = [
-        ("fig1", Scene::default_scene().to_model().unwrap()),
+        ("fig1", common::model("fig1")),
         ("phi=0.2 m1/m2=3 alpha=0.8", model(&scene(3, 0.2, 3.0, 0.01, "volume_share", 0.5, 0.8, MD_BATH))),
         ("d=2 sigma1/sigma2=2 alpha=0.7", model(&scene(2, 0.1, 1.0, 0.02, "mole_fraction", 0.3, 0.7, MD_BATH))),
         ("beta=0.5 lambda=1", model(&scene(3, 0.05, 5.0, 0.01, "volume_share", 0.5, 0.85, Some((0.3, 0.5, 0.5, 1.0))))),
@@ -103,7 +110,7 @@ fn driven_end_state_is_the_steady_state() {
 #[test]
 fn steady_state_is_a_fixed_point_of_the_rhs() {
     // The right-hand side vanishes at steady::solve's state to rounding: the two formulations are one model.
-    let m = Scene::default_scene().to_model().unwrap();
+    let m = common::model("fig1");
     let s = steady::solve(&m, Approximation::Sonine).unwrap();
     let sys = Transient::new(&m).unwrap();
     let y = [s.temperature.unwrap().ln(), s.temperature_ratio.ln(), s.lambda[0], s.lambda[1]];
@@ -118,12 +125,12 @@ fn steady_state_is_a_fixed_point_of_the_rhs() {
 fn time_unit_and_energy_balance() {
     // The initial slope dT/d(t/t0) from a tiny first step equals eq. (balance) written in physical variables,
     // divided by sqrt 2 (t/t0 = sqrt2 t_code): checks the reduction to eq. (18) and the time unit together.
-    let m = Scene::default_scene().to_model().unwrap();
+    let m = common::model("fig1");
     let b = m.bath.unwrap();
     let mix = &m.mixture;
     let init = Initial { temperature: 2.0, chi1: 1.3, lambda: [0.1, -0.05] };
     let chi = [init.chi1, (1.0 - mix.mole_fraction[0] * init.chi1) / mix.mole_fraction[1]];
-    let c = enskog::moments::closed::coefficients(&m.collision_parameters(), init.chi1, enskog::moments::Form::Audited);
+    let c = enskog::moments::closed::at_chi1(&m.collision_parameters(), init.chi1);
     let zeta = [c.zeta(0, init.lambda), c.zeta(1, init.lambda)];
     let nu = mix.collision_density() * (2.0 * init.temperature / mix.reduced_mass()).sqrt();
     let mut dtdt = 0.0; // eq. (balance), code time
@@ -244,7 +251,7 @@ fn integrators_and_tolerances_agree() {
     // 100 allows for the global accumulation of local errors over the ~40 e-folds of the run. The effective local
     // tolerance is rtol for BDF and DOP853, and 0.1 rtol^(2/3) for Radau5, which transforms its tolerances as
     // Hairer-Wanner's RADAU5 does.
-    let m = Scene::default_scene().to_model().unwrap();
+    let m = common::model("fig1");
     let until = transient::default_until(&m, &Initial::PAPER).unwrap();
     let at = |method, tol: f64| {
         run(&m, &Initial::PAPER, until, 60, &Options { method, rtol: tol, atol: tol * 1e-2, ..Options::default() })
@@ -275,7 +282,7 @@ fn radau5_has_an_error_floor_near_1e_8() {
     // A finding, pinned so that a fixed crate shows up: differential-equations 0.7.0's Radau5 does not converge
     // below ~1e-8 on the Fig. 1 path, while BDF and DOP853 (independent methods) agree with each other to 1e-11.
     // If this fails because Radau5 got better, update docs/transient.md and the Method docs.
-    let m = Scene::default_scene().to_model().unwrap();
+    let m = common::model("fig1");
     let until = transient::default_until(&m, &Initial::PAPER).unwrap();
     let at = |method, tol: f64| {
         run(&m, &Initial::PAPER, until, 60, &Options { method, rtol: tol, atol: tol * 1e-2, ..Options::default() })
@@ -312,7 +319,7 @@ fn paths_collapse_onto_a_universal_chi1_of_xi() {
     // S ~ delta^(r_f/r_s), with r_s, r_f the two slowest decay rates of the Jacobian at the steady state. We
     // check the exponent between f = 0.4 and f = 0.75, where S is far above the integrator's ~1e-7 floor and
     // delta is moderate; 25 % allows for the rates changing along the path (T from 1.8 to 1.2 T_s there).
-    let m = Scene::default_scene().to_model().unwrap();
+    let m = common::model("fig1");
     let s = steady::solve(&m, Approximation::Sonine).unwrap();
     let xi_s = s.xi_star.unwrap();
     let sys = Transient::new(&m).unwrap();
@@ -434,7 +441,7 @@ fn explicit_method_hitting_its_step_cap_is_a_typed_error() {
 
 #[test]
 fn bad_input_is_a_typed_error_naming_the_field() {
-    let m = Scene::default_scene().to_model().unwrap();
+    let m = common::model("fig1");
     let run1 = |i: Initial| transient::run(&m, &i, &[0.0, 1.0], &Options::default()).unwrap_err();
     let field = |e: enskog::Error| match e {
         enskog::Error::InvalidField { field, .. } => field,

@@ -156,10 +156,10 @@ pub fn reduced_partial_rates() -> Finding {
             let r = reduced(&model, &s);
             let x = m.mole_fraction;
             let mut dlnt = 0.0;
-            for i in 0..2 {
+            for (i, x_i) in x.iter().enumerate() {
                 let dti = -2.0 * s.t[i] * b.gamma_b / m.mass(i).powf(b.beta) + b.xi_b2 / m.mass(i).powf(b.lambda - 1.0)
                     - s.zeta[i] * s.t[i];
-                dlnt += x[i] * dti;
+                dlnt += x_i * dti;
                 let predicted = -r.rate * r.lambda_i[i] / r.chi[i];
                 worst = worst.max((dti / s.t[i] - predicted).abs() / (predicted.abs() + 1e-3));
             }
@@ -378,8 +378,9 @@ pub fn scaling_temperatures() -> Finding {
         let chi1 = rng.uniform(0.3, 1.0 / m.mole_fraction[0] - 0.1);
         let chi = [chi1, (1.0 - m.mole_fraction[0] * chi1) / m.mole_fraction[1]];
         let v0 = thermal_speed(m, temperature);
-        for i in 0..2 {
-            let theta = m.reduced_mass_ratio(i) / chi[i];
+        // theta_i = M_i/chi_i as the solvers compute it (eq. (24) [eq:24]).
+        let theta = kinetics::thetas([m.reduced_mass_ratio(0), m.reduced_mass_ratio(1)], chi);
+        for (i, theta) in theta.into_iter().enumerate() {
             let s = Sonine { d, theta, lambda: 0.1 };
             // T_i = (m_i/d) <v^2> = (m_i/d) v0^2 <c^2>.
             let t_i = m.mass(i) / d as f64 * v0 * v0 * s.moment(2);
