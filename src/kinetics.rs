@@ -16,7 +16,7 @@
 //! * ζ* = Σ_i x_i χ_i ζ_i*, eq. [zeta]: [`Rates::cooling_rate`].
 //!
 //! # Fixed points
-//! With a bath and Λ_i* = 0, ξ*/(M_i^{λ−1}χ_i) = 2γ*/M_i^β + ζ_i*, and eq. (28) becomes exactly
+//! With a bath and Λ_i* = 0, ξ*/(M_i^{λ−1}χ_i) = 2γ*/M_i^β + ζ_i*, and eq. (28) [eq:28] becomes exactly
 //! dλ_i/dτ = 4[ζ_i* − γ*λ_i/M_i^β + 2θ_i²Σ_i/(d(d+2))] ([`steady_cumulant`], derivation in
 //! `proofs/eq-lambda1.md`): the steady state of `steady` is the fixed point of the time map of `transient`.
 //! Without a bath (the homogeneous cooling state, HCS) the fixed point has ζ_1* = ζ_2* and
@@ -56,7 +56,7 @@ pub fn thetas<D: DualNum<Primitive = f64> + Copy>(big_m: [f64; 2], chi: [D; 2]) 
 }
 
 /// Λ_i* of eq. (18) [eq:18] from its three rates: the drag rate γ*/M_i^β, the noise rate ξ*/M_i^{λ−1} and the
-/// reduced partial cooling rate ζ_i* (eq. (zetaired) [zetaired]): Λ_i* = 2χ_i γ*/M_i^β − ξ*/M_i^{λ−1} + χ_i ζ_i*.
+/// reduced partial cooling rate ζ_i* (eq. [zetaired]): Λ_i* = 2χ_i γ*/M_i^β − ξ*/M_i^{λ−1} + χ_i ζ_i*.
 pub fn energy_rate<D: DualNum<Primitive = f64> + Copy>(chi: D, drag: D, noise: D, zeta: D) -> D {
     drag * chi * 2.0 - noise + chi * zeta
 }
@@ -84,7 +84,7 @@ pub fn cumulant_rate<D: DualNum<Primitive = f64> + Copy>(
 }
 
 /// The steady cumulant equation: eq. (28) [eq:28] on Λ_i* = 0 divided by 4,
-/// ζ_i* − λ_i γ*/M_i^β + 2θ_i²Σ_i/(d(d+2)) (derivation in `proofs/eq-lambda1.md`; the printed eqs. (lambda1)
+/// ζ_i* − λ_i γ*/M_i^β + 2θ_i²Σ_i/(d(d+2)) (derivation in `proofs/eq-lambda1.md`; the printed eqs. [lambda1]
 /// [lambda1], (lambda2) [lambda2] differ, see `steady::printed`).
 pub fn steady_cumulant<D: DualNum<Primitive = f64> + Copy>(
     dimension: usize,
@@ -158,7 +158,7 @@ pub enum Closure {
 /// The collision moments at one state and the Appendix coefficients they came from.
 #[derive(Debug, Clone, Copy)]
 pub struct Moments<D> {
-    /// ζ_i* (eq. (zetaired) [zetaired]).
+    /// ζ_i* (eq. [zetaired]).
     pub zeta: [D; 2],
     /// Σ_i (eq. (29) [eq:29]).
     pub sigma: [D; 2],
@@ -193,7 +193,7 @@ impl Closure {
 /// How the cumulant equation treats the product ζ_i*(1 + λ_i/2) of eq. (28) [eq:28].
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Product {
-    /// As eq. (28) writes it (the transient).
+    /// As eq. (28) [eq:28] writes it (the transient).
     Full,
     /// Linear in λ: ζ_i0(1 + λ_i/2) + ζ_ii λ_i + ζ_ij λ_j (the steady solver's HCS; it differs from the full
     /// product at O(λ²)). Defined for the linear closures, whose coefficients it reads.

@@ -114,18 +114,18 @@ impl Mixture {
         self.species[i].diameter
     }
 
-    /// Reduced mass m̄ = m1 m2 / (m1 + m2), below eq. (12).
+    /// Reduced mass m̄ = m1 m2 / (m1 + m2), below eq. (12) [eq:12].
     pub fn reduced_mass(&self) -> f64 {
         let (a, b) = (self.mass(0), self.mass(1));
         a * b / (a + b)
     }
 
-    /// M_i = m_i / m̄ (below eq. 16).
+    /// M_i = m_i / m̄ (below eq. (16) [eq:16]).
     pub fn reduced_mass_ratio(&self, i: usize) -> f64 {
         self.mass(i) / self.reduced_mass()
     }
 
-    /// mu_ij = m_i / (m_i + m_j) (below eq. 3).
+    /// mu_ij = m_i / (m_i + m_j) (below eq. (3) [eq:3]).
     pub fn mu(&self, i: usize, j: usize) -> f64 {
         self.mass(i) / (self.mass(i) + self.mass(j))
     }
@@ -140,13 +140,13 @@ impl Mixture {
         self.mole_fraction[i] * self.number_density
     }
 
-    /// Species volume fraction phi_i = n_i v_d (sigma_i/2)^d (eq. 36, d-dimensional).
+    /// Species volume fraction phi_i = n_i v_d (sigma_i/2)^d (eq. (36) [eq:36], d-dimensional).
     pub fn partial_volume_fraction(&self, i: usize) -> f64 {
         let d = self.dimension;
         self.partial_density(i) * unit_ball_volume(d) * (self.diameter(i) / 2.0).powi(d as i32)
     }
 
-    /// n sigma_12^{d-1}: the collision-frequency scale of eqs. (15), (zetaired).
+    /// n sigma_12^{d-1}: the collision-frequency scale of eqs. (15) [eq:15], [zetaired].
     pub fn collision_density(&self) -> f64 {
         self.number_density * self.sigma(0, 1).powi(self.dimension as i32 - 1)
     }

@@ -125,7 +125,7 @@ impl std::fmt::Display for Warning {
     }
 }
 
-/// State-independent inputs of the reduced collision integrals J*_ij (eq. 17), computed once.
+/// State-independent inputs of the reduced collision integrals J*_ij (eq. (17) [eq:17]), computed once.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct CollisionParameters {
     pub dimension: usize,

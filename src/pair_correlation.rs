@@ -9,7 +9,7 @@ use crate::mixture::Mixture;
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum ContactModel {
-    /// Boublik-Mansoori-Carnahan-Starling-Leland, d = 3: eq. (gij) of the paper.
+    /// Boublik-Mansoori-Carnahan-Starling-Leland, d = 3: eq. [gij] of the paper.
     Bmcsl,
     /// Jenkins-Mancini hard-disk mixture, d = 2 (Henderson's g for one species).
     Disks,
@@ -102,7 +102,7 @@ pub struct FluidRange {
     pub source: &'static str,
 }
 
-/// Eq. (gij): g_ij = 1/(1-phi) + (3/2) eta/(1-phi)^2 s + (1/2) eta^2/(1-phi)^3 s^2, s = sigma_i sigma_j / sigma_ij,
+/// Eq. [gij]: g_ij = 1/(1-phi) + (3/2) eta/(1-phi)^2 s + (1/2) eta^2/(1-phi)^3 s^2, s = sigma_i sigma_j / sigma_ij,
 /// eta = (pi/6) sum_k n_k sigma_k^2.
 pub fn bmcsl(mixture: &Mixture, i: usize, j: usize) -> f64 {
     let phi = mixture.volume_fraction;

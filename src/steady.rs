@@ -1,12 +1,12 @@
 //! Homogeneous steady state (Sec. III.B): chi_1, lambda_1, lambda_2 and xi* from Lambda_1* = Lambda_2* = 0
-//! (eq. 18) and the steady cumulant equations derived from eq. (28), solved by Newton's method with the
+//! (eq. (18) [eq:18]) and the steady cumulant equations derived from eq. (28) [eq:28], solved by Newton's method with the
 //! Jacobian from `num-dual`. Also the undriven homogeneous cooling state (HCS) and the pure-noise bath.
 //!
-//! The steady cumulant equation used here (derivation in `proofs/eq-lambda1.md`): with Lambda_i* = 0, eq. (28)
+//! The steady cumulant equation used here (derivation in `proofs/eq-lambda1.md`): with Lambda_i* = 0, eq. (28) [eq:28]
 //! reduces exactly to
 //! `zeta_i* - gamma* lambda_i / M_i^beta + 2 theta_i^2 Sigma_i / (d(d+2)) = 0`, which is linear in lambda once
-//! zeta_i* and Sigma_i are (eqs. 31, 31.1). The printed eqs. (lambda1)-(lambda2) differ; they are reachable
-//! as [`Approximation::Printed`]. In the HCS (no bath), eq. (28) with xi* = gamma* = 0 linearised in lambda
+//! zeta_i* and Sigma_i are (eqs. (31) [eq:31], (31.1) [eq:31.1]). The printed eqs. [lambda1]-[lambda2] differ; they are reachable
+//! as [`Approximation::Printed`]. In the HCS (no bath), eq. (28) [eq:28] with xi* = gamma* = 0 linearised in lambda
 //! gives `zeta_i0 (1 + lambda_i/2) + zeta_ii lambda_i + zeta_ij lambda_j + 2 theta_i^2 Sigma_i / (d(d+2)) = 0`.
 
 use nalgebra::SVector;
@@ -26,9 +26,9 @@ use crate::newton::{self, NewtonOptions, NewtonReport};
 pub enum Approximation {
     /// lambda_i = 0: Maxwellians at the partial temperatures.
     Maxwellian,
-    /// First Sonine approximation, linear in lambda (eqs. 31, 31.1), with the audited equations.
+    /// First Sonine approximation, linear in lambda (eqs. (31) [eq:31], (31.1) [eq:31.1]), with the audited equations.
     Sonine,
-    /// The paper's printed eqs. (lambda1), (lambda2), (Lambda1=0) (drag term without chi_i) with the printed
+    /// The paper's printed eqs. [lambda1], [lambda2], [Lambda1=0] (drag term without chi_i) with the printed
     /// Appendix: kept to show the difference the audit makes.
     Printed,
 }
@@ -53,15 +53,15 @@ pub struct SteadyState {
     pub temperature_ratio: f64,
     /// chi_i = T_i / T.
     pub chi: [f64; 2],
-    /// Fourth cumulants lambda_i (eq. 26).
+    /// Fourth cumulants lambda_i (eq. (26) [eq:26]).
     pub lambda: [f64; 2],
-    /// Reduced noise xi* (eq. 15); `None` for the HCS.
+    /// Reduced noise xi* (eq. (15) [eq:15]); `None` for the HCS.
     pub xi_star: Option<f64>,
     /// Reduced drag omega* (eq. omega); `None` for the HCS.
     pub omega_star: Option<f64>,
     /// Steady granular temperature T in T0; `None` for the HCS (it decays by Haff's law).
     pub temperature: Option<f64>,
-    /// Reduced partial cooling rates zeta_i* (eq. 31) at the state.
+    /// Reduced partial cooling rates zeta_i* (eq. (31) [eq:31]) at the state.
     pub zeta: [f64; 2],
     /// Total reduced cooling rate zeta* = sum_i x_i chi_i zeta_i* (eq. zeta).
     pub cooling_rate: f64,
@@ -206,13 +206,13 @@ pub mod printed {
 
     use crate::kinetics::Rates;
 
-    /// Eq. (Lambda1=0) [Lambda1=0] as printed: 2 omega* xi*^{1/3}/M_i^beta - xi*/M_i^{lambda-1} + chi_i zeta_i*, the
+    /// Eq. [Lambda1=0] as printed: 2 omega* xi*^{1/3}/M_i^beta - xi*/M_i^{lambda-1} + chi_i zeta_i*, the
     /// drag term without the factor chi_i of eq. (18) [eq:18].
     pub fn energy_rate<D: DualNum<Primitive = f64> + Copy>(r: &Rates<D>, i: usize) -> D {
         r.drag[i] * 2.0 - r.noise[i] + r.chi[i] * r.moments.zeta[i]
     }
 
-    /// Eq. (lambda1) [lambda1] (and (lambda2) [lambda2] by 1 <-> 2) as printed, as a residual:
+    /// Eq. [lambda1] (and eq. [lambda2] by 1 <-> 2) as printed, as a residual:
     /// (zeta_i0/2 + q Sigma_ii) lambda_i + q Sigma_ij lambda_j - 2 gamma*/M_i^beta + q Sigma_i0, q = 2 theta_i^2/(d(d+2)).
     pub fn steady_cumulant<D: DualNum<Primitive = f64> + Copy>(r: &Rates<D>, i: usize) -> D {
         let j = 1 - i;
@@ -276,7 +276,7 @@ impl System {
             if driven {
                 let scale = r.noise[i] + r.chi[i] * nu[i];
                 let (e, c) = match self.approximation {
-                    // The fixed point of eqs. (18) [eq:18], (28) [eq:28]: Lambda_i* = 0 and eq. (28) on it.
+                    // The fixed point of eqs. (18) [eq:18], (28) [eq:28]: Lambda_i* = 0 and eq. (28) [eq:28] on it.
                     Approximation::Sonine | Approximation::Maxwellian => (r.energy_rate(i), r.steady_cumulant(i)),
                     Approximation::Printed => (printed::energy_rate(&r, i), printed::steady_cumulant(&r, i)),
                 };

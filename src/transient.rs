@@ -54,7 +54,7 @@ pub struct Initial {
     pub temperature: f64,
     /// χ_1(0) = T_1/T; must lie in (0, 1/x_1).
     pub chi1: f64,
-    /// λ_1(0), λ_2(0) (eq. 26).
+    /// λ_1(0), λ_2(0) (eq. (26) [eq:26]).
     pub lambda: [f64; 2],
 }
 
@@ -138,8 +138,8 @@ impl Default for Options {
     }
 }
 
-/// Largest |λ_i| accepted at a sample: far beyond the range of the first Sonine approximation (eq. 23), where
-/// eq. (28) with its retained ζ_i*(1 + λ_i/2) product can diverge in finite time (e.g. the HCS of a heavy,
+/// Largest |λ_i| accepted at a sample: far beyond the range of the first Sonine approximation (eq. (23) [eq:23]), where
+/// eq. (28) [eq:28] with its retained ζ_i*(1 + λ_i/2) product can diverge in finite time (e.g. the HCS of a heavy,
 /// very inelastic tracer, where x_1χ_1 → 1 and θ_2 = M_2/χ_2 grows without bound). Beyond it a run stops with
 /// [`Error::Numerical`] instead of integrating into overflow.
 pub const LAMBDA_LIMIT: f64 = 100.0;
@@ -151,7 +151,7 @@ pub struct Sample {
     pub t: f64,
     /// T/T_0.
     pub temperature: f64,
-    /// ξ* of eq. (15); `None` (JSON null) without a bath.
+    /// ξ* of eq. (15) [eq:15]; `None` (JSON null) without a bath.
     pub xi_star: Option<f64>,
     /// χ_1 = T_1/T.
     pub chi1: f64,

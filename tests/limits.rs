@@ -239,7 +239,7 @@ fn general_dimension_prefactors_match_dedicated_values() {
     assert!((c.species[0].zeta0 / hs - 1.0).abs() < 1e-14);
 }
 
-/// The printed eqs. (lambda1)-(lambda2) fail the white-noise limit of van Noije & Ernst (finding, proofs/eq-lambda1.md).
+/// The printed eqs. [lambda1]-[lambda2] fail the white-noise limit of van Noije & Ernst (finding, proofs/eq-lambda1.md).
 #[test]
 fn printed_cumulant_equations_fail_the_white_noise_limit() {
     let m = model(&scene_text(3, 0.01, [1.0; 2], [1.0; 2], 0.5, [0.8; 3], Some([0.0, 1.0, 1.0, 2.0]), None));

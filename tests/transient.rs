@@ -123,8 +123,8 @@ fn steady_state_is_a_fixed_point_of_the_rhs() {
 
 #[test]
 fn time_unit_and_energy_balance() {
-    // The initial slope dT/d(t/t0) from a tiny first step equals eq. (balance) written in physical variables,
-    // divided by sqrt 2 (t/t0 = sqrt2 t_code): checks the reduction to eq. (18) and the time unit together.
+    // The initial slope dT/d(t/t0) from a tiny first step equals eq. [balance] written in physical variables,
+    // divided by sqrt 2 (t/t0 = sqrt2 t_code): checks the reduction to eq. (18) [eq:18] and the time unit together.
     let m = common::model("fig1");
     let b = m.bath.unwrap();
     let mix = &m.mixture;
@@ -133,7 +133,7 @@ fn time_unit_and_energy_balance() {
     let c = enskog::moments::closed::at_chi1(&m.collision_parameters(), init.chi1);
     let zeta = [c.zeta(0, init.lambda), c.zeta(1, init.lambda)];
     let nu = mix.collision_density() * (2.0 * init.temperature / mix.reduced_mass()).sqrt();
-    let mut dtdt = 0.0; // eq. (balance), code time
+    let mut dtdt = 0.0; // eq. [balance], code time
     for i in 0..2 {
         let x = mix.mole_fraction[i];
         let mi = mix.mass(i);
@@ -399,7 +399,7 @@ fn stiff_and_extreme_starts_stay_finite() {
         }
     }
     // The undriven extreme, HCS with m1/m2 = 1e3, alpha = 0.05, x1 = 1e-6: a finding. The heavy tracer keeps its
-    // energy (x1 chi1 -> 1, theta_2 = M_2/chi_2 grows) and lambda_2 of eq. (28) diverges in finite time; the
+    // energy (x1 chi1 -> 1, theta_2 = M_2/chi_2 grows) and lambda_2 of eq. (28) [eq:28] diverges in finite time; the
     // steady solver finds no HCS either. Both stiff methods must stop with a typed error that shows the last
     // sampled state, never return NaN samples.
     let hcs = model(&scene(3, 0.00785, 1000.0, 0.01, "mole_fraction", 1e-6, 0.05, None));

@@ -1,4 +1,4 @@
-//! Checks of Sec. II: the collision rule (eqs. 2-3) and the bath (eqs. 4-11).
+//! Checks of Sec. II: the collision rule (eqs. (2) [eq:2]-(3) [eq:3]) and the bath (eqs. (4) [eq:4]-(11) [eq:11]).
 
 use super::toolkit::{Sonine, Stream, radial_integral, relative};
 use super::{Finding, Verdict};
@@ -33,7 +33,7 @@ fn collide(v1: &[f64], v2: &[f64], s: &[f64], m: [f64; 2], a: f64) -> (Vec<f64>,
     (w1, w2)
 }
 
-/// Eq. (3): the restituting velocities invert the direct collision and conserve momentum.
+/// Eq. (3) [eq:3]: the restituting velocities invert the direct collision and conserve momentum.
 pub fn restituting_velocities() -> Finding {
     let mut rng = Stream::new(3);
     let mut worst = 0.0f64;
@@ -44,7 +44,7 @@ pub fn restituting_velocities() -> Finding {
         let s = unit(rng.vector(d));
         let m = [rng.uniform(0.1, 10.0), rng.uniform(0.1, 10.0)];
         let a = rng.uniform(0.05, 1.0);
-        // Eq. (3), printed: v1' = v1 - mu_ji (1 + 1/a)(s.g) s, v2' = v2 + mu_ij (1 + 1/a)(s.g) s.
+        // Eq. (3) [eq:3], printed: v1' = v1 - mu_ji (1 + 1/a)(s.g) s, v2' = v2 + mu_ij (1 + 1/a)(s.g) s.
         let (p1, p2) = collide(&v1, &v2, &s, m, 1.0 / a);
         // Colliding (v1', v2') with the direct rule must give back (v1, v2); s.g' = -(s.g)/a < 0 means approach.
         let (b1, b2) = collide(&p1, &p2, &s, m, a);
@@ -62,7 +62,7 @@ pub fn restituting_velocities() -> Finding {
     )
 }
 
-/// Eq. (2): the factor alpha^{-2} is the Jacobian 1/alpha of (v1, v2) -> (v1', v2') times the ratio 1/alpha of
+/// Eq. (2) [eq:2]: the factor alpha^{-2} is the Jacobian 1/alpha of (v1, v2) -> (v1', v2') times the ratio 1/alpha of
 /// normal relative speeds.
 pub fn gain_term_factor() -> Finding {
     let mut rng = Stream::new(2);
@@ -99,18 +99,18 @@ pub fn gain_term_factor() -> Finding {
     )
 }
 
-/// Mean square speed after one kick of eqs. (v1)-(v2) on an isotropic state with <v^2> = v2:
+/// Mean square speed after one kick of eqs. [v1]-[v2] on an isotropic state with <v^2> = v2:
 /// <v^2>' = (1 - eps)^2 v2 + d s^2 var_w, s^2 = xi_b^2 Delta t / m^lambda.
 fn kicked_second_moment(v2: f64, one_minus_eps: f64, s2: f64, d: f64, var_w: f64) -> f64 {
     one_minus_eps.powi(2) * v2 + d * s2 * var_w
 }
 
-/// Eq. (5): with the printed eps_i = exp(-gamma_b Delta t/m^beta) - 1 the "deterministic" factor 1 - eps_i
-/// exceeds 1 and accelerates the particles, against the drift of eq. (10); eps_i = 1 - exp(...) gives the drag.
+/// Eq. (5) [eq:5]: with the printed eps_i = exp(-gamma_b Delta t/m^beta) - 1 the "deterministic" factor 1 - eps_i
+/// exceeds 1 and accelerates the particles, against the drift of eq. (10) [eq:10]; eps_i = 1 - exp(...) gives the drag.
 pub fn drag_factor() -> Finding {
     let (gamma, m, beta, d): (f64, f64, f64, f64) = (0.1, 2.0, 1.0, 3.0);
     let v2 = 3.0;
-    let fp_rate = -2.0 * gamma / m.powf(beta) * v2; // eq. (10): d<v^2>/dt from the drift term
+    let fp_rate = -2.0 * gamma / m.powf(beta) * v2; // eq. (10) [eq:10]: d<v^2>/dt from the drift term
     let rate = |dt: f64, printed: bool| {
         let x: f64 = gamma * dt / m.powf(beta);
         let eps = if printed { x.neg_exp() - 1.0 } else { 1.0 - x.neg_exp() };
@@ -137,7 +137,7 @@ impl NegExp for f64 {
     }
 }
 
-/// Eqs. (v2), (10): the kick rule converges to the Fokker-Planck operator at O(Delta t) for the second and fourth
+/// Eqs. [v2], (10) [eq:10]: the kick rule converges to the Fokker-Planck operator at O(Delta t) for the second and fourth
 /// moments, for any distribution of w with zero mean and unit variance (Gaussian or uniform), not for the paper's
 /// uniform w on (-1, 1) (variance 1/3), which gives one third of the noise.
 pub fn fokker_planck_limit() -> Finding {
@@ -152,7 +152,7 @@ pub fn fokker_planck_limit() -> Finding {
         let fourth = q.powi(4) * v4 + 2.0 * (d + 2.0) * q * q * v2 * s2 * var + s2 * s2 * w4;
         ((second - v2) / dt, (fourth - v4) / dt)
     };
-    // Eq. (10): d<v^2>/dt = -2 gamma/m^beta <v^2> + d xi^2/m^lambda; d<v^4>/dt = -4 gamma/m^beta <v^4> + 2(d+2) xi^2/m^lambda <v^2>.
+    // Eq. (10) [eq:10]: d<v^2>/dt = -2 gamma/m^beta <v^2> + d xi^2/m^lambda; d<v^4>/dt = -4 gamma/m^beta <v^4> + 2(d+2) xi^2/m^lambda <v^2>.
     let fp2 = -2.0 * gamma / m.powf(beta) * v2 + d * xi2 / m.powf(lam);
     let fp4 = -4.0 * gamma / m.powf(beta) * v4 + 2.0 * (d + 2.0) * xi2 / m.powf(lam) * v2;
     // <|w|^4> for i.i.d. components: d <w^4> + d(d-1) var^2; Gaussian <w^4> = 3, unit uniform 9/5, (-1, 1): 1/5.
@@ -173,7 +173,7 @@ pub fn fokker_planck_limit() -> Finding {
         detail += &format!("{name}: error order in Delta t {order2:.3} (v^2), {order4:.3} (v^4); ");
     }
     // The paper's law of Sec. IV.A, uniform on (-1, 1): its moments from its density, then the noise input of the
-    // kick relative to eq. (10)'s, against the variance 1/3 of U(-1, 1).
+    // kick relative to eq. (10) [eq:10]'s, against the variance 1/3 of U(-1, 1).
     let (paper_var, paper_w4) = uniform_moments(1.0);
     let (r2, _) = kick(1e-7, paper_var, w4(paper_var, paper_w4));
     let third = (r2 + 2.0 * gamma / m.powf(beta) * v2) / (d * xi2 / m.powf(lam));
@@ -191,8 +191,8 @@ fn uniform_moments(a: f64) -> (f64, f64) {
     (moment(2), moment(4))
 }
 
-/// Eq. (9): f((v - v_st)/(1 - eps))(1-eps)^{-d} - f = -v_st.df/dv + ...: the printed first-order term has a "+"
-/// sign. It averages to zero over w (zero mean), so eq. (10) is unaffected.
+/// Eq. (9) [eq:9]: f((v - v_st)/(1 - eps))(1-eps)^{-d} - f = -v_st.df/dv + ...: the printed first-order term has a "+"
+/// sign. It averages to zero over w (zero mean), so eq. (10) [eq:10] is unaffected.
 pub fn expansion_sign() -> Finding {
     // One dimension suffices: a Gaussian f, eps = 0, small v_st.
     let f = |v: f64| (-v * v).exp();
@@ -214,7 +214,7 @@ pub fn expansion_sign() -> Finding {
     )
 }
 
-/// Eq. (v3): W(v'|v) = W(v|v') holds only without drag; the transition density of the rule (v1) is
+/// Eq. [v3]: W(v'|v) = W(v|v') holds only without drag; the transition density of the rule (v1) is
 /// W(v'|v) = (1/Delta t) s^{-d} P((v' - (1 - eps) v)/s).
 pub fn transition_symmetry() -> Finding {
     let gauss = |w: f64| (-0.5 * w * w).exp() / (2.0 * std::f64::consts::PI).sqrt();
@@ -234,7 +234,7 @@ pub fn transition_symmetry() -> Finding {
     )
 }
 
-/// Eqs. (v3bis), (7): the gain term (1/Delta t) int dw P(w) (1-eps)^{-d} f((v - s w)/(1 - eps)) is the density
+/// Eqs. [v3bis], (7) [eq:7]: the gain term (1/Delta t) int dw P(w) (1-eps)^{-d} f((v - s w)/(1 - eps)) is the density
 /// after one kick: for Gaussian f (variance a^2 per component) and Gaussian w, a Gaussian of variance
 /// (1-eps)^2 a^2 + s^2. Checked by Gauss-Hermite-free quadrature (Simpson over w, d = 3 as a product).
 pub fn bath_gain_term() -> Finding {
@@ -264,7 +264,7 @@ pub fn bath_gain_term() -> Finding {
     )
 }
 
-/// Eq. (4): the bath term conserves the number of particles, int dv F_i = 0 (gain and loss both 1/Delta t).
+/// Eq. (4) [eq:4]: the bath term conserves the number of particles, int dv F_i = 0 (gain and loss both 1/Delta t).
 pub fn bath_number_conservation() -> Finding {
     // Gain: (1/Delta t) int dv int dw P(w) (1-eps)^{-d} f((v - s w)/(1-eps)) = (1/Delta t) int f; loss: (1/Delta t) int f.
     let s = Sonine { d: 3, theta: 1.3, lambda: 0.2 };
@@ -279,7 +279,7 @@ pub fn bath_number_conservation() -> Finding {
     )
 }
 
-/// Eqs. (10)-(11): for an Ornstein-Uhlenbeck Gaussian state the Fokker-Planck terms of eq. (11) equal the exact
+/// Eqs. (10) [eq:10]-(11) [eq:11]: for an Ornstein-Uhlenbeck Gaussian state the Fokker-Planck terms of eq. (11) [eq:11] equal the exact
 /// time derivative of the Gaussian whose variance obeys d a^2/dt = -2 gamma/m^beta a^2 + xi^2/m^lambda.
 pub fn kinetic_equation_bath_terms() -> Finding {
     let (gamma, xi2, m, beta, lam): (f64, f64, f64, f64, f64) = (0.3, 0.7, 1.7, 1.0, 2.0);

@@ -45,8 +45,8 @@ fn random_state(rng: &mut Stream) -> State {
     State { t: [rng.uniform(0.2, 3.0), rng.uniform(0.2, 3.0)], zeta: [rng.uniform(-0.5, 2.0), rng.uniform(-0.5, 2.0)] }
 }
 
-/// Eq. (balancei): dT_i/dt = -2 T_i gamma_b/m_i^beta + xi_b^2/m_i^{lambda-1} - zeta_i T_i, from the v^2 moment of
-/// eq. (11) with the identities (29.1)-(29.2) at p = 1 (checked numerically on Sonine distributions).
+/// Eq. [balancei]: dT_i/dt = -2 T_i gamma_b/m_i^beta + xi_b^2/m_i^{lambda-1} - zeta_i T_i, from the v^2 moment of
+/// eq. (11) [eq:11] with the identities (29.1)-(29.2) at p = 1 (checked numerically on Sonine distributions).
 pub fn partial_temperature_balance() -> Finding {
     let mut worst = 0.0f64;
     for d in 2..=5 {
@@ -71,7 +71,7 @@ pub fn partial_temperature_balance() -> Finding {
     )
 }
 
-/// Eqs. (balance), (zeta): the sum x_1 (balancei)_1 + x_2 (balancei)_2 is eq. (balance) with zeta from eq. (zeta).
+/// Eqs. [balance], [zeta]: the sum x_1 (balancei)_1 + x_2 (balancei)_2 is eq. [balance] with zeta from eq. [zeta].
 pub fn temperature_balance() -> Finding {
     let mut rng = Stream::new(11);
     let mut worst = 0.0f64;
@@ -120,7 +120,7 @@ fn core_rates(model: &Model, t_i: [f64; 2], lambda: [f64; 2], zeta_star: [f64; 2
     }
 }
 
-/// Reduced rates at a physical state: chi_i, xi*, Lambda_i* (eq. 18) from the core, and the clock n sigma12^{d-1} v0.
+/// Reduced rates at a physical state: chi_i, xi*, Lambda_i* (eq. (18) [eq:18]) from the core, and the clock n sigma12^{d-1} v0.
 struct Reduced {
     chi: [f64; 2],
     xi: f64,
@@ -142,7 +142,7 @@ fn reduced(model: &Model, s: &State) -> Reduced {
     Reduced { chi: r.chi, xi, lambda_i, big_lambda: x[0] * lambda_i[0] + x[1] * lambda_i[1], rate, map: r.time_map() }
 }
 
-/// Eq. (18): d ln T_i / dt = -n sigma12^{d-1} v0 Lambda_i*/chi_i, with eq. (balancei) as the physical input; the
+/// Eq. (18) [eq:18]: d ln T_i / dt = -n sigma12^{d-1} v0 Lambda_i*/chi_i, with eq. [balancei] as the physical input; the
 /// core's Lambda_i* (`kinetics::energy_rate`) and the first component of its time map, d ln T/d tau = -Lambda*.
 pub fn reduced_partial_rates() -> Finding {
     let mut rng = Stream::new(18);
@@ -178,7 +178,7 @@ pub fn reduced_partial_rates() -> Finding {
     )
 }
 
-/// Eq. (21): (3/2) Lambda* xi* d chi_i / d xi* = chi_i Lambda* - Lambda_i*, from eq. (balancei) and xi* ~ T^{-3/2}.
+/// Eq. (21) [eq:21]: (3/2) Lambda* xi* d chi_i / d xi* = chi_i Lambda* - Lambda_i*, from eq. [balancei] and xi* ~ T^{-3/2}.
 pub fn chi_evolution() -> Finding {
     let mut rng = Stream::new(21);
     let mut worst = 0.0f64;
@@ -188,7 +188,7 @@ pub fn chi_evolution() -> Finding {
         let (m, b) = (&model.mixture, model.bath.unwrap());
         let s = random_state(&mut rng);
         let x = m.mole_fraction;
-        // Time derivatives along eq. (balancei), by dual numbers in t.
+        // Time derivatives along eq. [balancei], by dual numbers in t.
         let traj = |t: Dual64, i: usize| {
             let dti = -2.0 * s.t[i] * b.gamma_b / m.mass(i).powf(b.beta) + b.xi_b2 / m.mass(i).powf(b.lambda - 1.0)
                 - s.zeta[i] * s.t[i];
@@ -200,7 +200,7 @@ pub fn chi_evolution() -> Finding {
         };
         let xi = |t: Dual64| {
             let temp = traj(t, 0) * x[0] + traj(t, 1) * x[1];
-            // eq. (15): xi* = xi_b^2 / (n sigma^{d-1} m̄^{lambda-1} T v0), v0 = sqrt(2T/m̄).
+            // eq. (15) [eq:15]: xi* = xi_b^2 / (n sigma^{d-1} m̄^{lambda-1} T v0), v0 = sqrt(2T/m̄).
             let mbar = m.reduced_mass();
             (temp * (temp * 2.0 / mbar).sqrt() * (m.collision_density() * mbar.powf(b.lambda - 1.0))).recip() * b.xi_b2
         };
@@ -224,7 +224,7 @@ pub fn chi_evolution() -> Finding {
     )
 }
 
-/// Eq. (28): the fourth-moment equation of eq. (11) in reduced form, checked against the physical moment
+/// Eq. (28) [eq:28]: the fourth-moment equation of eq. (11) [eq:11] in reduced form, checked against the physical moment
 /// equations d<v^2>/dt, d<v^4>/dt with arbitrary collision integrals.
 pub fn cumulant_evolution() -> Finding {
     let mut rng = Stream::new(28);
@@ -285,7 +285,7 @@ pub fn cumulant_evolution() -> Finding {
                 let theta = core.theta[i];
                 let noise = core.noise[i] / core.chi[i];
                 let l = lam0[i];
-                // Eq. (28) as printed.
+                // Eq. (28) [eq:28] as printed.
                 let lhs = big_lambda * (1.0 + 0.5 * l - 0.375 * xi * dl_dxi)
                     - (big_lambda + noise - zeta_star[i]) * (1.0 + 0.5 * l)
                     + noise;
@@ -307,7 +307,7 @@ pub fn cumulant_evolution() -> Finding {
     )
 }
 
-/// Eqs. (29.1)-(29.2): int c^{2p} div(c phi) = -2p <c^{2p}> and int c^{2p} lap phi = 2p(2p+d-2) <c^{2p-2}>.
+/// Eqs. (29.1) [eq:29.1]-(29.2) [eq:29.2]: int c^{2p} div(c phi) = -2p <c^{2p}> and int c^{2p} lap phi = 2p(2p+d-2) <c^{2p-2}>.
 pub fn moment_identities(laplacian: bool) -> Finding {
     let mut worst = 0.0f64;
     for d in 2..=6 {
@@ -339,8 +339,8 @@ pub fn moment_identities(laplacian: bool) -> Finding {
     )
 }
 
-/// Eqs. (23), (24), (26), (27): the Sonine form is normalised, keeps <c^2> = d/(2 theta) (so T_i = chi_i T, eq.
-/// tempi), and its cumulant by eq. (26) is lambda; eq. (26) equals 2[d<v^4>/((d+2)<v^2>^2) - 1].
+/// Eqs. (23) [eq:23], (24) [eq:24], (26) [eq:26], (27) [eq:27]: the Sonine form is normalised, keeps <c^2> = d/(2 theta) (so T_i = chi_i T, eq.
+/// tempi), and its cumulant by eq. (26) [eq:26] is lambda; eq. (26) [eq:26] equals 2[d<v^4>/((d+2)<v^2>^2) - 1].
 pub fn sonine_form(which: &str) -> Finding {
     let mut worst = [0.0f64; 4];
     for d in 2..=6 {
@@ -390,7 +390,7 @@ pub fn scaling_temperatures() -> Finding {
     judge(worst < 1e-9, false, format!("random mixtures, d = 2..4: max relative |T_i - chi_i T| = {worst:.1e}"))
 }
 
-/// Eqs. (15), (gamma), (omega): gamma* = omega* xi*^{1/3} holds with n (total density) in eq. (gamma); the printed
+/// Eqs. (15) [eq:15], [gamma], [omega]: gamma* = omega* xi*^{1/3} holds with n (total density) in eq. [gamma]; the printed
 /// n_s is not defined in the paper.
 pub fn drag_parameter() -> Finding {
     let mut rng = Stream::new(15);
@@ -419,7 +419,7 @@ pub fn drag_parameter() -> Finding {
     )
 }
 
-/// Eq. (omega): gamma* = omega* xi*^{1/3} with omega* constant (n fixed) and eq. (15): xi* ~ T^{-3/2}.
+/// Eq. [omega]: gamma* = omega* xi*^{1/3} with omega* constant (n fixed) and eq. (15) [eq:15]: xi* ~ T^{-3/2}.
 pub fn omega_relation() -> Finding {
     let mut rng = Stream::new(16);
     let mut worst = 0.0f64;
@@ -432,7 +432,7 @@ pub fn omega_relation() -> Finding {
             let drive = Drive::new(&b, m);
             worst = worst.max(relative(b.xi_star(m, 2.0 * t), xi * 2f64.powf(-1.5)));
             worst = worst.max(relative(b.temperature(m, xi), t));
-            // The core's xi*(T) (the transient's), against eq. (15).
+            // The core's xi*(T) (the transient's), against eq. (15) [eq:15].
             worst = worst.max(relative(drive.xi_star_at(t.ln()), xi));
             let gamma = b.gamma_b / (m.collision_density() * m.reduced_mass().powf(b.beta) * thermal_speed(m, t));
             worst = worst.max(relative(gamma, drive.gamma_star(xi)));
@@ -441,7 +441,7 @@ pub fn omega_relation() -> Finding {
     judge(worst < 1e-12, false, format!("random mixtures and temperatures, d = 2..4: max relative error {worst:.1e}"))
 }
 
-/// Eqs. (zetaired), (17): zeta_i* is zeta_i/(n sigma12^{d-1} v0) with the total density n. For mechanically equal
+/// Eqs. [zetaired], (17) [eq:17]: zeta_i* is zeta_i/(n sigma12^{d-1} v0) with the total density n. For mechanically equal
 /// species the Appendix (checked exactly elsewhere) then gives the textbook one-component cooling rate
 /// zeta = sqrt(2) pi^{(d-1)/2} (1 - alpha^2) g n sigma^{d-1} sqrt(2T/m) / (d Gamma(d/2)) at every composition; the
 /// printed n_i would make it depend on x_i.
@@ -456,7 +456,7 @@ pub fn reduced_cooling_rate_normalisation() -> Finding {
     )
 }
 
-/// Eq. (17): J_ij = n_i n sigma_12^{d-1} v0^{1-d} J*_ij, the normalisation under which the reduced cooling rate
+/// Eq. (17) [eq:17]: J_ij = n_i n sigma_12^{d-1} v0^{1-d} J*_ij, the normalisation under which the reduced cooling rate
 /// reproduces the one-component cooling rate (see [`reduced_cooling_rate_normalisation`]).
 pub fn reduced_operator_normalisation() -> Finding {
     let (worst_n, _) = cooling_rate_normalisations();
@@ -501,9 +501,9 @@ fn cooling_rate_normalisations() -> (f64, f64) {
     (worst_n, best_ni)
 }
 
-/// Eqs. (lambda1)-(lambda2): the printed steady cumulant equations versus the form derived from eq. (28) with
+/// Eqs. [lambda1]-[lambda2]: the printed steady cumulant equations versus the form derived from eq. (28) [eq:28] with
 /// Lambda_i* = 0; judged on van Noije & Ernst's white-noise limit for mechanically equal species, on the cumulant
-/// lambda_i of species `i` (0 for eq. (lambda1), 1 for eq. (lambda2)).
+/// lambda_i of species `i` (0 for eq. [lambda1], 1 for eq. [lambda2]).
 pub fn steady_cumulant_equations(i: usize) -> Finding {
     let mut detail = String::new();
     let (mut printed_ok, mut corrected_ok) = (true, true);
@@ -532,9 +532,9 @@ pub fn steady_cumulant_equations(i: usize) -> Finding {
     judge(printed_ok, corrected_ok, detail)
 }
 
-/// Eq. (Lambda1=0) and the statement Lambda* = Lambda_1* = Lambda_2* = 0 of Sec. III.B, at the solver's steady state
+/// Eq. [Lambda1=0] and the statement Lambda* = Lambda_1* = Lambda_2* = 0 of Sec. III.B, at the solver's steady state
 /// (Fig. 1 scene). The printed drag term 2 omega* xi*^{1/3}/M_1^beta (`steady::printed::energy_rate`) lacks the
-/// factor chi_1 of eq. (18) (`kinetics::energy_rate`). The corrected statement also requires the steady state to
+/// factor chi_1 of eq. (18) [eq:18] (`kinetics::energy_rate`). The corrected statement also requires the steady state to
 /// be a fixed point of the transient time map (`kinetics::Kinetics::time_map`) and to zero the solver's own
 /// residuals (`steady::System::balance`).
 pub fn steady_energy_condition() -> Finding {
@@ -568,7 +568,7 @@ pub fn steady_energy_condition() -> Finding {
     )
 }
 
-/// Eq. (gij): the BMCSL contact values; one species gives Carnahan-Starling (the paper's name for the form).
+/// Eq. [gij]: the BMCSL contact values; one species gives Carnahan-Starling (the paper's name for the form).
 pub fn contact_values() -> Finding {
     let mut worst = 0.0f64;
     for phi in [0.05, 0.2, 0.4] {
@@ -617,7 +617,7 @@ pub fn contact_values() -> Finding {
     )
 }
 
-/// Eq. (36): phi_i = (1/6) n_i phi sigma_i^3 as printed makes phi_i depend on phi twice; phi_i = (pi/6) n_i sigma_i^3.
+/// Eq. (36) [eq:36]: phi_i = (1/6) n_i phi sigma_i^3 as printed makes phi_i depend on phi twice; phi_i = (pi/6) n_i sigma_i^3.
 pub fn species_volume_fraction() -> Finding {
     let mixture = Mixture::new(
         3,
@@ -639,9 +639,9 @@ pub fn species_volume_fraction() -> Finding {
     )
 }
 
-/// Eq. (16): the scaled equation, checked pointwise: with f = n_i v0^{-d} phi(c, xi*), the exact time derivative
-/// (dual numbers along a temperature path) minus the bath terms of eq. (11), divided by n_i v0^{-d} n sigma v0,
-/// equals the left side of eq. (16).
+/// Eq. (16) [eq:16]: the scaled equation, checked pointwise: with f = n_i v0^{-d} phi(c, xi*), the exact time derivative
+/// (dual numbers along a temperature path) minus the bath terms of eq. (11) [eq:11], divided by n_i v0^{-d} n sigma v0,
+/// equals the left side of eq. (16) [eq:16].
 pub fn scaled_kinetic_equation() -> Finding {
     let mut rng = Stream::new(160);
     let mut worst = 0.0f64;
@@ -688,7 +688,7 @@ pub fn scaled_kinetic_equation() -> Finding {
                 - b.gamma_b / mi.powf(b.beta) * div
                 - b.xi_b2 / (2.0 * mi.powf(b.lambda) * v0 * v0) * lap)
                 / rate0;
-            // Eq. (16), left side, with J* = 0.
+            // Eq. (16) [eq:16], left side, with J* = 0.
             let (_, dphi_dxi) = first_derivative(|x: Dual64| phi(Dual64::from(c), x), xi);
             let gamma = b.omega_star(m) * xi.cbrt();
             let scaled = big_lambda * (0.5 * div + 1.5 * xi * dphi_dxi)
@@ -744,7 +744,7 @@ pub fn linear_forms(_sigma: bool) -> Finding {
 }
 
 /// The Fig. 1 caption and Sec. IV.B: xi* ~ T^{-3/2}; initially xi* ~= 0.1 at T = T0 for the Fig. 1 mixture with
-/// the bath of eq. (35) (unit-variance noise).
+/// the bath of eq. (35) [eq:35] (unit-variance noise).
 pub fn initial_noise_strength() -> Finding {
     let model = crate::scene::Scene::default_scene().to_model().unwrap();
     let xi = model.bath.unwrap().xi_star(&model.mixture, 1.0);

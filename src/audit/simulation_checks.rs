@@ -21,8 +21,8 @@ fn power(a: Units, p: f64) -> Units {
     [a[0] * p, a[1] * p, a[2] * p]
 }
 
-/// Eq. (35): xi_b^2 = 0.2 m0^2/sigma0 (T0/m0)^{3/2} and gamma_b = 0.1 m0/sigma0 (T0/m0)^{1/2} carry the units that
-/// eq. (10) requires for beta = 1, lambda = 2: gamma_b/m^beta is a rate and xi_b^2/m^lambda a velocity diffusion
+/// Eq. (35) [eq:35]: xi_b^2 = 0.2 m0^2/sigma0 (T0/m0)^{3/2} and gamma_b = 0.1 m0/sigma0 (T0/m0)^{1/2} carry the units that
+/// eq. (10) [eq:10] requires for beta = 1, lambda = 2: gamma_b/m^beta is a rate and xi_b^2/m^lambda a velocity diffusion
 /// coefficient (velocity^2 / time).
 pub fn bath_units() -> Finding {
     let mass: Units = [1.0, 0.0, 0.0];
@@ -96,7 +96,7 @@ fn case_model(sigma: f64, phi: f64) -> Model {
 }
 
 /// Sec. IV.C: "once the driven parameters are fixed, the parameter space is reduced to five dimensionless
-/// quantities {m1/m2, sigma1/sigma2, phi1/phi2, phi, alpha}". With the dimensional bath of eq. (35) fixed, omega*
+/// quantities {m1/m2, sigma1/sigma2, phi1/phi2, phi, alpha}". With the dimensional bath of eq. (35) [eq:35] fixed, omega*
 /// depends on (n sigma12^{d-1})^{-2/3}, i.e. on sigma/sigma0 at fixed phi: a sixth parameter.
 pub fn parameter_space() -> Finding {
     let ratio = |sigma: f64| {
@@ -118,7 +118,7 @@ pub fn parameter_space() -> Finding {
 }
 
 /// Sec. IV.A ("the initial state is ... Gaussian velocity distributions with temperature T0") against Sec. IV.B
-/// (Fig. 1 starts from lambda_i ~= 0.3): a Gaussian has lambda_i = 0 by eq. (26).
+/// (Fig. 1 starts from lambda_i ~= 0.3): a Gaussian has lambda_i = 0 by eq. (26) [eq:26].
 pub fn initial_state() -> Finding {
     let s = super::toolkit::Sonine { d: 3, theta: 1.0, lambda: 0.0 };
     let df = 3.0;

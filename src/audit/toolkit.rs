@@ -1,5 +1,5 @@
 //! Small deterministic tools shared by the audit checks: a seeded parameter stream, d-dimensional radial
-//! quadrature of isotropic functions, and the first-Sonine distribution of eq. (23).
+//! quadrature of isotropic functions, and the first-Sonine distribution of eq. (23) [eq:23].
 
 use crate::mixture::gamma_half;
 
@@ -52,7 +52,7 @@ pub fn radial_integral(d: usize, r_max: f64, f: impl Fn(f64) -> f64) -> f64 {
     sphere_area(d) * s * h / 3.0
 }
 
-/// The first-Sonine distribution of eq. (23) with its Maxwellian of eq. (24), as a function of |c|.
+/// The first-Sonine distribution of eq. (23) [eq:23] with its Maxwellian of eq. (24) [eq:24], as a function of |c|.
 #[derive(Debug, Clone, Copy)]
 pub struct Sonine {
     pub d: usize,
@@ -97,7 +97,7 @@ impl Sonine {
         (60.0 / self.theta).sqrt()
     }
 
-    /// <c^k> of eq. (27), by radial quadrature.
+    /// <c^k> of eq. (27) [eq:27], by radial quadrature.
     pub fn moment(&self, k: i32) -> f64 {
         radial_integral(self.d, self.r_max(), |c| c.powi(k) * self.value(c))
     }

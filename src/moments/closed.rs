@@ -4,7 +4,7 @@
 //! Notation of the paper: theta_i = M_i / chi_i, theta = theta_1 / theta_2 (for species 1; for species 2,
 //! 1 <-> 2 and theta -> 1/theta, which here is "theta = theta_self / theta_other").
 //!
-//! The printed eqs. (a13) [a13] and (a19) [a19] contain an undefined theta_12; the only reading that agrees with
+//! The printed eqs. [a13] and [a19] contain an undefined theta_12; the only reading that agrees with
 //! the exact collision integrals is theta_12 = theta (`proofs/appendix-a13.md`, `proofs/appendix-a19.md`), so
 //! the printed and the audited Appendix are one function here. [`coefficients`] and [`coefficients_at_theta`]
 //! keep their `Form` argument for existing callers; it selects nothing.
@@ -22,7 +22,7 @@ pub fn thetas<D: DualNum<Primitive = f64> + Copy>(p: &CollisionParameters, chi1:
     crate::kinetics::thetas(p.big_m, [chi1, chi2])
 }
 
-/// The twelve coefficients at temperature ratio chi_1 (eqs. (a11)-(a13) [a11]-[a13], (a17)-(a19) [a17]-[a19]
+/// The twelve coefficients at temperature ratio chi_1 (eqs. [a11]-[a13], [a17]-[a19]
 /// and their 1 <-> 2 images).
 pub fn at_chi1<D: DualNum<Primitive = f64> + Copy>(p: &CollisionParameters, chi1: D) -> Coefficients<D> {
     at_theta(p, thetas(p, chi1))

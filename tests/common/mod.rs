@@ -47,7 +47,7 @@ pub struct SceneSpec {
     pub contact: Option<&'static str>,
 }
 
-/// The bath of the paper's MD, eq. (35): gamma_b = 0.1, xi_b^2 = 0.2, beta = 1, lambda = 2.
+/// The bath of the paper's MD, eq. (35) [eq:35]: gamma_b = 0.1, xi_b^2 = 0.2, beta = 1, lambda = 2.
 pub const MD_BATH: [f64; 4] = [0.1, 0.2, 1.0, 2.0];
 
 impl SceneSpec {
