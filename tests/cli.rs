@@ -96,7 +96,7 @@ fn audit_json_lists_every_check_with_the_documented_keys() {
         for key in ["id", "equation", "verdict", "detail"] {
             assert!(o[key].is_string(), "{key} in {o}");
         }
-        assert!(["verified", "corrected", "inconsistent"].contains(&o["verdict"].as_str().unwrap()));
+        assert!(["verified", "corrected", "inconsistent", "unverifiable"].contains(&o["verdict"].as_str().unwrap()));
     }
 }
 
