@@ -372,4 +372,28 @@ mod tests {
             assert!((r.cumulant_rate(i, Product::Full) - 4.0 * r.steady_cumulant(i)).abs() > 1e-3);
         }
     }
+
+    /// The two treatments of the HCS product ζ_i*(1 + λ_i/2) differ by the dropped O(λ²) terms
+    /// (ζ_ii λ_i + ζ_ij λ_j) λ_i/2 exactly, and the Maxwellian closure is the linear one at λ = 0.
+    #[test]
+    fn linearised_product_drops_exactly_the_quadratic_terms() {
+        let mut scene = Scene::default_scene();
+        scene.bath = None;
+        let model = scene.to_model().unwrap();
+        let k = model.kinetics(Closure::FirstSonineLinear);
+        for lambda in [[0.1, -0.05], [0.01, -0.005]] {
+            let r = k.rates(0.2f64, lambda, 0.0);
+            for i in 0..2 {
+                let s = &r.moments.coefficients.species[i];
+                let dropped = (s.zeta_self * lambda[i] + s.zeta_other * lambda[1 - i]) * lambda[i] * 0.5;
+                let difference = r.hcs_cumulant(i, Product::Full) - r.hcs_cumulant(i, Product::Linearised);
+                assert!((difference - dropped).abs() < 1e-15, "{difference} vs {dropped}");
+                assert!(dropped.abs() > 0.0);
+            }
+        }
+        let maxwellian = model.kinetics(Closure::Maxwellian).rates(0.2f64, [0.3, 0.3], 0.0);
+        let linear = k.rates(0.2f64, [0.0, 0.0], 0.0);
+        assert_eq!(maxwellian.moments.zeta, linear.moments.zeta);
+        assert_eq!(maxwellian.moments.sigma, linear.moments.sigma);
+    }
 }
