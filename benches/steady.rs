@@ -12,13 +12,9 @@ use num_dual::DualSVec64;
 fn benches(c: &mut Criterion) {
     let model = Scene::default_scene().to_model().unwrap();
     let p = model.collision_parameters();
-    c.bench_function("closed_form_f64", |b| {
-        b.iter(|| closed::at_chi1(black_box(&p), black_box(0.96)))
-    });
+    c.bench_function("closed_form_f64", |b| b.iter(|| closed::at_chi1(black_box(&p), black_box(0.96))));
     let chi1 = DualSVec64::<4>::from_re(0.96).derivative(0);
-    c.bench_function("closed_form_dual4", |b| {
-        b.iter(|| closed::at_chi1(black_box(&p), black_box(chi1)))
-    });
+    c.bench_function("closed_form_dual4", |b| b.iter(|| closed::at_chi1(black_box(&p), black_box(chi1))));
     c.bench_function("steady_cold_start_sonine", |b| {
         b.iter(|| steady::solve(black_box(&model), Approximation::Sonine).unwrap())
     });
