@@ -52,8 +52,9 @@ fn rational_appendix_matches_closed_rs() {
             let (p, theta) = sample::point(&mut rng, d);
             let pf = collision_f64(&p);
             let thf = [theta[0].to_f64(), theta[1].to_f64()];
+            let c = closed::at_theta(&pf, thf).values();
+            // The rational Appendix in both of its readings (they coincide) against the one closed form.
             for form in [Form::Printed, Form::Audited] {
-                let c = closed::coefficients_at_theta(&pf, thf, form).values();
                 for i in 0..2 {
                     let a = appendix::species(&p, &theta, i, form);
                     for (k, s) in a.values().into_iter().enumerate() {
@@ -256,7 +257,7 @@ fn f64_api() {
         let pf = collision_f64(&p);
         for chi1 in [0.3, 0.9, 1.0 / pf.x[0] * 0.8] {
             let e = exact::coefficients(&pf, chi1).values();
-            let c = closed::coefficients(&pf, chi1, Form::Audited).values();
+            let c = closed::at_chi1(&pf, chi1).values();
             // Tolerance: the engine's running rounding-error bound (Bounded), plus 64 eps of the magnitude of
             // the self and cross parts for the ~50 rounded operations of closed.rs and the final roots.
             let th = closed::thetas(&pf, chi1);
