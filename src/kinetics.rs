@@ -225,8 +225,8 @@ pub struct Rates<D> {
 }
 
 impl Kinetics {
-    /// The kinetics of a model with a closure (fails for nothing: a collisionless driven model has ω* = ∞, which
-    /// the methods reject before they get here).
+    /// The kinetics of a model with a closure. A collisionless driven model (φ = 0) has ω* = ∞: the methods reject
+    /// it with a typed error before they build the kinetics (`steady::System::new`, `transient::Transient::new`).
     pub fn new(params: CollisionParameters, bath: Option<(&Bath, &Mixture)>, closure: Closure) -> Kinetics {
         Kinetics { params, drive: bath.map(|(b, m)| Drive::new(b, m)), closure }
     }
