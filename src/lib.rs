@@ -24,12 +24,15 @@ pub mod model;
 pub mod moments;
 pub mod newton;
 pub mod pair_correlation;
+pub mod report;
+/// Kept for callers of `enskog::plot`: the charts live in the report layer.
 #[cfg(feature = "plot")]
-pub mod plot;
+pub use report::plot;
 #[cfg(feature = "replicas")]
 pub mod run;
 pub mod scene;
 pub mod stability;
+pub mod state_point;
 pub mod stats;
 pub mod steady;
 pub mod sweep;

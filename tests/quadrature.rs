@@ -47,7 +47,7 @@ fn threshold(r: &Quadrature) -> f64 {
 /// estimators (e.g. the antithetic Maxwellian zeta_i0) from dividing by zero.
 fn z(e: &Estimate, reference: f64, reference_error: f64) -> f64 {
     let floor = 1e-12 * reference.abs().max(e.value.abs()).max(1e-300);
-    (e.value - reference) / (e.error * e.error + reference_error * reference_error + floor * floor).sqrt()
+    (e.value - reference) / (e.err * e.err + reference_error * reference_error + floor * floor).sqrt()
 }
 
 /// Collision parameters of a mixture given by masses, diameters, x1, contact values (g11, g22, g12) and
@@ -92,7 +92,7 @@ fn compare_closed(p: &CollisionParameters, chi1: f64, r: &Quadrature, label: &st
         if zz.abs() > zt {
             bad.push(format!(
                 "{label} d={} theta={:?} {name}: quadrature {} +- {} closed {cv} z = {zz:.2} (threshold {zt:.2})",
-                p.dimension, r.theta, e.value, e.error
+                p.dimension, r.theta, e.value, e.err
             ));
         }
     }
@@ -179,11 +179,11 @@ fn qmc_agrees_with_monte_carlo() {
         let zt = threshold(&q);
         for ((name, e), (_, f)) in a.named_coefficients().iter().zip(q.named_coefficients().iter()) {
             n += 1;
-            let zz = z(e, f.value, f.error);
+            let zz = z(e, f.value, f.err);
             if zz.abs() > zt {
                 bad.push(format!(
                     "d={d} {name}: mc {} +- {}, qmc {} +- {}, z = {zz:.2}",
-                    e.value, e.error, f.value, f.error
+                    e.value, e.err, f.value, f.err
                 ));
             }
         }
@@ -204,12 +204,9 @@ fn variants_agree() {
         let r = mc(&p, chi1, 1 << 18, 10, v);
         for ((name, e), (_, f)) in r.named_coefficients().iter().zip(reference.named_coefficients().iter()) {
             n += 1;
-            let zz = z(e, f.value, f.error);
+            let zz = z(e, f.value, f.err);
             if zz.abs() > z_threshold() {
-                bad.push(format!(
-                    "{v:?} {name}: {} +- {} vs {} +- {}, z = {zz:.2}",
-                    e.value, e.error, f.value, f.error
-                ));
+                bad.push(format!("{v:?} {name}: {} +- {} vs {} +- {}, z = {zz:.2}", e.value, e.err, f.value, f.err));
             }
         }
     }
@@ -231,11 +228,11 @@ fn elastic_equal_temperature_does_not_cool() {
                 let e = r.coefficients.species[s].zeta0;
                 // Scale of the rounding floor: the like-pair contribution, of order one.
                 assert!(
-                    e.value.abs() <= z_threshold() * e.error + 1e-12,
+                    e.value.abs() <= z_threshold() * e.err + 1e-12,
                     "d={d} {v:?} zeta{}0 = {} +- {}",
                     s + 1,
                     e.value,
-                    e.error
+                    e.err
                 );
             }
         }
@@ -281,8 +278,8 @@ fn full_moments_are_the_bilinear_form_of_the_parts() {
 
 fn bits(r: &Quadrature) -> Vec<u64> {
     let mut v: Vec<u64> =
-        r.named_coefficients().iter().flat_map(|(_, e)| [e.value.to_bits(), e.error.to_bits()]).collect();
-    v.extend(r.zeta.iter().chain(r.sigma.iter()).flat_map(|e| [e.value.to_bits(), e.error.to_bits()]));
+        r.named_coefficients().iter().flat_map(|(_, e)| [e.value.to_bits(), e.err.to_bits()]).collect();
+    v.extend(r.zeta.iter().chain(r.sigma.iter()).flat_map(|e| [e.value.to_bits(), e.err.to_bits()]));
     v
 }
 
@@ -356,9 +353,9 @@ fn stiff_cases_are_unbiased_or_flagged() {
             let zz = z(e, *cv, 0.0);
             let flagged = r.warnings.iter().any(|w| w.starts_with(&format!("{name}:")));
             if zz.abs() > z_threshold() && !flagged {
-                bad.push(format!("{label}: {name} mc {} +- {} closed {cv} z = {zz:.2}", e.value, e.error));
+                bad.push(format!("{label}: {name} mc {} +- {} closed {cv} z = {zz:.2}", e.value, e.err));
             }
-            assert!(e.value.is_finite() && e.error.is_finite(), "{label}: {name} not finite");
+            assert!(e.value.is_finite() && e.err.is_finite(), "{label}: {name} not finite");
         }
     }
     assert_eq!(n, STIFF);
@@ -414,7 +411,7 @@ mod cli {
             for name in enskog::moments::COEFFICIENT_NAMES {
                 let c = &v["coefficients"][name];
                 assert!(c["value"].as_f64().unwrap().is_finite(), "{method} {name}");
-                let e = c["error"].as_f64().unwrap();
+                let e = c["err"].as_f64().unwrap();
                 assert!(if zero_errors { e == 0.0 } else { e >= 0.0 && e.is_finite() }, "{method} {name}: error {e}");
             }
             for key in ["zeta1", "zeta2", "Sigma1", "Sigma2"] {
@@ -449,7 +446,7 @@ mod cli {
         assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
         let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
         for name in enskog::moments::COEFFICIENT_NAMES {
-            assert_eq!(v["coefficients"][name]["error"].as_f64(), Some(0.0));
+            assert_eq!(v["coefficients"][name]["err"].as_f64(), Some(0.0));
             assert!(v["coefficients"][name]["value"].as_f64().unwrap().is_finite());
         }
     }
@@ -495,7 +492,7 @@ fn monte_carlo_matches_the_exact_engine_including_the_quadratic_terms() {
             if zz.abs() > z_threshold() {
                 bad.push(format!(
                     "d={d} theta={:?} {name}: mc {} +- {} exact {x} z = {zz:.2}",
-                    r.theta, e.value, e.error
+                    r.theta, e.value, e.err
                 ));
             }
         }

@@ -78,7 +78,7 @@ fn measure(method: &str, r: &Quadrature, reference: &[f64; 12], seconds: f64, cp
     let mut rel_se = [0.0; 12];
     let (mut sq, mut max_err): (f64, f64) = (0.0, 0.0);
     for (k, ((_, e), rf)) in est.iter().zip(reference.iter()).enumerate() {
-        rel_se[k] = e.error / rf.abs();
+        rel_se[k] = e.err / rf.abs();
         let err = (e.value - rf).abs() / rf.abs();
         sq += err * err;
         max_err = max_err.max(err);
@@ -381,7 +381,7 @@ fn main() -> std::process::ExitCode {
         let (mut zmax, mut which) = (0.0f64, "");
         for ((name, e), cv) in r.named_coefficients().iter().zip(c.iter()) {
             let floor = 1e-12 * cv.abs();
-            let z = (e.value - cv) / (e.error.powi(2) + floor * floor).sqrt();
+            let z = (e.value - cv) / (e.err.powi(2) + floor * floor).sqrt();
             if z.abs() > zmax.abs() {
                 zmax = z;
                 which = name;
@@ -427,7 +427,7 @@ fn main() -> std::process::ExitCode {
         write!(md, "| {ratio} |").unwrap();
         for ((_, e), cv) in r.named_coefficients().iter().zip(c.iter()) {
             let floor = 1e-12 * cv.abs();
-            write!(md, " {:.2} |", (e.value - cv) / (e.error.powi(2) + floor * floor).sqrt()).unwrap();
+            write!(md, " {:.2} |", (e.value - cv) / (e.err.powi(2) + floor * floor).sqrt()).unwrap();
         }
         writeln!(md).unwrap();
     }

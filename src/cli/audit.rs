@@ -1,7 +1,9 @@
 //! `enskog audit`: run every check of the paper's algebra and print the verdict table.
 
 use clap::Args;
-use enskog::audit::{self, Verdict};
+use enskog::{audit, report};
+
+use super::print;
 
 #[derive(Debug, Args)]
 pub struct AuditArgs {
@@ -20,25 +22,9 @@ pub fn run(args: &AuditArgs) -> enskog::Result<()> {
         .collect();
     let outcomes: Vec<_> = selected.iter().map(|c| c.outcome()).collect();
     if args.json {
-        println!("{}", serde_json::to_string_pretty(&outcomes).expect("plain JSON"));
-        return Ok(());
+        print(&report::json(&outcomes)?);
+    } else {
+        print(&report::audit::text(&outcomes));
     }
-    println!("Audit of Khalil & Garzo (2014): {} checks (write-ups in proofs/)\n", outcomes.len());
-    println!("{:<42} {:<12} {:<12} detail", "id", "equation", "verdict");
-    for o in &outcomes {
-        let verdict = match o.verdict {
-            Verdict::Verified => "verified",
-            Verdict::Corrected => "CORRECTED",
-            Verdict::Inconsistent => "INCONSISTENT",
-        };
-        println!("{:<42} {:<12} {:<12} {}", o.id, o.equation, verdict, o.detail);
-    }
-    let count = |v: Verdict| outcomes.iter().filter(|o| o.verdict == v).count();
-    println!(
-        "\n{} verified, {} corrected, {} inconsistent",
-        count(Verdict::Verified),
-        count(Verdict::Corrected),
-        count(Verdict::Inconsistent)
-    );
     Ok(())
 }

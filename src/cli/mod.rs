@@ -1,4 +1,5 @@
-//! Subcommands of the `enskog` binary; each reads a scene, calls the library and prints.
+//! Subcommands of the `enskog` binary; each parses its flags, reads a scene, calls the library and prints
+//! what `enskog::report` renders.
 
 pub mod audit;
 #[cfg(feature = "md")]
@@ -30,7 +31,19 @@ pub fn load_scene(path: Option<&PathBuf>) -> enskog::Result<Scene> {
     }
 }
 
-/// Format an optional number for tables.
-pub fn opt(v: Option<f64>) -> String {
-    v.map_or_else(|| "-".to_string(), |x| format!("{x:.10}"))
+/// Name the command-line flag in a field error: `renames` maps library field names to flags; other errors
+/// pass unchanged.
+pub fn flag_names(e: Error, renames: &[(&str, &str)]) -> Error {
+    match e {
+        Error::InvalidField { field, reason } => {
+            let field = renames.iter().find(|(f, _)| *f == field).map_or(field, |(_, flag)| flag.to_string());
+            Error::InvalidField { field, reason }
+        }
+        other => other,
+    }
+}
+
+/// Print a report to stdout; a trailing newline is added when missing (JSON).
+pub fn print(text: &str) {
+    if text.ends_with('\n') { print!("{text}") } else { println!("{text}") }
 }

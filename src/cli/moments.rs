@@ -7,10 +7,12 @@ use std::time::Instant;
 
 use clap::{Args, ValueEnum};
 use enskog::Error;
-use enskog::model::CollisionParameters;
-use enskog::moments::{COEFFICIENT_NAMES, Form, closed};
+use enskog::moments::Form;
+use enskog::moments::source::{Closed, MomentSource};
+use enskog::report::{self, moments::MomentsRecord};
+use enskog::state_point::StatePoint;
 
-use super::load_scene;
+use super::{flag_names, load_scene, print};
 
 /// How the collision integrals are evaluated.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -75,139 +77,60 @@ pub struct MomentsArgs {
     pub json: bool,
 }
 
-/// Value and standard error (0 for closed and exact).
-#[derive(Debug, Clone, Copy)]
-struct Pm {
-    value: f64,
-    error: f64,
-}
+/// The library's field names as flags.
+const FLAGS: &[(&str, &str)] =
+    &[("chi1", "--chi1"), ("lambda1", "--lambda1"), ("lambda2", "--lambda2"), ("samples", "--samples")];
 
-/// What every method delivers.
-struct Outcome {
-    coefficients: Vec<(&'static str, Pm)>,
-    zeta: [Pm; 2],
-    sigma: [Pm; 2],
-    note: String,
-    warnings: Vec<String>,
-}
-
-/// Check the flags; errors name the flag.
-fn validate(p: &CollisionParameters, args: &MomentsArgs) -> enskog::Result<()> {
-    let upper = 1.0 / p.x[0];
-    if !(args.chi1.is_finite() && args.chi1 > 0.0 && args.chi1 < upper) {
-        return Err(Error::field(
-            "--chi1",
-            format!("must be finite and in (0, 1/x1) = (0, {upper}), got {}", args.chi1),
-        ));
-    }
-    for (name, l) in [("--lambda1", args.lambda1), ("--lambda2", args.lambda2)] {
-        if !l.is_finite() {
-            return Err(Error::field(name, format!("must be finite, got {l}")));
-        }
-    }
+pub fn run(args: &MomentsArgs) -> enskog::Result<()> {
+    let scene = load_scene(args.scene.as_ref())?;
+    let model = scene.to_model()?;
+    let p = model.collision_parameters();
+    let state = StatePoint::new(&p, args.chi1, [args.lambda1, args.lambda2]).map_err(|e| flag_names(e, FLAGS))?;
     if matches!(args.method, Method::Mc | Method::Qmc) && args.samples < MIN_SAMPLES {
         return Err(Error::field(
             "--samples",
             format!("must be at least {MIN_SAMPLES} per pair, got {}", args.samples),
         ));
     }
-    Ok(())
-}
-
-pub fn run(args: &MomentsArgs) -> enskog::Result<()> {
-    let scene = load_scene(args.scene.as_ref())?;
-    let model = scene.to_model()?;
-    let p = model.collision_parameters();
-    validate(&p, args)?;
-    let lambda = [args.lambda1, args.lambda2];
+    let source = source(args)?;
     let start = Instant::now();
-    let outcome = match args.method {
-        Method::Closed => {
-            let c = closed::coefficients(&p, args.chi1, Form::Audited);
-            let exact = |value: f64| Pm { value, error: 0.0 };
-            Outcome {
-                coefficients: COEFFICIENT_NAMES.iter().copied().zip(c.values().map(exact)).collect(),
-                zeta: [exact(c.zeta(0, lambda)), exact(c.zeta(1, lambda))],
-                sigma: [exact(c.sigma(0, lambda)), exact(c.sigma(1, lambda))],
-                note: "Appendix A closed forms (audited); moments linear in lambda (eqs. 31, 31.1)".into(),
-                warnings: Vec::new(),
-            }
-        }
-        Method::Mc | Method::Qmc => quadrature(&p, args, lambda)?,
-        Method::Exact => exact(&p, args.chi1, lambda)?,
-    };
+    let estimate = source.estimate(&p, &state).map_err(|e| flag_names(e, FLAGS))?;
     let seconds = start.elapsed().as_secs_f64();
-    for w in &outcome.warnings {
+    for w in &estimate.warnings {
         eprintln!("warning: {w}");
     }
     if args.json {
-        let pm = |e: &Pm| serde_json::json!({"value": e.value, "error": e.error});
-        let coefficients: serde_json::Map<String, serde_json::Value> =
-            outcome.coefficients.iter().map(|(n, e)| (n.to_string(), pm(e))).collect();
-        let value = serde_json::json!({
-            "coefficients": coefficients,
-            "zeta1": pm(&outcome.zeta[0]),
-            "zeta2": pm(&outcome.zeta[1]),
-            "Sigma1": pm(&outcome.sigma[0]),
-            "Sigma2": pm(&outcome.sigma[1]),
-            "seconds": seconds,
-            "method": format!("{:?}", args.method).to_lowercase(),
-            "warnings": outcome.warnings,
-        });
-        println!("{}", serde_json::to_string_pretty(&value).expect("plain JSON"));
-        return Ok(());
-    }
-    println!("enskog moments: chi1 = {}, lambda1 = {}, lambda2 = {}", args.chi1, lambda[0], lambda[1]);
-    println!("method: {}", outcome.note);
-    println!();
-    println!("  {:<10} {:>22} {:>12}", "", "value", "std. error");
-    for (name, e) in &outcome.coefficients {
-        println!("  {name:<10} {:>22.15e} {:>12.3e}", e.value, e.error);
-    }
-    println!();
-    for (name, e) in [
-        ("zeta1*", &outcome.zeta[0]),
-        ("zeta2*", &outcome.zeta[1]),
-        ("Sigma1", &outcome.sigma[0]),
-        ("Sigma2", &outcome.sigma[1]),
-    ] {
-        println!("  {name:<10} {:>22.15e} {:>12.3e}", e.value, e.error);
-    }
-    println!();
-    println!("  seconds    {seconds:.3}");
-    if !outcome.warnings.is_empty() {
-        println!("  WARNING: {} error bar(s) flagged unreliable (see stderr)", outcome.warnings.len());
+        print(&report::json(&MomentsRecord::new(&estimate, seconds))?);
+    } else {
+        print(&report::moments::text(&estimate, seconds));
     }
     Ok(())
 }
 
-/// The exact engine (`enskog::moments::exact`): coefficients and full first-Sonine moments, error 0.
-#[cfg(feature = "exact")]
-fn exact(p: &CollisionParameters, chi1: f64, lambda: [f64; 2]) -> enskog::Result<Outcome> {
-    use enskog::moments::exact;
-    let c = exact::try_coefficients(p, chi1)?;
-    let m = exact::try_moments(p, chi1, lambda)?;
-    let exact = |value: f64| Pm { value, error: 0.0 };
-    Ok(Outcome {
-        coefficients: COEFFICIENT_NAMES.iter().copied().zip(c.values().map(exact)).collect(),
-        zeta: m.zeta.map(exact),
-        sigma: m.sigma.map(exact),
-        note: "exact evaluation of the collision integrals (enskog::moments::exact); full first-Sonine moments \
-               (not linearised)"
-            .into(),
-        warnings: Vec::new(),
+/// The source the flags select.
+fn source(args: &MomentsArgs) -> enskog::Result<Box<dyn MomentSource>> {
+    Ok(match args.method {
+        Method::Closed => Box::new(Closed { form: Form::Audited }),
+        Method::Mc | Method::Qmc => quadrature(args)?,
+        Method::Exact => exact()?,
     })
 }
 
+#[cfg(feature = "exact")]
+fn exact() -> enskog::Result<Box<dyn MomentSource>> {
+    Ok(Box::new(enskog::moments::source::Exact))
+}
+
 #[cfg(not(feature = "exact"))]
-fn exact(_: &CollisionParameters, _: f64, _: [f64; 2]) -> enskog::Result<Outcome> {
+fn exact() -> enskog::Result<Box<dyn MomentSource>> {
     Err(Error::Unsupported("exact evaluation is not built in".into()))
 }
 
 #[cfg(feature = "quadrature")]
-fn quadrature(p: &CollisionParameters, args: &MomentsArgs, lambda: [f64; 2]) -> enskog::Result<Outcome> {
-    use enskog::moments::monte_carlo::{self, Estimate, Variant};
+fn quadrature(args: &MomentsArgs) -> enskog::Result<Box<dyn MomentSource>> {
+    use enskog::moments::monte_carlo::{self, Variant};
     use enskog::moments::qmc;
+    use enskog::moments::source::{MonteCarlo, Qmc};
     let variant = match args.variant {
         VariantArg::Plain => Variant::Plain,
         VariantArg::Hemisphere => Variant::Hemisphere,
@@ -216,39 +139,14 @@ fn quadrature(p: &CollisionParameters, args: &MomentsArgs, lambda: [f64; 2]) -> 
         VariantArg::Control => Variant::Control,
         VariantArg::Widened => Variant::Widened,
     };
-    let r = if args.method == Method::Mc {
-        monte_carlo::estimate(
-            p,
-            args.chi1,
-            lambda,
-            &monte_carlo::Config { samples: args.samples, seed: args.seed, variant },
-        )?
+    Ok(if args.method == Method::Mc {
+        Box::new(MonteCarlo(monte_carlo::Config { samples: args.samples, seed: args.seed, variant }))
     } else {
-        qmc::estimate(
-            p,
-            args.chi1,
-            lambda,
-            &qmc::Config { samples: args.samples, randomisations: None, seed: args.seed, variant },
-        )?
-    };
-    let pm = |e: &Estimate| Pm { value: e.value, error: e.error };
-    let dof = r.degrees_of_freedom.map_or("normal".to_string(), |k| format!("Student t, {k} dof"));
-    Ok(Outcome {
-        coefficients: r.named_coefficients().iter().map(|(n, e)| (*n, pm(e))).collect(),
-        zeta: [pm(&r.zeta[0]), pm(&r.zeta[1])],
-        sigma: [pm(&r.sigma[0]), pm(&r.sigma[1])],
-        note: format!(
-            "{} ({} variant), {} collision samples per pair, seed {}; full first-Sonine moments (not linearised); error bars: {dof}",
-            r.method,
-            variant.name(),
-            r.samples_per_pair,
-            args.seed
-        ),
-        warnings: r.warnings.clone(),
+        Box::new(Qmc(qmc::Config { samples: args.samples, randomisations: None, seed: args.seed, variant }))
     })
 }
 
 #[cfg(not(feature = "quadrature"))]
-fn quadrature(_: &CollisionParameters, _: &MomentsArgs, _: [f64; 2]) -> enskog::Result<Outcome> {
+fn quadrature(_: &MomentsArgs) -> enskog::Result<Box<dyn MomentSource>> {
     Err(Error::Unsupported("quadrature is not built in (enable the `quadrature` feature)".into()))
 }

@@ -3,10 +3,11 @@
 use std::path::PathBuf;
 
 use clap::Args;
+use enskog::report;
 use enskog::steady::Approximation;
-use enskog::sweep::{self, Parameter, SweepPoint};
+use enskog::sweep::{self, Parameter};
 
-use super::load_scene;
+use super::{load_scene, print};
 
 #[derive(Debug, Args)]
 pub struct SweepArgs {
@@ -44,76 +45,14 @@ pub fn run(args: &SweepArgs) -> enskog::Result<()> {
     let values = sweep::values(args.from, args.to, args.points, args.log)?;
     let points = sweep::run(&scene, args.parameter, &values, args.approximation)?;
     if let Some(dir) = &args.plot {
-        plot(dir, args, &points)?;
-    }
-    if args.json {
-        println!("{}", serde_json::to_string_pretty(&points).expect("plain JSON"));
-        return Ok(());
-    }
-    let label = args.parameter.label();
-    println!("enskog sweep: steady state against {label} ({:?} approximation)\n", args.approximation);
-    println!("{label:>14} {:>14} {:>14} {:>14} {:>14} {:>14}", "T1/T2", "lambda1", "lambda2", "xi*", "T/T0");
-    let f = |v: Option<f64>| v.map_or_else(|| "-".to_string(), |x| format!("{x:.8}"));
-    for p in &points {
-        match &p.error {
-            None => println!(
-                "{:>14.6e} {:>14} {:>14} {:>14} {:>14} {:>14}",
-                p.value,
-                f(p.temperature_ratio),
-                f(p.lambda1),
-                f(p.lambda2),
-                f(p.xi_star),
-                f(p.temperature)
-            ),
-            Some(e) => println!("{:>14.6e}   no solution: {e}", p.value),
-        }
-    }
-    Ok(())
-}
-
-#[cfg(feature = "plot")]
-fn plot(dir: &std::path::Path, args: &SweepArgs, points: &[SweepPoint]) -> enskog::Result<()> {
-    use enskog::plot::{Chart, Series, Style, write_chart};
-    let series = |label: &str, get: fn(&SweepPoint) -> Option<f64>| Series {
-        label: label.to_string(),
-        points: points.iter().filter_map(|p| get(p).map(|y| (p.value, y))).collect(),
-        style: Style::Line,
-    };
-    let x = args.parameter.label().to_string();
-    let stem = format!("sweep-{}", serde_json::to_value(args.parameter).unwrap().as_str().unwrap_or("parameter"));
-    let charts = [
-        (
-            format!("{stem}-temperature-ratio"),
-            Chart {
-                title: format!("T1/T2 against {x} (Enskog, {:?})", args.approximation),
-                x_label: x.clone(),
-                y_label: "T1/T2".into(),
-                log_x: args.log,
-                log_y: false,
-                series: vec![series("T1/T2", |p| p.temperature_ratio)],
-            },
-        ),
-        (
-            format!("{stem}-cumulants"),
-            Chart {
-                title: format!("cumulants against {x} (Enskog, {:?})", args.approximation),
-                x_label: x,
-                y_label: "lambda_i".into(),
-                log_x: args.log,
-                log_y: false,
-                series: vec![series("lambda1", |p| p.lambda1), series("lambda2", |p| p.lambda2)],
-            },
-        ),
-    ];
-    for (name, chart) in charts {
-        for path in write_chart(&chart, &dir.join(name))? {
+        for path in report::sweep::figures(args.parameter, args.approximation, args.log, &points, dir)? {
             eprintln!("wrote {}", path.display());
         }
     }
+    if args.json {
+        print(&report::json(&points)?);
+    } else {
+        print(&report::sweep::text(args.parameter, args.approximation, &points));
+    }
     Ok(())
-}
-
-#[cfg(not(feature = "plot"))]
-fn plot(_: &std::path::Path, _: &SweepArgs, _: &[SweepPoint]) -> enskog::Result<()> {
-    Err(enskog::Error::Unsupported("--plot needs the `plot` feature".into()))
 }

@@ -2,7 +2,8 @@
 //! (eq. 29), in the first-Sonine approximation (eq. 23), through the twelve coefficients of Appendix A.
 //!
 //! Sources of the coefficients: [`closed`] (the Appendix, generic over dual numbers) and, behind features,
-//! Monte Carlo / quasi-Monte Carlo quadrature and exact rational evaluation.
+//! Monte Carlo / quasi-Monte Carlo quadrature and exact rational evaluation; [`source::MomentSource`] is the
+//! one interface over all four, at a validated [`crate::state_point::StatePoint`].
 
 pub mod closed;
 #[cfg(feature = "exact")]
@@ -13,6 +14,7 @@ pub mod monte_carlo;
 pub mod qmc;
 #[cfg(feature = "quadrature")]
 pub mod sampling;
+pub mod source;
 
 use serde::Serialize;
 
@@ -54,7 +56,9 @@ impl<D: Copy + std::ops::Add<Output = D> + std::ops::Mul<Output = D>> Coefficien
         let c = &self.species[i];
         c.sigma0 + c.sigma_self * lambda[i] + c.sigma_other * lambda[1 - i]
     }
+}
 
+impl<D: Copy> Coefficients<D> {
     /// The twelve values in the order of [`COEFFICIENT_NAMES`].
     pub fn values(&self) -> [D; 12] {
         let [a, b] = self.species;

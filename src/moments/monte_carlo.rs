@@ -22,6 +22,8 @@ use super::sampling::{self, Assembled, Central, PAIRS, PairKernel, PowerSums, Q,
 use super::{Coefficients, SpeciesCoefficients};
 use crate::error::{Error, Result};
 use crate::model::CollisionParameters;
+use crate::state_point::StatePoint;
+pub use crate::stats::Estimate;
 
 pub use super::sampling::Variant;
 
@@ -33,13 +35,6 @@ pub const MIN_SAMPLES: u64 = 4096;
 pub const MAX_SAMPLES: u64 = 1 << 40;
 /// Domain tag of the Monte Carlo streams.
 const DOMAIN_MC: u64 = 1;
-
-/// A value with its standard error.
-#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]
-pub struct Estimate {
-    pub value: f64,
-    pub error: f64,
-}
 
 /// The terms the Appendix drops: ζ_i* and Σ_i are bilinear in (λ_1, λ_2), and for species i the
 /// non-linear parts are `self_self` λ_i² (like collisions) and `self_other` λ_iλ_j (cross collisions).
@@ -70,7 +65,8 @@ pub struct Quadrature {
     pub lambda: [f64; 2],
     /// Collision samples per pair (11, 22, 12) actually drawn.
     pub samples_per_pair: u64,
-    /// Degrees of freedom of the error bars: `None` for large-sample normal (MC), R − 1 for QMC.
+    /// Degrees of freedom of the error bars: `None` for large-sample normal (MC), R − 1 for QMC (also in
+    /// every [`Estimate::dof`]).
     pub degrees_of_freedom: Option<usize>,
     /// Worst relative uncertainty of any variance estimate behind the outputs.
     pub worst_variance_precision: f64,
@@ -107,40 +103,6 @@ impl Default for Config {
     }
 }
 
-/// Check (χ_1, λ) and return (θ_1, θ_2).
-pub fn validate_state(p: &CollisionParameters, chi1: f64, lambda: [f64; 2]) -> Result<[f64; 2]> {
-    let upper = 1.0 / p.x[0];
-    if !(chi1.is_finite() && chi1 > 0.0 && chi1 < upper) {
-        return Err(Error::field("chi1", format!("must be finite and in (0, 1/x1) = (0, {upper}), got {chi1}")));
-    }
-    for (k, l) in lambda.iter().enumerate() {
-        if !l.is_finite() {
-            return Err(Error::field(format!("lambda{}", k + 1), format!("must be finite, got {l}")));
-        }
-    }
-    let chi2 = p.chi2(chi1);
-    let theta = [p.big_m[0] / chi1, p.big_m[1] / chi2];
-    if !(theta[0].is_finite() && theta[1].is_finite() && theta[0] > 0.0 && theta[1] > 0.0) {
-        return Err(Error::field("chi1", format!("gives non-finite theta = {theta:?}")));
-    }
-    Ok(theta)
-}
-
-/// Check (theta_1, theta_2) and lambda given directly (the `*_at_theta` entry points of MC and QMC).
-pub(crate) fn validate_input_at_theta(theta: [f64; 2], lambda: [f64; 2]) -> Result<()> {
-    for (k, t) in theta.iter().enumerate() {
-        if !(t.is_finite() && *t > 0.0) {
-            return Err(Error::field(format!("theta{}", k + 1), format!("must be finite and positive, got {t}")));
-        }
-    }
-    for (k, l) in lambda.iter().enumerate() {
-        if !l.is_finite() {
-            return Err(Error::field(format!("lambda{}", k + 1), format!("must be finite, got {l}")));
-        }
-    }
-    Ok(())
-}
-
 pub(crate) fn validate_samples(samples: u64, min: u64) -> Result<()> {
     if samples < min || samples > MAX_SAMPLES {
         return Err(Error::field("samples", format!("must be in [{min}, {MAX_SAMPLES}] per pair, got {samples}")));
@@ -150,8 +112,7 @@ pub(crate) fn validate_samples(samples: u64, min: u64) -> Result<()> {
 
 /// Monte Carlo estimate of the collision moments at temperature ratio χ_1 and cumulants λ.
 pub fn estimate(p: &CollisionParameters, chi1: f64, lambda: [f64; 2], config: &Config) -> Result<Quadrature> {
-    let theta = validate_state(p, chi1, lambda)?;
-    estimate_at_theta(p, theta, lambda, config)
+    estimate_at(p, &StatePoint::new(p, chi1, lambda)?, config)
 }
 
 /// As [`estimate`] at given (θ_1, θ_2) (for stiff cases given directly by θ_1/θ_2).
@@ -161,8 +122,13 @@ pub fn estimate_at_theta(
     lambda: [f64; 2],
     config: &Config,
 ) -> Result<Quadrature> {
+    estimate_at(p, &StatePoint::from_theta(p, theta, lambda)?, config)
+}
+
+/// Monte Carlo estimate of the collision moments at a validated state point.
+pub fn estimate_at(p: &CollisionParameters, state: &StatePoint, config: &Config) -> Result<Quadrature> {
     validate_samples(config.samples, MIN_SAMPLES)?;
-    validate_input_at_theta(theta, lambda)?;
+    let (theta, lambda) = (state.theta(), state.lambda());
     let kernels = kernels(p, theta, lambda, config.variant, config.samples, config.seed);
     let chunks = config.samples.div_ceil(CHUNK);
     let key = sampling::chacha_key(config.seed, DOMAIN_MC);
@@ -258,7 +224,7 @@ pub(crate) fn finish(
     let mut warnings = Vec::new();
     let mut worst_p: f64 = 0.0;
     let mut worst_d: f64 = 0.0;
-    let est = |a: &Assembled| Estimate { value: a.value, error: a.error };
+    let est = |a: &Assembled| Estimate { value: a.value, err: a.error, dof };
     let mut species = [SpeciesCoefficients::<Estimate>::default(); 2];
     let mut quadratic = [Quadratic::default(); 2];
     let mut zeta = [Estimate::default(); 2];

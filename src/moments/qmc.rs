@@ -16,10 +16,11 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use rayon::prelude::*;
 
-use super::monte_carlo::{Quadrature, Variant, finish, validate_samples, validate_state};
+use super::monte_carlo::{Quadrature, Variant, finish, validate_samples};
 use super::sampling::{self, Central, PairKernel, PowerSums, Q, QuantityStat, inverse_normal_cdf};
 use crate::error::{Error, Result};
 use crate::model::CollisionParameters;
+use crate::state_point::StatePoint;
 
 /// Most points in one scrambled Sobol sequence (a limit of `sobol_burley`).
 pub const MAX_POINTS: u64 = 1 << 16;
@@ -66,8 +67,7 @@ pub fn layout(samples: u64, randomisations: Option<usize>) -> Result<(usize, u64
 
 /// Randomised QMC estimate of the collision moments at temperature ratio χ_1 and cumulants λ.
 pub fn estimate(p: &CollisionParameters, chi1: f64, lambda: [f64; 2], config: &Config) -> Result<Quadrature> {
-    let theta = validate_state(p, chi1, lambda)?;
-    estimate_at_theta(p, theta, lambda, config)
+    estimate_at(p, &StatePoint::new(p, chi1, lambda)?, config)
 }
 
 /// As [`estimate`] at given (θ_1, θ_2).
@@ -77,8 +77,13 @@ pub fn estimate_at_theta(
     lambda: [f64; 2],
     config: &Config,
 ) -> Result<Quadrature> {
+    estimate_at(p, &StatePoint::from_theta(p, theta, lambda)?, config)
+}
+
+/// Randomised QMC estimate of the collision moments at a validated state point.
+pub fn estimate_at(p: &CollisionParameters, state: &StatePoint, config: &Config) -> Result<Quadrature> {
     validate_samples(config.samples, MIN_SAMPLES)?;
-    super::monte_carlo::validate_input_at_theta(theta, lambda)?;
+    let (theta, lambda) = (state.theta(), state.lambda());
     let (r, n) = layout(config.samples, config.randomisations)?;
     let kernels = super::monte_carlo::kernels(p, theta, lambda, config.variant, config.samples, config.seed);
     let dims = kernels[0].normals();

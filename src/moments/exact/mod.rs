@@ -25,6 +25,7 @@ use poly::{Moments as Gauss, Poly};
 use super::{Coefficients, Moments, SpeciesCoefficients};
 use crate::error::{Error, Result};
 use crate::model::CollisionParameters;
+use crate::state_point::StatePoint;
 
 /// A value common * (self_part * sqrt(theta_i / 2) + cross_part * sqrt(theta_i theta_j / (theta_i + theta_j))),
 /// common = pi^{(d-1)/2} / Gamma(d/2), for species i (j the other species).
@@ -290,31 +291,22 @@ pub fn expansion_rational(
     expansion(p, theta)
 }
 
-fn thetas_f64(p: &CollisionParameters, chi1: f64) -> Result<[f64; 2]> {
-    let chi2 = p.chi2(chi1);
-    if !(chi1.is_finite() && chi1 > 0.0 && chi2.is_finite() && chi2 > 0.0) {
-        return Err(Error::field(
-            "chi1",
-            format!("must lie in (0, 1/x1) so that chi_1, chi_2 > 0 (eq. temp), got {chi1}"),
-        ));
-    }
-    let theta = [p.big_m[0] / chi1, p.big_m[1] / chi2];
-    if !(theta[0].is_finite() && theta[1].is_finite()) {
-        return Err(Error::field("chi1", format!("gives non-finite theta_i = M_i/chi_i: {theta:?}")));
-    }
-    Ok(theta)
-}
-
 /// The f64 exact expansion at temperature ratio chi_1 (chi_2 from x1 chi1 + x2 chi2 = 1).
 pub fn expansion_f64(p: &CollisionParameters, chi1: f64) -> Result<[SpeciesExpansion<f64>; 2]> {
-    let theta = thetas_f64(p, chi1)?;
+    let theta = StatePoint::new(p, chi1, [0.0; 2])?.theta();
     expansion(&ExactParameters::from_collision(p), &theta)
 }
 
 /// The twelve coefficients of eqs. (31), (31.1) from the exact engine, or an error for chi_1 outside
 /// (0, 1/x1).
 pub fn try_coefficients(p: &CollisionParameters, chi1: f64) -> Result<Coefficients<f64>> {
-    let theta = thetas_f64(p, chi1)?;
+    coefficients_at(p, &StatePoint::new(p, chi1, [0.0; 2])?)
+}
+
+/// The twelve coefficients of eqs. (31), (31.1) from the exact engine at a validated state point (they do not
+/// depend on its lambda).
+pub fn coefficients_at(p: &CollisionParameters, state: &StatePoint) -> Result<Coefficients<f64>> {
+    let theta = state.theta();
     let ep = ExactParameters::from_collision(p);
     // the linear coefficients need no lambda_i lambda_j grading
     let want = Want { c2: true, c4: true, grades: [true, true, true, false] };
@@ -346,10 +338,12 @@ pub fn coefficients(p: &CollisionParameters, chi1: f64) -> Coefficients<f64> {
 /// The full (not linearised) zeta_i*, Sigma_i with the Sonine distributions (eq. 23) at (chi_1, lambda),
 /// including the lambda_i^2 and lambda_i lambda_j terms the paper drops.
 pub fn try_moments(p: &CollisionParameters, chi1: f64, lambda: [f64; 2]) -> Result<Moments> {
-    if !(lambda[0].is_finite() && lambda[1].is_finite()) {
-        return Err(Error::field("lambda", format!("must be finite, got {lambda:?}")));
-    }
-    let theta = thetas_f64(p, chi1)?;
+    moments_at(p, &StatePoint::new(p, chi1, lambda)?)
+}
+
+/// [`try_moments`] at a validated state point.
+pub fn moments_at(p: &CollisionParameters, state: &StatePoint) -> Result<Moments> {
+    let (theta, lambda) = (state.theta(), state.lambda());
     let e = expansion(&ExactParameters::from_collision(p), &theta)?;
     let mut zeta = [0.0; 2];
     let mut sigma = [0.0; 2];

@@ -6,7 +6,7 @@
 //! The SVG backend writes text as `<text>` elements in the `sans-serif` family.
 //!
 //! ```no_run
-//! use enskog::plot::{Chart, Series, Style, write_chart};
+//! use enskog::report::plot::{Chart, Series, Style, write_chart};
 //! let chart = Chart {
 //!     title: "Haff's law".into(),
 //!     x_label: "t/t0".into(),
@@ -64,7 +64,7 @@ pub struct Chart {
 }
 
 /// The embedded font (DejaVu Sans 2.37).
-static FONT: &[u8] = include_bytes!("../assets/fonts/DejaVuSans.ttf");
+static FONT: &[u8] = include_bytes!("../../assets/fonts/DejaVuSans.ttf");
 /// The family name the embedded font is registered under.
 const FAMILY: &str = "sans-serif";
 /// Line colours, distinguishable on white (Okabe-Ito, without yellow).

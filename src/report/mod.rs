@@ -1,0 +1,40 @@
+//! The report layer: results in, text out. Every method's result derives `Serialize`; this layer turns it into
+//! JSON ([`json`]), terminal tables ([`Table`]), CSV ([`Csv`]) and figures ([`plot`], feature `plot`). The
+//! CLI parses flags, calls a method, and prints what a function of this module returns.
+//!
+//! Conventions of every report: an error bar is **one standard error** ([`crate::stats::Estimate`]; in JSON
+//! the key `err` inside an estimate object, or the suffix `_err` on a flat key); a table that prints a 95 %
+//! interval says so in its header. Per command: [`steady`], [`transient`], [`moments`], [`sweep`], [`audit`].
+
+pub mod audit;
+pub mod csv;
+pub mod moments;
+#[cfg(feature = "plot")]
+pub mod plot;
+pub mod steady;
+pub mod sweep;
+mod table;
+#[cfg(feature = "ode")]
+pub mod transient;
+
+use serde::Serialize;
+
+pub use csv::Csv;
+pub use table::{Align, Table};
+
+use crate::error::{Error, Result};
+
+/// Pretty-printed JSON of a result (keys in the order the type declares them), without a trailing newline.
+pub fn json(value: &impl Serialize) -> Result<String> {
+    serde_json::to_string_pretty(value).map_err(|e| Error::Numerical { method: "JSON report", reason: e.to_string() })
+}
+
+/// An optional number for tables: `{x:.10}` or `-`.
+pub fn opt(v: Option<f64>) -> String {
+    v.map_or_else(|| "-".to_string(), |x| format!("{x:.10}"))
+}
+
+/// Where a scene came from, for report headers: its path, or the embedded default scene.
+pub fn scene_label(path: Option<&std::path::Path>) -> String {
+    path.map_or("embedded default scene (Fig. 1 of Khalil & Garzo 2014)".to_string(), |p| p.display().to_string())
+}
