@@ -1,9 +1,13 @@
-//! Time of the exact engine: all twelve coefficients (f64 API, the Monte Carlo reference) and one full
-//! rational expansion.
+//! CPU time (`common/cpu_time.rs`) of the exact engine: all twelve coefficients (f64 API, the Monte Carlo
+//! reference) and one full rational expansion.
 
 use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
+
+#[path = "common/cpu_time.rs"]
+mod cpu_time;
+use cpu_time::CpuTime;
 use enskog::mixture::appendix_prefactor;
 use enskog::model::CollisionParameters;
 use enskog::moments::exact::{self, sample};
@@ -23,7 +27,7 @@ fn parameters(d: usize) -> CollisionParameters {
     }
 }
 
-fn bench(c: &mut Criterion) {
+fn bench(c: &mut Criterion<CpuTime>) {
     for d in [2, 3, 6] {
         let p = parameters(d);
         c.bench_function(&format!("exact twelve coefficients f64 d={d}"), |b| {
@@ -44,5 +48,9 @@ fn bench(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, bench);
+criterion_group! {
+    name = benches;
+    config = Criterion::default().with_measurement(CpuTime);
+    targets = bench
+}
 criterion_main!(benches);

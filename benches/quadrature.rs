@@ -1,7 +1,12 @@
-//! Throughput of the collision-integral quadrature, in collision samples per second per core: every
-//! variant of the Monte Carlo estimator and the randomised QMC, on a one-thread rayon pool.
+//! Throughput of the collision-integral quadrature, in collision samples per CPU second (process CPU time,
+//! `common/cpu_time.rs`, so that waiting for a core on a shared machine does not count): every variant of the
+//! Monte Carlo estimator and the randomised QMC, on a one-thread rayon pool.
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
+
+#[path = "common/cpu_time.rs"]
+mod cpu_time;
+use cpu_time::CpuTime;
 use enskog::moments::monte_carlo::{self, Variant};
 use enskog::moments::qmc;
 use enskog::scene::Scene;
@@ -9,7 +14,7 @@ use enskog::scene::Scene;
 /// Collision samples per pair per iteration; three pairs per sample set.
 const SAMPLES: u64 = 1 << 17;
 
-fn bench(c: &mut Criterion) {
+fn bench(c: &mut Criterion<CpuTime>) {
     let model = Scene::default_scene().to_model().unwrap();
     let p = model.collision_parameters();
     let pool = rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap();
@@ -50,5 +55,9 @@ fn bench(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, bench);
+criterion_group! {
+    name = benches;
+    config = Criterion::default().with_measurement(CpuTime);
+    targets = bench
+}
 criterion_main!(benches);

@@ -84,6 +84,8 @@ pub struct SweepPoint {
     pub lambda2: Option<f64>,
     pub xi_star: Option<f64>,
     pub temperature: Option<f64>,
+    /// In JSON `failure` (the reason): `err`/`_err` keys are reserved for standard errors.
+    #[serde(rename = "failure")]
     pub error: Option<String>,
 }
 

@@ -4,9 +4,10 @@
 
 use enskog::Error;
 use enskog::model::CollisionParameters;
-use enskog::moments::monte_carlo::{self, Config, Estimate, Quadrature, Variant};
+use enskog::moments::monte_carlo::{self, Config, Quadrature, Variant};
 use enskog::moments::sampling::inverse_normal_cdf;
 use enskog::moments::{Form, closed, qmc};
+use enskog::stats::Estimate;
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use statrs::distribution::{ContinuousCDF, Normal, StudentsT};

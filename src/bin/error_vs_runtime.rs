@@ -16,6 +16,7 @@ use std::time::Instant;
 use enskog::model::CollisionParameters;
 use enskog::moments::monte_carlo::{self, Quadrature, Variant};
 use enskog::moments::{Form, closed, qmc};
+use enskog::report::Csv;
 
 /// Collision parameters from masses, diameters, x1, contact values (g11, g22, g12), restitution (a11, a22, a12).
 fn params(d: usize, m: [f64; 2], s: [f64; 2], x1: f64, g: [f64; 3], a: [f64; 3]) -> CollisionParameters {
@@ -65,10 +66,11 @@ struct Row {
     cpu: f64,
     /// Largest relative standard error over the twelve coefficients.
     max_rel_se: f64,
-    /// Root mean square of the relative actual errors against the reference.
-    rms_rel_err: f64,
-    /// Largest relative actual error.
-    max_rel_err: f64,
+    /// Root mean square of the relative deviations from the reference (actual errors, not standard errors:
+    /// `_err` is one standard error everywhere in the toolkit).
+    rms_rel_deviation: f64,
+    /// Largest relative deviation from the reference.
+    max_rel_deviation: f64,
     /// Relative standard errors of each coefficient.
     rel_se: [f64; 12],
 }
@@ -89,8 +91,8 @@ fn measure(method: &str, r: &Quadrature, reference: &[f64; 12], seconds: f64, cp
         seconds,
         cpu,
         max_rel_se: rel_se.iter().copied().fold(0.0, f64::max),
-        rms_rel_err: (sq / 12.0).sqrt(),
-        max_rel_err: max_err,
+        rms_rel_deviation: (sq / 12.0).sqrt(),
+        max_rel_deviation: max_err,
         rel_se,
     }
 }
@@ -109,7 +111,7 @@ fn fit(points: &[(f64, f64)]) -> (f64, f64) {
 /// Error against N and against CPU time, one series per method, as SVG and PNG under docs/figures/.
 #[cfg(feature = "plot")]
 fn figures(rows: &[Row], methods: &[String]) -> String {
-    use enskog::plot::{Chart, Series, Style, write_chart};
+    use enskog::report::plot::{Chart, Series, Style, write_chart};
     let series = |f: &dyn Fn(&Row) -> (f64, f64)| -> Vec<Series> {
         methods
             .iter()
@@ -151,7 +153,7 @@ fn figures(rows: &[Row], methods: &[String]) -> String {
                 y_label: "rms relative error".into(),
                 log_x: true,
                 log_y: true,
-                series: series(&|r| (r.samples as f64, r.rms_rel_err)),
+                series: series(&|r| (r.samples as f64, r.rms_rel_deviation)),
             },
         ),
     ];
@@ -213,9 +215,16 @@ fn main() -> std::process::ExitCode {
     }
 
     let mut md = String::new();
-    let mut csv = String::from(
-        "method,samples_per_pair,seconds,collision_samples_per_second,max_rel_se,rms_rel_err,max_rel_err\n",
-    );
+    let mut csv = Csv::new([
+        "method",
+        "samples_per_pair",
+        "wall_seconds",
+        "cpu_seconds",
+        "collision_samples_per_second",
+        "max_rel_se",
+        "rms_rel_deviation",
+        "max_rel_deviation",
+    ]);
     writeln!(md, "# Error of the collision-integral quadratures against run time").unwrap();
     writeln!(md).unwrap();
     writeln!(
@@ -240,7 +249,7 @@ fn main() -> std::process::ExitCode {
     )
     .unwrap();
     writeln!(md).unwrap();
-    writeln!(md, "N is the number of collision samples per pair (three pairs: 11, 22, 12); QMC uses R = 16 randomisations of N/16 Sobol points. `max rel SE` is the largest relative standard error over the twelve coefficients, `rms rel err` and `max rel err` the actual relative errors against the reference.").unwrap();
+    writeln!(md, "N is the number of collision samples per pair (three pairs: 11, 22, 12); QMC uses R = 16 randomisations of N/16 Sobol points. `max rel SE` is the largest relative standard error over the twelve coefficients, `rms rel deviation` and `max rel deviation` the actual relative errors against the reference (deviations, not standard errors).").unwrap();
     writeln!(md).unwrap();
     let load = std::fs::read_to_string("/proc/loadavg").unwrap_or_default();
     writeln!(
@@ -253,7 +262,7 @@ fn main() -> std::process::ExitCode {
     writeln!(md).unwrap();
     writeln!(
         md,
-        "| method | N | wall seconds | CPU seconds | collision samples/s (wall) | max rel SE | rms rel err | max rel err |"
+        "| method | N | wall seconds | CPU seconds | collision samples/s (wall) | max rel SE | rms rel deviation | max rel deviation |"
     )
     .unwrap();
     writeln!(md, "|---|---:|---:|---:|---:|---:|---:|---:|").unwrap();
@@ -267,15 +276,11 @@ fn main() -> std::process::ExitCode {
         writeln!(
             md,
             "| {} | {} | {:.4} | {:.2} | {:.3e} | {:.3e} | {:.3e} | {:.3e} |",
-            r.method, r.samples, r.seconds, r.cpu, rate, r.max_rel_se, r.rms_rel_err, r.max_rel_err
+            r.method, r.samples, r.seconds, r.cpu, rate, r.max_rel_se, r.rms_rel_deviation, r.max_rel_deviation
         )
         .unwrap();
-        writeln!(
-            csv,
-            "{},{},{},{},{},{},{},{}",
-            r.method, r.samples, r.seconds, r.cpu, rate, r.max_rel_se, r.rms_rel_err, r.max_rel_err
-        )
-        .unwrap();
+        let numbers = [r.seconds, r.cpu, rate, r.max_rel_se, r.rms_rel_deviation, r.max_rel_deviation];
+        csv.row([r.method.clone(), r.samples.to_string()].into_iter().chain(numbers.iter().map(f64::to_string)));
     }
     writeln!(md).unwrap();
 
@@ -291,12 +296,13 @@ fn main() -> std::process::ExitCode {
     writeln!(md).unwrap();
     writeln!(md, "Slopes are least-squares fits of log(error) against log(N) over all N above. Time to 1e-4 extrapolates the fitted max-rel-SE line to 1e-4 and scales the CPU time of the largest run linearly in N. Efficiency gain = (SE² × CPU time) of plain MC / (SE² × CPU time) of the method at the largest N (CPU time, not wall time, because the machine is shared), median and smallest over the twelve coefficients (zero-variance coefficients excluded from the minimum only if their SE is below 1e-12).").unwrap();
     writeln!(md).unwrap();
-    writeln!(md, "| method | slope max rel SE | slope rms rel err | samples/s/core wall (largest N) | samples/s per CPU second (largest N) | one-core time to max rel SE 1e-4 | efficiency gain vs plain (median, min) |").unwrap();
+    writeln!(md, "| method | slope max rel SE | slope rms rel deviation | samples/s/core wall (largest N) | samples/s per CPU second (largest N) | one-core time to max rel SE 1e-4 | efficiency gain vs plain (median, min) |").unwrap();
     writeln!(md, "|---|---:|---:|---:|---:|---:|---|").unwrap();
     for m in &methods {
         let pts: Vec<&Row> = rows.iter().filter(|r| &r.method == m).collect();
         let (b_se, a_se) = fit(&pts.iter().map(|r| ((r.samples as f64).ln(), r.max_rel_se.ln())).collect::<Vec<_>>());
-        let (b_err, _) = fit(&pts.iter().map(|r| ((r.samples as f64).ln(), r.rms_rel_err.ln())).collect::<Vec<_>>());
+        let (b_err, _) =
+            fit(&pts.iter().map(|r| ((r.samples as f64).ln(), r.rms_rel_deviation.ln())).collect::<Vec<_>>());
         let l = last(m);
         let n_target = ((1e-4f64).ln() - a_se) / b_se;
         let t_target = l.cpu * n_target.exp() / l.samples as f64;
@@ -439,7 +445,7 @@ fn main() -> std::process::ExitCode {
 
     std::fs::create_dir_all("docs").expect("docs/ writable");
     std::fs::write("docs/error-vs-runtime.md", md).expect("write docs/error-vs-runtime.md");
-    std::fs::write("docs/error-vs-runtime.csv", csv).expect("write docs/error-vs-runtime.csv");
+    std::fs::write("docs/error-vs-runtime.csv", csv.render()).expect("write docs/error-vs-runtime.csv");
     eprintln!("wrote docs/error-vs-runtime.md and docs/error-vs-runtime.csv");
     std::process::ExitCode::SUCCESS
 }

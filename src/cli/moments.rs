@@ -6,7 +6,6 @@ use std::path::PathBuf;
 use std::time::Instant;
 
 use clap::{Args, ValueEnum};
-use enskog::Error;
 use enskog::moments::Form;
 use enskog::moments::source::{Closed, MomentSource};
 use enskog::report::{self, moments::MomentsRecord};
@@ -43,9 +42,6 @@ pub enum VariantArg {
     /// As antithetic, with a widened proposal (best for the lambda-coefficients).
     Widened,
 }
-
-/// Fewest collision samples per pair for `mc` and `qmc`.
-pub const MIN_SAMPLES: u64 = 4096;
 
 #[derive(Debug, Args)]
 pub struct MomentsArgs {
@@ -86,12 +82,6 @@ pub fn run(args: &MomentsArgs) -> enskog::Result<()> {
     let model = scene.to_model()?;
     let p = model.collision_parameters();
     let state = StatePoint::new(&p, args.chi1, [args.lambda1, args.lambda2]).map_err(|e| flag_names(e, FLAGS))?;
-    if matches!(args.method, Method::Mc | Method::Qmc) && args.samples < MIN_SAMPLES {
-        return Err(Error::field(
-            "--samples",
-            format!("must be at least {MIN_SAMPLES} per pair, got {}", args.samples),
-        ));
-    }
     let source = source(args)?;
     let start = Instant::now();
     let estimate = source.estimate(&p, &state).map_err(|e| flag_names(e, FLAGS))?;
@@ -123,7 +113,7 @@ fn exact() -> enskog::Result<Box<dyn MomentSource>> {
 
 #[cfg(not(feature = "exact"))]
 fn exact() -> enskog::Result<Box<dyn MomentSource>> {
-    Err(Error::Unsupported("exact evaluation is not built in".into()))
+    Err(enskog::Error::Unsupported("exact evaluation is not built in".into()))
 }
 
 #[cfg(feature = "quadrature")]
@@ -148,5 +138,5 @@ fn quadrature(args: &MomentsArgs) -> enskog::Result<Box<dyn MomentSource>> {
 
 #[cfg(not(feature = "quadrature"))]
 fn quadrature(_: &MomentsArgs) -> enskog::Result<Box<dyn MomentSource>> {
-    Err(Error::Unsupported("quadrature is not built in (enable the `quadrature` feature)".into()))
+    Err(enskog::Error::Unsupported("quadrature is not built in (enable the `quadrature` feature)".into()))
 }

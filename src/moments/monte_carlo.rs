@@ -23,7 +23,7 @@ use super::{Coefficients, SpeciesCoefficients};
 use crate::error::{Error, Result};
 use crate::model::CollisionParameters;
 use crate::state_point::StatePoint;
-pub use crate::stats::Estimate;
+use crate::stats::Estimate;
 
 pub use super::sampling::Variant;
 

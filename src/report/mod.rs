@@ -38,3 +38,33 @@ pub fn opt(v: Option<f64>) -> String {
 pub fn scene_label(path: Option<&std::path::Path>) -> String {
     path.map_or("embedded default scene (Fig. 1 of Khalil & Garzo 2014)".to_string(), |p| p.display().to_string())
 }
+
+/// Named estimates serialised as flat keys, `name` (the value) and `name_err` (one standard error), in the
+/// given order; for flat JSON records (`#[serde(flatten)]` a field of this type into the record).
+///
+/// ```
+/// use enskog::report::EstimateFields;
+/// use enskog::stats::Estimate;
+/// let f = EstimateFields(vec![("chi1", Estimate::normal(0.9, 0.01))]);
+/// assert_eq!(serde_json::to_string(&f).unwrap(), r#"{"chi1":0.9,"chi1_err":0.01}"#);
+/// ```
+#[derive(Debug, Clone, Default)]
+pub struct EstimateFields(pub Vec<(&'static str, crate::stats::Estimate)>);
+
+impl Serialize for EstimateFields {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> std::result::Result<S::Ok, S::Error> {
+        use serde::ser::SerializeMap;
+        let mut map = serializer.serialize_map(Some(2 * self.0.len()))?;
+        for (name, e) in &self.0 {
+            map.serialize_entry(name, &e.value)?;
+            map.serialize_entry(&format!("{name}_err"), &e.err)?;
+        }
+        map.end()
+    }
+}
+
+/// "value ± half-width" of the two-sided 95 % interval (Student-t with the estimate's dof, normal without),
+/// `digits` decimals; a table that prints it says "95 %" in its header.
+pub fn interval95(e: &crate::stats::Estimate, digits: usize) -> String {
+    format!("{:.digits$} ± {:.digits$}", e.value, e.half_width(0.95))
+}
