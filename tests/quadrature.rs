@@ -417,6 +417,12 @@ mod cli {
             }
             for key in ["zeta1", "zeta2", "Sigma1", "Sigma2"] {
                 assert!(v[key]["value"].as_f64().unwrap().is_finite(), "{method} {key}");
+                // Error bars are one standard error (`err`) with their degrees of freedom: R - 1 = 15 for QMC's
+                // default 16 randomisations, null (large-sample normal) otherwise.
+                let e = v[key]["err"].as_f64().unwrap();
+                assert!(if zero_errors { e == 0.0 } else { e > 0.0 && e.is_finite() }, "{method} {key}: err {e}");
+                let dof = v[key]["dof"].as_u64();
+                assert_eq!(dof, if method == "qmc" { Some(15) } else { None }, "{method} {key}");
             }
             assert!(v["seconds"].as_f64().unwrap() >= 0.0);
         }

@@ -178,4 +178,35 @@ mod tests {
         assert_eq!(e.sigma[0].value, c.sigma(0, [0.1, -0.05]));
         assert!(e.linearised && e.warnings.is_empty());
     }
+
+    /// The trait adds nothing to the numbers: each source gives, bit for bit, what its own entry point gives.
+    #[cfg(all(feature = "quadrature", feature = "exact"))]
+    #[test]
+    fn sources_agree_bit_for_bit_with_their_entry_points() {
+        use crate::moments::{exact, monte_carlo, qmc};
+        let p = Scene::default_scene().to_model().unwrap().collision_parameters();
+        let (chi1, lambda) = (0.9, [0.1, -0.05]);
+        let state = StatePoint::new(&p, chi1, lambda).unwrap();
+        let bits = |e: &MomentEstimate| -> Vec<u64> {
+            e.coefficients.values().iter().chain(&e.zeta).chain(&e.sigma).map(|x| x.value.to_bits()).collect()
+        };
+        let mc = monte_carlo::Config { samples: 8192, seed: 3, variant: monte_carlo::Variant::Antithetic };
+        let a = MonteCarlo(mc).estimate(&p, &state).unwrap();
+        let b = monte_carlo::estimate(&p, chi1, lambda, &mc).unwrap();
+        let direct: Vec<u64> =
+            b.coefficients.values().iter().chain(&b.zeta).chain(&b.sigma).map(|x| x.value.to_bits()).collect();
+        assert_eq!(bits(&a), direct);
+        assert_eq!(a.zeta[0].err, b.zeta[0].err);
+        let q = qmc::Config { samples: 8192, randomisations: None, seed: 3, variant: monte_carlo::Variant::Hemisphere };
+        let a = Qmc(q).estimate(&p, &state).unwrap();
+        let b = qmc::estimate(&p, chi1, lambda, &q).unwrap();
+        assert_eq!(a.sigma[1], b.sigma[1]);
+        assert_eq!(a.sigma[1].dof, b.degrees_of_freedom);
+        let a = Exact.estimate(&p, &state).unwrap();
+        let c = exact::try_coefficients(&p, chi1).unwrap();
+        let m = exact::try_moments(&p, chi1, lambda).unwrap();
+        let direct: Vec<u64> = c.values().iter().chain(&m.zeta).chain(&m.sigma).map(|x| x.to_bits()).collect();
+        assert_eq!(bits(&a), direct);
+        assert!(a.named_coefficients().iter().all(|(_, e)| e.err == 0.0));
+    }
 }
