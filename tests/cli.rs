@@ -109,6 +109,8 @@ fn sweep_json_lists_points_and_rejects_bad_ranges() {
     assert_eq!(list.len(), 4);
     // alpha = 1 with beta = 1, lambda = 2: equipartition.
     assert!((list[3]["temperature_ratio"].as_f64().unwrap() - 1.0).abs() < 1e-10);
+    // A point's failure reason is keyed `failure` (null when solved): `err`/`_err` keys mean standard errors.
+    assert!(list.iter().all(|p| p["failure"].is_null() && p.get("error").is_none()), "{list:?}");
     let out = enskog(&["sweep", "--parameter", "alpha", "--from", "0.7", "--to", "1.3", "--points", "4"]);
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("restitution.alpha"));
