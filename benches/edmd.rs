@@ -10,10 +10,10 @@
 
 use criterion::measurement::{Measurement, ValueFormatter, WallTime};
 use criterion::{BatchSize, Criterion, Throughput, criterion_group, criterion_main};
-use enskog::bath::Bath;
-use enskog::edmd::kick::{CHUNK, factors, kick};
-use enskog::edmd::{Config, Simulation, SpeciesParams};
-use enskog::scene::NoiseKind;
+use enskog::bath::{Bath, NoiseKind};
+use enskog::edmd::kick::{CHUNK, kick};
+use enskog::edmd::{Config, Simulation};
+use enskog::mixture::Species;
 
 const N: usize = 8000;
 
@@ -52,7 +52,7 @@ impl Measurement for ProcessCpu {
 }
 
 fn mono(phi: f64, alpha: f64, window: f64) -> Config {
-    Config::new(3, vec![SpeciesParams { mass: 1.0, diameter: 1.0 }], vec![N], vec![alpha], phi, window).unwrap()
+    Config::new(3, vec![Species { mass: 1.0, diameter: 1.0 }], vec![N], vec![alpha], phi, window).unwrap()
 }
 
 fn pool(threads: usize) -> rayon::ThreadPool {
@@ -142,7 +142,7 @@ fn kicked<M: Measurement>(c: &mut Criterion<M>, name: &str, threads: &[usize]) {
 fn kick_pass<M: Measurement>(c: &mut Criterion<M>, name: &str, threads: &[usize]) {
     let sim = pool(1).install(kicked_sim);
     let bath = sim.config.bath.unwrap();
-    let (a, s) = factors(&bath, 1.0, 0.01);
+    let (a, s) = bath.kick_factors(1.0, 0.01);
     let mut g = c.benchmark_group(format!("{name}kick_pass"));
     g.throughput(Throughput::Elements(N as u64));
     for &threads in threads {

@@ -49,3 +49,74 @@ impl Bath {
 pub fn thermal_speed(mixture: &Mixture, temperature: f64) -> f64 {
     (2.0 * temperature / mixture.reduced_mass()).sqrt()
 }
+
+/// Distribution of the random vector w of eq. (v2). The Fokker-Planck limit eq. (10) depends on P(w) only
+/// through the variance ⟨w_a²⟩ of one component ([`NoiseKind::variance`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum NoiseKind {
+    /// Standard normal components (unit variance).
+    Gaussian,
+    /// Uniform components on (-sqrt 3, sqrt 3) (unit variance).
+    Uniform,
+    /// Uniform components on (-1, 1), the paper's literal text of Sec. IV.A (variance 1/3).
+    PaperUniform,
+}
+
+impl NoiseKind {
+    /// ⟨w_a²⟩, the variance of one component of w.
+    pub fn variance(self) -> f64 {
+        match self {
+            NoiseKind::Gaussian | NoiseKind::Uniform => 1.0,
+            NoiseKind::PaperUniform => 1.0 / 3.0,
+        }
+    }
+}
+
+impl Bath {
+    /// The Fokker-Planck bath of eq. (10) that the kick rule of eqs. (v1)-(v2) with noise `kind` approaches as
+    /// Δt → 0: the same γ_b, β, λ and the noise strength ξ_b² ⟨w_a²⟩.
+    pub fn fokker_planck_equivalent(&self, kind: NoiseKind) -> Bath {
+        Bath { xi_b2: self.xi_b2 * kind.variance(), ..*self }
+    }
+
+    /// The two factors of one kick of species mass m over the interval Δt: the decay e^{-γ_b Δt / m^β}
+    /// (eq. (5) [eq:5]) and the noise amplitude (ξ_b² Δt / m^λ)^{1/2} (eq. (v2)), in
+    /// v → decay · v + amplitude · w.
+    pub fn kick_factors(&self, mass: f64, dt: f64) -> (f64, f64) {
+        ((-self.gamma_b * dt / mass.powf(self.beta)).exp(), (self.xi_b2 * dt / mass.powf(self.lambda)).sqrt())
+    }
+
+    /// Fixed point of the discrete kick for one species without collisions (or with elastic collisions between
+    /// equal masses): per component u = a² u + s² ⟨w²⟩ with (a, s) = [`Bath::kick_factors`], so
+    /// T_∞ = m s² ⟨w²⟩ / (1 - a²) = ξ_b² Δt ⟨w²⟩ / (m^{λ-1} (1 - e^{-2γ_b Δt/m^β})).
+    pub fn discrete_fixed_point(&self, kind: NoiseKind, mass: f64, dt: f64) -> f64 {
+        let (a, s) = self.kick_factors(mass, dt);
+        mass * s * s * kind.variance() / (1.0 - a * a)
+    }
+
+    /// Relative bias T_∞(Δt) / T_∞(0) - 1 of the discrete kick against its Fokker-Planck limit (elastic case,
+    /// [`Bath::discrete_fixed_point`]): x / (1 - e^{-x}) - 1 with x = 2 γ_b Δt / m^β, i.e. γ_b Δt / m^β + O(Δt²).
+    /// The λ = 2, β = 1 bath of eq. (35) has T_∞(0) = ξ_b² ⟨w²⟩ m^{1+β-λ} / (2 γ_b) ([`Bath::bare_temperature`]).
+    pub fn kick_bias(&self, mass: f64, dt: f64) -> f64 {
+        let x = 2.0 * self.gamma_b * dt / mass.powf(self.beta);
+        if x < 1e-8 { 0.5 * x } else { x / -(-x).exp_m1() - 1.0 }
+    }
+
+    /// The largest kick interval Δt whose elastic bias [`Bath::kick_bias`] stays at or below `bias` for every
+    /// mass in `masses` (the lightest species has the largest bias for β > 0): the inverse of
+    /// x / (1 - e^{-x}) = 1 + bias by bisection on x.
+    pub fn largest_kick_interval(&self, masses: &[f64], bias: f64) -> f64 {
+        let worst = masses.iter().map(|m| m.powf(self.beta)).fold(f64::INFINITY, f64::min);
+        let f = |x: f64| if x < 1e-8 { 0.5 * x } else { x / -(-x).exp_m1() - 1.0 };
+        let (mut lo, mut hi) = (0.0, 1.0);
+        while f(hi) < bias {
+            hi *= 2.0;
+        }
+        for _ in 0..200 {
+            let mid = 0.5 * (lo + hi);
+            if f(mid) <= bias { lo = mid } else { hi = mid }
+        }
+        lo * worst / (2.0 * self.gamma_b)
+    }
+}

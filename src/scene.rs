@@ -79,16 +79,25 @@ pub struct ContactRecord {
     pub model: ContactModel,
 }
 
-/// Distribution of the random vector w of eq. (v2).
+/// Distribution of the random vector w of eq. (v2) (defined with the bath, where its Fokker-Planck equivalent lives).
+pub use crate::bath::NoiseKind;
+
+/// The kick interval of the `[md]` table: a number (in t0) or `"auto"`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(untagged)]
+pub enum KickIntervalRecord {
+    /// Delta t in t0.
+    Value(f64),
+    /// `"auto"`: the largest Delta t whose kick bias stays below a stated fraction of the run's expected error
+    /// bar ([`crate::edmd::config::auto_kick_interval`]).
+    Word(AutoWord),
+}
+
+/// The word `auto`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum NoiseKind {
-    /// Standard normal components (unit variance).
-    Gaussian,
-    /// Uniform components on (-sqrt 3, sqrt 3) (unit variance).
-    Uniform,
-    /// Uniform components on (-1, 1), the paper's literal text (variance 1/3).
-    PaperUniform,
+#[serde(rename_all = "lowercase")]
+pub enum AutoWord {
+    Auto,
 }
 
 /// The `[md]` table.
@@ -97,8 +106,8 @@ pub enum NoiseKind {
 pub struct MdRecord {
     /// Total number of particles, split by the composition.
     pub particles: usize,
-    /// Kick interval Delta t, in t0.
-    pub dt: f64,
+    /// Kick interval Delta t, in t0, or `"auto"`.
+    pub dt: KickIntervalRecord,
     /// Simulated time discarded first, in t0.
     pub equilibration: f64,
     /// Simulated time sampled after equilibration, in t0.
@@ -291,11 +300,13 @@ impl MdRecord {
         if self.replicas == 0 {
             return Err(Error::field("md.replicas", "must be >= 1"));
         }
-        for (k, v) in [
-            ("md.dt", self.dt),
-            ("md.sample_every", self.sample_every),
-            ("md.initial_temperature", self.initial_temperature),
-        ] {
+        if let KickIntervalRecord::Value(dt) = self.dt {
+            finite("md.dt", dt)?;
+            if dt <= 0.0 {
+                return Err(Error::field("md.dt", format!("must be positive (or \"auto\"), got {dt}")));
+            }
+        }
+        for (k, v) in [("md.sample_every", self.sample_every), ("md.initial_temperature", self.initial_temperature)] {
             finite(k, v)?;
             if v <= 0.0 {
                 return Err(Error::field(k, format!("must be positive, got {v}")));
@@ -308,6 +319,72 @@ impl MdRecord {
             }
         }
         Ok(())
+    }
+}
+
+#[cfg(feature = "md")]
+impl MdRecord {
+    /// The typed run specification of this table for `model` (the validated scene): N_1 = round(x_1 N),
+    /// N_2 = N - N_1; times converted from t0 to code units (t_code = t/t0 / √2); the kick interval resolved
+    /// (`"auto"`, [`crate::edmd::config::auto_kick_interval`]); the window without a bath chosen by
+    /// [`crate::edmd::config::free_window`]; the theory's model with the bath the kick rule approaches
+    /// ([`Bath::fokker_planck_equivalent`]).
+    pub fn to_run(&self, model: &Model) -> Result<crate::edmd::RunSpec> {
+        use crate::edmd::T0_PER_CODE_TIME;
+        use crate::edmd::config::{self, Config, KickInterval, Plan, RunSpec};
+        self.validate()?;
+        let m = &model.mixture;
+        let n1 = ((m.mole_fraction[0] * self.particles as f64).round() as usize).clamp(1, self.particles - 1);
+        let mut cfg = Config::new(
+            m.dimension,
+            vec![m.species[0], m.species[1]],
+            vec![n1, self.particles - n1],
+            vec![m.alpha[0][0], m.alpha[0][1], m.alpha[1][0], m.alpha[1][1]],
+            m.volume_fraction,
+            self.sample_every / T0_PER_CODE_TIME,
+        )?;
+        cfg.noise = self.noise;
+        cfg.tc = self.tc / T0_PER_CODE_TIME;
+        cfg.initial_temperature = self.initial_temperature;
+        cfg.seed = self.seed;
+        cfg.bath = model.bath;
+        let duration = self.duration / T0_PER_CODE_TIME;
+        let every = self.sample_every / T0_PER_CODE_TIME;
+        let (window, auto) = match (&model.bath, self.dt) {
+            (Some(b), KickIntervalRecord::Word(AutoWord::Auto)) => {
+                (config::auto_kick_interval(&cfg, b, self.replicas, duration, every), true)
+            }
+            (Some(_), KickIntervalRecord::Value(dt)) => (dt / T0_PER_CODE_TIME, false),
+            (None, _) => (config::free_window(&cfg, every), false),
+        };
+        cfg.window = window;
+        cfg.validate()?;
+        let plan = Plan::new(window, model.bath.is_some(), self.equilibration, self.duration, self.sample_every)?;
+        let kick_interval = match &model.bath {
+            Some(b) => {
+                let m_min = cfg.species.iter().map(|s| s.mass).fold(f64::INFINITY, f64::min);
+                let (et, el) = config::expected_errors(&cfg, b, self.replicas, duration, every);
+                KickInterval {
+                    dt: Some(window * T0_PER_CODE_TIME),
+                    auto,
+                    temperature_bias: b.kick_bias(m_min, window),
+                    lambda_bias: config::kick_lambda_bias(b, self.noise, cfg.dimension, m_min, window),
+                    expected_temperature_err: et,
+                    expected_lambda_err: el,
+                }
+            }
+            None => KickInterval {
+                dt: None,
+                auto: false,
+                temperature_bias: 0.0,
+                lambda_bias: 0.0,
+                expected_temperature_err: f64::NAN,
+                expected_lambda_err: f64::NAN,
+            },
+        };
+        let mut theory = model.clone();
+        theory.bath = model.bath.map(|b| b.fokker_planck_equivalent(self.noise));
+        Ok(RunSpec { config: cfg, plan, replicas: self.replicas, theory, kick_interval })
     }
 }
 

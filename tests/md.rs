@@ -1,14 +1,14 @@
 //! Validation of the event-driven MD engine (fast tests; the long ones are `#[ignore]`, see docs/md.md).
 
-use enskog::bath::Bath;
+use enskog::bath::{Bath, NoiseKind};
 use enskog::edmd::collision::{contact_time, resolve};
-use enskog::edmd::kick::discrete_fixed_point;
-use enskog::edmd::{Config, Simulation, SpeciesParams};
+use enskog::edmd::{Config, Control, Simulation};
+use enskog::mixture::Species;
 use enskog::pair_correlation::{carnahan_starling, henderson};
-use enskog::scene::NoiseKind;
+use enskog::stats::Estimate;
 
 fn mono(d: usize, n: usize, phi: f64, alpha: f64, window: f64) -> Config {
-    Config::new(d, vec![SpeciesParams { mass: 1.0, diameter: 1.0 }], vec![n], vec![alpha], phi, window).unwrap()
+    Config::new(d, vec![Species { mass: 1.0, diameter: 1.0 }], vec![n], vec![alpha], phi, window).unwrap()
 }
 
 fn run_collisions(sim: &mut Simulation, target: u64) {
@@ -87,7 +87,7 @@ fn conservation(collisions: u64, n: usize) {
 fn inelastic_energy_budget_closes() {
     let cfg = Config::new(
         3,
-        vec![SpeciesParams { mass: 4.0, diameter: 1.0 }, SpeciesParams { mass: 1.0, diameter: 1.0 }],
+        vec![Species { mass: 4.0, diameter: 1.0 }, Species { mass: 1.0, diameter: 1.0 }],
         vec![500, 500],
         vec![0.8, 0.9, 0.9, 0.7],
         0.2,
@@ -219,22 +219,29 @@ fn elastic_gas_with_bath_relaxes_to_the_discrete_fixed_point() {
         tb.push(st / k as f64);
         lb.push(sl / k as f64);
     }
-    let t = enskog::edmd::Estimate::from_values(&tb);
-    let l = enskog::edmd::Estimate::from_values(&lb);
-    let exact = discrete_fixed_point(&bath, NoiseKind::Gaussian, 1.0, dt) * (n as f64 - 1.0) / n as f64;
+    let t = Estimate::from_independent(&tb);
+    let l = Estimate::from_independent(&lb);
+    let exact = bath.discrete_fixed_point(NoiseKind::Gaussian, 1.0, dt) * (n as f64 - 1.0) / n as f64;
     let continuum = bath.xi_b2 / (2.0 * bath.gamma_b);
     eprintln!(
         "bath: T = {:.5} ± {:.5}, discrete fixed point {exact:.5}, continuum {continuum:.5}; lambda = {:.5} ± {:.5}",
-        t.mean, t.err, l.mean, l.err
+        t.value,
+        t.half_width(0.95),
+        l.value,
+        l.half_width(0.95)
     );
-    // The discrete bias (here +2.5 %) is far larger than the error bar: the test tells them apart.
-    assert!((exact / continuum - 1.0) > 5.0 * t.err / t.mean);
-    assert!((t.mean - exact).abs() < 3.0 * t.std_err, "T = {} ± {}, exact {exact}", t.mean, t.std_err);
+    // The discrete bias (here +2.5 %) is far larger than the error bar: the test tells them apart. The
+    // smallest deviation of T this test detects (3 standard errors, two-sided, 90 % power):
+    let detectable = enskog::stats::detectable_deviation(t.err, 3.0, 0.9);
+    eprintln!("detectable deviation of T: {detectable:.5} (discrete bias {:.5})", exact - continuum);
+    assert!(exact - continuum > detectable);
+    assert!((exact / continuum - 1.0) > 5.0 * t.half_width(0.95) / t.value);
+    assert!((t.value - exact).abs() < 3.0 * t.err, "T = {} ± {}, exact {exact}", t.value, t.err);
     // Expected lambda estimator for Gaussian velocities relative to the centre of mass (sample dimension
     // D = (N-1)d): 2[(D/(D+2)) (Nd+2)/(Nd) - 1], -2.2e-7 here.
     let (dd, nd) = ((n as f64 - 1.0) * 3.0, n as f64 * 3.0);
     let l_exact = 2.0 * (dd / (dd + 2.0) * (nd + 2.0) / nd - 1.0);
-    assert!((l.mean - l_exact).abs() < 3.0 * l.std_err, "lambda = {} ± {} vs {l_exact}", l.mean, l.std_err);
+    assert!((l.value - l_exact).abs() < 3.0 * l.err, "lambda = {} ± {} vs {l_exact}", l.value, l.err);
 }
 
 /// BMCSL mixture at phi = 0.2: Z = 1 + (2 pi / 3) n sum_ij x_i x_j sigma_ij^3 g_ij (the virial route with the
@@ -246,7 +253,7 @@ fn pressure_of_a_binary_sphere_mixture_matches_bmcsl() {
     let (s1, s2) = (1.0, 0.5);
     let cfg = Config::new(
         3,
-        vec![SpeciesParams { mass: 1.0, diameter: s1 }, SpeciesParams { mass: 0.5, diameter: s2 }],
+        vec![Species { mass: 1.0, diameter: s1 }, Species { mass: 0.5, diameter: s2 }],
         vec![1000, 1000],
         vec![1.0; 4],
         phi,
@@ -282,10 +289,10 @@ fn pressure_of_a_binary_sphere_mixture_matches_bmcsl() {
 
 #[test]
 fn checkpoint_resume_continues_bit_for_bit() {
-    use enskog::edmd::checkpoint::{Checkpoint, fingerprint};
+    use enskog::edmd::checkpoint::{simulation_from_bytes, simulation_to_bytes};
     let mut cfg = Config::new(
         3,
-        vec![SpeciesParams { mass: 2.0, diameter: 1.0 }, SpeciesParams { mass: 1.0, diameter: 0.8 }],
+        vec![Species { mass: 2.0, diameter: 1.0 }, Species { mass: 1.0, diameter: 0.8 }],
         vec![300, 300],
         vec![0.8, 0.85, 0.85, 0.9],
         0.15,
@@ -303,11 +310,8 @@ fn checkpoint_resume_continues_bit_for_bit() {
     for _ in 0..150 {
         first.step().unwrap();
     }
-    let series = enskog::edmd::ReplicaSeries::start(1, &first);
-    let bytes =
-        Checkpoint { fingerprint: fingerprint(&cfg), finished: vec![], current: Some((first, series)) }.to_bytes();
-    let back = Checkpoint::from_bytes(&bytes, &cfg, "memory").unwrap();
-    let (mut resumed, _) = back.current.unwrap();
+    let bytes = simulation_to_bytes(&first);
+    let mut resumed = simulation_from_bytes(&bytes, &cfg, "memory").unwrap();
     for _ in 0..150 {
         resumed.step().unwrap();
     }
@@ -318,8 +322,44 @@ fn checkpoint_resume_continues_bit_for_bit() {
     // Another scene is refused.
     let mut other = cfg.clone();
     other.seed += 1;
+    assert!(simulation_from_bytes(&bytes, &other, "memory").is_err());
+    assert!(simulation_from_bytes(&bytes[..bytes.len() / 2], &cfg, "memory").is_err());
+}
+
+/// A whole run of several replicas, stopped part-way (all replicas saved in one checkpoint) and resumed,
+/// gives the report of the uninterrupted run, bit for bit, on one thread or two.
+#[test]
+fn interrupted_multi_replica_run_resumes_bit_for_bit() {
+    use enskog::edmd::checkpoint::Checkpoint;
+    use enskog::scene::Scene;
+    use std::sync::atomic::{AtomicU64, Ordering};
+    let scene = Scene::from_toml(&dilute_scene(300, 2.0, 4.0, 3)).unwrap();
+    let spec = scene.md.as_ref().unwrap().to_run(&scene.to_model().unwrap()).unwrap();
+    let pool = |t: usize| rayon::ThreadPoolBuilder::new().num_threads(t).build().unwrap();
+    let whole = pool(1).install(|| enskog::edmd::run(&spec, None, &Control::silent())).unwrap().unwrap();
+    let path = std::env::temp_dir().join(format!("enskog-md-test-{}.ckpt", std::process::id()));
+    let done = AtomicU64::new(0);
+    let progress = |w: u64| done.store(w, Ordering::Relaxed);
+    let stop = || done.load(Ordering::Relaxed) >= 300;
+    let control = Control {
+        progress: &progress,
+        interrupted: &stop,
+        checkpoint_due: &|| false,
+        checkpoint: Some(&path),
+        periodic: false,
+    };
+    let first = pool(2).install(|| enskog::edmd::run(&spec, None, &control)).unwrap();
+    assert!(first.is_none(), "the run must stop part-way");
+    let ck = Checkpoint::load(&path, &spec).unwrap();
+    assert_eq!(ck.replicas.len(), 3);
+    let rest = pool(2).install(|| enskog::edmd::run(&spec, Some(ck), &Control::silent())).unwrap().unwrap();
+    assert_eq!(whole, rest);
+    let _ = std::fs::remove_file(&path);
+    // Another scene is refused.
+    let other = Scene::from_toml(&dilute_scene(300, 2.0, 4.0, 3).replace("seed = 5", "seed = 6")).unwrap();
+    let other = other.md.as_ref().unwrap().to_run(&other.to_model().unwrap()).unwrap();
+    let bytes = Checkpoint { fingerprint: enskog::edmd::checkpoint::fingerprint(&spec), replicas: vec![] }.to_bytes();
     assert!(Checkpoint::from_bytes(&bytes, &other, "memory").is_err());
-    assert!(Checkpoint::from_bytes(&bytes[..bytes.len() / 2], &cfg, "memory").is_err());
 }
 
 /// The TC guard: a strongly inelastic dense gas without bath. With the guard the run proceeds and the guard
@@ -380,30 +420,30 @@ fn dilute_against_theory(text: &str, k: f64) {
     use enskog::steady::{Approximation, solve};
     let scene = Scene::from_toml(text).unwrap();
     let model = scene.to_model().unwrap();
-    let md = scene.md.clone().unwrap();
-    let cfg = Config::from_scene(&model, &md).unwrap();
-    let th = solve(&model, Approximation::Sonine).unwrap();
-    let r = enskog::edmd::run_replicas(&cfg, &md, &mut |_| {}).unwrap();
+    let spec = scene.md.as_ref().unwrap().to_run(&model).unwrap();
+    let th = solve(&spec.theory, Approximation::Sonine).unwrap();
+    let r = enskog::edmd::run(&spec, None, &Control::silent()).unwrap().unwrap();
+    let (hw_ratio, hw_t) = (r.temperature_ratio.half_width(0.95), r.temperature.half_width(0.95));
     eprintln!(
         "dilute: T1/T2 = {:.5} ± {:.5} ({}; theory {:.5}); lambda1 = {:.4} ± {:.4} ({:.4}); lambda2 = {:.4} ± {:.4} ({:.4}); T = {:.5} ± {:.5} ({:.5})",
-        r.temperature_ratio.mean,
-        r.temperature_ratio.err,
+        r.temperature_ratio.value,
+        hw_ratio,
         r.error_method,
         th.temperature_ratio,
-        r.lambda[0].mean,
-        r.lambda[0].err,
+        r.lambda[0].value,
+        r.lambda[0].half_width(0.95),
         th.lambda[0],
-        r.lambda[1].mean,
-        r.lambda[1].err,
+        r.lambda[1].value,
+        r.lambda[1].half_width(0.95),
         th.lambda[1],
-        r.temperature.mean,
-        r.temperature.err,
+        r.temperature.value,
+        hw_t,
         th.temperature.unwrap()
     );
-    let dev = (r.temperature_ratio.mean - th.temperature_ratio).abs();
-    assert!(dev <= k * r.temperature_ratio.err + 0.01 * th.temperature_ratio, "T1/T2 off by {dev}");
-    let dev_t = (r.temperature.mean - th.temperature.unwrap()).abs();
-    assert!(dev_t <= k * r.temperature.err + 0.01 * th.temperature.unwrap(), "T off by {dev_t}");
+    let dev = (r.temperature_ratio.value - th.temperature_ratio).abs();
+    assert!(dev <= k * hw_ratio + 0.01 * th.temperature_ratio, "T1/T2 off by {dev}");
+    let dev_t = (r.temperature.value - th.temperature.unwrap()).abs();
+    assert!(dev_t <= k * hw_t + 0.01 * th.temperature.unwrap(), "T off by {dev_t}");
 }
 
 /// Short version (one replica, block errors over 10 blocks of 15 t0): blocks this short are not fully
@@ -426,8 +466,7 @@ fn bad_md_input_is_a_typed_error_naming_the_field() {
     let text = dilute_scene(1000, 10.0, 10.0, 1).replace("sample_every = 0.5", "sample_every = 0.03");
     let scene = Scene::from_toml(&text).unwrap();
     let model = scene.to_model().unwrap();
-    let cfg = Config::from_scene(&model, scene.md.as_ref().unwrap()).unwrap();
-    let err = enskog::edmd::observables::Plan::from_record(scene.md.as_ref().unwrap(), &cfg).unwrap_err();
+    let err = scene.md.as_ref().unwrap().to_run(&model).unwrap_err();
     assert!(err.to_string().contains("md.sample_every"), "{err}");
     // N = 2 spheres of diameter 1 at phi = 0.3: L = 1.52 < 3 sigma, too small for the cell lists.
     let tiny = dilute_scene(2, 10.0, 10.0, 1)
@@ -435,7 +474,7 @@ fn bad_md_input_is_a_typed_error_naming_the_field() {
         .replace("volume_fraction = 0.00785", "volume_fraction = 0.3");
     let scene = Scene::from_toml(&tiny).unwrap();
     let model = scene.to_model().unwrap();
-    let err = Config::from_scene(&model, scene.md.as_ref().unwrap()).unwrap_err();
+    let err = scene.md.as_ref().unwrap().to_run(&model).unwrap_err();
     assert!(err.to_string().contains("md.particles"), "{err}");
 }
 

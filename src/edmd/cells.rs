@@ -168,6 +168,28 @@ impl Iterator for Members<'_> {
     }
 }
 
+/// The binning helper shared by the renumbering in cell order, the packed snapshot of the bulk re-prediction
+/// and the neighbour-list build: a stable counting sort of items by bin. Returns `start` (items of bin k are
+/// `order[start[k]..start[k + 1]]`) and `order` (item indices, ascending within each bin).
+pub fn counting_sort(bins: impl Iterator<Item = usize> + Clone, nbins: usize) -> (Vec<u32>, Vec<usize>) {
+    let mut start = vec![0u32; nbins + 1];
+    let mut count = 0usize;
+    for k in bins.clone() {
+        start[k + 1] += 1;
+        count += 1;
+    }
+    for k in 0..nbins {
+        start[k + 1] += start[k];
+    }
+    let mut fill = start.clone();
+    let mut order = vec![0usize; count];
+    for (i, k) in bins.enumerate() {
+        order[fill[k] as usize] = i;
+        fill[k] += 1;
+    }
+    (start, order)
+}
+
 #[inline]
 fn wrap(k: i64, n: usize) -> u32 {
     k.rem_euclid(n as i64) as u32

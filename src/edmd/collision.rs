@@ -24,6 +24,23 @@ pub fn contact_time(r: [f64; 3], w: [f64; 3], sigma: f64) -> Option<f64> {
     Some(c / (disc.sqrt() - b))
 }
 
+/// The pair-prediction kernel shared by every scan (in-window re-prediction, bulk re-prediction, neighbour
+/// list): the contact time of [`contact_time`] if it can lie within `horizon` of now, else `None`. Cheap
+/// filters first: a receding pair (b = r·w >= 0) never collides, and since |w|² t² + 2 b t + c > c + 2 b t, a
+/// contact within the horizon needs c <= -2 b horizon (c = r² - σ²).
+#[inline(always)]
+pub fn pair_time(r: [f64; 3], w: [f64; 3], sigma: f64, horizon: f64) -> Option<f64> {
+    let b = r[0] * w[0] + r[1] * w[1] + r[2] * w[2];
+    if b >= 0.0 {
+        return None;
+    }
+    let c = r[0] * r[0] + r[1] * r[1] + r[2] * r[2] - sigma * sigma;
+    if c > -2.0 * b * horizon {
+        return None;
+    }
+    contact_time(r, w, sigma)
+}
+
 /// The outcome of one binary collision.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Outcome {

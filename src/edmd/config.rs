@@ -1,26 +1,23 @@
-//! Everything a run needs, in code units, built once from a validated scene (or directly, in tests).
+//! The typed run specification of an MD run, in code units: the engine's [`Config`] (what one replica
+//! simulates), the [`Plan`] (how long, when to sample) and the replica count. The scene layer builds it once
+//! (`scene::MdRecord::to_run`); the engine never sees a scene record. [`Config::validate`] is the one check
+//! of what the engine needs (the scene layer checks only the ranges of its own table).
 
-use crate::bath::Bath;
+use serde::Serialize;
+
+use crate::bath::{Bath, NoiseKind};
 use crate::error::{Error, Result};
-use crate::mixture::unit_ball_volume;
+use crate::mixture::{Species, unit_ball_volume};
 use crate::model::Model;
-use crate::scene::{MdRecord, NoiseKind};
 
 use super::T0_PER_CODE_TIME;
-
-/// Mass and diameter of one species (code units m0, σ0).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct SpeciesParams {
-    pub mass: f64,
-    pub diameter: f64,
-}
 
 /// Run configuration in code units (time τ = σ0 (m0/T0)^{1/2}).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Config {
     /// d = 2 (disks) or 3 (spheres).
     pub dimension: usize,
-    pub species: Vec<SpeciesParams>,
+    pub species: Vec<Species>,
     /// Particles of each species.
     pub counts: Vec<usize>,
     /// α_ij, row-major s × s, symmetric.
@@ -29,7 +26,8 @@ pub struct Config {
     pub box_length: f64,
     /// The bath of eqs. (v1)-(v2); `None` for free evolution.
     pub bath: Option<Bath>,
-    /// Kick interval Δt (eq. eq:5) with a bath; the window length (sampling interval) without.
+    /// Window length: the kick interval Δt (eq. (5) [eq:5]) with a bath; without a bath an engine choice (a whole
+    /// multiple of the sampling interval, see [`Plan`]).
     pub window: f64,
     /// Distribution of w in eq. (v2).
     pub noise: NoiseKind,
@@ -47,7 +45,7 @@ impl Config {
     /// One species or several, at volume fraction `phi`; no bath; α_ij given row-major.
     pub fn new(
         dimension: usize,
-        species: Vec<SpeciesParams>,
+        species: Vec<Species>,
         counts: Vec<usize>,
         alpha: Vec<f64>,
         phi: f64,
@@ -66,40 +64,6 @@ impl Config {
             tc: 0.0,
             initial_temperature: 1.0,
             seed: 1,
-            overlap_tolerance: 1e-8,
-        };
-        c.validate()?;
-        Ok(c)
-    }
-
-    /// From a validated model and its `[md]` table: N_1 = round(x_1 N), N_2 = N - N_1; times converted from t0
-    /// to code units (t_code = t/t0 / √2).
-    pub fn from_scene(model: &Model, md: &MdRecord) -> Result<Config> {
-        md.validate()?;
-        let m = &model.mixture;
-        let d = m.dimension;
-        if !(d == 2 || d == 3) {
-            return Err(Error::field("dimension", format!("event-driven MD supports d = 2 and d = 3, got {d}")));
-        }
-        let n1 = (m.mole_fraction[0] * md.particles as f64).round() as usize;
-        let n1 = n1.clamp(1, md.particles - 1);
-        let counts = vec![n1, md.particles - n1];
-        let species = (0..2).map(|i| SpeciesParams { mass: m.mass(i), diameter: m.diameter(i) }).collect::<Vec<_>>();
-        let alpha = vec![m.alpha[0][0], m.alpha[0][1], m.alpha[1][0], m.alpha[1][1]];
-        let box_length = box_length(d, &species, &counts, m.volume_fraction)?;
-        let window = if model.bath.is_some() { md.dt } else { md.sample_every } / T0_PER_CODE_TIME;
-        let c = Config {
-            dimension: d,
-            species,
-            counts,
-            alpha,
-            box_length,
-            bath: model.bath,
-            window,
-            noise: md.noise,
-            tc: md.tc / T0_PER_CODE_TIME,
-            initial_temperature: md.initial_temperature,
-            seed: md.seed,
             overlap_tolerance: 1e-8,
         };
         c.validate()?;
@@ -193,7 +157,7 @@ impl Config {
     }
 }
 
-fn box_length(d: usize, species: &[SpeciesParams], counts: &[usize], phi: f64) -> Result<f64> {
+fn box_length(d: usize, species: &[Species], counts: &[usize], phi: f64) -> Result<f64> {
     if !(phi > 0.0 && phi < 1.0) {
         return Err(Error::field("volume_fraction", format!("event-driven MD needs 0 < phi < 1, got {phi}")));
     }
@@ -206,4 +170,185 @@ fn box_length(d: usize, species: &[SpeciesParams], counts: &[usize], phi: f64) -
         .map(|(s, &n)| n as f64 * unit_ball_volume(d) * (s.diameter / 2.0).powi(d as i32))
         .sum();
     Ok((vol / phi).powf(1.0 / d as f64))
+}
+
+/// When samples are taken relative to the windows.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+pub enum Sampling {
+    /// With a bath (window = Δt): one sample at the end of every k-th window (before the kick).
+    EveryWindows(u64),
+    /// Without a bath: s samples per window, equally spaced, the last at the window end. Velocities are
+    /// read between events, so a sample never ends a window and never forces a re-prediction.
+    PerWindow(u64),
+}
+
+/// How long to run and when to sample, in windows and samples (integers, so sample times are exact).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Plan {
+    /// Windows in total (equilibration included).
+    pub total_windows: u64,
+    /// Samples after the one at t = 0.
+    pub samples: u64,
+    /// Sample k (t = k × sampling interval) enters the steady-state averages iff k >= steady_from.
+    pub steady_from: u64,
+    pub sampling: Sampling,
+}
+
+impl Plan {
+    /// From the `[md]` times in t0 and the window (code units). With a bath `sample_every` must be a whole
+    /// number of kicks; without one the window is a whole number of sampling intervals. Equilibration and
+    /// duration are rounded to whole sampling intervals, the total to whole windows (rounded up).
+    pub fn new(window: f64, bath: bool, equilibration: f64, duration: f64, sample_every: f64) -> Result<Plan> {
+        let every_code = sample_every / T0_PER_CODE_TIME;
+        let sampling = if bath {
+            let every = (every_code / window).round();
+            if every < 1.0 || (every * window - every_code).abs() > 1e-6 * every_code {
+                return Err(Error::field(
+                    "md.sample_every",
+                    format!("must be a whole multiple of md.dt = {} (got {sample_every})", window * T0_PER_CODE_TIME),
+                ));
+            }
+            Sampling::EveryWindows(every as u64)
+        } else {
+            let per = (window / every_code).round().max(1.0);
+            if (per * every_code - window).abs() > 1e-9 * window {
+                return Err(Error::field(
+                    "md.sample_every",
+                    "without a bath the window must be a whole number of sampling intervals",
+                ));
+            }
+            Sampling::PerWindow(per as u64)
+        };
+        let steady_from = (equilibration / sample_every).round() as u64;
+        let duration_samples = (duration / sample_every).round() as u64;
+        if duration_samples < 2 {
+            return Err(Error::field("md.duration", "must cover at least two samples (2 * md.sample_every)"));
+        }
+        let samples = steady_from + duration_samples;
+        let total_windows = match sampling {
+            Sampling::EveryWindows(k) => samples * k,
+            Sampling::PerWindow(s) => samples.div_ceil(s),
+        };
+        let samples = match sampling {
+            Sampling::EveryWindows(_) => samples,
+            Sampling::PerWindow(s) => total_windows * s,
+        };
+        Ok(Plan { total_windows, samples, steady_from, sampling })
+    }
+}
+
+impl Plan {
+    /// Code time of sample k for windows of length `window`.
+    pub fn sample_time(&self, k: u64, window: f64) -> f64 {
+        match self.sampling {
+            Sampling::EveryWindows(e) => (k * e) as f64 * window,
+            Sampling::PerWindow(s) => (k / s) as f64 * window + (k % s) as f64 * (window / s as f64),
+        }
+    }
+}
+
+/// Everything an MD run needs, typed, in code units: built once by the scene layer.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RunSpec {
+    pub config: Config,
+    pub plan: Plan,
+    /// Independent replicas (replica r: ChaCha key from seed + r).
+    pub replicas: usize,
+    /// The model of the scene with the Fokker-Planck bath equivalent to the simulated kick
+    /// ([`Bath::fokker_planck_equivalent`]): the model the theory must be evaluated for.
+    pub theory: Model,
+    /// How the kick interval was chosen.
+    pub kick_interval: KickInterval,
+}
+
+/// The kick interval of a run and the bias of the kick rule it implies (elastic case, [`Bath::kick_bias`]).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct KickInterval {
+    /// Δt in t0 (`None` without a bath).
+    pub dt: Option<f64>,
+    /// Chosen by `dt = "auto"`.
+    pub auto: bool,
+    /// Relative bias of T (lightest species, the largest) of the discrete kick against eq. (10), elastic case.
+    pub temperature_bias: f64,
+    /// Bias of λ_i of the discrete kick against eq. (10), elastic case (0 for Gaussian noise).
+    pub lambda_bias: f64,
+    /// The expected relative standard error of T and the standard error of λ_i of the run
+    /// ([`expected_errors`]) that `"auto"` compares the biases with.
+    pub expected_temperature_err: f64,
+    pub expected_lambda_err: f64,
+}
+
+/// The fraction of the run's expected error bar that `dt = "auto"` allows the kick bias to reach.
+pub const AUTO_BIAS_FRACTION: f64 = 0.2;
+
+/// Bias of λ_i of the discrete kick, elastic and collisionless: after many kicks v = Σ_k a^k s w_k, whose
+/// components have the excess kurtosis γ2(w) (1 - a²)/(1 + a²) = γ2(w) tanh(γ_b Δt / m^β); for independent
+/// components eq. (26) gives λ = 2 γ2 / (d + 2). γ2(w) = 0 (Gaussian), -6/5 (either uniform noise).
+pub fn kick_lambda_bias(bath: &Bath, kind: NoiseKind, dimension: usize, mass: f64, dt: f64) -> f64 {
+    let g2 = match kind {
+        NoiseKind::Gaussian => 0.0,
+        NoiseKind::Uniform | NoiseKind::PaperUniform => -1.2,
+    };
+    2.0 * g2 * (bath.gamma_b * dt / mass.powf(bath.beta)).tanh() / (dimension as f64 + 2.0)
+}
+
+/// Expected errors of a run of `replicas` × `duration` (code time) with `n_min` particles in the smallest
+/// species and `n` in all: the relative standard error of T, sqrt(2/(d n)) sqrt(τ_int / (R D)), and the
+/// standard error of λ_i, sqrt(v_λ / n_min) sqrt(τ_int / (R D)), where v_λ = N Var(λ̂) of the Gaussian
+/// (delta method on the sample moments of c²), and τ_int = m_min^β / γ_b is the integrated autocorrelation time
+/// of the collisionless bath (T relaxes as e^{-2 γ_b t / m^β}), floored at the sampling interval. Collisions
+/// only shorten τ_int, so these are estimates, to be compared with the run's measured error bars (reported
+/// next to them).
+pub fn expected_errors(config: &Config, bath: &Bath, replicas: usize, duration: f64, sample_every: f64) -> (f64, f64) {
+    let d = config.dimension as f64;
+    let n = config.particles() as f64;
+    let n_min = config.counts.iter().copied().min().unwrap_or(1).max(1) as f64;
+    let m_min = config.species.iter().map(|s| s.mass).fold(f64::INFINITY, f64::min);
+    let tau = if bath.gamma_b > 0.0 { m_min.powf(bath.beta) / bath.gamma_b } else { f64::INFINITY };
+    let tau = tau.max(sample_every);
+    let time_factor = (tau / (replicas as f64 * duration)).min(1.0).sqrt();
+    // Moments of X = c²/σ² for a Gaussian in d dimensions: E X^k = d (d+2) ... (d+2k-2).
+    let e = |k: usize| (0..k).map(|j| d + 2.0 * j as f64).product::<f64>();
+    let (m1, m2, m3, m4) = (e(1), e(2), e(3), e(4));
+    let var_r = (m4 - m2 * m2) / m1.powi(4) - 4.0 * m2 * (m3 - m1 * m2) / m1.powi(5)
+        + 4.0 * m2 * m2 * (m2 - m1 * m1) / m1.powi(6);
+    let v_lambda = (2.0 * d / (d + 2.0)).powi(2) * var_r;
+    ((2.0 / (d * n)).sqrt() * time_factor, (v_lambda / n_min).sqrt() * time_factor)
+}
+
+/// `dt = "auto"`: the largest Δt (code units) whose elastic kick biases on T ([`Bath::kick_bias`]) and λ_i
+/// ([`kick_lambda_bias`]) both stay at or below [`AUTO_BIAS_FRACTION`] of the expected errors of the run
+/// ([`expected_errors`]), and never above the sampling interval (samples are at kicks).
+pub fn auto_kick_interval(config: &Config, bath: &Bath, replicas: usize, duration: f64, sample_every: f64) -> f64 {
+    let (err_t, err_l) = expected_errors(config, bath, replicas, duration, sample_every);
+    let masses: Vec<f64> = config.species.iter().map(|s| s.mass).collect();
+    let mut dt = if bath.gamma_b > 0.0 {
+        bath.largest_kick_interval(&masses, AUTO_BIAS_FRACTION * err_t)
+    } else {
+        f64::INFINITY
+    };
+    if config.noise != NoiseKind::Gaussian && bath.gamma_b > 0.0 {
+        // |λ bias| = 2.4/(d+2) tanh(γ_b Δt / m^β) <= f err_λ.
+        let m_min = masses.iter().map(|m| m.powf(bath.beta)).fold(f64::INFINITY, f64::min);
+        let y = AUTO_BIAS_FRACTION * err_l * (config.dimension as f64 + 2.0) / 2.4;
+        if y < 1.0 {
+            dt = dt.min(y.atanh() * m_min / bath.gamma_b);
+        }
+    }
+    // Whole kicks per sampling interval, at least one.
+    let every = sample_every / T0_PER_CODE_TIME;
+    let k = (every / dt).ceil().max(1.0);
+    every / k
+}
+
+/// The window without a bath: the whole number of sampling intervals `sample_every` (code units) closest to
+/// the time 2 σ_max / v_rms in which a particle at the initial rms speed v_rms = (d T_0 / m_min)^{1/2} crosses
+/// about two cells (several collisions per particle at liquid densities). Longer windows cost little: the
+/// prediction horizon only has to cover the window, and a window end (synchronisation, renumbering, bulk
+/// re-prediction) costs about one re-prediction per particle.
+pub fn free_window(config: &Config, sample_every: f64) -> f64 {
+    let m_min = config.species.iter().map(|s| s.mass).fold(f64::INFINITY, f64::min);
+    let v_rms = (config.dimension as f64 * config.initial_temperature / m_min).sqrt();
+    let target = 2.0 * config.max_sigma() / v_rms;
+    (target / sample_every).round().max(1.0) * sample_every
 }

@@ -8,11 +8,11 @@ use rayon::prelude::*;
 
 use crate::error::{Error, Result};
 
-use super::cells::Cells;
-use super::collision::{contact_time, resolve};
+use super::cells::{Cells, counting_sort};
+use super::collision::{pair_time, resolve};
 use super::config::Config;
 use super::events::{Event, Queue};
-use super::kick::{self, CHUNK};
+use super::kick::{self, Thermostat};
 use super::state::State;
 use super::verlet::{self, Verlet};
 
@@ -78,14 +78,14 @@ pub struct Simulation {
     /// Completed windows; the current window starts at `windows * config.window`.
     pub windows: u64,
     pub counters: Counters,
-    /// Chunk streams of the kick (stream k + 1 of the replica key).
-    pub(crate) rngs: Vec<ChaCha8Rng>,
+    /// What acts at each window end (the paper's kick, or nothing).
+    pub(crate) thermostat: Box<dyn Thermostat>,
     pub replica: u64,
     sigma: Vec<f64>,
     mass: Vec<f64>,
-    decay: Vec<f64>,
-    amplitude: Vec<f64>,
     event_cap: u64,
+    /// Events of the current window processed so far (against `event_cap`).
+    window_events: u64,
     /// Neighbour list for the bulk re-prediction (a cache: not part of the trajectory or of a checkpoint).
     pub(crate) verlet: Verlet,
 }
@@ -162,15 +162,15 @@ impl Simulation {
             collisions: vec![0; n],
             last_collision: vec![f64::NEG_INFINITY; n],
         };
-        let rngs = (0..n.div_ceil(CHUNK)).map(|c| replica_rng(config.seed, replica, c as u64 + 1)).collect();
-        Self::assemble(config, state, rngs, replica, 0, Counters::default(), None)
+        let thermostat = kick::thermostat_for(&config, replica);
+        Self::assemble(config, state, thermostat, replica, 0, Counters::default(), None)
     }
 
     /// Build the derived tables, the cells (from `coord` when restoring, else from positions) and the queue.
     pub(crate) fn assemble(
         config: Config,
         state: State,
-        rngs: Vec<ChaCha8Rng>,
+        thermostat: Box<dyn Thermostat>,
         replica: u64,
         windows: u64,
         counters: Counters,
@@ -185,10 +185,6 @@ impl Simulation {
             }
         }
         let mass = config.species.iter().map(|s| s.mass).collect::<Vec<_>>();
-        let (decay, amplitude) = match &config.bath {
-            Some(b) => config.species.iter().map(|s| kick::factors(b, s.mass, config.window)).unzip(),
-            None => (vec![1.0; ns], vec![0.0; ns]),
-        };
         // Cells at least sigma_max wide and holding about half a particle on average (wider cells in dilute
         // systems mean fewer crossings per collision).
         let width = config.max_sigma().max((0.5 / config.number_density()).powf(1.0 / config.dimension as f64));
@@ -210,13 +206,12 @@ impl Simulation {
             generation: vec![0; n],
             windows,
             counters,
-            rngs,
+            thermostat,
             replica,
             sigma,
             mass,
-            decay,
-            amplitude,
             event_cap: 0,
+            window_events: 0,
             verlet: Verlet::new(verlet::SKIN * max_sigma, n),
         };
         sim.rebuild();
@@ -270,16 +265,39 @@ impl Simulation {
     /// Process every event before the window end and synchronise all particles to it (velocities are then
     /// the pre-kick velocities of the window end, which is where samples are taken).
     pub fn propagate(&mut self) -> Result<()> {
+        self.propagate_until(self.config.window)?;
+        // Synchronise every particle to the window end; the next window starts at local time 0.
         let window = self.config.window;
-        let mut events = 0u64;
-        while let Some(ev) = self.queue.pop() {
+        let st = &mut self.state;
+        for a in 0..st.dimension {
+            let (x, v) = (&mut st.x[a], &st.v[a]);
+            for i in 0..x.len() {
+                x[i] += v[i] * (window - st.t[i]);
+            }
+        }
+        st.t.iter_mut().for_each(|t| *t = 0.0);
+        self.windows += 1;
+        self.window_events = 0;
+        Ok(())
+    }
+
+    /// Process every event of the current window before window time `until` (<= the window length) and stop:
+    /// the velocities are then those at `until` (they change only at events), so a sample can be read without
+    /// ending the window. Continuing later processes the remaining events in the same order, so pausing never
+    /// changes the trajectory.
+    pub fn propagate_until(&mut self, until: f64) -> Result<()> {
+        while let Some(ev) = self.queue.peek() {
+            if ev.t >= until {
+                break;
+            }
+            self.queue.pop();
             let i = ev.particle as usize;
             if ev.generation != self.generation[i] {
                 self.counters.stale += 1;
                 continue;
             }
-            events += 1;
-            if events > self.event_cap {
+            self.window_events += 1;
+            if self.window_events > self.event_cap {
                 return Err(Error::Numerical {
                     method: "event-driven MD",
                     reason: format!(
@@ -307,31 +325,12 @@ impl Simulation {
                 self.cross(i, now, p);
             }
         }
-        // Synchronise every particle to the window end; the next window starts at local time 0.
-        let st = &mut self.state;
-        for a in 0..st.dimension {
-            let (x, v) = (&mut st.x[a], &st.v[a]);
-            for i in 0..x.len() {
-                x[i] += v[i] * (window - st.t[i]);
-            }
-        }
-        st.t.iter_mut().for_each(|t| *t = 0.0);
-        self.windows += 1;
         Ok(())
     }
 
     /// Close the window: the kick of eqs. (v1)-(v2) (with a bath), then the bulk rebuild of the queue.
     pub fn finish(&mut self) {
-        if self.config.bath.is_some() {
-            kick::kick(
-                self.config.dimension,
-                &mut self.state.v,
-                &self.state.species,
-                &self.decay,
-                &self.amplitude,
-                self.config.noise,
-                &mut self.rngs,
-            );
+        if self.thermostat.apply(&mut self.state) {
             self.counters.kicks += 1;
         }
         self.sort_by_cell();
@@ -344,20 +343,8 @@ impl Simulation {
     /// by the (new) particle index.
     fn sort_by_cell(&mut self) {
         let n = self.len();
-        let ncell = self.cells.head.len();
-        let mut start = vec![0u32; ncell + 1];
-        for c in &self.cells.coord {
-            start[self.cells.index(*c) + 1] += 1;
-        }
-        for k in 0..ncell {
-            start[k + 1] += start[k];
-        }
-        let mut order = vec![0usize; n];
-        for i in 0..n {
-            let k = self.cells.index(self.cells.coord[i]);
-            order[start[k] as usize] = i;
-            start[k] += 1;
-        }
+        let cells = &self.cells;
+        let (_, order) = counting_sort(cells.coord.iter().map(|c| cells.index(*c)), cells.head.len());
         if order.iter().enumerate().all(|(a, &b)| a == b) {
             return;
         }
@@ -404,7 +391,7 @@ impl Simulation {
             self.predictions.par_iter_mut().enumerate().with_min_len(512).for_each(|(i, p)| {
                 *p = Prediction::EMPTY;
                 snap.scan(st, cells, sigma, i, window, p);
-                crossing(st, cells, i, 0.0, p);
+                crossing(st, cells, i, 0.0, window, p);
             });
         }
         #[cfg(debug_assertions)]
@@ -413,7 +400,7 @@ impl Simulation {
             for i in 0..self.len() {
                 let mut p = Prediction::EMPTY;
                 snap.scan(&self.state, &self.cells, &self.sigma, i, window, &mut p);
-                crossing(&self.state, &self.cells, i, 0.0, &mut p);
+                crossing(&self.state, &self.cells, i, 0.0, window, &mut p);
                 let q = self.predictions[i];
                 assert_eq!(
                     (p.t_collision, p.partner, p.partner_collisions),
@@ -486,7 +473,7 @@ impl Simulation {
                     p.partner_collisions = st.collisions[best_j as usize];
                 }
             }
-            crossing_in_window(st, cells, i, window, p);
+            crossing(st, cells, i, 0.0, window, p);
         });
         for &h in &vl.hot {
             let h = h as usize;
@@ -557,7 +544,7 @@ impl Simulation {
         } else {
             predict(&self.state, &self.cells, &self.sigma, i, now, window)
         };
-        crossing(&self.state, &self.cells, i, now, &mut q);
+        crossing(&self.state, &self.cells, i, now, window, &mut q);
         self.schedule(i, q);
     }
 
@@ -674,7 +661,7 @@ impl Simulation {
 
     /// Total number of random words drawn by each kick stream (for checkpoints).
     pub(crate) fn rng_positions(&self) -> Vec<u128> {
-        self.rngs.iter().map(|r| r.get_word_pos()).collect()
+        self.thermostat.stream_positions()
     }
 
     /// Mass table per species.
@@ -700,7 +687,7 @@ fn predict(st: &State, cells: &Cells, sigma: &[f64], i: usize, now: f64, window:
     let mut p = Prediction::EMPTY;
     let z = if st.dimension == 2 { Offsets::ZERO } else { Offsets::ALL };
     scan_offsets(st, cells, sigma, i, now, window, [Offsets::ALL, Offsets::ALL, z], &mut p);
-    crossing(st, cells, i, now, &mut p);
+    crossing(st, cells, i, now, window, &mut p);
     p
 }
 
@@ -714,31 +701,13 @@ struct Snapshot {
 
 impl Snapshot {
     fn new(st: &State, cells: &Cells) -> Snapshot {
-        let ncell = cells.head.len();
-        let mut start = vec![0u32; ncell + 1];
-        for c in &cells.coord {
-            start[cells.index(*c) + 1] += 1;
-        }
-        for k in 0..ncell {
-            start[k + 1] += start[k];
-        }
-        let mut fill = start.clone();
-        let mut rec = vec![[0.0; 8]; st.len()];
-        for i in 0..st.len() {
-            let k = cells.index(cells.coord[i]);
-            let slot = fill[k] as usize;
-            fill[k] += 1;
-            rec[slot] = [
-                st.x[0][i],
-                st.x[1][i],
-                st.x[2][i],
-                st.v[0][i],
-                st.v[1][i],
-                st.v[2][i],
-                st.species[i] as f64,
-                i as f64,
-            ];
-        }
+        let (start, order) = counting_sort(cells.coord.iter().map(|c| cells.index(*c)), cells.head.len());
+        let rec = order
+            .iter()
+            .map(|&i| {
+                [st.x[0][i], st.x[1][i], st.x[2][i], st.v[0][i], st.v[1][i], st.v[2][i], st.species[i] as f64, i as f64]
+            })
+            .collect();
         Snapshot { start, rec }
     }
 
@@ -769,21 +738,7 @@ impl Snapshot {
                         }
                         let w = [q[3] - vi[0], q[4] - vi[1], q[5] - vi[2]];
                         let r = [q[0] + base[0], q[1] + base[1], q[2] + base[2]];
-                        let bb = r[0] * w[0] + r[1] * w[1] + r[2] * w[2];
-                        if bb >= 0.0 {
-                            continue;
-                        }
-                        let sg = sigma[si + q[6] as usize];
-                        let cc = r[0] * r[0] + r[1] * r[1] + r[2] * r[2] - sg * sg;
-                        if cc > -2.0 * bb * best_t {
-                            continue;
-                        }
-                        if let Some(dt) = contact_time(r, w, sg)
-                            && (dt < best_t || (dt == best_t && (j as u32) < best_j && dt < window))
-                        {
-                            best_t = dt;
-                            best_j = j as u32;
-                        }
+                        offer(r, w, sigma[si + q[6] as usize], j, 0.0, window, &mut best_t, &mut best_j);
                     }
                 }
             }
@@ -838,20 +793,22 @@ fn consider(
     let base = [shift[0] - pi[0], shift[1] - pi[1], shift[2] - pi[2]];
     let w = [st.v[0][j] - vi[0], st.v[1][j] - vi[1], st.v[2][j] - vi[2]];
     let r = [st.x[0][j] + base[0], st.x[1][j] + base[1], st.x[2][j] + base[2]];
-    let bb = r[0] * w[0] + r[1] * w[1] + r[2] * w[2];
-    if bb >= 0.0 {
-        return;
-    }
-    let sg = sigma[si + st.species[j] as usize];
-    let cc = r[0] * r[0] + r[1] * r[1] + r[2] * r[2] - sg * sg;
-    if cc > -2.0 * bb * *best_t {
-        return;
-    }
-    if let Some(dt) = contact_time(r, w, sg)
-        && (dt < *best_t || (dt == *best_t && (j as u32) < *best_j && dt < window))
-    {
-        *best_t = dt;
-        *best_j = j as u32;
+    offer(r, w, sigma[si + st.species[j] as usize], j, 0.0, window, best_t, best_j);
+}
+
+/// Offer partner j (separation `r`, relative velocity `w`, contact distance `sg`) at window time `now` to the
+/// running candidate (`best_t` absolute window time, `best_j`): the one pair-prediction kernel
+/// ([`pair_time`]) and the one order-independent minimum (earliest time, ties to the lower index, only events
+/// inside the window), so every scan predicts the same event from the same candidates.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn offer(r: [f64; 3], w: [f64; 3], sg: f64, j: usize, now: f64, window: f64, best_t: &mut f64, best_j: &mut u32) {
+    if let Some(dt) = pair_time(r, w, sg, *best_t - now) {
+        let t = now + dt;
+        if t < *best_t || (t == *best_t && (j as u32) < *best_j && t < window) {
+            *best_t = t;
+            *best_j = j as u32;
+        }
     }
 }
 
@@ -920,22 +877,7 @@ fn scan_offsets(
                         st.x[1][j] + st.v[1][j] * dt + base[1],
                         st.x[2][j] + st.v[2][j] * dt + base[2],
                     ];
-                    let b = r[0] * w[0] + r[1] * w[1] + r[2] * w[2];
-                    if b >= 0.0 {
-                        continue;
-                    }
-                    let sg = sigma[si + st.species[j] as usize];
-                    let cc = r[0] * r[0] + r[1] * r[1] + r[2] * r[2] - sg * sg;
-                    if cc > -2.0 * b * (best_t - now) {
-                        continue;
-                    }
-                    if let Some(dt) = contact_time(r, w, sg) {
-                        let t = now + dt;
-                        if t < best_t || (t == best_t && (j as u32) < best_j && t < window) {
-                            best_t = t;
-                            best_j = j as u32;
-                        }
-                    }
+                    offer(r, w, sigma[si + st.species[j] as usize], j, now, window, &mut best_t, &mut best_j);
                 }
             }
         }
@@ -947,56 +889,32 @@ fn scan_offsets(
     }
 }
 
-/// [`crossing`] at window time 0 when only a crossing inside the window matters (the bulk re-prediction): a wall
-/// farther than |v| × window (with a relative margin of 1e-9) is not solved for, and when no wall is nearer the
-/// crossing is left at ∞. A crossing inside the window gets the same time, axis and direction as from
-/// [`crossing`]; a crossing at or after the window end is never queued, and its value is never read.
+/// The one crossing solver: the earliest cell-wall crossing of particle i after window time `now`, if it lies
+/// within the window. A wall farther than |v| (window - now) (with a relative margin of 1e-9) is not solved for,
+/// and when no wall is nearer the crossing is left at ∞: a crossing at or after the window end is never
+/// queued, and its value is never read (an event is the earlier of collision and crossing, and only events
+/// inside the window are queued).
 #[allow(clippy::needless_range_loop)]
 #[inline(always)]
-fn crossing_in_window(st: &State, cells: &Cells, i: usize, window: f64, p: &mut Prediction) {
+fn crossing(st: &State, cells: &Cells, i: usize, now: f64, window: f64, p: &mut Prediction) {
+    let pi = st.position_at(i, now);
     let c = cells.coord[i];
     p.t_crossing = f64::INFINITY;
-    let reach = window * (1.0 + 1e-9);
+    let reach = (window - now) * (1.0 + 1e-9);
     for a in 0..st.dimension {
         let v = st.v[a][i];
-        let x = st.x[a][i];
         let lo = c[a] as f64 * cells.width[a];
         let (gap, dir) = if v > 0.0 {
-            (lo + cells.width[a] - x, 1)
+            (lo + cells.width[a] - pi[a], 1)
         } else if v < 0.0 {
-            (lo - x, -1)
+            (lo - pi[a], -1)
         } else {
             continue;
         };
         if gap.abs() > v.abs() * reach && gap * v > 0.0 {
             continue;
         }
-        let t = (gap / v).max(0.0);
-        if t < p.t_crossing {
-            p.t_crossing = t;
-            p.axis = a as u8;
-            p.direction = dir;
-        }
-    }
-}
-
-/// Earliest cell-wall crossing of particle i after `now`.
-#[inline]
-fn crossing(st: &State, cells: &Cells, i: usize, now: f64, p: &mut Prediction) {
-    let pi = st.position_at(i, now);
-    let c = cells.coord[i];
-    p.t_crossing = f64::INFINITY;
-    for a in 0..st.dimension {
-        let v = st.v[a][i];
-        let lo = c[a] as f64 * cells.width[a];
-        let (dt, dir) = if v > 0.0 {
-            ((lo + cells.width[a] - pi[a]) / v, 1)
-        } else if v < 0.0 {
-            ((lo - pi[a]) / v, -1)
-        } else {
-            continue;
-        };
-        let t = now + dt.max(0.0);
+        let t = now + (gap / v).max(0.0);
         if t < p.t_crossing {
             p.t_crossing = t;
             p.axis = a as u8;

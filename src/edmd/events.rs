@@ -45,6 +45,11 @@ impl Queue {
         self.heap.push(e);
     }
 
+    /// The earliest entry, without removing it.
+    pub fn peek(&self) -> Option<Event> {
+        self.heap.peek().copied()
+    }
+
     pub fn pop(&mut self) -> Option<Event> {
         self.heap.pop()
     }

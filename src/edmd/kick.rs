@@ -1,15 +1,13 @@
-//! The bath kick of eqs. (v1)-(v2): every Δt each particle of species i gets
-//! v → v e^{-γ_b Δt / m_i^β} + (ξ_b² Δt / m_i^λ)^{1/2} w.
+//! Thermostats: what acts on the velocities at the end of every window. [`Thermostat`] is the trait; the
+//! paper's kick of eqs. (v1)-(v2) ([`PaperKick`]: every Δt each particle of species i gets
+//! v → v e^{-γ_b Δt / m_i^β} + (ξ_b² Δt / m_i^λ)^{1/2} w) and [`NoThermostat`] (free evolution) implement it.
+//! Another thermostat (e.g. the exact Ornstein-Uhlenbeck step of `bath`) is one more implementation, chosen in
+//! [`thermostat_for`].
 //!
 //! The paper's thermostat acts on every particle independently and does not conserve momentum; nothing is
-//! subtracted here (observables use velocities relative to the centre-of-mass velocity instead).
-//!
-//! Distribution of w ([`NoiseKind`]), and what it means for the Fokker-Planck limit eq. (10), which depends on
-//! P(w) only through its variance ⟨w_a²⟩:
-//! * `gaussian`: standard normal components, variance 1: eq. (10) with the scene's ξ_b².
-//! * `uniform`: components uniform on (-√3, √3), variance 1: eq. (10) with the scene's ξ_b².
-//! * `paper-uniform`: components uniform on (-1, 1) as Sec. IV.A literally says, variance 1/3: the effective
-//!   noise strength of eq. (10) is ξ_b²/3 ([`effective_xi_b2`]).
+//! subtracted here (observables use velocities relative to the centre-of-mass velocity instead). The kick
+//! factors, the noise kinds and their Fokker-Planck equivalents are physics of the bath and live in
+//! [`crate::bath`].
 //!
 //! Randomness: the particles are cut into fixed chunks of [`CHUNK`]; chunk k draws from its own ChaCha8 stream
 //! (stream k + 1 of the replica's key), so the kicks do not depend on the number of threads.
@@ -19,38 +17,101 @@ use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, StandardNormal};
 use rayon::prelude::*;
 
-use crate::bath::Bath;
-use crate::scene::NoiseKind;
+use crate::bath::NoiseKind;
+use crate::error::{Error, Result};
+
+use super::config::Config;
+use super::state::State;
 
 /// Particles per random stream / parallel task.
 pub const CHUNK: usize = 2048;
 
-/// Variance of one component of w.
-pub fn noise_variance(kind: NoiseKind) -> f64 {
-    match kind {
-        NoiseKind::Gaussian | NoiseKind::Uniform => 1.0,
-        NoiseKind::PaperUniform => 1.0 / 3.0,
+/// What acts on the velocities at each window end (every particle synchronised, before the queue rebuild).
+pub trait Thermostat: std::fmt::Debug + Send + Sync {
+    /// Act on the velocities; returns whether they changed (then every prediction must be renewed).
+    fn apply(&mut self, state: &mut State) -> bool;
+    /// Word positions of the random streams (for a bit-exact checkpoint).
+    fn stream_positions(&self) -> Vec<u128>;
+    /// Restore the positions written by [`Thermostat::stream_positions`].
+    fn restore_streams(&mut self, positions: &[u128]) -> Result<()>;
+    fn clone_box(&self) -> Box<dyn Thermostat>;
+}
+
+impl Clone for Box<dyn Thermostat> {
+    fn clone(&self) -> Self {
+        self.clone_box()
     }
 }
 
-/// The ξ_b² that enters eq. (10) for this noise: ξ_b² ⟨w_a²⟩.
-pub fn effective_xi_b2(bath: &Bath, kind: NoiseKind) -> f64 {
-    bath.xi_b2 * noise_variance(kind)
+/// Free evolution between windows.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct NoThermostat;
+
+impl Thermostat for NoThermostat {
+    fn apply(&mut self, _: &mut State) -> bool {
+        false
+    }
+    fn stream_positions(&self) -> Vec<u128> {
+        Vec::new()
+    }
+    fn restore_streams(&mut self, positions: &[u128]) -> Result<()> {
+        if positions.is_empty() { Ok(()) } else { Err(streams_mismatch()) }
+    }
+    fn clone_box(&self) -> Box<dyn Thermostat> {
+        Box::new(*self)
+    }
 }
 
-/// Per-species factors of one kick: the decay e^{-γ_b Δt/m^β} (eq. eq:5) and the noise amplitude
-/// (ξ_b² Δt / m^λ)^{1/2} (eq. v2).
-pub fn factors(bath: &Bath, mass: f64, dt: f64) -> (f64, f64) {
-    ((-bath.gamma_b * dt / mass.powf(bath.beta)).exp(), (bath.xi_b2 * dt / mass.powf(bath.lambda)).sqrt())
+/// The kick of eqs. (v1)-(v2) every window Δt, factors from [`crate::bath::Bath::kick_factors`].
+#[derive(Debug, Clone)]
+pub struct PaperKick {
+    pub dimension: usize,
+    /// e^{-γ_b Δt / m_s^β} and (ξ_b² Δt / m_s^λ)^{1/2} per species.
+    pub decay: Vec<f64>,
+    pub amplitude: Vec<f64>,
+    pub noise: NoiseKind,
+    /// Chunk streams (stream k + 1 of the replica key).
+    pub rngs: Vec<ChaCha8Rng>,
 }
 
-/// Exact fixed point of the discrete kick for one species without collisions (or with elastic collisions
-/// between equal masses): per component u = a² u + s² ⟨w²⟩, so T_∞ = m s² ⟨w²⟩ / (1 - a²)
-/// = ξ_b² Δt ⟨w²⟩ / (m^{λ-1} (1 - e^{-2γ_b Δt/m^β})). For β = 1, λ = 2 and Δt → 0 this is ξ_b² ⟨w²⟩/(2γ_b)
-/// × [1 + γ_b Δt/m + O(Δt²)].
-pub fn discrete_fixed_point(bath: &Bath, kind: NoiseKind, mass: f64, dt: f64) -> f64 {
-    let (a, s) = factors(bath, mass, dt);
-    mass * s * s * noise_variance(kind) / (1.0 - a * a)
+impl Thermostat for PaperKick {
+    fn apply(&mut self, state: &mut State) -> bool {
+        kick(self.dimension, &mut state.v, &state.species, &self.decay, &self.amplitude, self.noise, &mut self.rngs);
+        true
+    }
+    fn stream_positions(&self) -> Vec<u128> {
+        self.rngs.iter().map(|r| r.get_word_pos()).collect()
+    }
+    fn restore_streams(&mut self, positions: &[u128]) -> Result<()> {
+        if positions.len() != self.rngs.len() {
+            return Err(streams_mismatch());
+        }
+        for (r, &p) in self.rngs.iter_mut().zip(positions) {
+            r.set_word_pos(p);
+        }
+        Ok(())
+    }
+    fn clone_box(&self) -> Box<dyn Thermostat> {
+        Box::new(self.clone())
+    }
+}
+
+fn streams_mismatch() -> Error {
+    Error::Numerical { method: "checkpoint", reason: "random streams do not match the thermostat".into() }
+}
+
+/// The thermostat of a configuration: the paper's kick with a bath, none without.
+pub fn thermostat_for(config: &Config, replica: u64) -> Box<dyn Thermostat> {
+    match &config.bath {
+        Some(b) => {
+            let (decay, amplitude) = config.species.iter().map(|s| b.kick_factors(s.mass, config.window)).unzip();
+            let rngs = (0..config.particles().div_ceil(CHUNK))
+                .map(|c| super::engine::replica_rng(config.seed, replica, c as u64 + 1))
+                .collect();
+            Box::new(PaperKick { dimension: config.dimension, decay, amplitude, noise: config.noise, rngs })
+        }
+        None => Box::new(NoThermostat),
+    }
 }
 
 /// Apply one kick to the velocity arrays. `decay[s]`, `amp[s]` per species; `rngs[k]` is chunk k's stream.

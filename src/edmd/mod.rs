@@ -2,28 +2,31 @@
 //! periodic box, driven by the stochastic bath with friction of eqs. (v1)-(v2) of Khalil & Garzó (2014).
 //!
 //! Design ("step to the next kick"): time is cut into *windows* that end at every bath kick (every Δt of
-//! eq. eq:5) and, without a bath, at every sampling time. Inside a window particles fly freely and collide;
-//! only events inside the window are ever predicted. At the end of a window every particle is synchronised to
-//! the window end, the kick of eqs. (v1)-(v2) is applied in one O(N) pass over structure-of-arrays velocities
-//! (parallel over fixed chunks, each with its own ChaCha stream), and the event queue is rebuilt in bulk
-//! (one prediction per particle, parallel, then an O(N) heapify).
+//! eq. (5) [eq:5]) and, without a bath, after a whole number of sampling intervals. Inside a window particles
+//! fly freely and collide; only events inside the window are ever predicted. At the end of a window every
+//! particle is synchronised to the window end, the [`kick::Thermostat`] acts (the paper's kick of eqs.
+//! (v1)-(v2) in one O(N) pass over structure-of-arrays velocities, parallel over fixed chunks, each with its
+//! own ChaCha stream), and the event queue is rebuilt in bulk (one prediction per particle, parallel, then an
+//! O(N) heapify). Samples are read between events ([`engine::Simulation::propagate_until`]) and handed to an
+//! [`observables::Observer`].
 //!
 //! Inside a window the scheduler keeps one live event per particle: its earliest collision and its earliest
 //! cell crossing. Stale events are recognised cheaply: every entry carries the particle's *generation*
 //! (bumped at each re-prediction) and the predicted partner's *collision counter* (bumped at each of its
 //! collisions). After a collision both partners are re-predicted; after a cell crossing only the newly
-//! adjacent slab of cells is scanned.
+//! adjacent slab of cells is scanned. Every scan uses one pair kernel ([`collision::pair_time`]) and one
+//! crossing solver.
 //!
 //! Units: m0 = σ0 = T0 = 1 in code, so code time is τ = σ0 (m0/T0)^{1/2}. The paper's time unit (Sec. IV.A) is
-//! t0 = σ0 (m0/(2T0))^{1/2} = τ/√2, i.e. t/t0 = √2 t/τ. The `[md]` table gives times in t0; they are converted
-//! once, in [`Config::from_scene`]. The bath constants γ_b, ξ_b² of eq. (35) are the same numbers in both
-//! systems of units built on m0, σ0, T0 (their unit is written with (T0/m0)^{1/2}, not with t0).
+//! t0 = σ0 (m0/(2T0))^{1/2} = τ/√2, i.e. t/t0 = √2 t/τ. The `[md]` table gives times in t0; the scene layer
+//! converts them once when it builds the [`RunSpec`]. The bath constants γ_b, ξ_b² of eq. (35) are the same
+//! numbers in both systems of units built on m0, σ0, T0 (their unit is written with (T0/m0)^{1/2}, not t0).
 //!
-//! Modules: [`state`] (positions, velocities, counters), [`cells`] (cell lists), [`events`] (queue),
-//! [`collision`] (prediction and the collision rule), [`kick`] (the bath), [`observables`] (samples and
-//! statistics), [`engine`] (setup, propagation, finish), [`verlet`] (neighbour list for the bulk re-prediction),
-//! [`checkpoint`] (bit-exact save and restore),
-//! [`config`] (from a scene).
+//! Modules: [`config`] (the typed run specification), [`state`] (positions, velocities, counters), [`cells`]
+//! (cell lists and the binning helper), [`events`] (queue), [`collision`] (pair kernel and the collision rule),
+//! [`kick`] (thermostats), [`engine`] (setup, propagation, finish), [`verlet`] (neighbour list for the bulk
+//! re-prediction), [`observables`] (samples, observers, statistics), [`replica`] (the run driver on
+//! `run::drive`), [`checkpoint`] (bit-exact serialisation), [`report`] (the JSON and table of `enskog md`).
 
 pub mod cells;
 pub mod checkpoint;
@@ -33,12 +36,15 @@ pub mod engine;
 pub mod events;
 pub mod kick;
 pub mod observables;
+pub mod replica;
+pub mod report;
 pub mod state;
 pub mod verlet;
 
-pub use config::{Config, SpeciesParams};
+pub use config::{Config, Plan, RunSpec};
 pub use engine::{Counters, Simulation};
-pub use observables::{Estimate, MdReport, ReplicaSeries, Sample, run_replicas};
+pub use observables::{MdReport, Observer, ReplicaSeries, Sample};
+pub use replica::{Control, MdReplica, run};
 
 /// t/t0 = √2 · t/τ: paper time units per code time unit.
 pub const T0_PER_CODE_TIME: f64 = std::f64::consts::SQRT_2;

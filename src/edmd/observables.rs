@@ -5,18 +5,18 @@
 //! Averaging rule: samples are taken at window ends (before the kick) every `sample_every`; a sample enters
 //! the steady-state averages iff it was taken at t >= `equilibration`. Each replica gives one time average per
 //! quantity (ratios such as T1/T2 and χ1 are ratios of the replica's time averages; λ_i is the time average of
-//! the per-sample λ_i). Error bars are 95 % Student-t confidence half-widths: over the R replica averages
-//! (R - 1 degrees of freedom) when R >= 2, else over 10 consecutive blocks of the single replica's steady
-//! samples (9 degrees of freedom; blocks longer than the correlation time are assumed).
+//! the per-sample λ_i). Error bars are [`Estimate`]s, one standard error with its degrees of freedom (the
+//! toolkit's convention): over the R replica averages (R - 1 degrees of freedom) when R >= 2, else over 10
+//! consecutive blocks of the single replica's steady samples (9 degrees of freedom; blocks longer than the
+//! correlation time are assumed). `Estimate::half_width(0.95)` gives the 95 % Student-t interval.
 
 use serde::Serialize;
-use statrs::distribution::{ContinuousCDF, StudentsT};
 
 use crate::error::{Error, Result};
-use crate::scene::MdRecord;
+use crate::stats::Estimate;
 
 use super::T0_PER_CODE_TIME;
-use super::config::Config;
+use super::config::{Config, Plan};
 use super::engine::Simulation;
 
 /// One snapshot of the velocity statistics.
@@ -38,6 +38,14 @@ pub struct Sample {
 }
 
 impl Simulation {
+    /// [`Simulation::sample`] labelled with its time (inside a window the simulation clock is the window
+    /// start; [`Plan::sample_time`] gives the time of a sample).
+    pub fn sample_at(&self, time: f64) -> Sample {
+        let mut s = self.sample();
+        s.time = time;
+        s
+    }
+
     /// Snapshot of the current velocities (valid at any time: velocities only change at events and kicks).
     pub fn sample(&self) -> Sample {
         let d = self.config.dimension;
@@ -87,37 +95,12 @@ impl Simulation {
     }
 }
 
-/// How many windows to run and when to sample, from the `[md]` table (times in t0).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct Plan {
-    /// Windows before the first steady sample.
-    pub equilibration_windows: u64,
-    /// Total windows.
-    pub total_windows: u64,
-    /// Windows between samples.
-    pub sample_every: u64,
-}
-
-impl Plan {
-    /// With a bath the window is Δt and `sample_every` must be a whole number of kicks; without a bath the
-    /// window is `sample_every`. Equilibration and duration are rounded to whole windows.
-    pub fn from_record(md: &MdRecord, config: &Config) -> Result<Plan> {
-        let w = config.window * T0_PER_CODE_TIME;
-        let every = (md.sample_every / w).round();
-        if every < 1.0 || (every * w - md.sample_every).abs() > 1e-6 * md.sample_every {
-            return Err(Error::field(
-                "md.sample_every",
-                format!("must be a whole multiple of md.dt = {w} (got {})", md.sample_every),
-            ));
-        }
-        let eq = (md.equilibration / w).round() as u64;
-        let dur = (md.duration / w).round() as u64;
-        let every = every as u64;
-        if dur < 2 * every {
-            return Err(Error::field("md.duration", "must cover at least two samples (2 * md.sample_every)"));
-        }
-        Ok(Plan { equilibration_windows: eq, total_windows: eq + dur, sample_every: every })
-    }
+/// Receives the samples of a run (one [`Observer::observe`] call per sample time, the simulation paused
+/// there with the velocities of that instant). [`ReplicaSeries`] records them; other observers (e.g. a
+/// velocity histogram) implement the same trait and are driven the same way.
+pub trait Observer {
+    /// Sample index k of the plan, taken at code time `time`.
+    fn observe(&mut self, k: u64, time: f64, sim: &Simulation) -> Result<()>;
 }
 
 /// One replica's record: every sample (from t = 0) and the run counters.
@@ -130,93 +113,43 @@ pub struct ReplicaSeries {
     pub collisions: u64,
     pub tc_events: u64,
     pub kinetic_energy_lost: f64,
-}
-
-/// Run replica `replica` through `plan`, calling `progress(windows_done)` after each window.
-pub fn run_replica(config: &Config, plan: &Plan, replica: u64, progress: &mut dyn FnMut(u64)) -> Result<ReplicaSeries> {
-    let mut sim = Simulation::new(config.clone(), replica)?;
-    let mut series = ReplicaSeries::start(replica, &sim);
-    continue_replica(&mut sim, &mut series, plan, progress, &mut |_, _| Ok(false))?;
-    Ok(series)
+    /// Sample index from which samples are steady ([`Plan::steady_from`]).
+    #[serde(skip)]
+    pub steady_index: u64,
 }
 
 impl ReplicaSeries {
     /// A new record holding the initial sample.
-    pub fn start(replica: u64, sim: &Simulation) -> ReplicaSeries {
+    pub fn start(replica: u64, sim: &Simulation, plan: &Plan) -> ReplicaSeries {
         ReplicaSeries {
             replica,
             samples: vec![sim.sample()],
-            steady_from: usize::MAX,
+            steady_from: if plan.steady_from == 0 { 0 } else { usize::MAX },
             collisions: 0,
             tc_events: 0,
             kinetic_energy_lost: 0.0,
+            steady_index: plan.steady_from,
         }
     }
 }
 
-/// Continue a replica to the end of the plan; `hook(sim, series)` runs after each sample (checkpoints) and
-/// returns true to stop early. Returns true when the replica is complete.
-pub fn continue_replica(
-    sim: &mut Simulation,
-    series: &mut ReplicaSeries,
-    plan: &Plan,
-    progress: &mut dyn FnMut(u64),
-    hook: &mut dyn FnMut(&Simulation, &ReplicaSeries) -> Result<bool>,
-) -> Result<bool> {
-    if sim.windows == 0 && plan.equilibration_windows == 0 {
-        series.steady_from = 0;
-    }
-    while sim.windows < plan.total_windows {
-        sim.propagate()?;
-        let sample = if sim.windows.is_multiple_of(plan.sample_every) { Some(sim.sample()) } else { None };
-        sim.finish();
-        progress(sim.windows);
-        if let Some(s) = sample {
-            if !s.mixture_temperature.is_finite() {
-                return Err(Error::Numerical {
-                    method: "event-driven MD",
-                    reason: format!("non-finite temperature at t = {}", s.time),
-                });
-            }
-            series.samples.push(s);
-            if sim.windows >= plan.equilibration_windows && series.steady_from == usize::MAX {
-                series.steady_from = series.samples.len() - 1;
-            }
-            series.collisions = sim.counters.collisions;
-            series.tc_events = sim.counters.tc_events;
-            series.kinetic_energy_lost = sim.counters.dissipated;
-            if hook(sim, series)? && sim.windows < plan.total_windows {
-                return Ok(false);
-            }
+impl Observer for ReplicaSeries {
+    fn observe(&mut self, k: u64, time: f64, sim: &Simulation) -> Result<()> {
+        let s = sim.sample_at(time);
+        if !s.mixture_temperature.is_finite() {
+            return Err(Error::Numerical {
+                method: "event-driven MD",
+                reason: format!("non-finite temperature at t = {}", s.time),
+            });
         }
-    }
-    Ok(true)
-}
-
-/// A mean with its 95 % confidence half-width.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct Estimate {
-    pub mean: f64,
-    /// 95 % Student-t half-width.
-    pub err: f64,
-    /// Standard error of the mean.
-    pub std_err: f64,
-    /// Number of independent values (replicas or blocks).
-    pub n: usize,
-}
-
-impl Estimate {
-    /// Student-t interval from independent values.
-    pub fn from_values(v: &[f64]) -> Estimate {
-        let n = v.len();
-        let mean = v.iter().sum::<f64>() / n as f64;
-        if n < 2 {
-            return Estimate { mean, err: f64::NAN, std_err: f64::NAN, n };
+        self.samples.push(s);
+        if k >= self.steady_index && self.steady_from == usize::MAX {
+            self.steady_from = self.samples.len() - 1;
         }
-        let var = v.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (n - 1) as f64;
-        let se = (var / n as f64).sqrt();
-        let t = StudentsT::new(0.0, 1.0, (n - 1) as f64).map(|d| d.inverse_cdf(0.975)).unwrap_or(f64::NAN);
-        Estimate { mean, err: t * se, std_err: se, n }
+        self.collisions = sim.counters.collisions;
+        self.tc_events = sim.counters.tc_events;
+        self.kinetic_energy_lost = sim.counters.dissipated;
+        Ok(())
     }
 }
 
@@ -258,10 +191,10 @@ fn averages(samples: &[Sample], config: &Config) -> Averages {
     }
 }
 
-/// The result of all replicas.
+/// The result of all replicas; every [`Estimate`] carries one standard error.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct MdReport {
-    /// "replicas" (Student-t over replica averages) or "blocks" (Student-t over 10 blocks of one replica).
+    /// "replicas" (over replica averages) or "blocks" (over 10 blocks of one replica).
     pub error_method: &'static str,
     pub replicas: usize,
     pub temperature_ratio: Estimate,
@@ -321,7 +254,7 @@ pub fn summarise(config: &Config, runs: &[ReplicaSeries]) -> Result<MdReport> {
         ("blocks", (0..blocks).map(|b| averages(&s[b * per..=(b + 1) * per], config)).collect())
     };
     let ns = config.species.len();
-    let est = |f: &dyn Fn(&Averages) -> f64| Estimate::from_values(&groups.iter().map(f).collect::<Vec<_>>());
+    let est = |f: &dyn Fn(&Averages) -> f64| Estimate::from_independent(&groups.iter().map(f).collect::<Vec<_>>());
     let npts = runs.iter().map(|r| r.samples.len()).min().unwrap_or(0);
     let series = (0..npts)
         .map(|k| {
@@ -351,15 +284,4 @@ pub fn summarise(config: &Config, runs: &[ReplicaSeries]) -> Result<MdReport> {
         steady_samples: len,
         series,
     })
-}
-
-/// Run all replicas of a scene's `[md]` table one after the other and summarise.
-pub fn run_replicas(config: &Config, md: &MdRecord, progress: &mut dyn FnMut(u64)) -> Result<MdReport> {
-    let plan = Plan::from_record(md, config)?;
-    let mut runs = Vec::with_capacity(md.replicas);
-    for r in 0..md.replicas as u64 {
-        let base = r * plan.total_windows;
-        runs.push(run_replica(config, &plan, r, &mut |w| progress(base + w))?);
-    }
-    summarise(config, &runs)
 }

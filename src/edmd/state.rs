@@ -66,16 +66,23 @@ impl State {
     /// [0, L), which the cell bookkeeping guarantees).
     #[inline]
     pub fn minimum_image(&self, a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-        let l = self.box_length;
-        let h = 0.5 * l;
         let mut d = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
         for c in d.iter_mut().take(self.dimension) {
-            if *c > h {
-                *c -= l;
-            } else if *c < -h {
-                *c += l;
-            }
+            *c = minimum_image(*c, self.box_length);
         }
+        d
+    }
+}
+
+/// The minimum image of one separation component `d` in a periodic box of edge `l` (|d| < 3l/2).
+#[inline]
+pub fn minimum_image(d: f64, l: f64) -> f64 {
+    let h = 0.5 * l;
+    if d > h {
+        d - l
+    } else if d < -h {
+        d + l
+    } else {
         d
     }
 }

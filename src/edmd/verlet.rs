@@ -83,7 +83,6 @@ impl Verlet {
     fn mark(&mut self, st: &State, window: f64, displaced: bool) -> usize {
         let th = self.threshold();
         let l = st.box_length;
-        let h = 0.5 * l;
         let d = st.dimension;
         self.hot.clear();
         self.is_hot.resize(st.len(), false);
@@ -93,12 +92,7 @@ impl Verlet {
             if displaced {
                 let mut d2 = 0.0;
                 for a in 0..d {
-                    let mut dx = st.x[a][i] - self.xref[a][i];
-                    if dx > h {
-                        dx -= l;
-                    } else if dx < -h {
-                        dx += l;
-                    }
+                    let dx = super::state::minimum_image(st.x[a][i] - self.xref[a][i], l);
                     d2 += dx * dx;
                 }
                 e += d2.sqrt();
@@ -135,21 +129,9 @@ impl Verlet {
             c
         };
         let index = |c: [usize; 3]| (c[2] * nc[1] + c[1]) * nc[0] + c[0];
-        let mut cstart = vec![0u32; ncell + 1];
         let coords: Vec<[usize; 3]> = (0..n).map(cell_of).collect();
-        for c in &coords {
-            cstart[index(*c) + 1] += 1;
-        }
-        for k in 0..ncell {
-            cstart[k + 1] += cstart[k];
-        }
-        let mut fill = cstart.clone();
-        let mut rec = vec![[0.0f64; 4]; n];
-        for (i, c) in coords.iter().enumerate() {
-            let k = index(*c);
-            rec[fill[k] as usize] = [st.x[0][i], st.x[1][i], st.x[2][i], i as f64];
-            fill[k] += 1;
-        }
+        let (cstart, order) = super::cells::counting_sort(coords.iter().map(|c| index(*c)), ncell);
+        let rec: Vec<[f64; 4]> = order.iter().map(|&i| [st.x[0][i], st.x[1][i], st.x[2][i], i as f64]).collect();
         let ns = (sigma.len() as f64).sqrt().round() as usize;
         // Squared cut-off (σ_ij + s)² per species pair.
         let cut: Vec<f64> = sigma.iter().map(|sg| (sg + s) * (sg + s)).collect();
@@ -160,6 +142,7 @@ impl Verlet {
             .map(|b| {
                 let mut counts = Vec::with_capacity(BLOCK);
                 let mut nb = Vec::with_capacity(BLOCK * 8);
+                // The neighbour-cell scan of the binning helper (cells.rs), on this coarser grid.
                 for (i, &c) in coords.iter().enumerate().take(((b + 1) * BLOCK).min(n)).skip(b * BLOCK) {
                     let before = nb.len();
                     let pi = [st.x[0][i], st.x[1][i], st.x[2][i]];
