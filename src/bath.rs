@@ -90,9 +90,10 @@ impl Bath {
     /// Fixed point of the discrete kick for one species without collisions (or with elastic collisions between
     /// equal masses): per component u = a² u + s² ⟨w²⟩ with (a, s) = [`Bath::kick_factors`], so
     /// T_∞ = m s² ⟨w²⟩ / (1 - a²) = ξ_b² Δt ⟨w²⟩ / (m^{λ-1} (1 - e^{-2γ_b Δt/m^β})).
+    /// 1 - a² is evaluated as -expm1(-2γ_b Δt/m^β), which keeps full precision for small Δt.
     pub fn discrete_fixed_point(&self, kind: NoiseKind, mass: f64, dt: f64) -> f64 {
-        let (a, s) = self.kick_factors(mass, dt);
-        mass * s * s * kind.variance() / (1.0 - a * a)
+        let (_, s) = self.kick_factors(mass, dt);
+        mass * s * s * kind.variance() / -(-2.0 * self.gamma_b * dt / mass.powf(self.beta)).exp_m1()
     }
 
     /// Relative bias T_∞(Δt) / T_∞(0) - 1 of the discrete kick against its Fokker-Planck limit (elastic case,

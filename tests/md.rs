@@ -237,6 +237,8 @@ fn elastic_gas_with_bath_relaxes_to_the_discrete_fixed_point() {
     assert!(exact - continuum > detectable);
     assert!((exact / continuum - 1.0) > 5.0 * t.half_width(0.95) / t.value);
     assert!((t.value - exact).abs() < 3.0 * t.err, "T = {} ± {}, exact {exact}", t.value, t.err);
+    // The same bound rejects a wrong reference: the continuum value of eq. (10) that ignores the kick interval.
+    assert!((t.value - continuum).abs() > 3.0 * t.err, "the test cannot tell the kick bias from 0");
     // Expected lambda estimator for Gaussian velocities relative to the centre of mass (sample dimension
     // D = (N-1)d): 2[(D/(D+2)) (Nd+2)/(Nd) - 1], -2.2e-7 here.
     let (dd, nd) = ((n as f64 - 1.0) * 3.0, n as f64 * 3.0);
@@ -496,4 +498,46 @@ fn inelastic_collapse_without_guard_stops_with_a_typed_error() {
     eprintln!("{err}");
     assert!(matches!(err, enskog::Error::Numerical { .. }));
     assert!(err.to_string().contains("event-count explosion") || err.to_string().contains("overlap"), "{err}");
+}
+
+/// The elastic bias of the kick rule: `Bath::kick_bias` is the discrete fixed point over the Fokker-Planck
+/// value, minus 1, and `dt = "auto"` picks the largest whole fraction of the sampling interval whose biases on
+/// T and lambda stay within the stated fraction of the expected error bars.
+#[test]
+fn kick_bias_and_the_automatic_kick_interval() {
+    use enskog::edmd::config::{AUTO_BIAS_FRACTION, expected_errors, kick_lambda_bias};
+    use enskog::scene::Scene;
+    let bath = Bath { gamma_b: 0.1, xi_b2: 0.2, beta: 1.0, lambda: 2.0 };
+    for (m, dt) in [(1.0, 0.01), (4.0, 0.02), (1.0, 0.5), (10.0, 1e-9)] {
+        let exact = bath.discrete_fixed_point(NoiseKind::Gaussian, m, dt) / bath.bare_temperature(m) - 1.0;
+        assert!((bath.kick_bias(m, dt) - exact).abs() < 1e-12 * (1.0 + exact), "m = {m}, dt = {dt}");
+        // First order: gamma_b dt / m^beta.
+        assert!((bath.kick_bias(m, dt) / (0.1 * dt / m) - 1.0).abs() < 0.1 * dt / m + 1e-6);
+    }
+    for noise in ["gaussian", "uniform"] {
+        let text = dilute_scene(1000, 100.0, 200.0, 4)
+            .replace("dt = 0.02", "dt = \"auto\"")
+            .replace("noise = \"gaussian\"", &format!("noise = \"{noise}\""));
+        let scene = Scene::from_toml(&text).unwrap();
+        let spec = scene.md.as_ref().unwrap().to_run(&scene.to_model().unwrap()).unwrap();
+        let k = spec.kick_interval;
+        assert!(k.auto);
+        let dt = k.dt.unwrap();
+        eprintln!(
+            "{noise}: auto dt = {dt:.5} t0, T bias {:.2e} (expected err {:.2e}), lambda bias {:.2e} (err {:.2e})",
+            k.temperature_bias, k.expected_temperature_err, k.lambda_bias, k.expected_lambda_err
+        );
+        assert!(k.temperature_bias <= AUTO_BIAS_FRACTION * k.expected_temperature_err * (1.0 + 1e-9));
+        assert!(k.lambda_bias.abs() <= AUTO_BIAS_FRACTION * k.expected_lambda_err * (1.0 + 1e-9));
+        // The largest such whole fraction of sample_every = 0.5 t0: one kick fewer per sample breaks a bound.
+        let kicks = (0.5 / dt).round();
+        assert!((kicks * dt - 0.5).abs() < 1e-9);
+        let coarser = 0.5 / (kicks - 1.0) / enskog::edmd::T0_PER_CODE_TIME;
+        let (et, el) =
+            expected_errors(&spec.config, &bath, 4, 200.0 / enskog::edmd::T0_PER_CODE_TIME, 0.5 / 2f64.sqrt());
+        let kind = spec.config.noise;
+        let too_big = bath.kick_bias(1.0, coarser) > AUTO_BIAS_FRACTION * et
+            || kick_lambda_bias(&bath, kind, 3, 1.0, coarser).abs() > AUTO_BIAS_FRACTION * el;
+        assert!(kicks == 1.0 || too_big, "dt = {dt} is not the largest");
+    }
 }

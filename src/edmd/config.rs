@@ -292,7 +292,7 @@ pub fn kick_lambda_bias(bath: &Bath, kind: NoiseKind, dimension: usize, mass: f6
     2.0 * g2 * (bath.gamma_b * dt / mass.powf(bath.beta)).tanh() / (dimension as f64 + 2.0)
 }
 
-/// Expected errors of a run of `replicas` × `duration` (code time) with `n_min` particles in the smallest
+/// Expected errors of a run of `replicas` × `duration` (code time, as `sample_every`) with `n_min` particles in the smallest
 /// species and `n` in all: the relative standard error of T, sqrt(2/(d n)) sqrt(τ_int / (R D)), and the
 /// standard error of λ_i, sqrt(v_λ / n_min) sqrt(τ_int / (R D)), where v_λ = N Var(λ̂) of the Gaussian
 /// (delta method on the sample moments of c²), and τ_int = m_min^β / γ_b is the integrated autocorrelation time
@@ -335,10 +335,9 @@ pub fn auto_kick_interval(config: &Config, bath: &Bath, replicas: usize, duratio
             dt = dt.min(y.atanh() * m_min / bath.gamma_b);
         }
     }
-    // Whole kicks per sampling interval, at least one.
-    let every = sample_every / T0_PER_CODE_TIME;
-    let k = (every / dt).ceil().max(1.0);
-    every / k
+    // Whole kicks per sampling interval (code units), at least one.
+    let k = (sample_every / dt).ceil().max(1.0);
+    sample_every / k
 }
 
 /// The window without a bath: the whole number of sampling intervals `sample_every` (code units) closest to
