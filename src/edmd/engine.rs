@@ -861,25 +861,36 @@ fn scan_offsets(
             shift[a][k] = shift_k;
         }
     }
+    // The cells to scan and the image base of each, first; then one flat loop over their members.
+    let mut heads = [NONE; 27];
+    let mut bases = [[0.0f64; 3]; 27];
+    let mut m = 0;
     for kz in 0..off[2].len {
         for ky in 0..off[1].len {
             for kx in 0..off[0].len {
-                let cell = cells.index([coord[0][kx], coord[1][ky], coord[2][kz]]) as u32;
-                let base = [shift[0][kx] - pi[0], shift[1][ky] - pi[1], shift[2][kz] - pi[2]];
-                for j in cells.members(cell) {
-                    if j == i {
-                        continue;
-                    }
-                    let dt = now - st.t[j];
-                    let w = [st.v[0][j] - vi[0], st.v[1][j] - vi[1], st.v[2][j] - vi[2]];
-                    let r = [
-                        st.x[0][j] + st.v[0][j] * dt + base[0],
-                        st.x[1][j] + st.v[1][j] * dt + base[1],
-                        st.x[2][j] + st.v[2][j] * dt + base[2],
-                    ];
-                    offer(r, w, sigma[si + st.species[j] as usize], j, now, window, &mut best_t, &mut best_j);
-                }
+                heads[m] = cells.head[cells.index([coord[0][kx], coord[1][ky], coord[2][kz]])];
+                bases[m] = [shift[0][kx] - pi[0], shift[1][ky] - pi[1], shift[2][kz] - pi[2]];
+                m += 1;
             }
+        }
+    }
+    let n = st.len();
+    let (x, v, t, species, next) = (&st.x, &st.v, &st.t[..n], &st.species[..n], &cells.next[..n]);
+    let (x0, x1, x2, v0, v1, v2) = (&x[0][..n], &x[1][..n], &x[2][..n], &v[0][..n], &v[1][..n], &v[2][..n]);
+    for (&head, base) in heads[..m].iter().zip(&bases[..m]) {
+        let mut jj = head;
+        while jj != NONE {
+            let j = jj as usize;
+            // The cell lists hold only particle indices < n (Cells::insert), so the slices of length n are
+            // indexed in bounds; the checks are left to the optimiser.
+            jj = next[j];
+            if j == i {
+                continue;
+            }
+            let dt = now - t[j];
+            let w = [v0[j] - vi[0], v1[j] - vi[1], v2[j] - vi[2]];
+            let r = [x0[j] + v0[j] * dt + base[0], x1[j] + v1[j] * dt + base[1], x2[j] + v2[j] * dt + base[2]];
+            offer(r, w, sigma[si + species[j] as usize], j, now, window, &mut best_t, &mut best_j);
         }
     }
     if best_j != p.partner {
