@@ -165,7 +165,56 @@ fn kick_pass<M: Measurement>(c: &mut Criterion<M>, name: &str, threads: &[usize]
     g.finish();
 }
 
+/// The path of `enskog md SCENE`: the run specification the scene layer builds, advanced segment by segment
+/// by the replica driver's [`MdReplica`] (samples read between events, windows chosen by the spec); throughput
+/// = collisions of the measured segments. `cli_path/elastic` is `scenes/md-elastic.toml` (N = 8788, phi = 0.2,
+/// elastic, no bath), `cli_path/kicked` is `scenes/md-kicked.toml` (one segment = 10 kicks = 0.1 time units).
+fn cli_path(c: &mut Criterion<ProcessCpu>) {
+    use enskog::edmd::MdReplica;
+    use enskog::run::Replica;
+    let one = pool(1);
+    let mut g = c.benchmark_group("cli_path");
+    g.sample_size(10);
+    for (name, file, warm, segments) in
+        [("elastic", "scenes/md-elastic.toml", 20, 2), ("kicked", "scenes/md-kicked.toml", 100, 10)]
+    {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(file);
+        let scene = enskog::scene::Scene::from_path(&path).unwrap();
+        let spec = scene.md.as_ref().unwrap().to_run(&scene.to_model().unwrap()).unwrap();
+        let rep = one.install(|| {
+            let mut r = MdReplica::start(&spec, 0).unwrap();
+            for _ in 0..warm {
+                r.advance().unwrap();
+            }
+            r
+        });
+        let mut probe = rep.clone();
+        one.install(|| {
+            (0..segments).for_each(|_| {
+                probe.advance().unwrap();
+            })
+        });
+        g.throughput(Throughput::Elements(probe.sim.counters.collisions - rep.sim.counters.collisions));
+        g.bench_function(name, |b| {
+            b.iter_batched(
+                || rep.clone(),
+                |mut r| {
+                    one.install(|| {
+                        (0..segments).for_each(|_| {
+                            r.advance().unwrap();
+                        })
+                    });
+                    r
+                },
+                BatchSize::LargeInput,
+            )
+        });
+    }
+    g.finish();
+}
+
 fn cpu_single(c: &mut Criterion<ProcessCpu>) {
+    cli_path(c);
     elastic(c);
     kicked(c, "kicked_cpu", &[1]);
     kick_pass(c, "cpu_", &[1]);
