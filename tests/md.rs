@@ -230,7 +230,8 @@ fn elastic_gas_with_bath_relaxes_to_the_discrete_fixed_point() {
         l.value,
         l.half_width(0.95)
     );
-    // The discrete bias (here +2.5 %) is far larger than the error bar: the test tells them apart. The
+    // The discrete bias (here +5.0 %, gamma_b dt / m to first order) is far larger than the error bar: the test
+    // tells them apart. The
     // smallest deviation of T this test detects (3 standard errors, two-sided, 90 % power):
     let detectable = enskog::stats::detectable_deviation(t.err, 3.0, 0.9);
     eprintln!("detectable deviation of T: {detectable:.5} (discrete bias {:.5})", exact - continuum);
