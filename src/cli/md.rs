@@ -31,8 +31,9 @@ pub struct MdArgs {
     /// Continue the run saved in FILE (same scene); the trajectory continues bit for bit.
     #[arg(long, value_name = "FILE")]
     pub resume: Option<PathBuf>,
-    /// Stop at the first sample after this many windows (kicks; counted over all replicas from the start),
-    /// writing the checkpoint (needs --checkpoint): for runs split into several jobs.
+    /// Stop once this many windows (kicks; summed over all replicas, which run in parallel) are done: every
+    /// replica stops at its next segment boundary and the checkpoint holds them all (needs --checkpoint); for
+    /// runs split into several jobs. The resumed run gives the same numbers wherever each replica stopped.
     #[arg(long, value_name = "WINDOWS", requires = "checkpoint")]
     pub stop_after: Option<u64>,
 }
