@@ -115,3 +115,17 @@ fn sweep_json_lists_points_and_rejects_bad_ranges() {
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("restitution.alpha"));
 }
+
+#[test]
+fn a_scene_past_the_fluid_range_warns_on_stderr_and_keeps_stdout_json() {
+    let dense = GOOD.replace("volume_fraction = 0.00785", "volume_fraction = 0.6");
+    assert_ne!(dense, GOOD, "the scene file changed: the test no longer sets phi");
+    let out = with_scene(&dense, &["steady", "--json"]);
+    assert!(out.status.success());
+    let err = String::from_utf8(out.stderr).unwrap();
+    assert!(err.contains("warning") && err.contains("bmcsl") && err.contains("0.494"), "{err}");
+    serde_json::from_slice::<serde_json::Value>(&out.stdout).expect("stdout stays pure JSON");
+    // Inside the fluid range: no warning.
+    let out = with_scene(GOOD, &["steady", "--json"]);
+    assert!(!String::from_utf8(out.stderr).unwrap().contains("warning"));
+}

@@ -46,7 +46,7 @@ pub fn run(args: &MdArgs) -> enskog::Result<()> {
     let md = scene.md.clone().ok_or_else(|| {
         Error::field("md", format!("table `[md]` is missing in `{}`: `enskog md` needs it", args.scene.display()))
     })?;
-    let model = scene.to_model()?;
+    let model = super::model_of(&scene)?;
     let spec = md.to_run(&model)?;
     let theory = steady::solve(&spec.theory, Approximation::Sonine)?;
     let resume = match &args.resume {

@@ -31,6 +31,16 @@ pub fn load_scene(path: Option<&PathBuf>) -> enskog::Result<Scene> {
     }
 }
 
+/// The model of a scene; its warnings (e.g. a volume fraction past the fluid range of the contact closure) go to
+/// stderr, so they never mix with the JSON on stdout.
+pub fn model_of(scene: &Scene) -> enskog::Result<enskog::model::Model> {
+    let model = scene.to_model()?;
+    for w in model.warnings() {
+        eprintln!("warning: {w}");
+    }
+    Ok(model)
+}
+
 /// Name the command-line flag in a field error: `renames` maps library field names to flags; other errors
 /// pass unchanged.
 pub fn flag_names(e: Error, renames: &[(&str, &str)]) -> Error {

@@ -79,7 +79,7 @@ const FLAGS: &[(&str, &str)] =
 
 pub fn run(args: &MomentsArgs) -> enskog::Result<()> {
     let scene = load_scene(args.scene.as_ref())?;
-    let model = scene.to_model()?;
+    let model = super::model_of(&scene)?;
     let p = model.collision_parameters();
     let state = StatePoint::new(&p, args.chi1, [args.lambda1, args.lambda2]).map_err(|e| flag_names(e, FLAGS))?;
     let source = source(args)?;

@@ -22,7 +22,7 @@ pub struct SteadyArgs {
 
 pub fn run(args: &SteadyArgs) -> enskog::Result<()> {
     let scene = load_scene(args.scene.as_ref())?;
-    let model = scene.to_model()?;
+    let model = super::model_of(&scene)?;
     let s = steady::solve(&model, args.approximation.unwrap_or(Approximation::Sonine))?;
     if args.json {
         print(&report::json(&SteadyRecord::from(&s))?);

@@ -56,7 +56,7 @@ const PLOT_SAMPLES: usize = 400;
 
 pub fn run(args: &TransientArgs) -> enskog::Result<()> {
     let scene = load_scene(args.scene.as_ref())?;
-    let model = scene.to_model()?;
+    let model = super::model_of(&scene)?;
     let initial = Initial {
         temperature: args.initial_temperature,
         chi1: args.initial_chi1,
