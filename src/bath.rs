@@ -49,3 +49,52 @@ impl Bath {
 pub fn thermal_speed(mixture: &Mixture, temperature: f64) -> f64 {
     (2.0 * temperature / mixture.reduced_mass()).sqrt()
 }
+
+/// Exact Ornstein-Uhlenbeck step of the Fokker-Planck operator eq. (10) [eq:10] over a time `dt` (code units)
+/// for one species of mass m: the Langevin equation dv = -(gamma_b/m^beta) v dt + (xi_b^2/m^lambda)^{1/2} dW
+/// has, per Cartesian component, v(dt) = a v(0) + s N(0, 1) with a = e^{-gamma_b dt/m^beta} and
+/// s^2 = xi_b^2 m^{beta-lambda} (1 - a^2) / (2 gamma_b) (the variance of the Ito integral
+/// (xi_b^2/m^lambda)^{1/2} int_0^dt e^{-(gamma_b/m^beta)(dt - t')} dW_t'). Returns (a, s). With gamma_b = 0 the
+/// limit is pure diffusion, s^2 = xi_b^2 dt / m^lambda. Derivation and checks in docs/dsmc.md.
+pub fn ornstein_uhlenbeck_factors(bath: &Bath, mass: f64, dt: f64) -> (f64, f64) {
+    let rate = bath.gamma_b / mass.powf(bath.beta);
+    let diffusion = bath.xi_b2 / mass.powf(bath.lambda);
+    let a = (-rate * dt).exp();
+    // (1 - e^{-2 r dt}) / (2 r) -> dt as r -> 0; -expm1 keeps it accurate for small r dt.
+    let x = 2.0 * rate * dt;
+    let window = if x > 1e-12 { -(-x).exp_m1() / (2.0 * rate) } else { dt * (1.0 - 0.5 * x) };
+    (a, (diffusion * window).sqrt())
+}
+
+/// Per-species factors of one kick of eqs. (5) [eq:5], (v1)-(v2) [v1, v2]: the decay e^{-gamma_b dt/m^beta}
+/// (= 1 - epsilon_i) and the noise amplitude (xi_b^2 dt / m^lambda)^{1/2} that multiplies w.
+pub fn kick_factors(bath: &Bath, mass: f64, dt: f64) -> (f64, f64) {
+    ((-bath.gamma_b * dt / mass.powf(bath.beta)).exp(), (bath.xi_b2 * dt / mass.powf(bath.lambda)).sqrt())
+}
+
+/// Variance of one component of the kick vector w of eq. (v2) [v2] for each noise kind.
+pub fn noise_variance(kind: crate::scene::NoiseKind) -> f64 {
+    use crate::scene::NoiseKind;
+    match kind {
+        NoiseKind::Gaussian | NoiseKind::Uniform => 1.0,
+        NoiseKind::PaperUniform => 1.0 / 3.0,
+    }
+}
+
+/// The Fokker-Planck equivalent of a kick with noise `kind`: eq. (10) [eq:10] depends on P(w) only through
+/// its variance, so the bath it approximates has xi_b^2 <w_a^2>.
+pub fn effective_xi_b2(bath: &Bath, kind: crate::scene::NoiseKind) -> f64 {
+    bath.xi_b2 * noise_variance(kind)
+}
+
+/// The bath of eq. (10) [eq:10] that a kick with noise `kind` approximates (xi_b^2 -> xi_b^2 <w_a^2>).
+pub fn fokker_planck_equivalent(bath: &Bath, kind: crate::scene::NoiseKind) -> Bath {
+    Bath { xi_b2: effective_xi_b2(bath, kind), ..*bath }
+}
+
+/// Exact fixed point of the discrete kick for one species without collisions: per component
+/// u = a^2 u + s^2 <w^2>, so T = m s^2 <w^2> / (1 - a^2) = xi_b^2 dt <w^2> / (m^{lambda-1} (1 - e^{-2 gamma_b dt/m^beta})).
+pub fn discrete_fixed_point(bath: &Bath, kind: crate::scene::NoiseKind, mass: f64, dt: f64) -> f64 {
+    let (a, s) = kick_factors(bath, mass, dt);
+    mass * s * s * noise_variance(kind) / (1.0 - a * a)
+}

@@ -16,6 +16,8 @@
 
 pub mod audit;
 pub mod bath;
+#[cfg(feature = "dsmc")]
+pub mod dsmc;
 #[cfg(feature = "md")]
 pub mod edmd;
 pub mod error;

@@ -33,6 +33,10 @@ enum Command {
     /// Event-driven MD of the scene's `[md]` table, next to the steady-state theory.
     #[cfg(feature = "md")]
     Md(cli::md::MdArgs),
+    /// Direct simulation Monte Carlo of the homogeneous kinetic equation (the scene's `[dsmc]` table), next to
+    /// the theory.
+    #[cfg(feature = "dsmc")]
+    Dsmc(cli::dsmc::DsmcArgs),
     /// Print the default scene (a starting point for your own scene files).
     Scene,
 }
@@ -49,6 +53,8 @@ fn main() -> ExitCode {
         Some(Command::Audit(args)) => cli::audit::run(&args),
         #[cfg(feature = "md")]
         Some(Command::Md(args)) => cli::md::run(&args),
+        #[cfg(feature = "dsmc")]
+        Some(Command::Dsmc(args)) => cli::dsmc::run(&args),
         Some(Command::Scene) => {
             print!("{}", enskog::scene::DEFAULT_SCENE);
             Ok(())

@@ -32,6 +32,9 @@ pub struct Scene {
     pub contact: Option<ContactRecord>,
     /// Event-driven MD settings (used by `enskog md` only).
     pub md: Option<MdRecord>,
+    /// Direct simulation Monte Carlo settings (used by `enskog dsmc` only); absent: the defaults of
+    /// [`DsmcRecord::default`].
+    pub dsmc: Option<DsmcRecord>,
 }
 
 /// One species.
@@ -123,6 +126,156 @@ fn default_tc() -> f64 {
     1e-6
 }
 
+/// How `enskog dsmc` applies the bath.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum BathStepKind {
+    /// The exact Ornstein-Uhlenbeck step of the Fokker-Planck operator eq. (10), Strang-split with collisions.
+    Exact,
+    /// The paper's MD kick rule, eqs. (v1)-(v2), every `dt`, with the noise kind `noise` (as `enskog md`).
+    Kick,
+}
+
+/// The `[dsmc]` table. Every key is optional; a missing key takes the value of [`DsmcRecord::default`].
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DsmcRecord {
+    /// Simulated particles per replica, split by the composition (a statistical parameter only).
+    #[serde(default = "dsmc_default::particles")]
+    pub particles: usize,
+    /// Time step, in t0: the bath step (exact) or kick interval (kick); without a bath, the rescaling interval.
+    #[serde(default = "dsmc_default::dt")]
+    pub dt: f64,
+    /// How the bath is applied.
+    #[serde(default = "dsmc_default::bath_step")]
+    pub bath_step: BathStepKind,
+    /// Simulated time discarded first, in t0.
+    #[serde(default = "dsmc_default::equilibration")]
+    pub equilibration: f64,
+    /// Simulated time sampled after equilibration, in t0, per replica.
+    #[serde(default = "dsmc_default::duration")]
+    pub duration: f64,
+    /// Sampling interval, in t0 (rounded to a whole number of steps).
+    #[serde(default = "dsmc_default::sample_every")]
+    pub sample_every: f64,
+    /// Independent replicas (one ChaCha8 stream each).
+    #[serde(default = "dsmc_default::replicas")]
+    pub replicas: usize,
+    /// Base seed; replica r uses `run::replica_seed(seed, [r])`.
+    #[serde(default = "dsmc_default::seed")]
+    pub seed: u64,
+    /// Distribution of w for `bath_step = "kick"`.
+    #[serde(default = "dsmc_default::noise")]
+    pub noise: NoiseKind,
+    /// Temperature of the Maxwellian start (every species), in T0; without a bath, the fixed temperature of
+    /// the scaled homogeneous cooling state.
+    #[serde(default = "dsmc_default::initial_temperature")]
+    pub initial_temperature: f64,
+}
+
+/// Defaults of the `[dsmc]` table: they give the Fig. 1 steady state to 1-sigma errors <= 3e-4 on T1/T2 and
+/// <= 5e-4 on lambda_i (docs/dsmc.md).
+mod dsmc_default {
+    use super::{BathStepKind, NoiseKind};
+    pub fn particles() -> usize {
+        10_000
+    }
+    pub fn dt() -> f64 {
+        0.1
+    }
+    pub fn bath_step() -> BathStepKind {
+        BathStepKind::Exact
+    }
+    pub fn equilibration() -> f64 {
+        200.0
+    }
+    pub fn duration() -> f64 {
+        5000.0
+    }
+    pub fn sample_every() -> f64 {
+        1.0
+    }
+    pub fn replicas() -> usize {
+        4
+    }
+    pub fn seed() -> u64 {
+        2014
+    }
+    pub fn noise() -> NoiseKind {
+        NoiseKind::Gaussian
+    }
+    pub fn initial_temperature() -> f64 {
+        1.0
+    }
+}
+
+impl Default for DsmcRecord {
+    fn default() -> Self {
+        DsmcRecord {
+            particles: dsmc_default::particles(),
+            dt: dsmc_default::dt(),
+            bath_step: dsmc_default::bath_step(),
+            equilibration: dsmc_default::equilibration(),
+            duration: dsmc_default::duration(),
+            sample_every: dsmc_default::sample_every(),
+            replicas: dsmc_default::replicas(),
+            seed: dsmc_default::seed(),
+            noise: dsmc_default::noise(),
+            initial_temperature: dsmc_default::initial_temperature(),
+        }
+    }
+}
+
+impl DsmcRecord {
+    /// Range checks of the `[dsmc]` table; errors name `dsmc.KEY`.
+    pub fn validate(&self) -> Result<()> {
+        if self.particles < 4 {
+            return Err(Error::field("dsmc.particles", format!("must be >= 4, got {}", self.particles)));
+        }
+        if self.particles > u32::MAX as usize {
+            return Err(Error::field("dsmc.particles", format!("must be <= {}, got {}", u32::MAX, self.particles)));
+        }
+        if self.replicas == 0 {
+            return Err(Error::field("dsmc.replicas", "must be >= 1"));
+        }
+        for (k, v) in [
+            ("dsmc.dt", self.dt),
+            ("dsmc.sample_every", self.sample_every),
+            ("dsmc.initial_temperature", self.initial_temperature),
+        ] {
+            finite(k, v)?;
+            if v <= 0.0 {
+                return Err(Error::field(k, format!("must be positive, got {v}")));
+            }
+        }
+        for (k, v) in [("dsmc.equilibration", self.equilibration), ("dsmc.duration", self.duration)] {
+            finite(k, v)?;
+            if v < 0.0 {
+                return Err(Error::field(k, format!("must be >= 0, got {v}")));
+            }
+        }
+        if self.sample_every < self.dt {
+            return Err(Error::field(
+                "dsmc.sample_every",
+                format!(
+                    "must be >= dsmc.dt = {} (samples are taken between steps), got {}",
+                    self.dt, self.sample_every
+                ),
+            ));
+        }
+        if self.duration < self.sample_every {
+            return Err(Error::field(
+                "dsmc.duration",
+                format!(
+                    "must cover at least one sample (>= sample_every = {}), got {}",
+                    self.sample_every, self.duration
+                ),
+            ));
+        }
+        Ok(())
+    }
+}
+
 impl Scene {
     /// Parse a scene from TOML text; `origin` names the source in error messages.
     pub fn from_toml(text: &str) -> Result<Scene> {
@@ -197,6 +350,9 @@ impl Scene {
         if let Some(md) = &self.md {
             md.validate()?;
         }
+        if let Some(dsmc) = &self.dsmc {
+            dsmc.validate()?;
+        }
         Model::new(mixture, contact_model, bath)
     }
 
@@ -230,6 +386,35 @@ impl Scene {
             ));
         }
         Ok(make(v))
+    }
+}
+
+impl Scene {
+    /// The typed DSMC run specification of this scene: the model, and the `[dsmc]` table (or its defaults)
+    /// converted once to code units. The DSMC code never sees the record.
+    #[cfg(feature = "dsmc")]
+    pub fn dsmc_spec(&self) -> Result<crate::dsmc::Spec> {
+        let model = self.to_model()?;
+        let record = self.dsmc.clone().unwrap_or_default();
+        record.validate()?;
+        let bath_step = match record.bath_step {
+            BathStepKind::Exact => crate::dsmc::BathStep::Exact,
+            BathStepKind::Kick => crate::dsmc::BathStep::Kick(record.noise),
+        };
+        crate::dsmc::Spec::new(
+            &model,
+            &crate::dsmc::Settings {
+                particles: record.particles,
+                dt: record.dt,
+                bath_step,
+                equilibration: record.equilibration,
+                duration: record.duration,
+                sample_every: record.sample_every,
+                replicas: record.replicas,
+                seed: record.seed,
+                initial_temperature: record.initial_temperature,
+            },
+        )
     }
 }
 

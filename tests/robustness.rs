@@ -18,6 +18,7 @@ fn scene(phi: f64, m1: f64, m2: f64, s1: f64, x1: f64, alpha: f64, gamma_b: f64,
         bath: driven.then_some(BathRecord { gamma_b, xi_b2, beta: 1.0, lambda: 2.0 }),
         contact: None,
         md: None,
+        dsmc: None,
     }
 }
 

@@ -1,6 +1,8 @@
 //! Subcommands of the `enskog` binary; each reads a scene, calls the library and prints.
 
 pub mod audit;
+#[cfg(feature = "dsmc")]
+pub mod dsmc;
 #[cfg(feature = "md")]
 pub mod md;
 pub mod moments;

@@ -1,0 +1,91 @@
+//! The bath half of the operator splitting: the exact Ornstein-Uhlenbeck step of the Fokker-Planck operator
+//! eq. (10) [eq:10] (`bath::ornstein_uhlenbeck_factors`), the MD kick of eqs. (5) [eq:5], (v1)-(v2)
+//! (`bath::kick_factors`, with the scene's noise kind), and, without a bath, the rescaling to fixed
+//! temperature that turns the homogeneous cooling state into a stationary one in scaled variables.
+//!
+//! The exact step v -> a v + s N(0, 1) per component is the exact transition kernel of eq. (10) over dt for
+//! any dt; the only time-step error of `bath_step = "exact"` is the splitting error. Strang splitting
+//! B(dt/2) C(dt) B(dt/2), with the half steps of consecutive steps merged (B(dt/2) B(dt/2) = B(dt) exactly,
+//! the OU kernels form a semigroup), has a local error O(dt^3) and a global (steady-state) error O(dt^2).
+//!
+//! Rescaling (no bath): the collision operator is homogeneous of degree one in the velocity scale (rate
+//! proportional to |g|, rule linear in the velocities), so a uniform rescaling commutes with it up to a change
+//! of the time variable; the shape of the distribution after a given number of collisions per particle does
+//! not depend on when the rescaling is done. The stationary scaled distribution is therefore the exact HCS
+//! scaling solution for any rescaling interval.
+
+use rand::{Rng, RngExt};
+use rand_chacha::ChaCha8Rng;
+use rand_distr::{Distribution, StandardNormal};
+
+use super::state::{State, norm2};
+use crate::bath::{Bath, kick_factors, ornstein_uhlenbeck_factors};
+use crate::scene::NoiseKind;
+
+/// Per-species factors (a_s, s_s): v -> a v + s w, w of the given noise kind.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Linear {
+    pub decay: [f64; 2],
+    pub amplitude: [f64; 2],
+    pub noise: NoiseKind,
+}
+
+impl Linear {
+    /// The exact OU step of eq. (10) over `dt` (Gaussian noise).
+    pub fn ornstein_uhlenbeck(bath: &Bath, mass: [f64; 2], dt: f64) -> Linear {
+        let f = [ornstein_uhlenbeck_factors(bath, mass[0], dt), ornstein_uhlenbeck_factors(bath, mass[1], dt)];
+        Linear { decay: [f[0].0, f[1].0], amplitude: [f[0].1, f[1].1], noise: NoiseKind::Gaussian }
+    }
+
+    /// The kick of eqs. (v1)-(v2) with interval `dt` and noise `noise`.
+    pub fn kick(bath: &Bath, mass: [f64; 2], dt: f64, noise: NoiseKind) -> Linear {
+        let f = [kick_factors(bath, mass[0], dt), kick_factors(bath, mass[1], dt)];
+        Linear { decay: [f[0].0, f[1].0], amplitude: [f[0].1, f[1].1], noise }
+    }
+
+    /// Apply to every particle, then recompute the exact speed bounds.
+    pub fn apply<const D: usize>(&self, state: &mut State<D>, rng: &mut ChaCha8Rng) {
+        for s in 0..2 {
+            let (a, b) = (self.decay[s], self.amplitude[s]);
+            let mut vmax2: f64 = 0.0;
+            for u in state.v[s].iter_mut() {
+                for c in u.iter_mut() {
+                    *c = a * *c + b * draw(self.noise, rng);
+                }
+                vmax2 = vmax2.max(norm2(u));
+            }
+            state.vmax2[s] = vmax2;
+        }
+    }
+}
+
+/// One component of w.
+#[inline(always)]
+fn draw(kind: NoiseKind, rng: &mut ChaCha8Rng) -> f64 {
+    match kind {
+        NoiseKind::Gaussian => StandardNormal.sample(rng),
+        NoiseKind::Uniform => 3f64.sqrt() * (2.0 * rng.random::<f64>() - 1.0),
+        NoiseKind::PaperUniform => {
+            let x = rng.next_u64();
+            2.0 * ((x >> 11) as f64 * (1.0 / (1u64 << 53) as f64)) - 1.0
+        }
+    }
+}
+
+/// Rescale every velocity by sqrt(target / T), T = sum_s m_s sum |v|^2 / (d N): the granular temperature
+/// (eq. temp) becomes `target`; the speed bounds scale with it. Returns T before the rescaling.
+pub fn rescale<const D: usize>(state: &mut State<D>, mass: [f64; 2], target: f64) -> f64 {
+    let n = (state.v[0].len() + state.v[1].len()) as f64;
+    let e: f64 = (0..2).map(|s| mass[s] * state.v[s].iter().map(norm2).sum::<f64>()).sum();
+    let t = e / (D as f64 * n);
+    let f = (target / t).sqrt();
+    for s in 0..2 {
+        for u in state.v[s].iter_mut() {
+            for c in u.iter_mut() {
+                *c *= f;
+            }
+        }
+        state.vmax2[s] *= f * f;
+    }
+    t
+}

@@ -1,0 +1,229 @@
+//! One DSMC replica: a [`State`], its own ChaCha8 stream (seeded by `run::replica_seed(seed, [r])`), and the
+//! segment loop (one segment = one sampling interval) for the shared driver `run::drive`.
+
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+
+use super::bath_step::{Linear, rescale};
+use super::collide::{Collider, Tally};
+use super::observables::{Histogram, SampleRecord};
+use super::spec::{BathStep, Spec};
+use super::state::{State, norm2};
+use crate::error::{Error, Result};
+use crate::run::{Replica, replica_seed};
+
+/// How the velocities are driven between collision steps.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Driver {
+    /// Strang splitting with the exact OU step: half and full step factors.
+    Exact { half: Linear, full: Linear },
+    /// The MD kick after every collision step.
+    Kick(Linear),
+    /// No bath: rescale to this temperature after every collision step.
+    Rescale(f64),
+}
+
+/// What a finished replica hands back.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ReplicaOutput {
+    /// Every sample, equilibration included.
+    pub records: Vec<SampleRecord>,
+    /// Scaled-speed histograms of the steady samples.
+    pub histogram: Histogram,
+    pub collisions: u64,
+    pub candidates: u64,
+}
+
+/// A replica in d = D dimensions.
+#[derive(Debug, Clone)]
+pub struct Engine<const D: usize> {
+    spec: Spec,
+    state: State<D>,
+    rng: ChaCha8Rng,
+    collider: Collider,
+    driver: Driver,
+    records: Vec<SampleRecord>,
+    histogram: Histogram,
+    tally: Tally,
+}
+
+impl<const D: usize> Engine<D> {
+    /// Replica `index` of the run: Maxwellian start at `initial_temperature`.
+    pub fn new(spec: &Spec, index: u64) -> Engine<D> {
+        assert_eq!(spec.dimension, D, "engine dimension");
+        let mut rng = ChaCha8Rng::seed_from_u64(replica_seed(spec.seed, &[index]));
+        let state = State::maxwellian(spec.counts, spec.mass, spec.initial_temperature, &mut rng);
+        let driver = match (spec.bath, spec.bath_step) {
+            (None, _) => Driver::Rescale(spec.initial_temperature),
+            (Some(b), BathStep::Exact) => Driver::Exact {
+                half: Linear::ornstein_uhlenbeck(&b, spec.mass, 0.5 * spec.dt),
+                full: Linear::ornstein_uhlenbeck(&b, spec.mass, spec.dt),
+            },
+            (Some(b), BathStep::Kick(noise)) => Driver::Kick(Linear::kick(&b, spec.mass, spec.dt, noise)),
+        };
+        Engine {
+            spec: spec.clone(),
+            state,
+            rng,
+            collider: Collider::new(spec),
+            driver,
+            records: Vec::with_capacity(spec.total_samples() as usize),
+            histogram: Histogram::new(),
+            tally: Tally::default(),
+        }
+    }
+
+    /// The current velocities.
+    pub fn state(&self) -> &State<D> {
+        &self.state
+    }
+
+    /// One sampling interval: `steps_per_sample` steps, then a sample.
+    fn segment(&mut self) -> Result<()> {
+        let k = self.spec.steps_per_sample;
+        let dt = self.spec.dt;
+        let mut seg = Tally::default();
+        let mut zeta_steps = [0.0; 2];
+        match self.driver {
+            Driver::Exact { half, full } => {
+                half.apply(&mut self.state, &mut self.rng);
+                for step in 0..k {
+                    seg.add(&self.collider.advance(&mut self.state, &mut self.rng, dt));
+                    if step + 1 < k { full } else { half }.apply(&mut self.state, &mut self.rng);
+                }
+            }
+            Driver::Kick(kick) => {
+                for step in 0..k {
+                    seg.add(&self.collider.advance(&mut self.state, &mut self.rng, dt));
+                    if step + 1 < k {
+                        kick.apply(&mut self.state, &mut self.rng);
+                    }
+                }
+            }
+            Driver::Rescale(target) => {
+                for _ in 0..k {
+                    let before = [sum_v2(&self.state.v[0]), sum_v2(&self.state.v[1])];
+                    let t = self.collider.advance(&mut self.state, &mut self.rng, dt);
+                    for s in 0..2 {
+                        // zeta_s dt = -Delta S_s / S_s at the middle of the step (S_s = sum |v|^2 ~ T_s).
+                        let mid = before[s] + 0.5 * t.energy[s];
+                        if mid > 0.0 {
+                            zeta_steps[s] -= t.energy[s] / mid;
+                        }
+                    }
+                    seg.add(&t);
+                    rescale(&mut self.state, self.spec.mass, target);
+                }
+            }
+        }
+        if !self.state.is_finite() {
+            return Err(Error::Numerical {
+                method: "dsmc",
+                reason: format!("a velocity became non-finite at sample {}", self.records.len() + 1),
+            });
+        }
+        let index = self.records.len() as u64 + 1;
+        let sums = [self.state.power_sums(0), self.state.power_sums(1)];
+        let record = SampleRecord {
+            time: index as f64 * self.spec.sample_time(),
+            sums,
+            energy: seg.energy,
+            zeta_steps,
+            collisions: seg.collisions,
+        };
+        if index > self.spec.equilibration_samples {
+            self.histogram.add(&self.state.v, self.spec.mass, &sums);
+        }
+        self.records.push(record);
+        self.tally.add(&seg);
+        // The kick that closes the kick interval comes after the (pre-kick) sample, as in `enskog md`.
+        if let Driver::Kick(kick) = self.driver {
+            kick.apply(&mut self.state, &mut self.rng);
+        }
+        Ok(())
+    }
+}
+
+fn sum_v2<const D: usize>(v: &[[f64; D]]) -> f64 {
+    v.iter().map(norm2).sum()
+}
+
+impl<const D: usize> Replica for Engine<D> {
+    type Output = ReplicaOutput;
+
+    fn advance(&mut self) -> Result<bool> {
+        self.segment()?;
+        Ok(self.records.len() as u64 >= self.spec.total_samples())
+    }
+
+    fn work_done(&self) -> u64 {
+        self.records.len() as u64
+    }
+
+    fn finish(self) -> Result<ReplicaOutput> {
+        Ok(ReplicaOutput {
+            records: self.records,
+            histogram: self.histogram,
+            collisions: self.tally.collisions,
+            candidates: self.tally.candidates,
+        })
+    }
+}
+
+/// A replica of any supported dimension (one monomorphised engine per d).
+#[derive(Debug, Clone)]
+pub enum AnyEngine {
+    D2(Engine<2>),
+    D3(Engine<3>),
+    D4(Engine<4>),
+    D5(Engine<5>),
+    D6(Engine<6>),
+    D7(Engine<7>),
+    D8(Engine<8>),
+}
+
+macro_rules! each {
+    ($self:expr, $e:ident => $body:expr) => {
+        match $self {
+            AnyEngine::D2($e) => $body,
+            AnyEngine::D3($e) => $body,
+            AnyEngine::D4($e) => $body,
+            AnyEngine::D5($e) => $body,
+            AnyEngine::D6($e) => $body,
+            AnyEngine::D7($e) => $body,
+            AnyEngine::D8($e) => $body,
+        }
+    };
+}
+
+impl AnyEngine {
+    /// Replica `index` of the run described by `spec`.
+    pub fn new(spec: &Spec, index: u64) -> Result<AnyEngine> {
+        Ok(match spec.dimension {
+            2 => AnyEngine::D2(Engine::new(spec, index)),
+            3 => AnyEngine::D3(Engine::new(spec, index)),
+            4 => AnyEngine::D4(Engine::new(spec, index)),
+            5 => AnyEngine::D5(Engine::new(spec, index)),
+            6 => AnyEngine::D6(Engine::new(spec, index)),
+            7 => AnyEngine::D7(Engine::new(spec, index)),
+            8 => AnyEngine::D8(Engine::new(spec, index)),
+            d => return Err(Error::field("dimension", format!("DSMC supports 2 <= d <= 8, got {d}"))),
+        })
+    }
+}
+
+impl Replica for AnyEngine {
+    type Output = ReplicaOutput;
+
+    fn advance(&mut self) -> Result<bool> {
+        each!(self, e => e.advance())
+    }
+
+    fn work_done(&self) -> u64 {
+        each!(self, e => e.work_done())
+    }
+
+    fn finish(self) -> Result<ReplicaOutput> {
+        each!(self, e => e.finish())
+    }
+}

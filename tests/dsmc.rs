@@ -1,0 +1,1 @@
+//! DSMC validation (filled below).
