@@ -72,20 +72,46 @@ fn draw(kind: NoiseKind, rng: &mut ChaCha8Rng) -> f64 {
     }
 }
 
-/// Rescale every velocity by sqrt(target / T), T = sum_s m_s sum |v|^2 / (d N): the granular temperature
-/// (eq. temp) becomes `target`; the speed bounds scale with it. Returns T before the rescaling.
+/// Remove the centre-of-mass velocity, then rescale every velocity by sqrt(target / T),
+/// T = sum_s m_s sum |v|^2 / (d N): the granular temperature (eq. temp) becomes `target`. Collisions conserve
+/// the total momentum, and the rescaling would amplify it (and its rounding errors) by e^{zeta t / 2}, so
+/// without a bath the velocities are kept in the centre-of-mass frame. The speed bounds are recomputed.
+/// Returns T before the rescaling.
 pub fn rescale<const D: usize>(state: &mut State<D>, mass: [f64; 2], target: f64) -> f64 {
     let n = (state.v[0].len() + state.v[1].len()) as f64;
-    let e: f64 = (0..2).map(|s| mass[s] * state.v[s].iter().map(norm2).sum::<f64>()).sum();
+    let mut p = [0.0; D];
+    let mut total_mass = 0.0;
+    for s in 0..2 {
+        for u in &state.v[s] {
+            for k in 0..D {
+                p[k] += mass[s] * u[k];
+            }
+        }
+        total_mass += mass[s] * state.v[s].len() as f64;
+    }
+    let vcm = p.map(|x| x / total_mass);
+    let mut e = 0.0;
+    for s in 0..2 {
+        let mut es = 0.0;
+        for u in state.v[s].iter_mut() {
+            for k in 0..D {
+                u[k] -= vcm[k];
+            }
+            es += norm2(u);
+        }
+        e += mass[s] * es;
+    }
     let t = e / (D as f64 * n);
     let f = (target / t).sqrt();
     for s in 0..2 {
+        let mut vmax2: f64 = 0.0;
         for u in state.v[s].iter_mut() {
             for c in u.iter_mut() {
                 *c *= f;
             }
+            vmax2 = vmax2.max(norm2(u));
         }
-        state.vmax2[s] *= f * f;
+        state.vmax2[s] = vmax2;
     }
     t
 }

@@ -116,8 +116,7 @@ impl Collider {
             // Uniform in [0, 1) again, from the position inside the chosen type's interval.
             let accept = (u - lo) / (cum[ty] - lo);
             let (i, j) = TYPES[ty];
-            let (a, b) =
-                if i == j { self.like_pair(i, rng) } else { (index(rng, self.counts[0]), index(rng, self.counts[1])) };
+            let (a, b) = if i == j { self.like_pair(i, rng) } else { pair(rng, self.counts[0], self.counts[1]) };
             let va = state.v[i][a];
             let vb = state.v[j][b];
             let mut g = [0.0; D];
@@ -197,8 +196,7 @@ impl Collider {
     #[inline]
     fn like_pair(&self, s: usize, rng: &mut ChaCha8Rng) -> (usize, usize) {
         let n = self.counts[s];
-        let a = index(rng, n);
-        let mut b = index(rng, n - 1);
+        let (a, mut b) = pair(rng, n, n - 1);
         if b >= a {
             b += 1;
         }
@@ -212,18 +210,48 @@ fn unit(x: u64) -> f64 {
     (x >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
 }
 
-/// Uniform integer in 0..n (n < 2^32), unbiased (Lemire's multiply-and-reject).
+/// Lemire's multiply-and-reject on a 32-bit word: `Some(uniform in 0..n)` (n < 2^32), or `None` (reject,
+/// probability < n / 2^32) so that the accepted values are exactly uniform.
 #[inline(always)]
+fn lemire(x: u64, n: u64) -> Option<usize> {
+    let m = x * n;
+    let low = m & 0xffff_ffff;
+    if low >= n || low >= ((1u64 << 32) - n) % n { Some((m >> 32) as usize) } else { None }
+}
+
+/// Uniform integer in 0..n (n < 2^32), unbiased.
+#[inline(always)]
+#[cfg(test)]
 fn index(rng: &mut ChaCha8Rng, n: usize) -> usize {
-    let n = n as u64;
     loop {
-        let x = rng.next_u64() >> 32;
-        let m = x * n;
-        let low = m & 0xffff_ffff;
-        if low >= n || low >= ((1u64 << 32) - n) % n {
-            return (m >> 32) as usize;
+        if let Some(k) = lemire(rng.next_u64() >> 32, n as u64) {
+            return k;
         }
     }
+}
+
+/// Two independent uniform integers in 0..n and 0..m from the two halves of one 64-bit word (unbiased; a
+/// rejected half draws a fresh word for that index only).
+#[inline(always)]
+fn pair(rng: &mut ChaCha8Rng, n: usize, m: usize) -> (usize, usize) {
+    let x = rng.next_u64();
+    let a = match lemire(x >> 32, n as u64) {
+        Some(a) => a,
+        None => loop {
+            if let Some(a) = lemire(rng.next_u64() >> 32, n as u64) {
+                break a;
+            }
+        },
+    };
+    let b = match lemire(x & 0xffff_ffff, m as u64) {
+        Some(b) => b,
+        None => loop {
+            if let Some(b) = lemire(rng.next_u64() >> 32, m as u64) {
+                break b;
+            }
+        },
+    };
+    (a, b)
 }
 
 /// A uniform unit vector perpendicular to g (|g| = gn > 0): a Gaussian vector with its g-component removed.

@@ -3,9 +3,11 @@
 //! Per sample (at the end of each sampling interval; in kick mode before the kick, as `enskog md`) every
 //! replica records the power sums S_k = sum |v|^{2k} (k = 1, 2, 3) of each species, the change of sum |v|^2 of
 //! each species in collisions during the interval, and the collision count. Velocities are taken in the
-//! laboratory frame: the homogeneous kinetic equation has no mean flow and the bath does not drift, and the
-//! laboratory-frame power sums are unbiased estimators of the one-particle moments of the N-particle process
-//! (subtracting the sample's mean velocity would bias them by O(1/N)).
+//! laboratory frame when there is a bath: the homogeneous kinetic equation has no mean flow and the bath
+//! does not drift (its drag damps the centre-of-mass velocity), and the laboratory-frame power sums are
+//! unbiased estimators of the one-particle moments of the N-particle process (subtracting the sample's mean
+//! velocity would bias them by O(1/N)). Without a bath the rescaling keeps the velocities in the
+//! centre-of-mass frame (`bath_step::rescale`).
 //!
 //! From a group of samples (a block, a replica, everything) with mean moments <v^{2k}>_s = <S_k>/N_s:
 //! * T_s = m_s <v^2>_s / d (eq. tempi); T = sum_s x_s T_s (eq. temp), x_s = N_s/N; chi_1 = T_1/T;
@@ -18,7 +20,8 @@
 //!   a_3 = 1 + 3 a_2 - d^2 <v^6> / ((d+2)(d+4) <v^2>^3); the first-Sonine approximation eq. (23) has a_3 = 0;
 //! * zeta_s from the energy lost in collisions, eq. (zetai): zeta_s = -(m_s/2) Delta sum|v|^2 / (t (d/2) N_s T_s)
 //!   = -Delta S_1 / (t <S_1>); without a bath (rescaled every step) the ratio is taken step by step at the
-//!   middle of the step; reduced as in eq. (zetaired) with n (not n_i: the printed n_i is a misprint, see
+//!   middle of the step, and reduced with v0 at the middle temperature of the step (T, and the collision
+//!   rate with T^{1/2}, decay inside a step before the rescaling restores T); reduced as in eq. (zetaired) with n (not n_i: the printed n_i is a misprint, see
 //!   proofs/README.md): zeta_s* = zeta_s / (n sigma_12^{d-1} v0), v0 = sqrt(2T/m̄); zeta* = sum_s x_s chi_s zeta_s*
 //!   (eq. zeta).
 //!

@@ -101,18 +101,24 @@ impl<const D: usize> Engine<D> {
                 }
             }
             Driver::Rescale(target) => {
+                let mass = self.spec.mass;
                 for _ in 0..k {
                     let before = [sum_v2(&self.state.v[0]), sum_v2(&self.state.v[1])];
                     let t = self.collider.advance(&mut self.state, &mut self.rng, dt);
+                    // T decays inside the step and the collision rate with it (rate ~ T^{1/2}): each step's
+                    // zeta_s dt = -Delta S_s / S_s (S_s = sum |v|^2 ~ T_s, at the middle of the step) is reduced
+                    // with v0 at the step's middle temperature, stored as zeta_s dt (T_target / T_mid)^{1/2}.
+                    let mid = [before[0] + 0.5 * t.energy[0], before[1] + 0.5 * t.energy[1]];
+                    let e_start = mass[0] * before[0] + mass[1] * before[1];
+                    let e_mid = mass[0] * mid[0] + mass[1] * mid[1];
+                    let speed = if e_mid > 0.0 { (e_start / e_mid).sqrt() } else { 0.0 };
                     for s in 0..2 {
-                        // zeta_s dt = -Delta S_s / S_s at the middle of the step (S_s = sum |v|^2 ~ T_s).
-                        let mid = before[s] + 0.5 * t.energy[s];
-                        if mid > 0.0 {
-                            zeta_steps[s] -= t.energy[s] / mid;
+                        if mid[s] > 0.0 {
+                            zeta_steps[s] -= t.energy[s] / mid[s] * speed;
                         }
                     }
                     seg.add(&t);
-                    rescale(&mut self.state, self.spec.mass, target);
+                    rescale(&mut self.state, mass, target);
                 }
             }
         }
