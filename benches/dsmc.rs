@@ -1,1 +1,122 @@
-fn main() {}
+//! DSMC throughput (`cargo bench --bench dsmc`): collisions per CPU-second of the collision step alone and of
+//! whole sampling intervals at the default dt, and the two-core speed-up of two replicas. CPU time is process
+//! CPU time (`clock_gettime(CLOCK_PROCESS_CPUTIME_ID)`, all threads): the machine is shared.
+
+use std::time::{Duration, Instant};
+
+use criterion::{Criterion, Throughput, criterion_group, criterion_main};
+use enskog::dsmc::collide::Collider;
+use enskog::dsmc::state::State;
+use enskog::dsmc::{self, AnyEngine, Spec};
+use enskog::run::Replica;
+use enskog::scene::{DsmcRecord, Scene};
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+
+fn cpu_now() -> Duration {
+    let mut ts = libc::timespec { tv_sec: 0, tv_nsec: 0 };
+    // SAFETY: clock_gettime writes into the timespec we own.
+    unsafe { libc::clock_gettime(libc::CLOCK_PROCESS_CPUTIME_ID, &mut ts) };
+    Duration::new(ts.tv_sec as u64, ts.tv_nsec as u32)
+}
+
+/// The Fig. 1 scene with a `[dsmc]` table of N particles at step dt (t0).
+fn fig1(particles: usize, dt: f64, replicas: usize, duration: f64) -> Spec {
+    let mut s = Scene::default_scene();
+    s.dsmc = Some(DsmcRecord {
+        particles,
+        dt,
+        equilibration: 0.0,
+        duration,
+        sample_every: 1.0,
+        replicas,
+        ..Default::default()
+    });
+    s.dsmc_spec().unwrap()
+}
+
+fn collide(c: &mut Criterion) {
+    let spec = fig1(10_000, 0.05, 1, 1.0);
+    let collider = Collider::new(&spec);
+    // Near the steady state: Maxwellians at T_1 = 0.278, T_2 = 0.300 (DSMC values of the Fig. 1 state).
+    let mut rng = ChaCha8Rng::seed_from_u64(1);
+    let mut a: State<3> = State::maxwellian(spec.counts, spec.mass, 0.278, &mut rng);
+    let b: State<3> = State::maxwellian(spec.counts, spec.mass, 0.300, &mut rng);
+    a.v[1] = b.v[1].clone();
+    a.refresh_bounds();
+    // About 1.5 collisions per particle per interval.
+    let interval = 0.5;
+    let mut probe = a.clone();
+    let per_call = collider.advance(&mut probe, &mut rng, interval).collisions;
+    let mut g = c.benchmark_group("dsmc");
+    g.throughput(Throughput::Elements(per_call));
+    g.bench_function("collision_step_cpu", |bench| {
+        bench.iter_custom(|iters| {
+            let mut state = a.clone();
+            let start = cpu_now();
+            for _ in 0..iters {
+                std::hint::black_box(collider.advance(&mut state, &mut rng, interval));
+            }
+            cpu_now() - start
+        })
+    });
+    g.finish();
+    println!("collision step: {per_call} collisions per call (N = 10^4, Fig. 1 state)");
+}
+
+fn intervals(c: &mut Criterion) {
+    let mut g = c.benchmark_group("dsmc");
+    for dt in [0.05, 0.1] {
+        let spec = fig1(10_000, dt, 1, 1000.0);
+        let mut probe = AnyEngine::new(&spec, 0).unwrap();
+        // Relax first; then count the collisions of 20 intervals.
+        for _ in 0..50 {
+            probe.advance().unwrap();
+        }
+        let engine = probe.clone();
+        let before = engine_collisions(&probe);
+        for _ in 0..20 {
+            probe.advance().unwrap();
+        }
+        let per = (engine_collisions(&probe) - before) / 20;
+        g.throughput(Throughput::Elements(per));
+        g.bench_function(format!("sampling_interval_dt{dt}_cpu"), |bench| {
+            bench.iter_custom(|iters| {
+                let mut e = engine.clone();
+                let start = cpu_now();
+                for _ in 0..iters {
+                    std::hint::black_box(e.advance().unwrap());
+                }
+                cpu_now() - start
+            })
+        });
+    }
+    g.finish();
+}
+
+/// Collisions so far, from a finished copy of the replica.
+fn engine_collisions(e: &AnyEngine) -> u64 {
+    e.clone().finish().unwrap().collisions
+}
+
+fn two_cores(c: &mut Criterion) {
+    let spec = fig1(10_000, 0.05, 2, 20.0);
+    let mut g = c.benchmark_group("dsmc");
+    g.sample_size(10);
+    for threads in [1usize, 2] {
+        let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
+        g.bench_function(format!("two_replicas_{threads}_threads_wall"), |bench| {
+            bench.iter_custom(|iters| {
+                let start = Instant::now();
+                for _ in 0..iters {
+                    std::hint::black_box(pool.install(|| dsmc::run(&spec).unwrap()));
+                }
+                start.elapsed()
+            })
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(benches, collide, intervals, two_cores);
+criterion_main!(benches);

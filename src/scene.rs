@@ -181,16 +181,16 @@ mod dsmc_default {
         10_000
     }
     pub fn dt() -> f64 {
-        0.1
+        0.05
     }
     pub fn bath_step() -> BathStepKind {
         BathStepKind::Exact
     }
     pub fn equilibration() -> f64 {
-        200.0
+        100.0
     }
     pub fn duration() -> f64 {
-        5000.0
+        1000.0
     }
     pub fn sample_every() -> f64 {
         1.0

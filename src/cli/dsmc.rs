@@ -193,6 +193,9 @@ fn json(args: &DsmcArgs, spec: &Spec, r: &Report, th: &Theory, wall: f64, stoppe
     serde_json::Value::Object(all)
 }
 
+/// One table row: name, DSMC estimate, theory column.
+type Row<'a> = (&'a str, &'a Estimate, &'a dyn Fn(&SteadyState) -> Option<f64>);
+
 fn print_table(args: &DsmcArgs, spec: &Spec, r: &Report, th: &Theory, wall: f64) {
     let pm = |e: &Estimate| format!("{:.6} ± {:.6}", e.value, e.err);
     let col = |s: &Option<SteadyState>, f: &dyn Fn(&SteadyState) -> Option<f64>| {
@@ -224,7 +227,7 @@ fn print_table(args: &DsmcArgs, spec: &Spec, r: &Report, th: &Theory, wall: f64)
     );
     println!();
     println!("                 DSMC                        Sonine        Maxwellian");
-    let rows: [(&str, &Estimate, &dyn Fn(&SteadyState) -> Option<f64>); 6] = [
+    let rows: [Row; 6] = [
         ("T1/T2", &r.temperature_ratio, &|s| Some(s.temperature_ratio)),
         ("chi1", &r.chi1, &|s| Some(s.chi[0])),
         ("lambda1", &r.lambda[0], &|s| Some(s.lambda[0])),

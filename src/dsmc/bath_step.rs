@@ -77,6 +77,7 @@ fn draw(kind: NoiseKind, rng: &mut ChaCha8Rng) -> f64 {
 /// the total momentum, and the rescaling would amplify it (and its rounding errors) by e^{zeta t / 2}, so
 /// without a bath the velocities are kept in the centre-of-mass frame. The speed bounds are recomputed.
 /// Returns T before the rescaling.
+#[allow(clippy::needless_range_loop)] // parallel per-species arrays
 pub fn rescale<const D: usize>(state: &mut State<D>, mass: [f64; 2], target: f64) -> f64 {
     let n = (state.v[0].len() + state.v[1].len()) as f64;
     let mut p = [0.0; D];

@@ -135,6 +135,7 @@ impl Quantities {
     }
 }
 
+#[allow(clippy::needless_range_loop)] // parallel per-species arrays
 fn quantities(spec: &Spec, groups: &[&[SampleRecord]]) -> Quantities {
     let d = spec.dimension as f64;
     let n: usize = groups.iter().map(|g| g.len()).sum();

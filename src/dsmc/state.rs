@@ -37,7 +37,7 @@ impl<const D: usize> State<D> {
     /// Recompute the exact speed bounds.
     pub fn refresh_bounds(&mut self) {
         for s in 0..2 {
-            self.vmax2[s] = self.v[s].iter().map(|u| norm2(u)).fold(0.0, f64::max);
+            self.vmax2[s] = self.v[s].iter().map(norm2).fold(0.0, f64::max);
         }
     }
 
