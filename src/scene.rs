@@ -190,7 +190,7 @@ mod dsmc_default {
         100.0
     }
     pub fn duration() -> f64 {
-        1000.0
+        1700.0
     }
     pub fn sample_every() -> f64 {
         1.0
