@@ -309,7 +309,12 @@ fn write_files(dir: &Path, spec: &Spec, r: &Report, th: &Theory) -> enskog::Resu
 #[cfg(feature = "plot")]
 fn chart(dir: &Path, r: &Report) -> enskog::Result<()> {
     use enskog::plot::{Chart, Series, Style, write_chart};
-    let pts = |v: &[f64]| r.speed.x.iter().copied().zip(v.iter().copied()).collect::<Vec<_>>();
+    // Up to one bin beyond the fastest sampled particle (the theory curves would run on to 7).
+    let last = (0..r.speed.x.len())
+        .filter(|&b| r.speed.density.iter().any(|d| d[b].value > 0.0))
+        .max()
+        .map_or(r.speed.x.len(), |b| (b + 2).min(r.speed.x.len()));
+    let pts = |v: &[f64]| r.speed.x[..last].iter().copied().zip(v.iter().copied()).collect::<Vec<_>>();
     let mut series = Vec::new();
     for s in 0..2 {
         let p: Vec<f64> = r.speed.density[s].iter().map(|e| e.value).collect();
