@@ -328,3 +328,46 @@ fn bad_dsmc_tables_name_the_key() {
     let undriven = scene(3, 0.00785, [4.0, 1.0], 0.5, 0.9, None, "bath_step = \"kick\"");
     assert!(undriven.dsmc_spec().unwrap_err().to_string().contains("dsmc.bath_step"));
 }
+
+/// MD and DSMC with the same bath (the kick rule, same Delta t and noise) at phi = 0.00785 (m1/m2 = 4,
+/// scenes/md-quick.toml physics): the Enskog equation (molecular chaos) and the MD agree on T1/T2 and
+/// lambda_i within combined error bars. Effect to see: a failure of molecular chaos of 1 % in T1/T2 or 0.005
+/// in lambda_2 (the first-Sonine error there is 0.003). Long (MD 8 x 2000 particles x 500 t0, tens of
+/// minutes): `cargo test --release --test dsmc -- --ignored --nocapture md_and_dsmc`.
+#[cfg(feature = "md")]
+#[test]
+#[ignore = "long: event-driven MD of 8 x 2000 particles over 700 t0"]
+fn md_and_dsmc_agree_at_phi_0_00785() {
+    use enskog::edmd::{Config, run_replicas};
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes/md-quick.toml");
+    let mut s = Scene::from_path(&path).unwrap();
+    let mut md = s.md.clone().unwrap();
+    md.particles = 2000;
+    md.replicas = 8;
+    md.equilibration = 200.0;
+    md.duration = 500.0;
+    let model = s.to_model().unwrap();
+    let config = Config::from_scene(&model, &md).unwrap();
+    let m = run_replicas(&config, &md, &mut |_| {}).unwrap();
+    s.dsmc = Some(enskog::scene::DsmcRecord {
+        dt: md.dt,
+        bath_step: enskog::scene::BathStepKind::Kick,
+        noise: md.noise,
+        duration: 1000.0,
+        seed: 31,
+        ..Default::default()
+    });
+    let r = run(&s);
+    let md_est =
+        |e: &enskog::edmd::Estimate| Estimate { value: e.mean, err: e.std_err, dof: Some(e.n.saturating_sub(1)) };
+    let t = bonferroni_threshold(1e-2, 3);
+    within(
+        "DSMC - MD, T1/T2",
+        &r.temperature_ratio.minus(&md_est(&m.temperature_ratio)),
+        0.0,
+        t,
+        0.01 * r.temperature_ratio.value,
+    );
+    within("DSMC - MD, lambda1", &r.lambda[0].minus(&md_est(&m.lambda[0])), 0.0, t, 0.005);
+    within("DSMC - MD, lambda2", &r.lambda[1].minus(&md_est(&m.lambda[1])), 0.0, t, 0.005);
+}
