@@ -42,6 +42,37 @@ struct Theory {
     zeta0_at_measured: [f64; 2],
     /// The model with the bath the run approximates (xi_b^2 <w^2> for a kick).
     model: Model,
+    /// The first-Sonine transient (Figs. 1-2) from the DSMC start (T(0) = initial_temperature, chi1 = 1,
+    /// lambda = 0) at the DSMC sample times; driven scenes only.
+    path: Option<Vec<TheoryPoint>>,
+}
+
+/// One point of the theory path: (t/t0, T, chi1, lambda1, lambda2).
+#[derive(Debug, Clone, Copy)]
+struct TheoryPoint {
+    temperature: f64,
+    chi1: f64,
+    lambda: [f64; 2],
+}
+
+#[cfg(feature = "ode")]
+fn theory_path(model: &Model, spec: &Spec, report: &Report) -> Option<Vec<TheoryPoint>> {
+    use enskog::transient::{self, Initial, Options};
+    model.bath?;
+    let times: Vec<f64> = report.series.iter().map(|p| p.time).collect();
+    let initial = Initial { temperature: spec.initial_temperature, chi1: 1.0, lambda: [0.0; 2] };
+    let path = transient::run(model, &initial, &times, &Options::default()).ok()?;
+    Some(
+        path.samples
+            .iter()
+            .map(|s| TheoryPoint { temperature: s.temperature, chi1: s.chi1, lambda: [s.lambda1, s.lambda2] })
+            .collect(),
+    )
+}
+
+#[cfg(not(feature = "ode"))]
+fn theory_path(_: &Model, _: &Spec, _: &Report) -> Option<Vec<TheoryPoint>> {
+    None
 }
 
 pub fn run(args: &DsmcArgs) -> enskog::Result<()> {
@@ -70,7 +101,7 @@ pub fn run(args: &DsmcArgs) -> enskog::Result<()> {
             report.steady_samples_per_replica
         );
     }
-    let theory = theory(&model, &report);
+    let theory = theory(&model, &spec, &report);
     if let Some(dir) = &args.plot {
         write_files(dir, &spec, &report, &theory)?;
     }
@@ -85,7 +116,7 @@ pub fn run(args: &DsmcArgs) -> enskog::Result<()> {
     Ok(())
 }
 
-fn theory(model: &Model, report: &Report) -> Theory {
+fn theory(model: &Model, spec: &Spec, report: &Report) -> Theory {
     let p = model.collision_parameters();
     let chi1 = report.chi1.value;
     let lambda = [report.lambda[0].value, report.lambda[1].value];
@@ -96,6 +127,7 @@ fn theory(model: &Model, report: &Report) -> Theory {
         zeta_at_measured: [c.zeta(0, lambda), c.zeta(1, lambda)],
         zeta0_at_measured: [c.zeta(0, [0.0; 2]), c.zeta(1, [0.0; 2])],
         model: model.clone(),
+        path: theory_path(model, spec, report),
     }
 }
 
@@ -169,7 +201,10 @@ fn json(args: &DsmcArgs, spec: &Spec, r: &Report, th: &Theory, wall: f64, stoppe
         "candidates": r.candidates,
         "collisions_per_second": r.collisions as f64 / wall,
         "wall_seconds": wall,
-        "series": r.series.iter().map(|p| serde_json::json!({
+        "series": r.series.iter().enumerate().map(|(k, p)| serde_json::json!({
+            "theory_sonine": th.path.as_ref().and_then(|v| v.get(k)).map(|q| serde_json::json!({
+                "temperature": q.temperature, "chi1": q.chi1, "lambda1": q.lambda[0], "lambda2": q.lambda[1],
+            })),
             "t": p.time,
             "temperature": p.temperature.value,
             "temperature_err": p.temperature.err,
@@ -249,6 +284,19 @@ fn print_table(args: &DsmcArgs, spec: &Spec, r: &Report, th: &Theory, wall: f64)
             th.zeta0_at_measured[s]
         );
     }
+    if let Some(path) = &th.path {
+        // Largest deviation along the transient, in DSMC standard errors of the replica mean.
+        let worst = |f: &dyn Fn(usize) -> (f64, f64, f64)| {
+            (0..path.len().min(r.series.len())).map(f).fold((0.0f64, 0.0f64), |(d, z), (v, e, t)| {
+                (d.max((v - t).abs()), if e > 0.0 && e.is_finite() { z.max((v - t).abs() / e) } else { z })
+            })
+        };
+        let (dt, zt) = worst(&|k| (r.series[k].temperature.value, r.series[k].temperature.err, path[k].temperature));
+        let (dc, zc) = worst(&|k| (r.series[k].chi1.value, r.series[k].chi1.err, path[k].chi1));
+        println!(
+            "  transient from chi1 = 1, lambda = 0 (first-Sonine ODE): max |dT| = {dt:.5} ({zt:.1} s.e.), max |d chi1| = {dc:.5} ({zc:.1} s.e.)"
+        );
+    }
     println!("  collisions per particle per t0  {}", pm(&r.collision_rate));
     println!(
         "  collisions {} ({} candidates; {:.3e} per second of wall time, {:.1} s)",
@@ -286,11 +334,14 @@ fn write_files(dir: &Path, spec: &Spec, r: &Report, th: &Theory) -> enskog::Resu
         std::fs::write(&p, text).map_err(|source| Error::Io { path: p.display().to_string(), source })
     };
     write("dsmc-speed.csv", &csv)?;
-    let mut series =
-        String::from("t,temperature,temperature_err,chi1,chi1_err,lambda1,lambda1_err,lambda2,lambda2_err\n");
-    for p in &r.series {
+    let mut series = String::from(
+        "t,temperature,temperature_err,chi1,chi1_err,lambda1,lambda1_err,lambda2,lambda2_err,theory_temperature,theory_chi1,theory_lambda1,theory_lambda2\n",
+    );
+    for (k, p) in r.series.iter().enumerate() {
+        let q = th.path.as_ref().and_then(|v| v.get(k));
+        let f = |g: &dyn Fn(&TheoryPoint) -> f64| q.map_or(f64::NAN, g);
         series.push_str(&format!(
-            "{},{},{},{},{},{},{},{},{}\n",
+            "{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
             p.time,
             p.temperature.value,
             p.temperature.err,
@@ -299,7 +350,11 @@ fn write_files(dir: &Path, spec: &Spec, r: &Report, th: &Theory) -> enskog::Resu
             p.lambda[0].value,
             p.lambda[0].err,
             p.lambda[1].value,
-            p.lambda[1].err
+            p.lambda[1].err,
+            f(&|q| q.temperature),
+            f(&|q| q.chi1),
+            f(&|q| q.lambda[0]),
+            f(&|q| q.lambda[1])
         ));
     }
     write("dsmc-series.csv", &series)?;
