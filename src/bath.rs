@@ -98,3 +98,32 @@ pub fn discrete_fixed_point(bath: &Bath, kind: crate::scene::NoiseKind, mass: f6
     let (a, s) = kick_factors(bath, mass, dt);
     mass * s * s * noise_variance(kind) / (1.0 - a * a)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ornstein_uhlenbeck_step_is_exact() {
+        let b = Bath { gamma_b: 0.3, xi_b2: 0.7, beta: 1.0, lambda: 1.5 };
+        let (m, dt) = (2.5, 0.37);
+        let (a, s) = ornstein_uhlenbeck_factors(&b, m, dt);
+        // Stationary variance s^2 / (1 - a^2) = xi_b^2 m^{beta - lambda} / (2 gamma_b) for any dt.
+        let stationary = b.xi_b2 * m.powf(b.beta - b.lambda) / (2.0 * b.gamma_b);
+        assert!((s * s / (1.0 - a * a) / stationary - 1.0).abs() < 1e-13);
+        // Semigroup: two half steps are one full step (a_h^2 = a, s_h^2 (1 + a_h^2) = s^2).
+        let (ah, sh) = ornstein_uhlenbeck_factors(&b, m, 0.5 * dt);
+        assert!((ah * ah - a).abs() < 1e-15);
+        assert!((sh * sh * (1.0 + ah * ah) - s * s).abs() < 1e-14);
+        // gamma_b = 0: pure diffusion, s^2 = xi_b^2 dt / m^lambda.
+        let free = Bath { gamma_b: 0.0, ..b };
+        let (a0, s0) = ornstein_uhlenbeck_factors(&free, m, dt);
+        assert_eq!(a0, 1.0);
+        assert!((s0 * s0 - b.xi_b2 * dt / m.powf(b.lambda)).abs() < 1e-15);
+        // The kick's fixed point tends to the Fokker-Planck one as dt -> 0 (first order in gamma_b dt/m^beta).
+        let kick = discrete_fixed_point(&b, crate::scene::NoiseKind::Gaussian, m, 1e-4);
+        let fp = b.bare_temperature(m);
+        assert!((kick / fp - 1.0 - b.gamma_b * 1e-4 / m).abs() < 1e-8, "{kick} vs {fp}");
+        assert!((effective_xi_b2(&b, crate::scene::NoiseKind::PaperUniform) - b.xi_b2 / 3.0).abs() < 1e-15);
+    }
+}
