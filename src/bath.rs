@@ -120,4 +120,48 @@ impl Bath {
         }
         lo * worst / (2.0 * self.gamma_b)
     }
+
+    /// Exact Ornstein-Uhlenbeck step of the Fokker-Planck operator eq. (10) [eq:10] over a time `dt` (code units)
+    /// for one species of mass m: the Langevin equation dv = -(γ_b/m^β) v dt + (ξ_b²/m^λ)^{1/2} dW has, per
+    /// Cartesian component, v(dt) = a v(0) + s N(0, 1) with a = e^{-γ_b dt/m^β} and
+    /// s² = ξ_b² m^{β-λ} (1 - a²) / (2 γ_b) (the variance of the Itô integral). Returns (a, s). With γ_b = 0 the
+    /// limit is pure diffusion, s² = ξ_b² dt / m^λ. Derivation and checks in docs/dsmc.md.
+    pub fn ornstein_uhlenbeck_factors(&self, mass: f64, dt: f64) -> (f64, f64) {
+        let rate = self.gamma_b / mass.powf(self.beta);
+        let diffusion = self.xi_b2 / mass.powf(self.lambda);
+        let a = (-rate * dt).exp();
+        // (1 - e^{-2 r dt}) / (2 r) -> dt as r -> 0; -expm1 keeps it accurate for small r dt.
+        let x = 2.0 * rate * dt;
+        let window = if x > 1e-12 { -(-x).exp_m1() / (2.0 * rate) } else { dt * (1.0 - 0.5 * x) };
+        (a, (diffusion * window).sqrt())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ornstein_uhlenbeck_step_is_exact() {
+        let b = Bath { gamma_b: 0.3, xi_b2: 0.7, beta: 1.0, lambda: 1.5 };
+        let (m, dt) = (2.5, 0.37);
+        let (a, s) = b.ornstein_uhlenbeck_factors(m, dt);
+        // Stationary variance s^2 / (1 - a^2) = xi_b^2 m^{beta - lambda} / (2 gamma_b) for any dt.
+        let stationary = b.xi_b2 * m.powf(b.beta - b.lambda) / (2.0 * b.gamma_b);
+        assert!((s * s / (1.0 - a * a) / stationary - 1.0).abs() < 1e-13);
+        // Semigroup: two half steps are one full step (a_h^2 = a, s_h^2 (1 + a_h^2) = s^2).
+        let (ah, sh) = b.ornstein_uhlenbeck_factors(m, 0.5 * dt);
+        assert!((ah * ah - a).abs() < 1e-15);
+        assert!((sh * sh * (1.0 + ah * ah) - s * s).abs() < 1e-14);
+        // gamma_b = 0: pure diffusion, s^2 = xi_b^2 dt / m^lambda.
+        let free = Bath { gamma_b: 0.0, ..b };
+        let (a0, s0) = free.ornstein_uhlenbeck_factors(m, dt);
+        assert_eq!(a0, 1.0);
+        assert!((s0 * s0 - b.xi_b2 * dt / m.powf(b.lambda)).abs() < 1e-15);
+        // The kick's fixed point tends to the Fokker-Planck one as dt -> 0 (first order in gamma_b dt/m^beta).
+        let kick = b.discrete_fixed_point(NoiseKind::Gaussian, m, 1e-4);
+        let fp = b.bare_temperature(m);
+        assert!((kick / fp - 1.0 - b.gamma_b * 1e-4 / m).abs() < 1e-8, "{kick} vs {fp}");
+        assert!((b.fokker_planck_equivalent(NoiseKind::PaperUniform).xi_b2 - b.xi_b2 / 3.0).abs() < 1e-15);
+    }
 }

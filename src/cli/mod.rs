@@ -2,6 +2,8 @@
 //! what `enskog::report` renders.
 
 pub mod audit;
+#[cfg(feature = "dsmc")]
+pub mod dsmc;
 #[cfg(feature = "md")]
 pub mod md;
 pub mod moments;
