@@ -93,7 +93,8 @@ impl Collider {
         let mut cum = [0.0; 3];
         let mut gmax = [0.0; 3];
         let mut total = self.rates(bound, &mut cum, &mut gmax);
-        if total <= 0.0 {
+        // No possible collision, or a non-finite velocity (reported by the caller's finiteness check).
+        if !(total > 0.0 && total.is_finite()) {
             return tally;
         }
         let mut t = 0.0;

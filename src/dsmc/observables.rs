@@ -78,8 +78,7 @@ impl Histogram {
     }
 
     /// Add every particle of a sample (`sums` are the sample's power sums).
-    pub fn add<const D: usize>(&mut self, v: &[Vec<[f64; D]>; 2], mass: [f64; 2], sums: &[[f64; 3]; 2]) {
-        let _ = mass;
+    pub fn add<const D: usize>(&mut self, v: &[Vec<[f64; D]>; 2], sums: &[[f64; 3]; 2]) {
         for s in 0..2 {
             // x^2 = m v^2 / (2 T_s) = d v^2 / (2 <v^2>).
             let scale = D as f64 * v[s].len() as f64 / (2.0 * sums[s][0]);

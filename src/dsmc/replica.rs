@@ -138,7 +138,7 @@ impl<const D: usize> Engine<D> {
             collisions: seg.collisions,
         };
         if index > self.spec.equilibration_samples {
-            self.histogram.add(&self.state.v, self.spec.mass, &sums);
+            self.histogram.add(&self.state.v, &sums);
         }
         self.records.push(record);
         self.tally.add(&seg);
