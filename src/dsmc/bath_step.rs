@@ -45,29 +45,34 @@ impl Linear {
 
     /// Apply to every particle, then recompute the exact speed bounds.
     pub fn apply<const D: usize>(&self, state: &mut State<D>, rng: &mut ChaCha8Rng) {
+        // One loop per noise kind, so the draw is inlined without a branch per component.
+        match self.noise {
+            NoiseKind::Gaussian => self.apply_with(state, rng, |r| StandardNormal.sample(r)),
+            NoiseKind::Uniform => self.apply_with(state, rng, |r| 3f64.sqrt() * (2.0 * r.random::<f64>() - 1.0)),
+            NoiseKind::PaperUniform => self.apply_with(state, rng, |r| {
+                let x = r.next_u64();
+                2.0 * ((x >> 11) as f64 * (1.0 / (1u64 << 53) as f64)) - 1.0
+            }),
+        }
+    }
+
+    #[inline(always)]
+    fn apply_with<const D: usize>(
+        &self,
+        state: &mut State<D>,
+        rng: &mut ChaCha8Rng,
+        draw: impl Fn(&mut ChaCha8Rng) -> f64,
+    ) {
         for s in 0..2 {
             let (a, b) = (self.decay[s], self.amplitude[s]);
             let mut vmax2: f64 = 0.0;
             for u in state.v[s].iter_mut() {
                 for c in u.iter_mut() {
-                    *c = a * *c + b * draw(self.noise, rng);
+                    *c = a * *c + b * draw(rng);
                 }
                 vmax2 = vmax2.max(norm2(u));
             }
             state.vmax2[s] = vmax2;
-        }
-    }
-}
-
-/// One component of w.
-#[inline(always)]
-fn draw(kind: NoiseKind, rng: &mut ChaCha8Rng) -> f64 {
-    match kind {
-        NoiseKind::Gaussian => StandardNormal.sample(rng),
-        NoiseKind::Uniform => 3f64.sqrt() * (2.0 * rng.random::<f64>() - 1.0),
-        NoiseKind::PaperUniform => {
-            let x = rng.next_u64();
-            2.0 * ((x >> 11) as f64 * (1.0 / (1u64 << 53) as f64)) - 1.0
         }
     }
 }
