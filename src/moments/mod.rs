@@ -5,6 +5,8 @@
 //! Monte Carlo / quasi-Monte Carlo quadrature and exact rational evaluation.
 
 pub mod closed;
+pub mod nonlinear;
+pub mod ring;
 #[cfg(feature = "exact")]
 pub mod exact;
 #[cfg(feature = "quadrature")]
