@@ -86,7 +86,7 @@ if __name__ == "__main__":
     data = json.load(open("docs/derivations/beyond_sonine.json"))
     for key in sys.argv[1:]:
         psi, gi, gj = key.split(":")
-        name = f"pair_c{psi}_{gi}_{gj}".replace("_1", "_0").replace("pair_c", "c").replace("c", "pair_c", 1)
+        name = f"pair_c{psi}_{gi}_{gj}".replace("_1", "_m")
         doc = f"Pair integral `{key}` (psi = c^{psi}; gradings {gi} x {gj}), over common sqrt(B) w_ij."
         print(rust_fn(name, key, data[key], doc))
         print()

@@ -7,6 +7,7 @@
 pub mod closed;
 pub mod nonlinear;
 pub mod ring;
+pub mod sonine2;
 #[cfg(feature = "exact")]
 pub mod exact;
 #[cfg(feature = "quadrature")]

@@ -16,6 +16,7 @@
 pub mod appendix;
 pub mod field;
 mod poly;
+pub mod sixth;
 
 use num_rational::BigRational;
 
