@@ -5,17 +5,17 @@
 //! Monte Carlo / quasi-Monte Carlo quadrature and exact rational evaluation.
 
 pub mod closed;
-pub mod nonlinear;
-pub mod ring;
-pub mod sonine2;
 #[cfg(feature = "exact")]
 pub mod exact;
 #[cfg(feature = "quadrature")]
 pub mod monte_carlo;
+pub mod nonlinear;
 #[cfg(feature = "quadrature")]
 pub mod qmc;
+pub mod ring;
 #[cfg(feature = "quadrature")]
 pub mod sampling;
+pub mod sonine2;
 
 use serde::Serialize;
 
