@@ -205,3 +205,64 @@ fn single_gas_quadratic_cooling_term() {
         }
     }
 }
+
+/// The mixture with its species relabelled (1 <-> 2), at the same physical state.
+pub fn relabelled(p: &CollisionParameters) -> CollisionParameters {
+    let sw = |m: &[[f64; 2]; 2]| [[m[1][1], m[1][0]], [m[0][1], m[0][0]]];
+    CollisionParameters {
+        dimension: p.dimension,
+        prefactor: p.prefactor,
+        x: [p.x[1], p.x[0]],
+        big_m: [p.big_m[1], p.big_m[0]],
+        mu: sw(&p.mu),
+        g: sw(&p.g),
+        size_factor: sw(&p.size_factor),
+        alpha: sw(&p.alpha),
+    }
+}
+
+fn close(a: f64, b: f64) -> bool {
+    (a - b).abs() <= 1e-13 * (a.abs() + b.abs())
+}
+
+/// Relabelling the species maps the quadratic coefficients of species 1 onto those of species 2.
+#[test]
+fn relabelling_swaps_the_species() {
+    let p = Scene::default_scene().to_model().unwrap().collision_parameters();
+    let r = relabelled(&p);
+    for chi1 in [0.5, 1.0, 1.4] {
+        let chi2 = p.chi2(chi1);
+        let (a, b) = (nonlinear::quadratic_coefficients(&p, chi1), nonlinear::quadratic_coefficients(&r, chi2));
+        for i in 0..2 {
+            let (x, y) = (a[i], b[1 - i]);
+            assert!(
+                close(x.zeta_self_sq, y.zeta_self_sq) && close(x.zeta_self_other, y.zeta_self_other),
+                "{x:?} {y:?}"
+            );
+            assert!(close(x.sigma_self_sq, y.sigma_self_sq) && close(x.sigma_self_other, y.sigma_self_other));
+        }
+    }
+}
+
+/// Mechanically equal species (same mass, size, alpha, g) at chi = 1 and equal lambda: both species have
+/// the same zeta* and Sigma, whatever the mole fractions (the mixture is one gas).
+#[test]
+fn equal_species_are_one_gas() {
+    for d in 2..=5 {
+        let p = CollisionParameters {
+            dimension: d,
+            prefactor: enskog::mixture::appendix_prefactor(d),
+            x: [0.3, 0.7],
+            big_m: [2.0, 2.0],
+            mu: [[0.5; 2]; 2],
+            g: [[1.2; 2]; 2],
+            size_factor: [[1.0; 2]; 2],
+            alpha: [[0.75; 2]; 2],
+        };
+        let m = nonlinear::moments(&p, 1.0, [0.07, 0.07]);
+        assert!(close(m.zeta[0], m.zeta[1]) && close(m.sigma[0], m.sigma[1]), "d = {d}: {m:?}");
+        // and differs once the species differ (the check can fail)
+        let m = nonlinear::moments(&p, 1.0, [0.07, -0.07]);
+        assert!(!close(m.zeta[0], m.zeta[1]));
+    }
+}

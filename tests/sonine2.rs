@@ -335,3 +335,79 @@ fn single_gas_second_sonine_table() {
         }
     }
 }
+
+fn close(a: f64, b: f64) -> bool {
+    (a - b).abs() <= 1e-13 * (a.abs() + b.abs())
+}
+
+/// Relabelling the species (1 <-> 2) maps the second-Sonine moments of species 1 onto species 2.
+#[test]
+fn relabelling_swaps_the_species() {
+    let p = Scene::default_scene().to_model().unwrap().collision_parameters();
+    let sw = |m: &[[f64; 2]; 2]| [[m[1][1], m[1][0]], [m[0][1], m[0][0]]];
+    let r = CollisionParameters {
+        x: [p.x[1], p.x[0]],
+        big_m: [p.big_m[1], p.big_m[0]],
+        mu: sw(&p.mu),
+        g: sw(&p.g),
+        size_factor: sw(&p.size_factor),
+        alpha: sw(&p.alpha),
+        ..p
+    };
+    let (lambda, a3) = ([0.04, -0.02], [0.01, -0.005]);
+    for chi1 in [0.5, 1.0, 1.4] {
+        let a = sonine2::moments(&p, chi1, lambda, a3);
+        let b = sonine2::moments(&r, p.chi2(chi1), [lambda[1], lambda[0]], [a3[1], a3[0]]);
+        for i in 0..2 {
+            assert!(close(a.zeta[i], b.zeta[1 - i]) && close(a.sigma[i], b.sigma[1 - i]), "{a:?} {b:?}");
+            assert!(close(a.sixth[i], b.sixth[1 - i]), "{a:?} {b:?}");
+        }
+    }
+}
+
+/// Mechanically equal species at chi = 1 and equal (lambda, a3): one gas, so both species have the same
+/// moments whatever the mole fractions; and they differ once the coefficients differ.
+#[test]
+fn equal_species_are_one_gas() {
+    for d in 2..=5 {
+        let p = CollisionParameters { x: [0.3, 0.7], g: [[1.2; 2]; 2], ..single_gas(d, 0.75) };
+        let m = sonine2::moments(&p, 1.0, [0.07; 2], [-0.02; 2]);
+        assert!(close(m.zeta[0], m.zeta[1]) && close(m.sigma[0], m.sigma[1]) && close(m.sixth[0], m.sixth[1]));
+        let m = sonine2::moments(&p, 1.0, [0.07; 2], [-0.02, 0.02]);
+        assert!(!close(m.sixth[0], m.sixth[1]));
+    }
+}
+
+/// The dual-number path of the second-Sonine moments: one Dual64 evaluation per variable against central
+/// differences (step 1e-5; truncation ~1e-10, rounding ~1e-11 of the O(10) scale; tolerance 1e-7 of it).
+#[test]
+fn dual_derivatives_match_central_differences() {
+    use num_dual::Dual64;
+    let p = Scene::default_scene().to_model().unwrap().collision_parameters();
+    let x0 = [1.1, 0.06, -0.04, 0.01, -0.02]; // chi1, lambda_1, lambda_2, a3_1, a3_2
+    let eval = |x: [f64; 5]| sonine2::moments(&p, x[0], [x[1], x[2]], [x[3], x[4]]);
+    let h = 1e-5;
+    for var in 0..5 {
+        let x: [Dual64; 5] =
+            std::array::from_fn(
+                |k| if k == var { Dual64::from_re(x0[k]).derivative() } else { Dual64::from_re(x0[k]) },
+            );
+        let m = sonine2::moments(&p, x[0], [x[1], x[2]], [x[3], x[4]]);
+        let shift = |dx: f64| {
+            let mut y = x0;
+            y[var] += dx;
+            eval(y)
+        };
+        let (up, dn) = (shift(h), shift(-h));
+        for i in 0..2 {
+            for (got, u, l, v) in [
+                (m.zeta[i].eps, up.zeta[i], dn.zeta[i], m.zeta[i].re),
+                (m.sigma[i].eps, up.sigma[i], dn.sigma[i], m.sigma[i].re),
+                (m.sixth[i].eps, up.sixth[i], dn.sixth[i], m.sixth[i].re),
+            ] {
+                let fd = (u - l) / (2.0 * h);
+                assert!((got - fd).abs() <= 1e-7 * (1.0 + v.abs()), "var {var}, species {i}: {got} vs {fd}");
+            }
+        }
+    }
+}
