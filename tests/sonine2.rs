@@ -411,3 +411,164 @@ fn dual_derivatives_match_central_differences() {
         }
     }
 }
+
+/// Which closure of the collision moments a steady state is computed with.
+#[derive(Clone, Copy, PartialEq, Debug)]
+enum Closure {
+    /// Paper: first Sonine, linear in lambda (Appendix A).
+    Sonine,
+    /// First Sonine with the quadratic terms (src/moments/nonlinear.rs).
+    Nonlinear,
+    /// Second Sonine, linear in (lambda, a3) (src/moments/sonine2.rs), with the sixth-degree equations.
+    Sonine2,
+}
+
+/// Residuals of the driven steady equations at x = (ln T1/T2, lambda_1, lambda_2, ln xi*, a3_1, a3_2):
+/// eq. (18) Lambda_i* = 0, eq. (28) in the steady form zeta_i* - gamma_i lambda_i + 2 theta_i^2 Sigma_i/(d(d+2))
+/// = 0 (as in src/steady.rs), and for Sonine2 the sixth-degree equation (`sonine2::sixth_degree_residual`
+/// with Lambda* = 0); a3 is pinned to 0 for the first-Sonine closures. A test-local set-up that shows what the
+/// closures do before they are wired into the kinetics core.
+fn steady_residuals(sys: &enskog::steady::System, closure: Closure, x: &[f64; 6]) -> [f64; 6] {
+    let p = &sys.params;
+    let dr = sys.driving.expect("a driven scene");
+    let d = p.dimension;
+    let chi = sys.chis(x[0]);
+    let (lambda, xi) = ([x[1], x[2]], x[3].exp());
+    let a3 = if closure == Closure::Sonine2 { [x[4], x[5]] } else { [0.0; 2] };
+    let theta = [p.big_m[0] / chi[0], p.big_m[1] / chi[1]];
+    let (zeta, sigma, sixth) = match closure {
+        Closure::Sonine => {
+            let c = closed::coefficients(p, chi[0], enskog::moments::Form::Audited);
+            ([c.zeta(0, lambda), c.zeta(1, lambda)], [c.sigma(0, lambda), c.sigma(1, lambda)], [0.0; 2])
+        }
+        Closure::Nonlinear => {
+            let m = enskog::moments::nonlinear::moments(p, chi[0], lambda);
+            (m.zeta, m.sigma, [0.0; 2])
+        }
+        Closure::Sonine2 => {
+            let m = sonine2::moments(p, chi[0], lambda, a3);
+            (m.zeta, m.sigma, m.sixth)
+        }
+    };
+    let dd = (d * (d + 2)) as f64;
+    let gamma = xi.cbrt() * dr.omega_star;
+    let mut r = [0.0; 6];
+    for i in 0..2 {
+        let drag = gamma / dr.m_beta[i];
+        let noise = xi / dr.m_lambda1[i]; // xi*/M_i^{lambda-1}
+        r[i] = drag * chi[i] * 2.0 - noise + chi[i] * zeta[i];
+        r[2 + i] = zeta[i] - drag * lambda[i] + 2.0 * theta[i] * theta[i] / dd * sigma[i];
+        r[4 + i] = if closure == Closure::Sonine2 {
+            // n_i = xi*/M_i^lambda = noise/M_i
+            sonine2::sixth_degree_residual(d, theta[i], lambda[i], a3[i], 0.0, 0.0, drag, noise / p.big_m[i], sixth[i])
+        } else {
+            x[4 + i]
+        };
+    }
+    r
+}
+
+/// Newton with a central-difference Jacobian from the paper's steady state.
+fn steady_solve(sys: &enskog::steady::System, closure: Closure, start: [f64; 6]) -> ([f64; 6], f64) {
+    let mut x = start;
+    for _ in 0..60 {
+        let r = steady_residuals(sys, closure, &x);
+        let mut jac = nalgebra::SMatrix::<f64, 6, 6>::zeros();
+        for k in 0..6 {
+            let h = 1e-7 * (1.0 + x[k].abs());
+            let (mut up, mut dn) = (x, x);
+            up[k] += h;
+            dn[k] -= h;
+            let (ru, rd) = (steady_residuals(sys, closure, &up), steady_residuals(sys, closure, &dn));
+            for m in 0..6 {
+                jac[(m, k)] = (ru[m] - rd[m]) / (2.0 * h);
+            }
+        }
+        let step = jac.lu().solve(&nalgebra::SVector::<f64, 6>::from(r)).expect("regular Jacobian");
+        for k in 0..6 {
+            x[k] -= step[k];
+        }
+        if step.amax() < 1e-14 {
+            break;
+        }
+    }
+    let res = steady_residuals(sys, closure, &x).iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    (x, res)
+}
+
+/// The steady states of the Fig. 1 mixture and the MD scenes with the three closures. The test-local solver
+/// reproduces `steady::solve` (first Sonine) to 1e-9, which checks its equations; the table is printed for
+/// docs/beyond-sonine.md: `cargo test --test sonine2 steady_states_with_each_closure -- --nocapture`.
+#[test]
+fn steady_states_with_each_closure() {
+    use enskog::steady::{self, Approximation, System};
+    let scenes = [
+        ("fig1", Scene::default_scene()),
+        ("md-fig1", Scene::from_toml(include_str!("../scenes/md-fig1.toml")).unwrap()),
+        ("md-dense", Scene::from_toml(include_str!("../scenes/md-dense.toml")).unwrap()),
+        ("md-quick", Scene::from_toml(include_str!("../scenes/md-quick.toml")).unwrap()),
+    ];
+    for (name, scene) in scenes {
+        let model = scene.to_model().unwrap();
+        let paper = steady::solve(&model, Approximation::Sonine).unwrap();
+        let sys = System::new(&model, Approximation::Sonine).unwrap();
+        let start =
+            [paper.temperature_ratio.ln(), paper.lambda[0], paper.lambda[1], paper.xi_star.unwrap().ln(), 0.0, 0.0];
+        let (s, res) = steady_solve(&sys, Closure::Sonine, start);
+        assert!(res < 1e-12, "{name}: residual {res}");
+        for (a, b) in [(s[0], start[0]), (s[1], start[1]), (s[2], start[2]), (s[3], start[3])] {
+            assert!((a - b).abs() <= 1e-9 * (1.0 + b.abs()), "{name}: test solver {s:?} vs steady::solve {start:?}");
+        }
+        for closure in [Closure::Sonine, Closure::Nonlinear, Closure::Sonine2] {
+            let (x, res) = steady_solve(&sys, closure, start);
+            assert!(res < 1e-12, "{name} {closure:?}: residual {res}");
+            println!(
+                "{name:9} {:10} T1/T2 = {:.6}  lambda = ({:+.6}, {:+.6})  a3 = ({:+.6}, {:+.6})  xi* = {:.6e}",
+                format!("{closure:?}"),
+                x[0].exp(),
+                x[1],
+                x[2],
+                x[4],
+                x[5],
+                x[3].exp()
+            );
+        }
+    }
+}
+
+/// One sweep of Fig. 3 (case I: m1/m2 varied at sigma1 = sigma2, phi1 = phi2, alpha = 0.8) at phi = 0.00785
+/// and 0.2 with the three closures, printed for docs/beyond-sonine.md:
+/// `cargo test --test sonine2 fig3_sweep_with_each_closure -- --nocapture`. Asserts convergence only.
+#[test]
+fn fig3_sweep_with_each_closure() {
+    use enskog::steady::{self, Approximation, System};
+    for phi in [0.00785, 0.2] {
+        for ratio in [0.1, 0.25, 0.5, 2.0, 4.0, 10.0] {
+            let mut scene = Scene::default_scene();
+            scene.volume_fraction = phi;
+            scene.species[0].mass = ratio;
+            scene.species[1].mass = 1.0;
+            scene.restitution.alpha = Some(0.8);
+            let model = scene.to_model().unwrap();
+            let paper = steady::solve(&model, Approximation::Sonine).unwrap();
+            let sys = System::new(&model, Approximation::Sonine).unwrap();
+            let start =
+                [paper.temperature_ratio.ln(), paper.lambda[0], paper.lambda[1], paper.xi_star.unwrap().ln(), 0.0, 0.0];
+            let mut line = format!("phi={phi:<7} m1/m2={ratio:<5}");
+            for closure in [Closure::Sonine, Closure::Nonlinear, Closure::Sonine2] {
+                let (x, res) = steady_solve(&sys, closure, start);
+                assert!(res < 1e-12, "phi {phi} ratio {ratio} {closure:?}: residual {res}");
+                line += &format!(
+                    " | {:?}: T1/T2={:.5} l1={:+.5} l2={:+.5} a3=({:+.5},{:+.5})",
+                    closure,
+                    x[0].exp(),
+                    x[1],
+                    x[2],
+                    x[4],
+                    x[5]
+                );
+            }
+            println!("{line}");
+        }
+    }
+}
