@@ -10,8 +10,11 @@ with <.> the Gaussian functional (M1)-(M3) of docs/exact.md. Here P_i = 1 + (lam
 convention of Brilliantov & Poeschel 2004 and Santos & Montanero 2009), psi = c^2, c^4, c^6.
 
 Run:  python3 docs/derivations/beyond_sonine.py   (sympy >= 1.12; a few minutes)
-Prints every coefficient (the part multiplying common * sqrt(B) * w_ij, per grading) factored in
-t = theta_i/theta_j and kappa = mu_ji (1 + alpha_ij), and writes docs/derivations/beyond_sonine.json.
+Prints every requested pair integral P (the part multiplying common * sqrt(B) * w_ij, per grading
+"psi:g_i:g_j", g = 1 (Maxwellian), l (lambda/4 S), a3 (a3 S3)) in theta_i, theta_j, kappa = mu_ji (1 + alpha_ij)
+and d, and merges it into docs/derivations/beyond_sonine.json. The stored file was made with
+  python3 docs/derivations/beyond_sonine.py 2:1:1 2:l:1 2:1:l 2:l:l 2:a3:1 2:1:a3 4:1:1 4:l:1 4:1:l 4:l:l \
+      4:a3:1 4:1:a3 6:1:1 6:l:1 6:1:l 6:a3:1 6:1:a3
 """
 import json
 import sys
@@ -95,14 +98,18 @@ def main():
     wanted = [(psi, gi, gj) for psi in (2, 4, 6) for gi in ("1", "l", "a3") for gj in ("1", "l", "a3")]
     if len(sys.argv) > 1:
         wanted = [x for x in wanted if f"{x[0]}:{x[1]}:{x[2]}" in sys.argv[1:]]
-    out = {}
+    path = "docs/derivations/beyond_sonine.json"
+    try:
+        out = json.load(open(path))
+    except FileNotFoundError:
+        out = {}
     for psi, gi, gj in wanted:
         r = pair(psi, gi, gj)
         key = f"{psi}:{gi}:{gj}"
         out[key] = str(r)
         print(key, "=", r, flush=True)
-    with open("docs/derivations/beyond_sonine.json", "w") as f:
-        json.dump(out, f, indent=1)
+        with open(path, "w") as f:
+            json.dump(dict(sorted(out.items())), f, indent=1)
 
 
 if __name__ == "__main__":

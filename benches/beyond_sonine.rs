@@ -1,0 +1,45 @@
+//! Time of the closed forms beyond the first Sonine approximation (src/moments/nonlinear.rs,
+//! src/moments/sonine2.rs), in f64 and with a dual number carrying the derivative in chi_1, next to the
+//! Appendix A coefficients they extend. Run: `cargo bench --bench beyond_sonine`.
+
+use std::hint::black_box;
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use enskog::moments::{Form, closed, nonlinear, sonine2};
+use enskog::scene::Scene;
+use num_dual::{Dual64, DualSVec64};
+
+fn bench(c: &mut Criterion) {
+    let p = Scene::default_scene().to_model().unwrap().collision_parameters();
+    let (chi1, lambda, a3) = (1.1, [-0.012, -0.041], [-0.001, -0.008]);
+    let mut g = c.benchmark_group("beyond_sonine");
+    g.bench_function("appendix twelve coefficients f64", |b| {
+        b.iter(|| closed::coefficients(black_box(&p), black_box(chi1), Form::Audited))
+    });
+    g.bench_function("nonlinear moments f64", |b| {
+        b.iter(|| nonlinear::moments(black_box(&p), black_box(chi1), black_box(lambda)))
+    });
+    g.bench_function("sonine2 moments f64", |b| {
+        b.iter(|| sonine2::moments(black_box(&p), black_box(chi1), black_box(lambda), black_box(a3)))
+    });
+    let dc = Dual64::from_re(chi1).derivative();
+    let dl = lambda.map(Dual64::from_re);
+    let da = a3.map(Dual64::from_re);
+    g.bench_function("nonlinear moments Dual64", |b| {
+        b.iter(|| nonlinear::moments(black_box(&p), black_box(dc), black_box(dl)))
+    });
+    g.bench_function("sonine2 moments Dual64", |b| {
+        b.iter(|| sonine2::moments(black_box(&p), black_box(dc), black_box(dl), black_box(da)))
+    });
+    // the full Jacobian of the second-Sonine moments in (chi1, lambda, a3): one evaluation with 5 directions
+    type D5 = DualSVec64<5>;
+    let seed = |k: usize, v: f64| D5::from_re(v).derivative(k);
+    let (jc, jl, ja) = (seed(0, chi1), [seed(1, lambda[0]), seed(2, lambda[1])], [seed(3, a3[0]), seed(4, a3[1])]);
+    g.bench_function("sonine2 moments DualSVec64<5> (full Jacobian)", |b| {
+        b.iter(|| sonine2::moments(black_box(&p), black_box(jc), black_box(jl), black_box(ja)))
+    });
+    g.finish();
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);
