@@ -12,31 +12,29 @@ use num_dual::{Dual64, DualSVec64};
 fn bench(c: &mut Criterion) {
     let p = Scene::default_scene().to_model().unwrap().collision_parameters();
     let (chi1, lambda, a3) = (1.1, [-0.012, -0.041], [-0.001, -0.008]);
+    let (nl, s2) = (nonlinear::Nonlinear::new(&p), sonine2::Sonine2::new(&p));
     let mut g = c.benchmark_group("beyond_sonine");
+    g.bench_function("build Nonlinear + Sonine2 closures (once per model)", |b| {
+        b.iter(|| (nonlinear::Nonlinear::new(black_box(&p)), sonine2::Sonine2::new(black_box(&p))))
+    });
     g.bench_function("appendix twelve coefficients f64", |b| {
         b.iter(|| closed::coefficients(black_box(&p), black_box(chi1), Form::Audited))
     });
-    g.bench_function("nonlinear moments f64", |b| {
-        b.iter(|| nonlinear::moments(black_box(&p), black_box(chi1), black_box(lambda)))
-    });
+    g.bench_function("nonlinear moments f64", |b| b.iter(|| nl.moments(black_box(chi1), black_box(lambda))));
     g.bench_function("sonine2 moments f64", |b| {
-        b.iter(|| sonine2::moments(black_box(&p), black_box(chi1), black_box(lambda), black_box(a3)))
+        b.iter(|| s2.moments(black_box(chi1), black_box(lambda), black_box(a3)))
     });
     let dc = Dual64::from_re(chi1).derivative();
     let dl = lambda.map(Dual64::from_re);
     let da = a3.map(Dual64::from_re);
-    g.bench_function("nonlinear moments Dual64", |b| {
-        b.iter(|| nonlinear::moments(black_box(&p), black_box(dc), black_box(dl)))
-    });
-    g.bench_function("sonine2 moments Dual64", |b| {
-        b.iter(|| sonine2::moments(black_box(&p), black_box(dc), black_box(dl), black_box(da)))
-    });
+    g.bench_function("nonlinear moments Dual64", |b| b.iter(|| nl.moments(black_box(dc), black_box(dl))));
+    g.bench_function("sonine2 moments Dual64", |b| b.iter(|| s2.moments(black_box(dc), black_box(dl), black_box(da))));
     // the full Jacobian of the second-Sonine moments in (chi1, lambda, a3): one evaluation with 5 directions
     type D5 = DualSVec64<5>;
     let seed = |k: usize, v: f64| D5::from_re(v).derivative(k);
     let (jc, jl, ja) = (seed(0, chi1), [seed(1, lambda[0]), seed(2, lambda[1])], [seed(3, a3[0]), seed(4, a3[1])]);
     g.bench_function("sonine2 moments DualSVec64<5> (full Jacobian)", |b| {
-        b.iter(|| sonine2::moments(black_box(&p), black_box(jc), black_box(jl), black_box(ja)))
+        b.iter(|| s2.moments(black_box(jc), black_box(jl), black_box(ja)))
     });
     g.finish();
 }

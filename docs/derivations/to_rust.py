@@ -1,20 +1,24 @@
-"""Transcribe the pair integrals of beyond_sonine.json into Rust over the `Scalar` trait
-(src/moments/ring.rs): each P(theta_i, theta_j, kappa, d) is written as
-    P = [prefactor] * numerator / denominator,
-with the numerator collected as a polynomial in kappa whose coefficients are factored in (theta_i, theta_j, d),
-and s = theta_i + theta_j. Usage: python3 docs/derivations/to_rust.py KEY [KEY...]  (prints Rust).
+"""Transcribe the pair integrals of beyond_sonine.json into Rust (src/moments/nonlinear.rs, sonine2.rs).
+
+Each P(theta_i, theta_j, kappa, d) is homogeneous in (theta_i, theta_j); with t = theta_i/theta_j it is
+
+    P = theta_j^h * t^(-a) * (1 + t)^(-b) * sum_n c_n(kappa, d) t^n,
+
+and the Rust builds exactly that (`ring::PairPoly`, evaluated by `PairPoly::eval`): the coefficients c_n are polynomials in kappa and d
+(plain numbers for the solvers: kappa and d carry no derivative), the t-polynomial is a Horner sum, so a dual
+number pays one dual product per power of t. Usage:
+    python3 docs/derivations/to_rust.py KEY [KEY...]   (prints Rust; KEY like 4:l:l)
 """
 import json
 import sys
-from sympy import (symbols, sympify, factor, fraction, Poly, collect, Rational, Integer, Mul, Add, Pow,
-                   Symbol, factor_list, expand)
+from sympy import symbols, sympify, factor, fraction, Poly, cancel, expand, Mul, degree, factor_list
 
-d, kap, ti, tj, s = symbols("d kappa theta_i theta_j s")
-NAMES = {d: "d", kap: "kappa", ti: "ti", tj: "tj", s: "s"}
+d, kap, ti, tj, t = symbols("d kappa theta_i theta_j t")
+NAMES = {d: "d", kap: "kappa"}
 
 
 def rs(e):
-    """Rust expression for a sympy expression built from +, *, integer powers, rationals and symbols."""
+    """Rust expression (over T) for a polynomial expression in kappa and d with rational coefficients."""
     e = sympify(e)
     if e.is_Symbol:
         return f"{NAMES[e]}.clone()"
@@ -24,13 +28,10 @@ def rs(e):
         return f"T::ratio({e.p}, {e.q})"
     if e.is_Add:
         terms = list(e.as_ordered_terms())
-        out = rs(terms[0])
-        for t in terms[1:]:
-            c, rest = t.as_coeff_Mul()
-            if c < 0:
-                out += " - " + rs_term(-t)
-            else:
-                out += " + " + rs_term(t)
+        out = rs_term(terms[0])
+        for term in terms[1:]:
+            c, _ = term.as_coeff_Mul()
+            out += (" - " + rs_term(-term)) if c < 0 else (" + " + rs_term(term))
         return f"({out})"
     if e.is_Mul:
         return rs_term(e)
@@ -45,8 +46,7 @@ def rs_term(e):
     c, rest = e.as_coeff_Mul()
     if rest == 1:
         return rs(c)
-    parts = [rs(f) for f in Mul.make_args(rest)]
-    body = " * ".join(parts)
+    body = " * ".join(rs(f) for f in Mul.make_args(rest))
     if c == 1:
         return body
     if c == -1:
@@ -54,30 +54,50 @@ def rs_term(e):
     return f"{rs(c)} * {body}"
 
 
-def rust_fn(name, key, expr, doc):
+def homogeneous_form(expr):
     e = sympify(expr, locals={"kappa": kap, "theta_i": ti, "theta_j": tj, "d": d})
-    num, den = fraction(factor(e))
-    # numerator: polynomial in kappa, coefficients factored in (theta_i, theta_j, d), with s = theta_i + theta_j
-    pn = Poly(expand(num), kap)
-    coeffs = []
-    for (k,), c in sorted(pn.terms()):
-        cf = factor(c).subs(ti + tj, s)
-        coeffs.append((k, cf))
-    den = factor(den).subs(ti + tj, s)
-    lines = [f"/// {doc}", "///", f"/// P = {e}".replace("theta_i", "ti").replace("theta_j", "tj").replace("**", "^"),
-             f"pub fn {name}<T: Scalar>(v: &Pair<T>) -> T {{",
-             None]
-    terms = []
-    for k, cf in coeffs:
-        kpow = "" if k == 0 else (" * kappa.clone()" if k == 1 else f" * kappa.clone().pow({k})")
-        terms.append(f"        + {rs(cf)}{kpow}")
-    lines.append("    let num = T::int(0)")
-    lines += terms
-    lines[-1] += ";"
-    lines.append(f"    num / ({rs(den)})")
-    body = "\n".join(lines[lines.index(None) + 1:])
-    used = [n for n in ("ti", "tj", "s", "kappa", "d") if f"{n}.clone()" in body]
-    lines[lines.index(None)] = "    let Pair { " + ", ".join(used) + ", .. } = v.clone();"
+    e2 = cancel(e.subs(ti, t * tj))
+    num, den = fraction(e2)
+    h = degree(num, tj) - degree(den, tj)
+    r = cancel(e2 / tj**h)
+    assert not r.has(tj), r
+    num, den = fraction(factor(r))
+    const, facs = factor_list(den)
+    a = b = 0
+    for f, m in facs:
+        if f == t:
+            a = m
+        elif expand(f - (t + 1)) == 0:
+            b = m
+        else:
+            raise ValueError(f"unexpected denominator factor {f}")
+    pn = Poly(expand(num / const), t)
+    coeffs = [factor(pn.coeff_monomial(t**n)) for n in range(pn.degree() + 1)]
+    return e, h, a, b, coeffs
+
+
+def rust_fn(name, key, expr, doc):
+    e, h, a, b, coeffs = homogeneous_form(expr)
+    # check the transcription symbolically
+    back = tj**h * t**(-a) * (1 + t) ** (-b) * sum(c * t**n for n, c in enumerate(coeffs))
+    assert cancel(back.subs(t, ti / tj) - e) == 0
+    lines = [
+        f"/// {doc}",
+        "///",
+        f"/// P = {factor(e)}".replace("theta_i", "ti").replace("theta_j", "tj").replace("**", "^"),
+        "///",
+        f"/// = tj^{h} t^{-a} (1+t)^{-b} sum_n c_n t^n, t = ti/tj.",
+        f"pub fn {name}<T: Scalar>(kappa: &T, d: &T) -> PairPoly<T> {{",
+    ]
+    body = ",\n".join(f"        {rs(c)}" for c in coeffs)
+    if "d.clone()" not in body:
+        lines.append("    let _ = d;")
+    if "kappa.clone()" not in body:
+        lines.append("    let _ = kappa;")
+    lines.append("    let c = vec![")
+    lines.append(body + ",")
+    lines.append("    ];")
+    lines.append(f"    PairPoly {{ c, h: {h}, a: {a}, b: {b} }}")
     lines.append("}")
     return "\n".join(lines)
 

@@ -23,7 +23,7 @@
 use num_dual::DualNum;
 use serde::Serialize;
 
-use super::ring::{Pair, Parts, RingParameters, Scalar};
+use super::ring::{Lift, Pair, PairPoly, Parts, RingParameters, Scalar};
 use super::{Form, closed};
 use crate::error::{Error, Result};
 use crate::model::CollisionParameters;
@@ -42,22 +42,54 @@ pub struct QuadraticParts<T> {
     pub sigma_self_other: Parts<T>,
 }
 
-/// The quadratic terms of species i at temperatures theta = (theta_1, theta_2), over any [`Scalar`].
-pub fn quadratic_parts<T: Scalar>(p: &RingParameters<T>, theta: &[T; 2], i: usize) -> QuadraticParts<T> {
-    let j = 1 - i;
-    let self_pair = p.pair(&[theta[i].clone(), theta[i].clone()], i, i);
-    let self_pair = Pair { tj: self_pair.ti.clone(), ..self_pair };
-    let cross_pair = p.pair(theta, i, j);
-    let (ws, wc) = (p.weight[i][i].clone(), p.weight[i][j].clone());
-    // zeta_i* = -(2/d) theta_i sum_j int c^2 J*_ij (eq. zetaired)
-    let fz = T::ratio(-2, p.dimension as i64) * theta[i].clone();
-    let zero = || T::int(0);
-    QuadraticParts {
-        zeta_self_sq: Parts { self_part: fz.clone() * ws.clone() * pair_c2_l_l(&self_pair), cross_part: zero() },
-        zeta_self_other: Parts { self_part: zero(), cross_part: fz * wc.clone() * pair_c2_l_l(&cross_pair) },
-        sigma_self_sq: Parts { self_part: ws * pair_c4_l_l(&self_pair), cross_part: zero() },
-        sigma_self_other: Parts { self_part: zero(), cross_part: wc * pair_c4_l_l(&cross_pair) },
+/// The quadratic closed forms of one mixture: the theta-independent polynomial coefficients of the pair
+/// integrals (functions of kappa_ij and d only) computed once, for species i = 0, 1 and the self (i-i) and
+/// cross (i-j) pairs. Constants of type T (`f64`, or `Exact` for the identity checks).
+#[derive(Debug, Clone, PartialEq)]
+pub struct QuadraticForms<T> {
+    dimension: usize,
+    weight: [[T; 2]; 2],
+    /// [species][0 = self, 1 = cross]: psi = c^2 and c^4, gradings lambda_i x lambda_j.
+    c2: [[PairPoly<T>; 2]; 2],
+    c4: [[PairPoly<T>; 2]; 2],
+}
+
+impl<T: Scalar> QuadraticForms<T> {
+    pub fn new(p: &RingParameters<T>) -> Self {
+        let d = T::int(p.dimension as i64);
+        let k = &p.kappa;
+        let table = |f: fn(&T, &T) -> PairPoly<T>| [0, 1].map(|i| [f(&k[i][i], &d), f(&k[i][1 - i], &d)]);
+        QuadraticForms {
+            dimension: p.dimension,
+            weight: p.weight.clone(),
+            c2: table(pair_c2_l_l),
+            c4: table(pair_c4_l_l),
+        }
     }
+
+    /// The quadratic terms of species i at temperatures theta = (theta_1, theta_2), of type V (a dual
+    /// number, or `Exact`).
+    pub fn parts<V: Lift<T>>(&self, theta: &[V; 2], i: usize) -> QuadraticParts<V> {
+        let j = 1 - i;
+        let sp = Pair::self_pair(theta[i].clone());
+        let cp = Pair::new(theta[i].clone(), theta[j].clone());
+        let (ws, wc) = (self.weight[i][i].clone(), self.weight[i][j].clone());
+        // zeta_i* = -(2/d) theta_i sum_j int c^2 J*_ij (eq. zetaired)
+        let fz = theta[i].clone() * T::ratio(-2, self.dimension as i64);
+        let zero = || V::int(0);
+        let (c2, c4) = (&self.c2[i], &self.c4[i]);
+        QuadraticParts {
+            zeta_self_sq: Parts { self_part: fz.clone() * (c2[0].eval(&sp) * ws.clone()), cross_part: zero() },
+            zeta_self_other: Parts { self_part: zero(), cross_part: fz * (c2[1].eval(&cp) * wc.clone()) },
+            sigma_self_sq: Parts { self_part: c4[0].eval(&sp) * ws, cross_part: zero() },
+            sigma_self_other: Parts { self_part: zero(), cross_part: c4[1].eval(&cp) * wc },
+        }
+    }
+}
+
+/// The quadratic terms of species i at temperatures theta (one-off: builds the [`QuadraticForms`]).
+pub fn quadratic_parts<T: Scalar, V: Lift<T>>(p: &RingParameters<T>, theta: &[V; 2], i: usize) -> QuadraticParts<V> {
+    QuadraticForms::new(p).parts(theta, i)
 }
 
 /// The four quadratic coefficients of species i (j the other species).
@@ -69,33 +101,6 @@ pub struct QuadraticCoefficients<D> {
     pub sigma_self_other: D,
 }
 
-/// The quadratic coefficients of both species at temperature ratio chi_1 (chi_2 = (1 - x1 chi1)/x2).
-pub fn quadratic_coefficients<D: DualNum<Primitive = f64> + Copy>(
-    p: &CollisionParameters,
-    chi1: D,
-) -> [QuadraticCoefficients<D>; 2] {
-    quadratic_coefficients_at_theta(p, closed::thetas(p, chi1))
-}
-
-/// The quadratic coefficients of both species at (theta_1, theta_2).
-pub fn quadratic_coefficients_at_theta<D: DualNum<Primitive = f64> + Copy>(
-    p: &CollisionParameters,
-    theta: [D; 2],
-) -> [QuadraticCoefficients<D>; 2] {
-    let rp = RingParameters::<D>::from_collision(p);
-    let species = |i: usize| {
-        let q = quadratic_parts(&rp, &theta, i);
-        let v = |x: &Parts<D>| x.value(theta[i], theta[1 - i], p.prefactor);
-        QuadraticCoefficients {
-            zeta_self_sq: v(&q.zeta_self_sq),
-            zeta_self_other: v(&q.zeta_self_other),
-            sigma_self_sq: v(&q.sigma_self_sq),
-            sigma_self_other: v(&q.sigma_self_other),
-        }
-    };
-    [species(0), species(1)]
-}
-
 /// zeta_i* and Sigma_i of both species.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct NonlinearMoments<D> {
@@ -103,27 +108,72 @@ pub struct NonlinearMoments<D> {
     pub sigma: [D; 2],
 }
 
-/// The full (not linearised) zeta_i*, Sigma_i of the first Sonine distributions (eq. 23) at
-/// (chi_1, lambda_1, lambda_2), from closed forms only: Appendix A (`closed.rs`, audited form) for the
-/// linear terms, [`quadratic_coefficients`] for the quadratic ones. Generic over dual numbers, for the
-/// AD Newton of the steady state and the ODE.
+/// The non-linear first-Sonine closure of one mixture: build once per model ([`Nonlinear::new`]), evaluate
+/// at every state. This is what the steady solver and the ODE call.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Nonlinear {
+    pub params: CollisionParameters,
+    forms: QuadraticForms<f64>,
+}
+
+impl Nonlinear {
+    pub fn new(p: &CollisionParameters) -> Self {
+        Nonlinear { params: *p, forms: QuadraticForms::new(&RingParameters::from_collision(p)) }
+    }
+
+    /// The quadratic coefficients of both species at (theta_1, theta_2).
+    pub fn quadratic_coefficients_at_theta<D: DualNum<Primitive = f64> + Copy>(
+        &self,
+        theta: [D; 2],
+    ) -> [QuadraticCoefficients<D>; 2] {
+        let species = |i: usize| {
+            let q = self.forms.parts(&theta, i);
+            let v = |x: &Parts<D>| x.value(theta[i], theta[1 - i], self.params.prefactor);
+            QuadraticCoefficients {
+                zeta_self_sq: v(&q.zeta_self_sq),
+                zeta_self_other: v(&q.zeta_self_other),
+                sigma_self_sq: v(&q.sigma_self_sq),
+                sigma_self_other: v(&q.sigma_self_other),
+            }
+        };
+        [species(0), species(1)]
+    }
+
+    /// The full (not linearised) zeta_i*, Sigma_i of the first Sonine distributions (eq. 23) at
+    /// (chi_1, lambda_1, lambda_2), from closed forms only: Appendix A (`closed.rs`, audited form) for the
+    /// linear terms, the quadratic forms for the rest. Generic over dual numbers.
+    pub fn moments<D: DualNum<Primitive = f64> + Copy>(&self, chi1: D, lambda: [D; 2]) -> NonlinearMoments<D> {
+        let p = &self.params;
+        let theta = closed::thetas(p, chi1);
+        let lin = closed::coefficients_at_theta(p, theta, Form::Audited);
+        let quad = self.quadratic_coefficients_at_theta(theta);
+        let mut zeta = [D::zero(); 2];
+        let mut sigma = [D::zero(); 2];
+        for i in 0..2 {
+            let (li, lj) = (lambda[i], lambda[1 - i]);
+            let q = &quad[i];
+            zeta[i] = lin.zeta(i, lambda) + q.zeta_self_sq * li * li + q.zeta_self_other * li * lj;
+            sigma[i] = lin.sigma(i, lambda) + q.sigma_self_sq * li * li + q.sigma_self_other * li * lj;
+        }
+        NonlinearMoments { zeta, sigma }
+    }
+}
+
+/// The quadratic coefficients of both species at temperature ratio chi_1 (chi_2 = (1 - x1 chi1)/x2); one-off.
+pub fn quadratic_coefficients<D: DualNum<Primitive = f64> + Copy>(
+    p: &CollisionParameters,
+    chi1: D,
+) -> [QuadraticCoefficients<D>; 2] {
+    Nonlinear::new(p).quadratic_coefficients_at_theta(closed::thetas(p, chi1))
+}
+
+/// [`Nonlinear::moments`], one-off (builds the closure each call; solvers keep a [`Nonlinear`]).
 pub fn moments<D: DualNum<Primitive = f64> + Copy>(
     p: &CollisionParameters,
     chi1: D,
     lambda: [D; 2],
 ) -> NonlinearMoments<D> {
-    let theta = closed::thetas(p, chi1);
-    let lin = closed::coefficients_at_theta(p, theta, Form::Audited);
-    let quad = quadratic_coefficients_at_theta(p, theta);
-    let mut zeta = [D::zero(); 2];
-    let mut sigma = [D::zero(); 2];
-    for i in 0..2 {
-        let (li, lj) = (lambda[i], lambda[1 - i]);
-        let q = &quad[i];
-        zeta[i] = lin.zeta(i, lambda) + q.zeta_self_sq * li * li + q.zeta_self_other * li * lj;
-        sigma[i] = lin.sigma(i, lambda) + q.sigma_self_sq * li * li + q.sigma_self_other * li * lj;
-    }
-    NonlinearMoments { zeta, sigma }
+    Nonlinear::new(p).moments(chi1, lambda)
 }
 
 /// [`moments`] in f64 with the input checked: chi_1 in (0, 1/x1) and finite lambda, else
@@ -143,45 +193,54 @@ pub fn try_moments(p: &CollisionParameters, chi1: f64, lambda: [f64; 2]) -> Resu
 }
 
 // The pair integrals below are transcribed from docs/derivations/beyond_sonine.json by
-// docs/derivations/to_rust.py (s = ti + tj). Gradings: "l" is the (lambda/4) S factor of eq. (23),
-// "1" the Maxwellian factor.
+// docs/derivations/to_rust.py. Gradings: "l" is the (lambda/4) S factor of eq. (23), "m" the Maxwellian
+// factor.
 
 /// Pair integral `2:l:l` (psi = c^2; gradings l x l), over common sqrt(B) w_ij.
 ///
 /// P = 3*kappa*(3*kappa*ti + 3*kappa*tj - 8*ti + 2*tj)/(256*(ti + tj)^3)
-pub fn pair_c2_l_l<T: Scalar>(v: &Pair<T>) -> T {
-    let Pair { ti, tj, s, kappa, .. } = v.clone();
-    let num = T::int(0)
-        + T::int(-6) * (T::int(4) * ti.clone() - tj.clone()) * kappa.clone()
-        + T::int(9) * s.clone() * kappa.clone().pow(2);
-    num / (T::int(256) * s.clone().pow(3))
+///
+/// = tj^-2 t^0 (1+t)^-3 sum_n c_n t^n, t = ti/tj.
+pub fn pair_c2_l_l<T: Scalar>(kappa: &T, d: &T) -> PairPoly<T> {
+    let _ = d;
+    let c = vec![
+        T::ratio(3, 256) * kappa.clone() * (T::int(3) * kappa.clone() + T::int(2)),
+        T::ratio(3, 256) * kappa.clone() * (T::int(3) * kappa.clone() - T::int(8)),
+    ];
+    PairPoly { c, h: -2, a: 0, b: 3 }
 }
 
 /// Pair integral `4:l:l` (psi = c^4; gradings l x l), over common sqrt(B) w_ij.
 ///
 /// P = -kappa*(12*d*kappa*ti^3 + 27*d*kappa*ti^2*tj + 18*d*kappa*ti*tj^2 + 3*d*kappa*tj^3 - 16*d*ti^3 + 18*d*ti*tj^2 + 2*d*tj^3 + 30*kappa^3*ti^3 + 90*kappa^3*ti^2*tj + 90*kappa^3*ti*tj^2 + 30*kappa^3*tj^3 - 96*kappa^2*ti^3 - 216*kappa^2*ti^2*tj - 144*kappa^2*ti*tj^2 - 24*kappa^2*tj^3 + 96*kappa*ti^3 + 54*kappa*ti^2*tj - 45*kappa*ti*tj^2 - 3*kappa*tj^3 - 32*ti^3 + 144*ti^2*tj - 36*ti*tj^2 - 2*tj^3)/(256*ti*tj*(ti + tj)^4)
-pub fn pair_c4_l_l<T: Scalar>(v: &Pair<T>) -> T {
-    let Pair { ti, tj, s, kappa, d, .. } = v.clone();
-    let num = T::int(0)
-        + T::int(2)
-            * (T::int(8) * d.clone() * ti.clone().pow(3)
-                - T::int(9) * d.clone() * ti.clone() * tj.clone().pow(2)
-                - d.clone() * tj.clone().pow(3)
-                + T::int(16) * ti.clone().pow(3)
-                - T::int(72) * tj.clone() * ti.clone().pow(2)
-                + T::int(18) * ti.clone() * tj.clone().pow(2)
-                + tj.clone().pow(3))
+///
+/// = tj^-3 t^-1 (1+t)^-4 sum_n c_n t^n, t = ti/tj.
+pub fn pair_c4_l_l<T: Scalar>(kappa: &T, d: &T) -> PairPoly<T> {
+    let c = vec![
+        T::ratio(-1, 256)
             * kappa.clone()
-        + T::int(-3)
-            * s.clone()
-            * (T::int(4) * d.clone() * ti.clone().pow(2)
-                + T::int(5) * d.clone() * ti.clone() * tj.clone()
-                + d.clone() * tj.clone().pow(2)
-                + T::int(32) * ti.clone().pow(2)
-                - T::int(14) * ti.clone() * tj.clone()
-                - tj.clone().pow(2))
-            * kappa.clone().pow(2)
-        + T::int(24) * s.clone().pow(2) * (T::int(4) * ti.clone() + tj.clone()) * kappa.clone().pow(3)
-        + T::int(-30) * s.clone().pow(3) * kappa.clone().pow(4);
-    num / (T::int(256) * ti.clone() * tj.clone() * s.clone().pow(4))
+            * (T::int(3) * d.clone() * kappa.clone() + T::int(2) * d.clone() + T::int(30) * kappa.clone().pow(3)
+                - T::int(24) * kappa.clone().pow(2)
+                - T::int(3) * kappa.clone()
+                - T::int(2)),
+        T::ratio(-9, 256)
+            * kappa.clone()
+            * (T::int(2) * d.clone() * kappa.clone() + T::int(2) * d.clone() + T::int(10) * kappa.clone().pow(3)
+                - T::int(16) * kappa.clone().pow(2)
+                - T::int(5) * kappa.clone()
+                - T::int(4)),
+        T::ratio(-9, 256)
+            * kappa.clone()
+            * (T::int(3) * d.clone() * kappa.clone() + T::int(10) * kappa.clone().pow(3)
+                - T::int(24) * kappa.clone().pow(2)
+                + T::int(6) * kappa.clone()
+                + T::int(16)),
+        T::ratio(-1, 128)
+            * kappa.clone()
+            * (T::int(6) * d.clone() * kappa.clone() - T::int(8) * d.clone() + T::int(15) * kappa.clone().pow(3)
+                - T::int(48) * kappa.clone().pow(2)
+                + T::int(48) * kappa.clone()
+                - T::int(16)),
+    ];
+    PairPoly { c, h: -3, a: 1, b: 4 }
 }

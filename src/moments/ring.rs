@@ -36,25 +36,98 @@ impl<D: DualNum<Primitive = f64>> Scalar for D {
     }
 }
 
-/// The inputs of one binary collision (i, j) that the pair integrals depend on: theta_i, theta_j,
-/// s = theta_i + theta_j, kappa = mu_ji (1 + alpha_ij), and the dimension d (docs/exact.md, Sec. 2).
+/// A number type V that can be combined with constants of type T: `f64` constants with dual numbers
+/// (the solvers), `Exact` with itself (the identity checks).
+pub trait Lift<T>: Scalar + From<T> + Mul<T, Output = Self> + Add<T, Output = Self> {}
+
+impl<T, V: Scalar + From<T> + Mul<T, Output = V> + Add<T, Output = V>> Lift<T> for V {}
+
+/// Largest power of 1/theta_j, 1/t, 1/(1+t) kept in a [`Pair`]'s tables (the pair integrals need <= 4).
+const MAX_POWER: usize = 6;
+
+/// The temperatures of one binary collision (i, j): t = theta_i/theta_j and tables of the powers of
+/// 1/theta_j, 1/t, 1/(1+t) the homogeneous forms need, computed once per pair and shared by all its integrals.
+/// The pair integrals are homogeneous in (theta_i, theta_j), so each is theta_j^h t^{-a} (1+t)^{-b} times a
+/// polynomial in t ([`Pair::eval`]).
 #[derive(Debug, Clone, PartialEq)]
-pub struct Pair<T> {
-    pub ti: T,
-    pub tj: T,
-    pub s: T,
-    pub kappa: T,
-    pub d: T,
+pub struct Pair<V> {
+    pub t: V,
+    /// The self pair (theta_j = theta_i, t = 1): polynomials in t reduce to sums of coefficients.
+    is_self: bool,
+    /// [1/theta_j, 1/t, 1/(1+t)]^k for k = 0..=MAX_POWER.
+    powers: [[V; MAX_POWER + 1]; 3],
 }
 
-impl<T: Scalar> Pair<T> {
-    pub fn new(ti: T, tj: T, kappa: T, dimension: usize) -> Self {
-        let s = ti.clone() + tj.clone();
-        Pair { ti, tj, s, kappa, d: T::int(dimension as i64) }
+fn power_table<V: Scalar>(x: V) -> [V; MAX_POWER + 1] {
+    let mut r: [V; MAX_POWER + 1] = std::array::from_fn(|_| V::int(1));
+    for k in 1..=MAX_POWER {
+        r[k] = r[k - 1].clone() * x.clone();
+    }
+    r
+}
+
+impl<V: Scalar> Pair<V> {
+    /// The i-j pair at (theta_i, theta_j).
+    pub fn new(ti: V, tj: V) -> Self {
+        let t = ti.clone() / tj.clone();
+        let inv_tj = V::int(1) / tj.clone();
+        let inv_t = tj.clone() / ti.clone();
+        let inv_one_t = tj.clone() / (ti + tj);
+        Pair { t, is_self: false, powers: [power_table(inv_tj), power_table(inv_t), power_table(inv_one_t)] }
+    }
+
+    /// The i-i pair: theta_j = theta_i, t = 1.
+    pub fn self_pair(ti: V) -> Self {
+        let inv = V::int(1) / ti;
+        Pair {
+            t: V::int(1),
+            is_self: true,
+            powers: [power_table(inv), power_table(V::int(1)), power_table(V::ratio(1, 2))],
+        }
+    }
+
+    /// theta_j^h t^{-a} (1+t)^{-b} sum_n c[n] t^n (c non-empty; -MAX_POWER <= h <= 0; a, b <= MAX_POWER).
+    pub fn eval<T: Scalar>(&self, c: &[T], h: i32, a: u32, b: u32) -> V
+    where
+        V: Lift<T>,
+    {
+        debug_assert!(h <= 0 && -h as usize <= MAX_POWER && a as usize <= MAX_POWER && b as usize <= MAX_POWER);
+        let [tj, t, one_t] = &self.powers;
+        if self.is_self {
+            // t = 1: the polynomial is the sum of its coefficients, (1+t)^{-b} = 2^{-b}
+            let mut sum = c[0].clone();
+            for x in &c[1..] {
+                sum = sum + x.clone();
+            }
+            return tj[(-h) as usize].clone() * (sum * T::ratio(1, 1 << b));
+        }
+        let n = c.len() - 1;
+        let mut acc = V::from(c[n].clone());
+        for k in (0..n).rev() {
+            acc = acc * self.t.clone() + c[k].clone();
+        }
+        acc * (tj[(-h) as usize].clone() * t[a as usize].clone() * one_t[b as usize].clone())
     }
 }
 
-/// The collision parameters over a [`Scalar`]: weights w_ij = g_ij x_j (sigma_ij/sigma_12)^{d-1}
+/// One pair integral in homogeneous form, theta_j^h t^{-a} (1+t)^{-b} sum_n c[n] t^n: the coefficients
+/// depend only on kappa_ij and d, so they are computed once per mixture and reused at every temperature.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PairPoly<T> {
+    pub c: Vec<T>,
+    pub h: i32,
+    pub a: u32,
+    pub b: u32,
+}
+
+impl<T: Scalar> PairPoly<T> {
+    /// The value at the pair's temperatures.
+    pub fn eval<V: Lift<T>>(&self, v: &Pair<V>) -> V {
+        v.eval(&self.c, self.h, self.a, self.b)
+    }
+}
+
+/// The collision parameters as constants of type T: weights w_ij = g_ij x_j (sigma_ij/sigma_12)^{d-1}
 /// (eq. 17) and kappa_ij = mu_ji (1 + alpha_ij) (self pair: (1 + alpha_ii)/2).
 #[derive(Debug, Clone, PartialEq)]
 pub struct RingParameters<T> {
@@ -63,18 +136,12 @@ pub struct RingParameters<T> {
     pub kappa: [[T; 2]; 2],
 }
 
-impl<T: Scalar> RingParameters<T> {
-    /// The pair (i, j) at temperatures theta.
-    pub fn pair(&self, theta: &[T; 2], i: usize, j: usize) -> Pair<T> {
-        Pair::new(theta[i].clone(), theta[j].clone(), self.kappa[i][j].clone(), self.dimension)
-    }
-}
-
-impl<D: DualNum<Primitive = f64>> RingParameters<D> {
-    /// From the model's collision parameters (constants lifted to D).
+impl RingParameters<f64> {
+    /// From the model's collision parameters.
     pub fn from_collision(p: &crate::model::CollisionParameters) -> Self {
-        let w = |i: usize, j: usize| D::from(p.g[i][j] * p.x[j] * p.size_factor[i][j]);
-        let k = |i: usize, j: usize| D::from(p.mu[j][i] * (1.0 + p.alpha[i][j]));
+        let w = |i: usize, j: usize| p.g[i][j] * p.x[j] * p.size_factor[i][j];
+        let k =
+            |i: usize, j: usize| if i == j { 0.5 * (1.0 + p.alpha[i][i]) } else { p.mu[j][i] * (1.0 + p.alpha[i][j]) };
         RingParameters {
             dimension: p.dimension,
             weight: [[w(0, 0), w(0, 1)], [w(1, 0), w(1, 1)]],

@@ -33,7 +33,7 @@
 use num_dual::DualNum;
 use serde::Serialize;
 
-use super::ring::{Pair, Parts, RingParameters, Scalar};
+use super::ring::{Lift, Pair, PairPoly, Parts, RingParameters, Scalar};
 use super::{Form, closed};
 use crate::error::{Error, Result};
 use crate::model::CollisionParameters;
@@ -52,33 +52,77 @@ pub struct Sonine2Parts<T> {
     pub sixth_a3_other: Parts<T>,
 }
 
-/// The second-Sonine terms of species i at temperatures theta, over any [`Scalar`].
-pub fn parts<T: Scalar>(p: &RingParameters<T>, theta: &[T; 2], i: usize) -> Sonine2Parts<T> {
-    let j = 1 - i;
-    let sp = p.pair(theta, i, i);
-    let sp = Pair { tj: sp.ti.clone(), ..sp };
-    let cp = p.pair(theta, i, j);
-    let (ws, wc) = (p.weight[i][i].clone(), p.weight[i][j].clone());
-    let fz = T::ratio(-2, p.dimension as i64) * theta[i].clone();
-    let zero = || T::int(0);
-    // self pair: both particles carry the same coefficients, so the two single gradings add
-    let own = |f: &T, a: fn(&Pair<T>) -> T, b: fn(&Pair<T>) -> T| Parts {
-        self_part: f.clone() * ws.clone() * (a(&sp) + b(&sp)),
-        cross_part: f.clone() * wc.clone() * a(&cp),
-    };
-    let other = |f: &T, b: fn(&Pair<T>) -> T| Parts { self_part: zero(), cross_part: f.clone() * wc.clone() * b(&cp) };
-    let one = T::int(1);
-    Sonine2Parts {
-        zeta_a3_self: own(&fz, pair_c2_a3_m, pair_c2_m_a3),
-        zeta_a3_other: other(&fz, pair_c2_m_a3),
-        sigma_a3_self: own(&one, pair_c4_a3_m, pair_c4_m_a3),
-        sigma_a3_other: other(&one, pair_c4_m_a3),
-        sixth0: Parts { self_part: ws.clone() * pair_c6_m_m(&sp), cross_part: wc.clone() * pair_c6_m_m(&cp) },
-        sixth_lambda_self: own(&one, pair_c6_l_m, pair_c6_m_l),
-        sixth_lambda_other: other(&one, pair_c6_m_l),
-        sixth_a3_self: own(&one, pair_c6_a3_m, pair_c6_m_a3),
-        sixth_a3_other: other(&one, pair_c6_m_a3),
+/// The second-Sonine closed forms of one mixture: the theta-independent polynomial coefficients of the
+/// pair integrals (functions of kappa_ij and d) computed once, per species i and pair (0 = i-i, 1 = i-j).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Sonine2Forms<T> {
+    dimension: usize,
+    weight: [[T; 2]; 2],
+    /// [species][pair] for each pair integral, in the order of [`PAIR_INTEGRALS`].
+    table: Vec<[[PairPoly<T>; 2]; 2]>,
+}
+
+type PairFn<T> = fn(&T, &T) -> PairPoly<T>;
+
+/// The pair integrals the second-Sonine terms need (names: psi = c^2, c^4, c^6; gradings of species i and j,
+/// "m" Maxwellian, "l" the (lambda/4) S factor, "a3" the a3 S3 factor).
+pub const PAIR_INTEGRALS: [&str; 9] =
+    ["c2_a3_m", "c2_m_a3", "c4_a3_m", "c4_m_a3", "c6_m_m", "c6_l_m", "c6_m_l", "c6_a3_m", "c6_m_a3"];
+
+impl<T: Scalar> Sonine2Forms<T> {
+    pub fn new(p: &RingParameters<T>) -> Self {
+        let d = T::int(p.dimension as i64);
+        let k = &p.kappa;
+        let fns: [PairFn<T>; 9] = [
+            pair_c2_a3_m,
+            pair_c2_m_a3,
+            pair_c4_a3_m,
+            pair_c4_m_a3,
+            pair_c6_m_m,
+            pair_c6_l_m,
+            pair_c6_m_l,
+            pair_c6_a3_m,
+            pair_c6_m_a3,
+        ];
+        let table = fns.iter().map(|f| [0, 1].map(|i| [f(&k[i][i], &d), f(&k[i][1 - i], &d)])).collect();
+        Sonine2Forms { dimension: p.dimension, weight: p.weight.clone(), table }
     }
+
+    /// The second-Sonine terms of species i at temperatures theta, of type V (a dual number, or `Exact`).
+    pub fn parts<V: Lift<T>>(&self, theta: &[V; 2], i: usize) -> Sonine2Parts<V> {
+        let j = 1 - i;
+        let sp = Pair::self_pair(theta[i].clone());
+        let cp = Pair::new(theta[i].clone(), theta[j].clone());
+        let (ws, wc) = (self.weight[i][i].clone(), self.weight[i][j].clone());
+        let fz = theta[i].clone() * T::ratio(-2, self.dimension as i64);
+        let one = V::int(1);
+        let at = |k: usize, pair: usize| {
+            let f = &self.table[k][i][pair];
+            if pair == 0 { f.eval(&sp) } else { f.eval(&cp) }
+        };
+        // self pair: both particles carry the same coefficients, so the two single gradings (k, l) add
+        let own = |f: &V, k: usize, l: usize| Parts {
+            self_part: f.clone() * ((at(k, 0) + at(l, 0)) * ws.clone()),
+            cross_part: f.clone() * (at(k, 1) * wc.clone()),
+        };
+        let other = |f: &V, l: usize| Parts { self_part: V::int(0), cross_part: f.clone() * (at(l, 1) * wc.clone()) };
+        Sonine2Parts {
+            zeta_a3_self: own(&fz, 0, 1),
+            zeta_a3_other: other(&fz, 1),
+            sigma_a3_self: own(&one, 2, 3),
+            sigma_a3_other: other(&one, 3),
+            sixth0: Parts { self_part: at(4, 0) * ws.clone(), cross_part: at(4, 1) * wc.clone() },
+            sixth_lambda_self: own(&one, 5, 6),
+            sixth_lambda_other: other(&one, 6),
+            sixth_a3_self: own(&one, 7, 8),
+            sixth_a3_other: other(&one, 8),
+        }
+    }
+}
+
+/// The second-Sonine terms of species i at temperatures theta (one-off: builds the [`Sonine2Forms`]).
+pub fn parts<T: Scalar, V: Lift<T>>(p: &RingParameters<T>, theta: &[V; 2], i: usize) -> Sonine2Parts<V> {
+    Sonine2Forms::new(p).parts(theta, i)
 }
 
 /// The nine second-Sonine coefficients of species i (j the other species).
@@ -95,38 +139,6 @@ pub struct Sonine2Coefficients<D> {
     pub sixth_a3_other: D,
 }
 
-/// The coefficients of both species at temperature ratio chi_1.
-pub fn coefficients<D: DualNum<Primitive = f64> + Copy>(
-    p: &CollisionParameters,
-    chi1: D,
-) -> [Sonine2Coefficients<D>; 2] {
-    coefficients_at_theta(p, closed::thetas(p, chi1))
-}
-
-/// The coefficients of both species at (theta_1, theta_2).
-pub fn coefficients_at_theta<D: DualNum<Primitive = f64> + Copy>(
-    p: &CollisionParameters,
-    theta: [D; 2],
-) -> [Sonine2Coefficients<D>; 2] {
-    let rp = RingParameters::<D>::from_collision(p);
-    let species = |i: usize| {
-        let q = parts(&rp, &theta, i);
-        let v = |x: &Parts<D>| x.value(theta[i], theta[1 - i], p.prefactor);
-        Sonine2Coefficients {
-            zeta_a3_self: v(&q.zeta_a3_self),
-            zeta_a3_other: v(&q.zeta_a3_other),
-            sigma_a3_self: v(&q.sigma_a3_self),
-            sigma_a3_other: v(&q.sigma_a3_other),
-            sixth0: v(&q.sixth0),
-            sixth_lambda_self: v(&q.sixth_lambda_self),
-            sixth_lambda_other: v(&q.sixth_lambda_other),
-            sixth_a3_self: v(&q.sixth_a3_self),
-            sixth_a3_other: v(&q.sixth_a3_other),
-        }
-    };
-    [species(0), species(1)]
-}
-
 /// zeta_i*, Sigma_i and Sigma6_i of both species.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Sonine2Moments<D> {
@@ -135,31 +147,87 @@ pub struct Sonine2Moments<D> {
     pub sixth: [D; 2],
 }
 
-/// The moments of the second-Sonine distributions at (chi_1, lambda, a3), first order in (lambda, a3),
-/// from closed forms only (Appendix A in its audited form for the first-Sonine terms). Generic over dual
-/// numbers.
+/// The second-Sonine closure of one mixture: build once per model ([`Sonine2::new`]), evaluate at every
+/// state. This is what the steady solver and the ODE call.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Sonine2 {
+    pub params: CollisionParameters,
+    forms: Sonine2Forms<f64>,
+}
+
+impl Sonine2 {
+    pub fn new(p: &CollisionParameters) -> Self {
+        Sonine2 { params: *p, forms: Sonine2Forms::new(&RingParameters::from_collision(p)) }
+    }
+
+    /// The nine coefficients of both species at (theta_1, theta_2).
+    pub fn coefficients_at_theta<D: DualNum<Primitive = f64> + Copy>(
+        &self,
+        theta: [D; 2],
+    ) -> [Sonine2Coefficients<D>; 2] {
+        let species = |i: usize| {
+            let q = self.forms.parts(&theta, i);
+            let v = |x: &Parts<D>| x.value(theta[i], theta[1 - i], self.params.prefactor);
+            Sonine2Coefficients {
+                zeta_a3_self: v(&q.zeta_a3_self),
+                zeta_a3_other: v(&q.zeta_a3_other),
+                sigma_a3_self: v(&q.sigma_a3_self),
+                sigma_a3_other: v(&q.sigma_a3_other),
+                sixth0: v(&q.sixth0),
+                sixth_lambda_self: v(&q.sixth_lambda_self),
+                sixth_lambda_other: v(&q.sixth_lambda_other),
+                sixth_a3_self: v(&q.sixth_a3_self),
+                sixth_a3_other: v(&q.sixth_a3_other),
+            }
+        };
+        [species(0), species(1)]
+    }
+
+    /// The moments of the second-Sonine distributions at (chi_1, lambda, a3), first order in (lambda, a3),
+    /// from closed forms only (Appendix A in its audited form for the first-Sonine terms). Generic over
+    /// dual numbers.
+    pub fn moments<D: DualNum<Primitive = f64> + Copy>(
+        &self,
+        chi1: D,
+        lambda: [D; 2],
+        a3: [D; 2],
+    ) -> Sonine2Moments<D> {
+        let p = &self.params;
+        let theta = closed::thetas(p, chi1);
+        let lin = closed::coefficients_at_theta(p, theta, Form::Audited);
+        let c = self.coefficients_at_theta(theta);
+        let mut m = Sonine2Moments { zeta: [D::zero(); 2], sigma: [D::zero(); 2], sixth: [D::zero(); 2] };
+        for i in 0..2 {
+            let j = 1 - i;
+            let q = &c[i];
+            m.zeta[i] = lin.zeta(i, lambda) + q.zeta_a3_self * a3[i] + q.zeta_a3_other * a3[j];
+            m.sigma[i] = lin.sigma(i, lambda) + q.sigma_a3_self * a3[i] + q.sigma_a3_other * a3[j];
+            m.sixth[i] = q.sixth0
+                + q.sixth_lambda_self * lambda[i]
+                + q.sixth_lambda_other * lambda[j]
+                + q.sixth_a3_self * a3[i]
+                + q.sixth_a3_other * a3[j];
+        }
+        m
+    }
+}
+
+/// The coefficients of both species at temperature ratio chi_1 (one-off).
+pub fn coefficients<D: DualNum<Primitive = f64> + Copy>(
+    p: &CollisionParameters,
+    chi1: D,
+) -> [Sonine2Coefficients<D>; 2] {
+    Sonine2::new(p).coefficients_at_theta(closed::thetas(p, chi1))
+}
+
+/// [`Sonine2::moments`], one-off (builds the closure each call; solvers keep a [`Sonine2`]).
 pub fn moments<D: DualNum<Primitive = f64> + Copy>(
     p: &CollisionParameters,
     chi1: D,
     lambda: [D; 2],
     a3: [D; 2],
 ) -> Sonine2Moments<D> {
-    let theta = closed::thetas(p, chi1);
-    let lin = closed::coefficients_at_theta(p, theta, Form::Audited);
-    let c = coefficients_at_theta(p, theta);
-    let mut m = Sonine2Moments { zeta: [D::zero(); 2], sigma: [D::zero(); 2], sixth: [D::zero(); 2] };
-    for i in 0..2 {
-        let j = 1 - i;
-        let q = &c[i];
-        m.zeta[i] = lin.zeta(i, lambda) + q.zeta_a3_self * a3[i] + q.zeta_a3_other * a3[j];
-        m.sigma[i] = lin.sigma(i, lambda) + q.sigma_a3_self * a3[i] + q.sigma_a3_other * a3[j];
-        m.sixth[i] = q.sixth0
-            + q.sixth_lambda_self * lambda[i]
-            + q.sixth_lambda_other * lambda[j]
-            + q.sixth_a3_self * a3[i]
-            + q.sixth_a3_other * a3[j];
-    }
-    m
+    Sonine2::new(p).moments(chi1, lambda, a3)
 }
 
 /// [`moments`] in f64 with the input checked (`Error::field("chi1" | "lambda" | "a3", ..)`).
@@ -222,348 +290,453 @@ pub fn sixth_degree_residual<D: DualNum<Primitive = f64> + Copy>(
 }
 
 // The pair integrals below are transcribed from docs/derivations/beyond_sonine.json by
-// docs/derivations/to_rust.py (s = ti + tj), each over common sqrt(B_ij) w_ij.
+// docs/derivations/to_rust.py each over common sqrt(B_ij) w_ij.
 
 /// Pair integral `2:a3:1` (psi = c^2; gradings a3 x 1), over common sqrt(B) w_ij.
 ///
 /// P = kappa*tj*(kappa*ti + kappa*tj - 4*ti - 2*tj)/(16*ti^2*(ti + tj)^2)
-pub fn pair_c2_a3_m<T: Scalar>(v: &Pair<T>) -> T {
-    let Pair { ti, tj, s, kappa, .. } = v.clone();
-    let num = T::int(0)
-        + T::int(-2) * tj.clone() * (T::int(2) * ti.clone() + tj.clone()) * kappa.clone()
-        + s.clone() * tj.clone() * kappa.clone().pow(2);
-    num / (T::int(16) * s.clone().pow(2) * ti.clone().pow(2))
+///
+/// = tj^-2 t^-2 (1+t)^-2 sum_n c_n t^n, t = ti/tj.
+pub fn pair_c2_a3_m<T: Scalar>(kappa: &T, d: &T) -> PairPoly<T> {
+    let _ = d;
+    let c = vec![
+        T::ratio(1, 16) * kappa.clone() * (kappa.clone() - T::int(2)),
+        T::ratio(1, 16) * kappa.clone() * (kappa.clone() - T::int(4)),
+    ];
+    PairPoly { c, h: -2, a: 2, b: 2 }
 }
 
 /// Pair integral `2:1:a3` (psi = c^2; gradings 1 x a3), over common sqrt(B) w_ij.
 ///
 /// P = kappa*ti*(kappa*ti + kappa*tj + 2*tj)/(16*tj^2*(ti + tj)^2)
-pub fn pair_c2_m_a3<T: Scalar>(v: &Pair<T>) -> T {
-    let Pair { ti, tj, s, kappa, .. } = v.clone();
-    let num =
-        T::int(0) + T::int(2) * ti.clone() * tj.clone() * kappa.clone() + s.clone() * ti.clone() * kappa.clone().pow(2);
-    num / (T::int(16) * s.clone().pow(2) * tj.clone().pow(2))
+///
+/// = tj^-2 t^0 (1+t)^-2 sum_n c_n t^n, t = ti/tj.
+pub fn pair_c2_m_a3<T: Scalar>(kappa: &T, d: &T) -> PairPoly<T> {
+    let _ = d;
+    let c = vec![
+        T::int(0),
+        T::ratio(1, 16) * kappa.clone() * (kappa.clone() + T::int(2)),
+        T::ratio(1, 16) * kappa.clone().pow(2),
+    ];
+    PairPoly { c, h: -2, a: 0, b: 2 }
 }
 
 /// Pair integral `4:a3:1` (psi = c^4; gradings a3 x 1), over common sqrt(B) w_ij.
 ///
 /// P = -kappa*(6*d*kappa*ti^3 + 17*d*kappa*ti^2*tj + 16*d*kappa*ti*tj^2 + 5*d*kappa*tj^3 - 16*d*ti^3 - 40*d*ti^2*tj - 34*d*ti*tj^2 - 10*d*tj^3 + 10*kappa^3*ti^3 + 30*kappa^3*ti^2*tj + 30*kappa^3*ti*tj^2 + 10*kappa^3*tj^3 - 48*kappa^2*ti^3 - 136*kappa^2*ti^2*tj - 128*kappa^2*ti*tj^2 - 40*kappa^2*tj^3 + 84*kappa*ti^3 + 214*kappa*ti^2*tj + 185*kappa*ti*tj^2 + 55*kappa*tj^3 - 64*ti^3 - 128*ti^2*tj - 104*ti*tj^2 - 30*tj^3)/(16*ti^3*(ti + tj)^3)
-pub fn pair_c4_a3_m<T: Scalar>(v: &Pair<T>) -> T {
-    let Pair { ti, tj, s, kappa, d, .. } = v.clone();
-    let num = T::int(0)
-        + T::int(2)
-            * (T::int(8) * d.clone() * ti.clone().pow(3)
-                + T::int(20) * d.clone() * tj.clone() * ti.clone().pow(2)
-                + T::int(17) * d.clone() * ti.clone() * tj.clone().pow(2)
-                + T::int(5) * d.clone() * tj.clone().pow(3)
-                + T::int(32) * ti.clone().pow(3)
-                + T::int(64) * tj.clone() * ti.clone().pow(2)
-                + T::int(52) * ti.clone() * tj.clone().pow(2)
-                + T::int(15) * tj.clone().pow(3))
+///
+/// = tj^-3 t^-3 (1+t)^-3 sum_n c_n t^n, t = ti/tj.
+pub fn pair_c4_a3_m<T: Scalar>(kappa: &T, d: &T) -> PairPoly<T> {
+    let c = vec![
+        T::ratio(-5, 16)
             * kappa.clone()
-        + -(s.clone()
-            * (T::int(6) * d.clone() * ti.clone().pow(2)
-                + T::int(11) * d.clone() * ti.clone() * tj.clone()
-                + T::int(5) * d.clone() * tj.clone().pow(2)
-                + T::int(84) * ti.clone().pow(2)
-                + T::int(130) * ti.clone() * tj.clone()
-                + T::int(55) * tj.clone().pow(2)))
-            * kappa.clone().pow(2)
-        + T::int(8) * s.clone().pow(2) * (T::int(6) * ti.clone() + T::int(5) * tj.clone()) * kappa.clone().pow(3)
-        + T::int(-10) * s.clone().pow(3) * kappa.clone().pow(4);
-    num / (T::int(16) * s.clone().pow(3) * ti.clone().pow(3))
+            * (kappa.clone() - T::int(2))
+            * (d.clone() + T::int(2) * kappa.clone().pow(2) - T::int(4) * kappa.clone() + T::int(3)),
+        T::ratio(-1, 16)
+            * kappa.clone()
+            * (T::int(16) * d.clone() * kappa.clone() - T::int(34) * d.clone() + T::int(30) * kappa.clone().pow(3)
+                - T::int(128) * kappa.clone().pow(2)
+                + T::int(185) * kappa.clone()
+                - T::int(104)),
+        T::ratio(-1, 16)
+            * kappa.clone()
+            * (T::int(17) * d.clone() * kappa.clone() - T::int(40) * d.clone() + T::int(30) * kappa.clone().pow(3)
+                - T::int(136) * kappa.clone().pow(2)
+                + T::int(214) * kappa.clone()
+                - T::int(128)),
+        T::ratio(-1, 8)
+            * kappa.clone()
+            * (T::int(3) * d.clone() * kappa.clone() - T::int(8) * d.clone() + T::int(5) * kappa.clone().pow(3)
+                - T::int(24) * kappa.clone().pow(2)
+                + T::int(42) * kappa.clone()
+                - T::int(32)),
+    ];
+    PairPoly { c, h: -3, a: 3, b: 3 }
 }
 
 /// Pair integral `4:1:a3` (psi = c^4; gradings 1 x a3), over common sqrt(B) w_ij.
 ///
 /// P = kappa*(d*kappa*ti^2*tj + 2*d*kappa*ti*tj^2 + d*kappa*tj^3 + 2*d*ti*tj^2 + 2*d*tj^3 - 10*kappa^3*ti^3 - 30*kappa^3*ti^2*tj - 30*kappa^3*ti*tj^2 - 10*kappa^3*tj^3 - 8*kappa^2*ti^2*tj - 16*kappa^2*ti*tj^2 - 8*kappa^2*tj^3 + 2*kappa*ti^2*tj - 5*kappa*ti*tj^2 - 7*kappa*tj^3 + 4*ti*tj^2 - 6*tj^3)/(16*tj^3*(ti + tj)^3)
-pub fn pair_c4_m_a3<T: Scalar>(v: &Pair<T>) -> T {
-    let Pair { ti, tj, s, kappa, d, .. } = v.clone();
-    let num = T::int(0)
-        + T::int(2)
-            * tj.clone().pow(2)
-            * (d.clone() * ti.clone() + d.clone() * tj.clone() + T::int(2) * ti.clone() - T::int(3) * tj.clone())
+///
+/// = tj^-3 t^0 (1+t)^-3 sum_n c_n t^n, t = ti/tj.
+pub fn pair_c4_m_a3<T: Scalar>(kappa: &T, d: &T) -> PairPoly<T> {
+    let c = vec![
+        T::ratio(1, 16)
             * kappa.clone()
-        + s.clone()
-            * tj.clone()
-            * (d.clone() * ti.clone() + d.clone() * tj.clone() + T::int(2) * ti.clone() - T::int(7) * tj.clone())
+            * (d.clone() * kappa.clone() + T::int(2) * d.clone()
+                - T::int(10) * kappa.clone().pow(3)
+                - T::int(8) * kappa.clone().pow(2)
+                - T::int(7) * kappa.clone()
+                - T::int(6)),
+        T::ratio(1, 16)
+            * kappa.clone()
+            * (T::int(2) * d.clone() * kappa.clone() + T::int(2) * d.clone()
+                - T::int(30) * kappa.clone().pow(3)
+                - T::int(16) * kappa.clone().pow(2)
+                - T::int(5) * kappa.clone()
+                + T::int(4)),
+        T::ratio(1, 16)
             * kappa.clone().pow(2)
-        + T::int(-8) * tj.clone() * s.clone().pow(2) * kappa.clone().pow(3)
-        + T::int(-10) * s.clone().pow(3) * kappa.clone().pow(4);
-    num / (T::int(16) * s.clone().pow(3) * tj.clone().pow(3))
+            * (d.clone() - T::int(30) * kappa.clone().pow(2) - T::int(8) * kappa.clone() + T::int(2)),
+        T::ratio(-5, 8) * kappa.clone().pow(4),
+    ];
+    PairPoly { c, h: -3, a: 0, b: 3 }
 }
 
 /// Pair integral `6:1:1` (psi = c^6; gradings 1 x 1), over common sqrt(B) w_ij.
 ///
 /// P = 3*kappa*(kappa*ti + kappa*tj - 2*tj)*(d^2*ti^2*tj^2 + 2*d^2*ti*tj^3 + d^2*tj^4 + 4*d*kappa^2*ti^3*tj + 12*d*kappa^2*ti^2*tj^2 + 12*d*kappa^2*ti*tj^3 + 4*d*kappa^2*tj^4 - 8*d*kappa*ti^2*tj^2 - 16*d*kappa*ti*tj^3 - 8*d*kappa*tj^4 + 6*d*ti^2*tj^2 + 14*d*ti*tj^3 + 8*d*tj^4 + 8*kappa^4*ti^4 + 32*kappa^4*ti^3*tj + 48*kappa^4*ti^2*tj^2 + 32*kappa^4*ti*tj^3 + 8*kappa^4*tj^4 - 32*kappa^3*ti^3*tj - 96*kappa^3*ti^2*tj^2 - 96*kappa^3*ti*tj^3 - 32*kappa^3*tj^4 + 16*kappa^2*ti^3*tj + 84*kappa^2*ti^2*tj^2 + 120*kappa^2*ti*tj^3 + 52*kappa^2*tj^4 - 32*kappa*ti^2*tj^2 - 72*kappa*ti*tj^3 - 40*kappa*tj^4 + 8*ti^2*tj^2 + 24*ti*tj^3 + 15*tj^4)/(4*ti^4*tj^4*(ti + tj))
-pub fn pair_c6_m_m<T: Scalar>(v: &Pair<T>) -> T {
-    let Pair { ti, tj, s, kappa, d, .. } = v.clone();
-    let num = T::int(0)
-        + T::int(-6)
-            * tj.clone().pow(3)
-            * (d.clone().pow(2) * ti.clone().pow(2)
-                + T::int(2) * ti.clone() * tj.clone() * d.clone().pow(2)
-                + d.clone().pow(2) * tj.clone().pow(2)
-                + T::int(6) * d.clone() * ti.clone().pow(2)
-                + T::int(14) * d.clone() * ti.clone() * tj.clone()
-                + T::int(8) * d.clone() * tj.clone().pow(2)
-                + T::int(8) * ti.clone().pow(2)
-                + T::int(24) * ti.clone() * tj.clone()
-                + T::int(15) * tj.clone().pow(2))
+///
+/// = tj^-4 t^-4 (1+t)^-1 sum_n c_n t^n, t = ti/tj.
+pub fn pair_c6_m_m<T: Scalar>(kappa: &T, d: &T) -> PairPoly<T> {
+    let c = vec![
+        T::ratio(3, 4)
             * kappa.clone()
-        + T::int(3)
-            * s.clone()
-            * tj.clone().pow(2)
-            * (d.clone().pow(2) * ti.clone().pow(2)
-                + T::int(2) * ti.clone() * tj.clone() * d.clone().pow(2)
-                + d.clone().pow(2) * tj.clone().pow(2)
-                + T::int(6) * d.clone() * ti.clone().pow(2)
-                + T::int(30) * d.clone() * ti.clone() * tj.clone()
-                + T::int(24) * d.clone() * tj.clone().pow(2)
-                + T::int(8) * ti.clone().pow(2)
-                + T::int(88) * ti.clone() * tj.clone()
-                + T::int(95) * tj.clone().pow(2))
+            * (kappa.clone() - T::int(2))
+            * (d.clone().pow(2) + T::int(4) * d.clone() * kappa.clone().pow(2) - T::int(8) * d.clone() * kappa.clone()
+                + T::int(8) * d.clone()
+                + T::int(8) * kappa.clone().pow(4)
+                - T::int(32) * kappa.clone().pow(3)
+                + T::int(52) * kappa.clone().pow(2)
+                - T::int(40) * kappa.clone()
+                + T::int(15)),
+        T::ratio(3, 4)
+            * kappa.clone()
+            * (T::int(3) * kappa.clone() * d.clone().pow(2) - T::int(4) * d.clone().pow(2)
+                + T::int(16) * d.clone() * kappa.clone().pow(3)
+                - T::int(48) * d.clone() * kappa.clone().pow(2)
+                + T::int(54) * d.clone() * kappa.clone()
+                - T::int(28) * d.clone()
+                + T::int(40) * kappa.clone().pow(5)
+                - T::int(192) * kappa.clone().pow(4)
+                + T::int(364) * kappa.clone().pow(3)
+                - T::int(352) * kappa.clone().pow(2)
+                + T::int(183) * kappa.clone()
+                - T::int(48)),
+        T::ratio(3, 4)
+            * kappa.clone()
+            * (T::int(3) * kappa.clone() * d.clone().pow(2) - T::int(2) * d.clone().pow(2)
+                + T::int(24) * d.clone() * kappa.clone().pow(3)
+                - T::int(48) * d.clone() * kappa.clone().pow(2)
+                + T::int(36) * d.clone() * kappa.clone()
+                - T::int(12) * d.clone()
+                + T::int(80) * kappa.clone().pow(5)
+                - T::int(288) * kappa.clone().pow(4)
+                + T::int(396) * kappa.clone().pow(3)
+                - T::int(272) * kappa.clone().pow(2)
+                + T::int(96) * kappa.clone()
+                - T::int(16)),
+        T::ratio(3, 4)
             * kappa.clone().pow(2)
-        + T::int(-48)
-            * s.clone().pow(2)
-            * tj.clone().pow(2)
-            * (d.clone() * ti.clone() + d.clone() * tj.clone() + T::int(4) * ti.clone() + T::int(9) * tj.clone())
-            * kappa.clone().pow(3)
-        + T::int(12)
-            * tj.clone()
-            * s.clone().pow(3)
-            * (d.clone() * ti.clone() + d.clone() * tj.clone() + T::int(4) * ti.clone() + T::int(29) * tj.clone())
+            * (d.clone().pow(2) + T::int(16) * d.clone() * kappa.clone().pow(2)
+                - T::int(16) * d.clone() * kappa.clone()
+                + T::int(6) * d.clone()
+                + T::int(80) * kappa.clone().pow(4)
+                - T::int(192) * kappa.clone().pow(3)
+                + T::int(164) * kappa.clone().pow(2)
+                - T::int(64) * kappa.clone()
+                + T::int(8)),
+        T::int(3)
             * kappa.clone().pow(4)
-        + T::int(-144) * tj.clone() * s.clone().pow(4) * kappa.clone().pow(5)
-        + T::int(24) * s.clone().pow(5) * kappa.clone().pow(6);
-    num / (T::int(4) * s.clone() * ti.clone().pow(4) * tj.clone().pow(4))
+            * (d.clone() + T::int(10) * kappa.clone().pow(2) - T::int(12) * kappa.clone() + T::int(4)),
+        T::int(6) * kappa.clone().pow(6),
+    ];
+    PairPoly { c, h: -4, a: 4, b: 1 }
 }
 
 /// Pair integral `6:l:1` (psi = c^6; gradings l x 1), over common sqrt(B) w_ij.
 ///
 /// P = 3*kappa*(8*d^2*kappa*ti^5 + 64*d^2*kappa*ti^4*tj + 179*d^2*kappa*ti^3*tj^2 + 233*d^2*kappa*ti^2*tj^3 + 145*d^2*kappa*ti*tj^4 + 35*d^2*kappa*tj^5 - 48*d^2*ti^4*tj - 216*d^2*ti^3*tj^2 - 358*d^2*ti^2*tj^3 - 260*d^2*ti*tj^4 - 70*d^2*tj^5 + 80*d*kappa^3*ti^5 + 460*d*kappa^3*ti^4*tj + 1040*d*kappa^3*ti^3*tj^2 + 1160*d*kappa^3*ti^2*tj^3 + 640*d*kappa^3*ti*tj^4 + 140*d*kappa^3*tj^5 - 128*d*kappa^2*ti^5 - 1024*d*kappa^2*ti^4*tj - 2864*d*kappa^2*ti^3*tj^2 - 3728*d*kappa^2*ti^2*tj^3 - 2320*d*kappa^2*ti*tj^4 - 560*d*kappa^2*tj^5 + 48*d*kappa*ti^5 + 816*d*kappa*ti^4*tj + 3018*d*kappa*ti^3*tj^2 + 4620*d*kappa*ti^2*tj^3 + 3210*d*kappa*ti*tj^4 + 840*d*kappa*tj^5 - 288*d*ti^4*tj - 1488*d*ti^3*tj^2 - 2660*d*ti^2*tj^3 - 2020*d*ti*tj^4 - 560*d*tj^5 + 280*kappa^5*ti^5 + 1400*kappa^5*ti^4*tj + 2800*kappa^5*ti^3*tj^2 + 2800*kappa^5*ti^2*tj^3 + 1400*kappa^5*ti*tj^4 + 280*kappa^5*tj^5 - 960*kappa^4*ti^5 - 5520*kappa^4*ti^4*tj - 12480*kappa^4*ti^3*tj^2 - 13920*kappa^4*ti^2*tj^3 - 7680*kappa^4*ti*tj^4 - 1680*kappa^4*tj^5 + 1120*kappa^3*ti^5 + 8240*kappa^3*ti^4*tj + 22060*kappa^3*ti^3*tj^2 + 27940*kappa^3*ti^2*tj^3 + 17060*kappa^3*ti*tj^4 + 4060*kappa^3*tj^5 - 512*kappa^2*ti^5 - 6016*kappa^2*ti^4*tj - 20096*kappa^2*ti^3*tj^2 - 29232*kappa^2*ti^2*tj^3 - 19680*kappa^2*ti*tj^4 - 5040*kappa^2*tj^5 + 64*kappa*ti^5 + 2240*kappa*ti^4*tj + 9928*kappa*ti^3*tj^2 + 16672*kappa*ti^2*tj^3 + 12245*kappa*ti*tj^4 + 3325*kappa*tj^5 - 384*ti^4*tj - 2496*ti^3*tj^2 - 4752*ti^2*tj^3 - 3720*ti*tj^4 - 1050*tj^5)/(64*ti^4*tj^2*(ti + tj)^3)
-pub fn pair_c6_l_m<T: Scalar>(v: &Pair<T>) -> T {
-    let Pair { ti, tj, s, kappa, d, .. } = v.clone();
-    let num = T::int(0)
-        + T::int(-6)
-            * tj.clone()
-            * (T::int(24) * d.clone().pow(2) * ti.clone().pow(4)
-                + T::int(108) * tj.clone() * d.clone().pow(2) * ti.clone().pow(3)
-                + T::int(179) * d.clone().pow(2) * ti.clone().pow(2) * tj.clone().pow(2)
-                + T::int(130) * ti.clone() * d.clone().pow(2) * tj.clone().pow(3)
-                + T::int(35) * d.clone().pow(2) * tj.clone().pow(4)
-                + T::int(144) * d.clone() * ti.clone().pow(4)
-                + T::int(744) * d.clone() * tj.clone() * ti.clone().pow(3)
-                + T::int(1330) * d.clone() * ti.clone().pow(2) * tj.clone().pow(2)
-                + T::int(1010) * d.clone() * ti.clone() * tj.clone().pow(3)
-                + T::int(280) * d.clone() * tj.clone().pow(4)
-                + T::int(192) * ti.clone().pow(4)
-                + T::int(1248) * tj.clone() * ti.clone().pow(3)
-                + T::int(2376) * ti.clone().pow(2) * tj.clone().pow(2)
-                + T::int(1860) * ti.clone() * tj.clone().pow(3)
-                + T::int(525) * tj.clone().pow(4))
+///
+/// = tj^-4 t^-4 (1+t)^-3 sum_n c_n t^n, t = ti/tj.
+pub fn pair_c6_l_m<T: Scalar>(kappa: &T, d: &T) -> PairPoly<T> {
+    let c = vec![
+        T::ratio(105, 64)
             * kappa.clone()
-        + T::int(3)
-            * s.clone()
-            * (T::int(8) * d.clone().pow(2) * ti.clone().pow(4)
-                + T::int(56) * tj.clone() * d.clone().pow(2) * ti.clone().pow(3)
-                + T::int(123) * d.clone().pow(2) * ti.clone().pow(2) * tj.clone().pow(2)
-                + T::int(110) * ti.clone() * d.clone().pow(2) * tj.clone().pow(3)
-                + T::int(35) * d.clone().pow(2) * tj.clone().pow(4)
-                + T::int(48) * d.clone() * ti.clone().pow(4)
-                + T::int(768) * d.clone() * tj.clone() * ti.clone().pow(3)
-                + T::int(2250) * d.clone() * ti.clone().pow(2) * tj.clone().pow(2)
-                + T::int(2370) * d.clone() * ti.clone() * tj.clone().pow(3)
-                + T::int(840) * d.clone() * tj.clone().pow(4)
-                + T::int(64) * ti.clone().pow(4)
-                + T::int(2176) * tj.clone() * ti.clone().pow(3)
-                + T::int(7752) * ti.clone().pow(2) * tj.clone().pow(2)
-                + T::int(8920) * ti.clone() * tj.clone().pow(3)
-                + T::int(3325) * tj.clone().pow(4))
+            * (kappa.clone() - T::int(2))
+            * (d.clone().pow(2) + T::int(4) * d.clone() * kappa.clone().pow(2) - T::int(8) * d.clone() * kappa.clone()
+                + T::int(8) * d.clone()
+                + T::int(8) * kappa.clone().pow(4)
+                - T::int(32) * kappa.clone().pow(3)
+                + T::int(52) * kappa.clone().pow(2)
+                - T::int(40) * kappa.clone()
+                + T::int(15)),
+        T::ratio(15, 64)
+            * kappa.clone()
+            * (T::int(29) * kappa.clone() * d.clone().pow(2) - T::int(52) * d.clone().pow(2)
+                + T::int(128) * d.clone() * kappa.clone().pow(3)
+                - T::int(464) * d.clone() * kappa.clone().pow(2)
+                + T::int(642) * d.clone() * kappa.clone()
+                - T::int(404) * d.clone()
+                + T::int(280) * kappa.clone().pow(5)
+                - T::int(1536) * kappa.clone().pow(4)
+                + T::int(3412) * kappa.clone().pow(3)
+                - T::int(3936) * kappa.clone().pow(2)
+                + T::int(2449) * kappa.clone()
+                - T::int(744)),
+        T::ratio(3, 64)
+            * kappa.clone()
+            * (T::int(233) * kappa.clone() * d.clone().pow(2) - T::int(358) * d.clone().pow(2)
+                + T::int(1160) * d.clone() * kappa.clone().pow(3)
+                - T::int(3728) * d.clone() * kappa.clone().pow(2)
+                + T::int(4620) * d.clone() * kappa.clone()
+                - T::int(2660) * d.clone()
+                + T::int(2800) * kappa.clone().pow(5)
+                - T::int(13920) * kappa.clone().pow(4)
+                + T::int(27940) * kappa.clone().pow(3)
+                - T::int(29232) * kappa.clone().pow(2)
+                + T::int(16672) * kappa.clone()
+                - T::int(4752)),
+        T::ratio(3, 64)
+            * kappa.clone()
+            * (T::int(179) * kappa.clone() * d.clone().pow(2) - T::int(216) * d.clone().pow(2)
+                + T::int(1040) * d.clone() * kappa.clone().pow(3)
+                - T::int(2864) * d.clone() * kappa.clone().pow(2)
+                + T::int(3018) * d.clone() * kappa.clone()
+                - T::int(1488) * d.clone()
+                + T::int(2800) * kappa.clone().pow(5)
+                - T::int(12480) * kappa.clone().pow(4)
+                + T::int(22060) * kappa.clone().pow(3)
+                - T::int(20096) * kappa.clone().pow(2)
+                + T::int(9928) * kappa.clone()
+                - T::int(2496)),
+        T::ratio(3, 16)
+            * kappa.clone()
+            * (T::int(16) * kappa.clone() * d.clone().pow(2) - T::int(12) * d.clone().pow(2)
+                + T::int(115) * d.clone() * kappa.clone().pow(3)
+                - T::int(256) * d.clone() * kappa.clone().pow(2)
+                + T::int(204) * d.clone() * kappa.clone()
+                - T::int(72) * d.clone()
+                + T::int(350) * kappa.clone().pow(5)
+                - T::int(1380) * kappa.clone().pow(4)
+                + T::int(2060) * kappa.clone().pow(3)
+                - T::int(1504) * kappa.clone().pow(2)
+                + T::int(560) * kappa.clone()
+                - T::int(96)),
+        T::ratio(3, 8)
             * kappa.clone().pow(2)
-        + T::int(-48)
-            * s.clone().pow(2)
-            * (T::int(8) * d.clone() * ti.clone().pow(3)
-                + T::int(48) * d.clone() * tj.clone() * ti.clone().pow(2)
-                + T::int(75) * d.clone() * ti.clone() * tj.clone().pow(2)
-                + T::int(35) * d.clone() * tj.clone().pow(3)
-                + T::int(32) * ti.clone().pow(3)
-                + T::int(312) * tj.clone() * ti.clone().pow(2)
-                + T::int(600) * ti.clone() * tj.clone().pow(2)
-                + T::int(315) * tj.clone().pow(3))
-            * kappa.clone().pow(3)
-        + T::int(60)
-            * s.clone().pow(3)
-            * (T::int(4) * d.clone() * ti.clone().pow(2)
-                + T::int(11) * d.clone() * ti.clone() * tj.clone()
-                + T::int(7) * d.clone() * tj.clone().pow(2)
-                + T::int(56) * ti.clone().pow(2)
-                + T::int(244) * ti.clone() * tj.clone()
-                + T::int(203) * tj.clone().pow(2))
-            * kappa.clone().pow(4)
-        + T::int(-720) * s.clone().pow(4) * (T::int(4) * ti.clone() + T::int(7) * tj.clone()) * kappa.clone().pow(5)
-        + T::int(840) * s.clone().pow(5) * kappa.clone().pow(6);
-    num / (T::int(64) * s.clone().pow(3) * ti.clone().pow(4) * tj.clone().pow(2))
+            * (d.clone().pow(2) + T::int(10) * d.clone() * kappa.clone().pow(2)
+                - T::int(16) * d.clone() * kappa.clone()
+                + T::int(6) * d.clone()
+                + T::int(35) * kappa.clone().pow(4)
+                - T::int(120) * kappa.clone().pow(3)
+                + T::int(140) * kappa.clone().pow(2)
+                - T::int(64) * kappa.clone()
+                + T::int(8)),
+    ];
+    PairPoly { c, h: -4, a: 4, b: 3 }
 }
 
 /// Pair integral `6:1:l` (psi = c^6; gradings 1 x l), over common sqrt(B) w_ij.
 ///
 /// P = 3*kappa*(3*d^2*kappa*ti^3*tj^2 + 9*d^2*kappa*ti^2*tj^3 + 9*d^2*kappa*ti*tj^4 + 3*d^2*kappa*tj^5 + 2*d^2*ti^2*tj^3 + 4*d^2*ti*tj^4 + 2*d^2*tj^5 + 60*d*kappa^3*ti^4*tj + 240*d*kappa^3*ti^3*tj^2 + 360*d*kappa^3*ti^2*tj^3 + 240*d*kappa^3*ti*tj^4 + 60*d*kappa^3*tj^5 - 48*d*kappa^2*ti^3*tj^2 - 144*d*kappa^2*ti^2*tj^3 - 144*d*kappa^2*ti*tj^4 - 48*d*kappa^2*tj^5 + 18*d*kappa*ti^3*tj^2 + 36*d*kappa*ti^2*tj^3 + 18*d*kappa*ti*tj^4 + 12*d*ti^2*tj^3 + 12*d*ti*tj^4 + 280*kappa^5*ti^5 + 1400*kappa^5*ti^4*tj + 2800*kappa^5*ti^3*tj^2 + 2800*kappa^5*ti^2*tj^3 + 1400*kappa^5*ti*tj^4 + 280*kappa^5*tj^5 - 720*kappa^4*ti^4*tj - 2880*kappa^4*ti^3*tj^2 - 4320*kappa^4*ti^2*tj^3 - 2880*kappa^4*ti*tj^4 - 720*kappa^4*tj^5 + 240*kappa^3*ti^4*tj + 1260*kappa^3*ti^3*tj^2 + 2340*kappa^3*ti^2*tj^3 + 1860*kappa^3*ti*tj^4 + 540*kappa^3*tj^5 - 192*kappa^2*ti^3*tj^2 - 496*kappa^2*ti^2*tj^3 - 416*kappa^2*ti*tj^4 - 112*kappa^2*tj^5 + 24*kappa*ti^3*tj^2 - 27*kappa*ti*tj^4 - 3*kappa*tj^5 + 16*ti^2*tj^3 - 16*ti*tj^4 - 2*tj^5)/(64*ti^2*tj^4*(ti + tj)^3)
-pub fn pair_c6_m_l<T: Scalar>(v: &Pair<T>) -> T {
-    let Pair { ti, tj, s, kappa, d, .. } = v.clone();
-    let num = T::int(0)
-        + T::int(6)
-            * tj.clone().pow(3)
-            * (d.clone().pow(2) * ti.clone().pow(2)
-                + T::int(2) * ti.clone() * tj.clone() * d.clone().pow(2)
-                + d.clone().pow(2) * tj.clone().pow(2)
-                + T::int(6) * d.clone() * ti.clone().pow(2)
-                + T::int(6) * d.clone() * ti.clone() * tj.clone()
-                + T::int(8) * ti.clone().pow(2)
-                - T::int(8) * ti.clone() * tj.clone()
-                - tj.clone().pow(2))
+///
+/// = tj^-4 t^-2 (1+t)^-3 sum_n c_n t^n, t = ti/tj.
+pub fn pair_c6_m_l<T: Scalar>(kappa: &T, d: &T) -> PairPoly<T> {
+    let c = vec![
+        T::ratio(3, 64)
             * kappa.clone()
-        + T::int(9)
-            * s.clone()
-            * tj.clone().pow(2)
-            * (d.clone().pow(2) * ti.clone().pow(2)
-                + T::int(2) * ti.clone() * tj.clone() * d.clone().pow(2)
-                + d.clone().pow(2) * tj.clone().pow(2)
-                + T::int(6) * d.clone() * ti.clone().pow(2)
-                + T::int(6) * d.clone() * ti.clone() * tj.clone()
-                + T::int(8) * ti.clone().pow(2)
-                - T::int(8) * ti.clone() * tj.clone()
-                - tj.clone().pow(2))
+            * (T::int(3) * kappa.clone() * d.clone().pow(2)
+                + T::int(2) * d.clone().pow(2)
+                + T::int(60) * d.clone() * kappa.clone().pow(3)
+                - T::int(48) * d.clone() * kappa.clone().pow(2)
+                + T::int(280) * kappa.clone().pow(5)
+                - T::int(720) * kappa.clone().pow(4)
+                + T::int(540) * kappa.clone().pow(3)
+                - T::int(112) * kappa.clone().pow(2)
+                - T::int(3) * kappa.clone()
+                - T::int(2)),
+        T::ratio(3, 64)
+            * kappa.clone()
+            * (T::int(9) * kappa.clone() * d.clone().pow(2)
+                + T::int(4) * d.clone().pow(2)
+                + T::int(240) * d.clone() * kappa.clone().pow(3)
+                - T::int(144) * d.clone() * kappa.clone().pow(2)
+                + T::int(18) * d.clone() * kappa.clone()
+                + T::int(12) * d.clone()
+                + T::int(1400) * kappa.clone().pow(5)
+                - T::int(2880) * kappa.clone().pow(4)
+                + T::int(1860) * kappa.clone().pow(3)
+                - T::int(416) * kappa.clone().pow(2)
+                - T::int(27) * kappa.clone()
+                - T::int(16)),
+        T::ratio(3, 64)
+            * kappa.clone()
+            * (T::int(9) * kappa.clone() * d.clone().pow(2)
+                + T::int(2) * d.clone().pow(2)
+                + T::int(360) * d.clone() * kappa.clone().pow(3)
+                - T::int(144) * d.clone() * kappa.clone().pow(2)
+                + T::int(36) * d.clone() * kappa.clone()
+                + T::int(12) * d.clone()
+                + T::int(2800) * kappa.clone().pow(5)
+                - T::int(4320) * kappa.clone().pow(4)
+                + T::int(2340) * kappa.clone().pow(3)
+                - T::int(496) * kappa.clone().pow(2)
+                + T::int(16)),
+        T::ratio(3, 64)
             * kappa.clone().pow(2)
-        + T::int(-48)
-            * s.clone().pow(2)
-            * tj.clone().pow(2)
-            * (T::int(3) * d.clone() * ti.clone()
-                + T::int(3) * d.clone() * tj.clone()
-                + T::int(12) * ti.clone()
-                + T::int(7) * tj.clone())
-            * kappa.clone().pow(3)
-        + T::int(180)
-            * tj.clone()
-            * s.clone().pow(3)
-            * (d.clone() * ti.clone() + d.clone() * tj.clone() + T::int(4) * ti.clone() + T::int(9) * tj.clone())
+            * (T::int(3) * d.clone().pow(2) + T::int(240) * d.clone() * kappa.clone().pow(2)
+                - T::int(48) * d.clone() * kappa.clone()
+                + T::int(18) * d.clone()
+                + T::int(2800) * kappa.clone().pow(4)
+                - T::int(2880) * kappa.clone().pow(3)
+                + T::int(1260) * kappa.clone().pow(2)
+                - T::int(192) * kappa.clone()
+                + T::int(24)),
+        T::ratio(15, 16)
             * kappa.clone().pow(4)
-        + T::int(-2160) * tj.clone() * s.clone().pow(4) * kappa.clone().pow(5)
-        + T::int(840) * s.clone().pow(5) * kappa.clone().pow(6);
-    num / (T::int(64) * s.clone().pow(3) * ti.clone().pow(2) * tj.clone().pow(4))
+            * (T::int(3) * d.clone() + T::int(70) * kappa.clone().pow(2) - T::int(36) * kappa.clone() + T::int(12)),
+        T::ratio(105, 8) * kappa.clone().pow(6),
+    ];
+    PairPoly { c, h: -4, a: 2, b: 3 }
 }
 
 /// Pair integral `6:a3:1` (psi = c^6; gradings a3 x 1), over common sqrt(B) w_ij.
 ///
 /// P = -3*kappa*(24*d^2*kappa*ti^5 + 132*d^2*kappa*ti^4*tj + 287*d^2*kappa*ti^3*tj^2 + 309*d^2*kappa*ti^2*tj^3 + 165*d^2*kappa*ti*tj^4 + 35*d^2*kappa*tj^5 - 32*d^2*ti^5 - 208*d^2*ti^4*tj - 500*d^2*ti^3*tj^2 - 574*d^2*ti^2*tj^3 - 320*d^2*ti*tj^4 - 70*d^2*tj^5 + 120*d*kappa^3*ti^5 + 620*d*kappa^3*ti^4*tj + 1280*d*kappa^3*ti^3*tj^2 + 1320*d*kappa^3*ti^2*tj^3 + 680*d*kappa^3*ti*tj^4 + 140*d*kappa^3*tj^5 - 384*d*kappa^2*ti^5 - 2112*d*kappa^2*ti^4*tj - 4592*d*kappa^2*ti^3*tj^2 - 4944*d*kappa^2*ti^2*tj^3 - 2640*d*kappa^2*ti*tj^4 - 560*d*kappa^2*tj^5 + 432*d*kappa*ti^5 + 2664*d*kappa*ti^4*tj + 6222*d*kappa*ti^3*tj^2 + 7020*d*kappa*ti^2*tj^3 + 3870*d*kappa*ti*tj^4 + 840*d*kappa*tj^5 - 192*d*ti^5 - 1504*d*ti^4*tj - 3832*d*ti^3*tj^2 - 4500*d*ti^2*tj^3 - 2540*d*ti*tj^4 - 560*d*tj^5 + 280*kappa^5*ti^5 + 1400*kappa^5*ti^4*tj + 2800*kappa^5*ti^3*tj^2 + 2800*kappa^5*ti^2*tj^3 + 1400*kappa^5*ti*tj^4 + 280*kappa^5*tj^5 - 1440*kappa^4*ti^5 - 7440*kappa^4*ti^4*tj - 15360*kappa^4*ti^3*tj^2 - 15840*kappa^4*ti^2*tj^3 - 8160*kappa^4*ti*tj^4 - 1680*kappa^4*tj^5 + 2880*kappa^3*ti^5 + 15680*kappa^3*ti^4*tj + 33820*kappa^3*ti^3*tj^2 + 36180*kappa^3*ti^2*tj^3 + 19220*kappa^3*ti*tj^4 + 4060*kappa^3*tj^5 - 2816*kappa^2*ti^5 - 16768*kappa^2*ti^4*tj - 38368*kappa^2*ti^3*tj^2 - 42736*kappa^2*ti^2*tj^3 - 23360*kappa^2*ti*tj^4 - 5040*kappa^2*tj^5 + 1344*kappa*ti^5 + 9504*kappa*ti^4*tj + 23416*kappa*ti^3*tj^2 + 27096*kappa*ti^2*tj^3 + 15165*kappa*ti*tj^4 + 3325*kappa*tj^5 - 256*ti^5 - 2688*ti^4*tj - 7008*ti^3*tj^2 - 8336*ti^2*tj^3 - 4740*ti*tj^4 - 1050*tj^5)/(64*ti^4*tj*(ti + tj)^4)
-pub fn pair_c6_a3_m<T: Scalar>(v: &Pair<T>) -> T {
-    let Pair { ti, tj, s, kappa, d, .. } = v.clone();
-    let num = T::int(0)
-        + T::int(6)
-            * (T::int(16) * d.clone().pow(2) * ti.clone().pow(5)
-                + T::int(104) * tj.clone() * d.clone().pow(2) * ti.clone().pow(4)
-                + T::int(250) * d.clone().pow(2) * ti.clone().pow(3) * tj.clone().pow(2)
-                + T::int(287) * d.clone().pow(2) * ti.clone().pow(2) * tj.clone().pow(3)
-                + T::int(160) * ti.clone() * d.clone().pow(2) * tj.clone().pow(4)
-                + T::int(35) * d.clone().pow(2) * tj.clone().pow(5)
-                + T::int(96) * d.clone() * ti.clone().pow(5)
-                + T::int(752) * d.clone() * tj.clone() * ti.clone().pow(4)
-                + T::int(1916) * d.clone() * ti.clone().pow(3) * tj.clone().pow(2)
-                + T::int(2250) * d.clone() * ti.clone().pow(2) * tj.clone().pow(3)
-                + T::int(1270) * d.clone() * ti.clone() * tj.clone().pow(4)
-                + T::int(280) * d.clone() * tj.clone().pow(5)
-                + T::int(128) * ti.clone().pow(5)
-                + T::int(1344) * tj.clone() * ti.clone().pow(4)
-                + T::int(3504) * ti.clone().pow(3) * tj.clone().pow(2)
-                + T::int(4168) * ti.clone().pow(2) * tj.clone().pow(3)
-                + T::int(2370) * ti.clone() * tj.clone().pow(4)
-                + T::int(525) * tj.clone().pow(5))
+///
+/// = tj^-4 t^-4 (1+t)^-4 sum_n c_n t^n, t = ti/tj.
+pub fn pair_c6_a3_m<T: Scalar>(kappa: &T, d: &T) -> PairPoly<T> {
+    let c = vec![
+        T::ratio(-105, 64)
             * kappa.clone()
-        + T::int(-3)
-            * s.clone()
-            * (T::int(24) * d.clone().pow(2) * ti.clone().pow(4)
-                + T::int(108) * tj.clone() * d.clone().pow(2) * ti.clone().pow(3)
-                + T::int(179) * d.clone().pow(2) * ti.clone().pow(2) * tj.clone().pow(2)
-                + T::int(130) * ti.clone() * d.clone().pow(2) * tj.clone().pow(3)
-                + T::int(35) * d.clone().pow(2) * tj.clone().pow(4)
-                + T::int(432) * d.clone() * ti.clone().pow(4)
-                + T::int(2232) * d.clone() * tj.clone() * ti.clone().pow(3)
-                + T::int(3990) * d.clone() * ti.clone().pow(2) * tj.clone().pow(2)
-                + T::int(3030) * d.clone() * ti.clone() * tj.clone().pow(3)
-                + T::int(840) * d.clone() * tj.clone().pow(4)
-                + T::int(1344) * ti.clone().pow(4)
-                + T::int(8160) * tj.clone() * ti.clone().pow(3)
-                + T::int(15256) * ti.clone().pow(2) * tj.clone().pow(2)
-                + T::int(11840) * ti.clone() * tj.clone().pow(3)
-                + T::int(3325) * tj.clone().pow(4))
-            * kappa.clone().pow(2)
-        + T::int(48)
-            * s.clone().pow(2)
-            * (T::int(24) * d.clone() * ti.clone().pow(3)
-                + T::int(84) * d.clone() * tj.clone() * ti.clone().pow(2)
-                + T::int(95) * d.clone() * ti.clone() * tj.clone().pow(2)
-                + T::int(35) * d.clone() * tj.clone().pow(3)
-                + T::int(176) * ti.clone().pow(3)
-                + T::int(696) * tj.clone() * ti.clone().pow(2)
-                + T::int(830) * ti.clone() * tj.clone().pow(2)
-                + T::int(315) * tj.clone().pow(3))
-            * kappa.clone().pow(3)
-        + T::int(-60)
-            * s.clone().pow(3)
-            * (T::int(6) * d.clone() * ti.clone().pow(2)
-                + T::int(13) * d.clone() * ti.clone() * tj.clone()
-                + T::int(7) * d.clone() * tj.clone().pow(2)
-                + T::int(144) * ti.clone().pow(2)
-                + T::int(352) * ti.clone() * tj.clone()
-                + T::int(203) * tj.clone().pow(2))
-            * kappa.clone().pow(4)
-        + T::int(720) * s.clone().pow(4) * (T::int(6) * ti.clone() + T::int(7) * tj.clone()) * kappa.clone().pow(5)
-        + T::int(-840) * s.clone().pow(5) * kappa.clone().pow(6);
-    num / (T::int(64) * tj.clone() * s.clone().pow(4) * ti.clone().pow(4))
+            * (kappa.clone() - T::int(2))
+            * (d.clone().pow(2) + T::int(4) * d.clone() * kappa.clone().pow(2) - T::int(8) * d.clone() * kappa.clone()
+                + T::int(8) * d.clone()
+                + T::int(8) * kappa.clone().pow(4)
+                - T::int(32) * kappa.clone().pow(3)
+                + T::int(52) * kappa.clone().pow(2)
+                - T::int(40) * kappa.clone()
+                + T::int(15)),
+        T::ratio(-15, 64)
+            * kappa.clone()
+            * (T::int(33) * kappa.clone() * d.clone().pow(2) - T::int(64) * d.clone().pow(2)
+                + T::int(136) * d.clone() * kappa.clone().pow(3)
+                - T::int(528) * d.clone() * kappa.clone().pow(2)
+                + T::int(774) * d.clone() * kappa.clone()
+                - T::int(508) * d.clone()
+                + T::int(280) * kappa.clone().pow(5)
+                - T::int(1632) * kappa.clone().pow(4)
+                + T::int(3844) * kappa.clone().pow(3)
+                - T::int(4672) * kappa.clone().pow(2)
+                + T::int(3033) * kappa.clone()
+                - T::int(948)),
+        T::ratio(-3, 64)
+            * kappa.clone()
+            * (T::int(309) * kappa.clone() * d.clone().pow(2) - T::int(574) * d.clone().pow(2)
+                + T::int(1320) * d.clone() * kappa.clone().pow(3)
+                - T::int(4944) * d.clone() * kappa.clone().pow(2)
+                + T::int(7020) * d.clone() * kappa.clone()
+                - T::int(4500) * d.clone()
+                + T::int(2800) * kappa.clone().pow(5)
+                - T::int(15840) * kappa.clone().pow(4)
+                + T::int(36180) * kappa.clone().pow(3)
+                - T::int(42736) * kappa.clone().pow(2)
+                + T::int(27096) * kappa.clone()
+                - T::int(8336)),
+        T::ratio(-3, 64)
+            * kappa.clone()
+            * (T::int(287) * kappa.clone() * d.clone().pow(2) - T::int(500) * d.clone().pow(2)
+                + T::int(1280) * d.clone() * kappa.clone().pow(3)
+                - T::int(4592) * d.clone() * kappa.clone().pow(2)
+                + T::int(6222) * d.clone() * kappa.clone()
+                - T::int(3832) * d.clone()
+                + T::int(2800) * kappa.clone().pow(5)
+                - T::int(15360) * kappa.clone().pow(4)
+                + T::int(33820) * kappa.clone().pow(3)
+                - T::int(38368) * kappa.clone().pow(2)
+                + T::int(23416) * kappa.clone()
+                - T::int(7008)),
+        T::ratio(-3, 16)
+            * kappa.clone()
+            * (T::int(33) * kappa.clone() * d.clone().pow(2) - T::int(52) * d.clone().pow(2)
+                + T::int(155) * d.clone() * kappa.clone().pow(3)
+                - T::int(528) * d.clone() * kappa.clone().pow(2)
+                + T::int(666) * d.clone() * kappa.clone()
+                - T::int(376) * d.clone()
+                + T::int(350) * kappa.clone().pow(5)
+                - T::int(1860) * kappa.clone().pow(4)
+                + T::int(3920) * kappa.clone().pow(3)
+                - T::int(4192) * kappa.clone().pow(2)
+                + T::int(2376) * kappa.clone()
+                - T::int(672)),
+        T::ratio(-3, 8)
+            * kappa.clone()
+            * (T::int(3) * kappa.clone() * d.clone().pow(2) - T::int(4) * d.clone().pow(2)
+                + T::int(15) * d.clone() * kappa.clone().pow(3)
+                - T::int(48) * d.clone() * kappa.clone().pow(2)
+                + T::int(54) * d.clone() * kappa.clone()
+                - T::int(24) * d.clone()
+                + T::int(35) * kappa.clone().pow(5)
+                - T::int(180) * kappa.clone().pow(4)
+                + T::int(360) * kappa.clone().pow(3)
+                - T::int(352) * kappa.clone().pow(2)
+                + T::int(168) * kappa.clone()
+                - T::int(32)),
+    ];
+    PairPoly { c, h: -4, a: 4, b: 4 }
 }
 
 /// Pair integral `6:1:a3` (psi = c^6; gradings 1 x a3), over common sqrt(B) w_ij.
 ///
 /// P = 3*kappa*(d^2*kappa*ti^3*tj^2 + 3*d^2*kappa*ti^2*tj^3 + 3*d^2*kappa*ti*tj^4 + d^2*kappa*tj^5 + 2*d^2*ti^2*tj^3 + 4*d^2*ti*tj^4 + 2*d^2*tj^5 - 20*d*kappa^3*ti^4*tj - 80*d*kappa^3*ti^3*tj^2 - 120*d*kappa^3*ti^2*tj^3 - 80*d*kappa^3*ti*tj^4 - 20*d*kappa^3*tj^5 - 16*d*kappa^2*ti^3*tj^2 - 48*d*kappa^2*ti^2*tj^3 - 48*d*kappa^2*ti*tj^4 - 16*d*kappa^2*tj^5 + 6*d*kappa*ti^3*tj^2 - 18*d*kappa*ti*tj^4 - 12*d*kappa*tj^5 + 12*d*ti^2*tj^3 + 4*d*ti*tj^4 - 8*d*tj^5 - 280*kappa^5*ti^5 - 1400*kappa^5*ti^4*tj - 2800*kappa^5*ti^3*tj^2 - 2800*kappa^5*ti^2*tj^3 - 1400*kappa^5*ti*tj^4 - 280*kappa^5*tj^5 + 240*kappa^4*ti^4*tj + 960*kappa^4*ti^3*tj^2 + 1440*kappa^4*ti^2*tj^3 + 960*kappa^4*ti*tj^4 + 240*kappa^4*tj^5 - 80*kappa^3*ti^4*tj - 220*kappa^3*ti^3*tj^2 - 180*kappa^3*ti^2*tj^3 - 20*kappa^3*ti*tj^4 + 20*kappa^3*tj^5 - 64*kappa^2*ti^3*tj^2 - 112*kappa^2*ti^2*tj^3 - 32*kappa^2*ti*tj^4 + 16*kappa^2*tj^5 + 8*kappa*ti^3*tj^2 - 48*kappa*ti^2*tj^3 - 45*kappa*ti*tj^4 + 11*kappa*tj^5 + 16*ti^2*tj^3 - 48*ti*tj^4 + 6*tj^5)/(64*ti*tj^4*(ti + tj)^4)
-pub fn pair_c6_m_a3<T: Scalar>(v: &Pair<T>) -> T {
-    let Pair { ti, tj, s, kappa, d, .. } = v.clone();
-    let num = T::int(0)
-        + T::int(6)
-            * tj.clone().pow(3)
-            * (d.clone().pow(2) * ti.clone().pow(2)
-                + T::int(2) * ti.clone() * tj.clone() * d.clone().pow(2)
-                + d.clone().pow(2) * tj.clone().pow(2)
-                + T::int(6) * d.clone() * ti.clone().pow(2)
-                + T::int(2) * d.clone() * ti.clone() * tj.clone()
-                - T::int(4) * d.clone() * tj.clone().pow(2)
-                + T::int(8) * ti.clone().pow(2)
-                - T::int(24) * ti.clone() * tj.clone()
-                + T::int(3) * tj.clone().pow(2))
+///
+/// = tj^-4 t^-1 (1+t)^-4 sum_n c_n t^n, t = ti/tj.
+pub fn pair_c6_m_a3<T: Scalar>(kappa: &T, d: &T) -> PairPoly<T> {
+    let c = vec![
+        T::ratio(3, 64)
             * kappa.clone()
-        + T::int(3)
-            * s.clone()
-            * tj.clone().pow(2)
-            * (d.clone().pow(2) * ti.clone().pow(2)
-                + T::int(2) * ti.clone() * tj.clone() * d.clone().pow(2)
-                + d.clone().pow(2) * tj.clone().pow(2)
-                + T::int(6) * d.clone() * ti.clone().pow(2)
-                - T::int(6) * d.clone() * ti.clone() * tj.clone()
-                - T::int(12) * d.clone() * tj.clone().pow(2)
-                + T::int(8) * ti.clone().pow(2)
-                - T::int(56) * ti.clone() * tj.clone()
-                + T::int(11) * tj.clone().pow(2))
+            * (kappa.clone() * d.clone().pow(2) + T::int(2) * d.clone().pow(2)
+                - T::int(20) * d.clone() * kappa.clone().pow(3)
+                - T::int(16) * d.clone() * kappa.clone().pow(2)
+                - T::int(12) * d.clone() * kappa.clone()
+                - T::int(8) * d.clone()
+                - T::int(280) * kappa.clone().pow(5)
+                + T::int(240) * kappa.clone().pow(4)
+                + T::int(20) * kappa.clone().pow(3)
+                + T::int(16) * kappa.clone().pow(2)
+                + T::int(11) * kappa.clone()
+                + T::int(6)),
+        T::ratio(3, 64)
+            * kappa.clone()
+            * (T::int(3) * kappa.clone() * d.clone().pow(2) + T::int(4) * d.clone().pow(2)
+                - T::int(80) * d.clone() * kappa.clone().pow(3)
+                - T::int(48) * d.clone() * kappa.clone().pow(2)
+                - T::int(18) * d.clone() * kappa.clone()
+                + T::int(4) * d.clone()
+                - T::int(1400) * kappa.clone().pow(5)
+                + T::int(960) * kappa.clone().pow(4)
+                - T::int(20) * kappa.clone().pow(3)
+                - T::int(32) * kappa.clone().pow(2)
+                - T::int(45) * kappa.clone()
+                - T::int(48)),
+        T::ratio(3, 64)
+            * kappa.clone()
+            * (T::int(3) * kappa.clone() * d.clone().pow(2) + T::int(2) * d.clone().pow(2)
+                - T::int(120) * d.clone() * kappa.clone().pow(3)
+                - T::int(48) * d.clone() * kappa.clone().pow(2)
+                + T::int(12) * d.clone()
+                - T::int(2800) * kappa.clone().pow(5)
+                + T::int(1440) * kappa.clone().pow(4)
+                - T::int(180) * kappa.clone().pow(3)
+                - T::int(112) * kappa.clone().pow(2)
+                - T::int(48) * kappa.clone()
+                + T::int(16)),
+        T::ratio(3, 64)
             * kappa.clone().pow(2)
-        + T::int(-48)
-            * s.clone().pow(2)
-            * tj.clone().pow(2)
-            * (d.clone() * ti.clone() + d.clone() * tj.clone() + T::int(4) * ti.clone() - tj.clone())
-            * kappa.clone().pow(3)
-        + T::int(-60)
-            * tj.clone()
-            * s.clone().pow(3)
-            * (d.clone() * ti.clone() + d.clone() * tj.clone() + T::int(4) * ti.clone() - tj.clone())
+            * (d.clone().pow(2)
+                - T::int(80) * d.clone() * kappa.clone().pow(2)
+                - T::int(16) * d.clone() * kappa.clone()
+                + T::int(6) * d.clone()
+                - T::int(2800) * kappa.clone().pow(4)
+                + T::int(960) * kappa.clone().pow(3)
+                - T::int(220) * kappa.clone().pow(2)
+                - T::int(64) * kappa.clone()
+                + T::int(8)),
+        T::ratio(-15, 16)
             * kappa.clone().pow(4)
-        + T::int(720) * tj.clone() * s.clone().pow(4) * kappa.clone().pow(5)
-        + T::int(-840) * s.clone().pow(5) * kappa.clone().pow(6);
-    num / (T::int(64) * ti.clone() * s.clone().pow(4) * tj.clone().pow(4))
+            * (d.clone() + T::int(70) * kappa.clone().pow(2) - T::int(12) * kappa.clone() + T::int(4)),
+        T::ratio(-105, 8) * kappa.clone().pow(6),
+    ];
+    PairPoly { c, h: -4, a: 1, b: 4 }
 }
