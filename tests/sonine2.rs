@@ -572,3 +572,23 @@ fn fig3_sweep_with_each_closure() {
         }
     }
 }
+
+/// The eq.-(28)-style sixth-degree equation agrees with the direct form in the steady state (Lambda* = 0,
+/// the noise fixed by the energy balance nu_i = 2 gamma_i + zeta_i*), at arbitrary values of the rest; and
+/// differs when the energy balance is violated (the check can fail).
+#[test]
+fn sixth_degree_equation_forms_agree_in_the_steady_state() {
+    for d in 2..=5 {
+        let (theta, lambda, a3, gamma, zeta, sixth) = (1.7, 0.03, -0.01, 0.4, 1.3, -2.1);
+        let nu = 2.0 * gamma + zeta; // eq. (18) with Lambda_i* = 0, divided by chi_i
+        let a = sonine2::sixth_degree_equation(d, theta, lambda, a3, 0.0, 0.0, 0.0, nu, zeta, sixth);
+        let b = sonine2::sixth_degree_residual(d, theta, lambda, a3, 0.0, 0.0, gamma, nu / theta, sixth);
+        let c6m = (d * (d + 2) * (d + 4)) as f64 / (8.0 * theta * theta * theta);
+        // the direct form is divided by <c^6>_M, the eq.-(28) form by 8 theta^3/(d(d+2)(d+4)) = 1/<c^6>_M
+        assert!((a - b).abs() <= 1e-13 * (1.0 + a.abs()), "d = {d}: {a} vs {b} (c6m {c6m})");
+        let steady = 6.0 * gamma * (lambda - a3) - 3.0 * zeta * (1.0 + lambda / 2.0) - sixth / c6m;
+        assert!((a - steady).abs() <= 1e-13 * (1.0 + a.abs()), "d = {d}: {a} vs {steady}");
+        let off = sonine2::sixth_degree_equation(d, theta, lambda, a3, 0.0, 0.0, 0.0, nu * 1.1, zeta, sixth);
+        assert!((off - b).abs() > 1e-6);
+    }
+}

@@ -289,6 +289,36 @@ pub fn sixth_degree_residual<D: DualNum<Primitive = f64> + Copy>(
     (lhs - sixth_i) / c6_maxwell
 }
 
+/// The sixth-degree moment equation in the form of eq. (28) [eq:28]: [`sixth_degree_residual`] with
+/// xi* d<c^6>_i/dxi* expanded by the chain rule and dchi_i/dxi* taken from eq. (21) [eq:21],
+///
+///   (3/2) Lambda* [(3/2) xi* dlambda_i/dxi* - xi* da3_i/dxi*] + 3 nu_i (lambda_i - a3_i)
+///       - 3 zeta_i* (1 + 3 lambda_i/2 - a3_i) = 8 theta_i^3 Sigma6_i / (d(d+2)(d+4)),
+///
+/// nu_i = xi*/(M_i^{lambda-1} chi_i) (= theta_i n_i). Returns left minus right side. In the steady state
+/// (Lambda* = 0, nu_i = 2 gamma_i + zeta_i* by eq. (18)) it is 6 gamma_i (lambda_i - a3_i) - 3 zeta_i* (1 + lambda_i/2)
+/// - 8 theta_i^3 Sigma6_i/(d(d+2)(d+4)). The unknown rates xi* dlambda_i/dxi*, xi* da3_i/dxi* enter linearly,
+/// as in eq. (28), for the transient problem.
+#[allow(clippy::too_many_arguments)]
+pub fn sixth_degree_equation<D: DualNum<Primitive = f64> + Copy>(
+    d: usize,
+    theta_i: D,
+    lambda_i: D,
+    a3_i: D,
+    big_lambda: D,
+    xi_dlambda: D,
+    xi_da3: D,
+    nu_i: D,
+    zeta_i: D,
+    sixth_i: D,
+) -> D {
+    let df = d as f64;
+    let r = theta_i * theta_i * theta_i * (8.0 / (df * (df + 2.0) * (df + 4.0)));
+    big_lambda * (xi_dlambda * 1.5 - xi_da3) * 1.5 + nu_i * (lambda_i - a3_i) * 3.0
+        - zeta_i * (lambda_i * 1.5 - a3_i + 1.0) * 3.0
+        - r * sixth_i
+}
+
 // The pair integrals below are transcribed from docs/derivations/beyond_sonine.json by
 // docs/derivations/to_rust.py each over common sqrt(B_ij) w_ij.
 
