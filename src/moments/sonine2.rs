@@ -296,8 +296,8 @@ pub fn sixth_degree_residual<D: DualNum<Primitive = f64> + Copy>(
 ///       - 3 zeta_i* (1 + 3 lambda_i/2 - a3_i) = 8 theta_i^3 Sigma6_i / (d(d+2)(d+4)),
 ///
 /// nu_i = xi*/(M_i^{lambda-1} chi_i) (= theta_i n_i). Returns left minus right side. In the steady state
-/// (Lambda* = 0, nu_i = 2 gamma_i + zeta_i* by eq. (18)) it is 6 gamma_i (lambda_i - a3_i) - 3 zeta_i* (1 + lambda_i/2)
-/// - 8 theta_i^3 Sigma6_i/(d(d+2)(d+4)). The unknown rates xi* dlambda_i/dxi*, xi* da3_i/dxi* enter linearly,
+/// (Lambda* = 0, nu_i = 2 gamma_i + zeta_i* by eq. (18)) it is
+/// 6 gamma_i (lambda_i - a3_i) - 3 zeta_i* (1 + lambda_i/2) - 8 theta_i^3 Sigma6_i/(d(d+2)(d+4)). The unknown rates xi* dlambda_i/dxi*, xi* da3_i/dxi* enter linearly,
 /// as in eq. (28), for the transient problem.
 #[allow(clippy::too_many_arguments)]
 pub fn sixth_degree_equation<D: DualNum<Primitive = f64> + Copy>(
