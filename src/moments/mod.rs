@@ -9,10 +9,13 @@ pub mod closed;
 pub mod exact;
 #[cfg(feature = "quadrature")]
 pub mod monte_carlo;
+pub mod nonlinear;
 #[cfg(feature = "quadrature")]
 pub mod qmc;
+pub mod ring;
 #[cfg(feature = "quadrature")]
 pub mod sampling;
+pub mod sonine2;
 
 use serde::Serialize;
 

@@ -1,0 +1,772 @@
+//! The second Sonine approximation: the distributions of eq. (23) [eq:23] with the third Sonine polynomial
+//! added,
+//!
+//!   phi_i = phi_M,i [1 + (lambda_i/4) S(theta_i c^2) + a3_i S3(theta_i c^2)],
+//!   S3(x) = L_3^{(d/2-1)}(x) = -x^3/6 + (d+4)/4 x^2 - (d+2)(d+4)/8 x + d(d+2)(d+4)/48,
+//!
+//! (Sonine convention of Brilliantov & Poeschel, *Kinetic Theory of Granular Gases* (2004), and Santos &
+//! Montanero, Granular Matter 11, 157 (2009); lambda_i = 2 a2_i). S3 is orthogonal to 1, c^2, c^4 under
+//! phi_M,i, so T_i (eq. [tempi]) and lambda_i (eq. (26) [eq:26]) keep their meaning, and
+//! <c^6>_i = d(d+2)(d+4)/(8 theta_i^3) (1 + 3 lambda_i/2 - a3_i).
+//!
+//! Order kept: first order in (lambda_i, a3_i, lambda_j, a3_j) for zeta_i* (eq. [zetaired]), Sigma_i (eq. (29)
+//! [eq:29]) and the sixth-degree moment Sigma6_i = sum_j int c^6 J*_ij (the "linear" second Sonine
+//! approximation of Santos & Montanero 2009 and of Brilliantov & Poeschel, EPL 74, 424 (2006)). Reason:
+//! a3 is of the same order as a2 (Brilliantov & Poeschel 2006), so the a2^2 terms are of the order of the
+//! a2 a3 and a3^2 terms; keeping a2^2 alone would be an inconsistent truncation, and the non-linear first
+//! Sonine closure (`nonlinear.rs`) already measures what the a2^2 terms do.
+//!
+//!   zeta_i*  = [Appendix A: eq. (31)]   + zeta_ii^(3) a3_i + zeta_ij^(3) a3_j,
+//!   Sigma_i  = [Appendix A: eq. (31.1)] + Sigma_ii^(3) a3_i + Sigma_ij^(3) a3_j,
+//!   Sigma6_i = Sigma6_i0 + Sigma6_ii lambda_i + Sigma6_ij lambda_j + Sigma6_ii^(3) a3_i + Sigma6_ij^(3) a3_j.
+//!
+//! Every new coefficient is common (self_part sqrt(theta_i/2) + cross_part sqrt(B_ij)) with the parts
+//! w_ij P(theta_i, theta_j, kappa_ij, d) of the pair integrals below (docs/exact.md, eq. (E); self pair at
+//! theta_j = theta_i, kappa_ii = (1 + alpha_ii)/2, both gradings summed), derived symbolically in d
+//! (docs/derivations/beyond_sonine.py) and verified identically against the exact engine
+//! `moments::exact::sixth` (tests/sonine2.rs). Pair-integral names: psi = c^2, c^4, c^6 and the gradings of
+//! species i and j, "m" the Maxwellian factor, "l" the (lambda/4) S factor, "a3" the a3 S3 factor.
+//!
+//! The moment equation of degree six, eq. (16) [eq:16] times c^6 integrated with eqs. (29.1) [eq:29.1] and
+//! (29.2) [eq:29.2], is [`sixth_degree_residual`].
+
+use num_dual::DualNum;
+use serde::Serialize;
+
+use super::ring::{Lift, Pair, PairPoly, Parts, RingParameters, Scalar};
+use super::{Form, closed};
+use crate::error::{Error, Result};
+use crate::model::CollisionParameters;
+
+/// The second-Sonine terms of species i beyond Appendix A, in surd form.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Sonine2Parts<T> {
+    pub zeta_a3_self: Parts<T>,
+    pub zeta_a3_other: Parts<T>,
+    pub sigma_a3_self: Parts<T>,
+    pub sigma_a3_other: Parts<T>,
+    pub sixth0: Parts<T>,
+    pub sixth_lambda_self: Parts<T>,
+    pub sixth_lambda_other: Parts<T>,
+    pub sixth_a3_self: Parts<T>,
+    pub sixth_a3_other: Parts<T>,
+}
+
+/// The second-Sonine closed forms of one mixture: the theta-independent polynomial coefficients of the
+/// pair integrals (functions of kappa_ij and d) computed once, per species i and pair (0 = i-i, 1 = i-j).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Sonine2Forms<T> {
+    dimension: usize,
+    weight: [[T; 2]; 2],
+    /// [species][pair] for each pair integral, in the order of [`PAIR_INTEGRALS`].
+    table: Vec<[[PairPoly<T>; 2]; 2]>,
+}
+
+type PairFn<T> = fn(&T, &T) -> PairPoly<T>;
+
+/// The pair integrals the second-Sonine terms need (names: psi = c^2, c^4, c^6; gradings of species i and j,
+/// "m" Maxwellian, "l" the (lambda/4) S factor, "a3" the a3 S3 factor).
+pub const PAIR_INTEGRALS: [&str; 9] =
+    ["c2_a3_m", "c2_m_a3", "c4_a3_m", "c4_m_a3", "c6_m_m", "c6_l_m", "c6_m_l", "c6_a3_m", "c6_m_a3"];
+
+impl<T: Scalar> Sonine2Forms<T> {
+    pub fn new(p: &RingParameters<T>) -> Self {
+        let d = T::int(p.dimension as i64);
+        let k = &p.kappa;
+        let fns: [PairFn<T>; 9] = [
+            pair_c2_a3_m,
+            pair_c2_m_a3,
+            pair_c4_a3_m,
+            pair_c4_m_a3,
+            pair_c6_m_m,
+            pair_c6_l_m,
+            pair_c6_m_l,
+            pair_c6_a3_m,
+            pair_c6_m_a3,
+        ];
+        let table = fns.iter().map(|f| [0, 1].map(|i| [f(&k[i][i], &d), f(&k[i][1 - i], &d)])).collect();
+        Sonine2Forms { dimension: p.dimension, weight: p.weight.clone(), table }
+    }
+
+    /// The second-Sonine terms of species i at temperatures theta, of type V (a dual number, or `Exact`).
+    pub fn parts<V: Lift<T>>(&self, theta: &[V; 2], i: usize) -> Sonine2Parts<V> {
+        let j = 1 - i;
+        let sp = Pair::self_pair(theta[i].clone());
+        let cp = Pair::new(theta[i].clone(), theta[j].clone());
+        let (ws, wc) = (self.weight[i][i].clone(), self.weight[i][j].clone());
+        let fz = theta[i].clone() * T::ratio(-2, self.dimension as i64);
+        let one = V::int(1);
+        let at = |k: usize, pair: usize| {
+            let f = &self.table[k][i][pair];
+            if pair == 0 { f.eval(&sp) } else { f.eval(&cp) }
+        };
+        // self pair: both particles carry the same coefficients, so the two single gradings (k, l) add
+        let own = |f: &V, k: usize, l: usize| Parts {
+            self_part: f.clone() * ((at(k, 0) + at(l, 0)) * ws.clone()),
+            cross_part: f.clone() * (at(k, 1) * wc.clone()),
+        };
+        let other = |f: &V, l: usize| Parts { self_part: V::int(0), cross_part: f.clone() * (at(l, 1) * wc.clone()) };
+        Sonine2Parts {
+            zeta_a3_self: own(&fz, 0, 1),
+            zeta_a3_other: other(&fz, 1),
+            sigma_a3_self: own(&one, 2, 3),
+            sigma_a3_other: other(&one, 3),
+            sixth0: Parts { self_part: at(4, 0) * ws.clone(), cross_part: at(4, 1) * wc.clone() },
+            sixth_lambda_self: own(&one, 5, 6),
+            sixth_lambda_other: other(&one, 6),
+            sixth_a3_self: own(&one, 7, 8),
+            sixth_a3_other: other(&one, 8),
+        }
+    }
+}
+
+/// The second-Sonine terms of species i at temperatures theta (one-off: builds the [`Sonine2Forms`]).
+pub fn parts<T: Scalar, V: Lift<T>>(p: &RingParameters<T>, theta: &[V; 2], i: usize) -> Sonine2Parts<V> {
+    Sonine2Forms::new(p).parts(theta, i)
+}
+
+/// The nine second-Sonine coefficients of species i (j the other species).
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]
+pub struct Sonine2Coefficients<D> {
+    pub zeta_a3_self: D,
+    pub zeta_a3_other: D,
+    pub sigma_a3_self: D,
+    pub sigma_a3_other: D,
+    pub sixth0: D,
+    pub sixth_lambda_self: D,
+    pub sixth_lambda_other: D,
+    pub sixth_a3_self: D,
+    pub sixth_a3_other: D,
+}
+
+/// zeta_i*, Sigma_i and Sigma6_i of both species.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Sonine2Moments<D> {
+    pub zeta: [D; 2],
+    pub sigma: [D; 2],
+    pub sixth: [D; 2],
+}
+
+/// The second-Sonine closure of one mixture: build once per model ([`Sonine2::new`]), evaluate at every
+/// state. This is what the steady solver and the ODE call.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Sonine2 {
+    pub params: CollisionParameters,
+    forms: Sonine2Forms<f64>,
+}
+
+impl Sonine2 {
+    pub fn new(p: &CollisionParameters) -> Self {
+        Sonine2 { params: *p, forms: Sonine2Forms::new(&RingParameters::from_collision(p)) }
+    }
+
+    /// The nine coefficients of both species at (theta_1, theta_2).
+    pub fn coefficients_at_theta<D: DualNum<Primitive = f64> + Copy>(
+        &self,
+        theta: [D; 2],
+    ) -> [Sonine2Coefficients<D>; 2] {
+        let species = |i: usize| {
+            let q = self.forms.parts(&theta, i);
+            let v = |x: &Parts<D>| x.value(theta[i], theta[1 - i], self.params.prefactor);
+            Sonine2Coefficients {
+                zeta_a3_self: v(&q.zeta_a3_self),
+                zeta_a3_other: v(&q.zeta_a3_other),
+                sigma_a3_self: v(&q.sigma_a3_self),
+                sigma_a3_other: v(&q.sigma_a3_other),
+                sixth0: v(&q.sixth0),
+                sixth_lambda_self: v(&q.sixth_lambda_self),
+                sixth_lambda_other: v(&q.sixth_lambda_other),
+                sixth_a3_self: v(&q.sixth_a3_self),
+                sixth_a3_other: v(&q.sixth_a3_other),
+            }
+        };
+        [species(0), species(1)]
+    }
+
+    /// The moments of the second-Sonine distributions at (chi_1, lambda, a3), first order in (lambda, a3),
+    /// from closed forms only (Appendix A in its audited form for the first-Sonine terms). Generic over
+    /// dual numbers.
+    pub fn moments<D: DualNum<Primitive = f64> + Copy>(
+        &self,
+        chi1: D,
+        lambda: [D; 2],
+        a3: [D; 2],
+    ) -> Sonine2Moments<D> {
+        let p = &self.params;
+        let theta = closed::thetas(p, chi1);
+        let lin = closed::coefficients_at_theta(p, theta, Form::Audited);
+        let c = self.coefficients_at_theta(theta);
+        let mut m = Sonine2Moments { zeta: [D::zero(); 2], sigma: [D::zero(); 2], sixth: [D::zero(); 2] };
+        for i in 0..2 {
+            let j = 1 - i;
+            let q = &c[i];
+            m.zeta[i] = lin.zeta(i, lambda) + q.zeta_a3_self * a3[i] + q.zeta_a3_other * a3[j];
+            m.sigma[i] = lin.sigma(i, lambda) + q.sigma_a3_self * a3[i] + q.sigma_a3_other * a3[j];
+            m.sixth[i] = q.sixth0
+                + q.sixth_lambda_self * lambda[i]
+                + q.sixth_lambda_other * lambda[j]
+                + q.sixth_a3_self * a3[i]
+                + q.sixth_a3_other * a3[j];
+        }
+        m
+    }
+}
+
+/// The coefficients of both species at temperature ratio chi_1 (one-off).
+pub fn coefficients<D: DualNum<Primitive = f64> + Copy>(
+    p: &CollisionParameters,
+    chi1: D,
+) -> [Sonine2Coefficients<D>; 2] {
+    Sonine2::new(p).coefficients_at_theta(closed::thetas(p, chi1))
+}
+
+/// [`Sonine2::moments`], one-off (builds the closure each call; solvers keep a [`Sonine2`]).
+pub fn moments<D: DualNum<Primitive = f64> + Copy>(
+    p: &CollisionParameters,
+    chi1: D,
+    lambda: [D; 2],
+    a3: [D; 2],
+) -> Sonine2Moments<D> {
+    Sonine2::new(p).moments(chi1, lambda, a3)
+}
+
+/// [`moments`] in f64 with the input checked (`Error::field("chi1" | "lambda" | "a3", ..)`).
+pub fn try_moments(p: &CollisionParameters, chi1: f64, lambda: [f64; 2], a3: [f64; 2]) -> Result<Sonine2Moments<f64>> {
+    let chi2 = p.chi2(chi1);
+    if !(chi1.is_finite() && chi1 > 0.0 && chi2.is_finite() && chi2 > 0.0) {
+        return Err(Error::field(
+            "chi1",
+            format!("must lie in (0, 1/x1) so that chi_1, chi_2 > 0 (eq. temp), got {chi1}"),
+        ));
+    }
+    if !(lambda[0].is_finite() && lambda[1].is_finite()) {
+        return Err(Error::field("lambda", format!("must be finite, got {lambda:?}")));
+    }
+    if !(a3[0].is_finite() && a3[1].is_finite()) {
+        return Err(Error::field("a3", format!("must be finite, got {a3:?}")));
+    }
+    Ok(moments(p, chi1, lambda, a3))
+}
+
+/// <c^4>_i = d(d+2)/(4 theta_i^2) (1 + lambda_i/2) (eq. (26) [eq:26]; unchanged by a3_i).
+pub fn fourth_velocity_moment<D: DualNum<Primitive = f64> + Copy>(d: usize, theta_i: D, lambda_i: D) -> D {
+    let d = d as f64;
+    (lambda_i * 0.5 + 1.0) * (d * (d + 2.0) / 4.0) / (theta_i * theta_i)
+}
+
+/// <c^6>_i = d(d+2)(d+4)/(8 theta_i^3) (1 + 3 lambda_i/2 - a3_i) for the second-Sonine distribution.
+pub fn sixth_velocity_moment<D: DualNum<Primitive = f64> + Copy>(d: usize, theta_i: D, lambda_i: D, a3_i: D) -> D {
+    let d = d as f64;
+    (lambda_i * 1.5 - a3_i + 1.0) * (d * (d + 2.0) * (d + 4.0) / 8.0) / (theta_i * theta_i * theta_i)
+}
+
+/// The sixth-degree moment equation of species i: eq. (16) [eq:16] multiplied by c^6 and integrated, with
+/// eqs. (29.1) [eq:29.1] (p = 3) and (29.2) [eq:29.2] (p = 3),
+///
+///   Lambda* [-3 <c^6>_i + (3/2) xi* d<c^6>_i/dxi*] + 6 gamma_i <c^6>_i - (3/2)(d+4) n_i <c^4>_i = Sigma6_i,
+///
+/// gamma_i = omega* xi*^{1/3}/M_i^beta (drag), n_i = xi*/M_i^lambda (noise), Lambda* of eq. (18) [eq:18]
+/// (zero in the steady state; chi zeta* in the undriven single gas). Returns left side minus right side,
+/// divided by <c^6>_M,i = d(d+2)(d+4)/(8 theta_i^3), so that it is O(1) like eq. (28) [eq:28].
+/// `xi_d_c6` is xi* d<c^6>_i/dxi* (zero in steady states).
+#[allow(clippy::too_many_arguments)]
+pub fn sixth_degree_residual<D: DualNum<Primitive = f64> + Copy>(
+    d: usize,
+    theta_i: D,
+    lambda_i: D,
+    a3_i: D,
+    big_lambda: D,
+    xi_d_c6: D,
+    drag_i: D,
+    noise_i: D,
+    sixth_i: D,
+) -> D {
+    let c6 = sixth_velocity_moment(d, theta_i, lambda_i, a3_i);
+    let c4 = fourth_velocity_moment(d, theta_i, lambda_i);
+    let df = d as f64;
+    let c6_maxwell = (theta_i * theta_i * theta_i).recip() * (df * (df + 2.0) * (df + 4.0) / 8.0);
+    let lhs = big_lambda * (c6 * -3.0 + xi_d_c6 * 1.5) + drag_i * c6 * 6.0 - noise_i * c4 * (1.5 * (df + 4.0));
+    (lhs - sixth_i) / c6_maxwell
+}
+
+/// The sixth-degree moment equation in the form of eq. (28) [eq:28]: [`sixth_degree_residual`] with
+/// xi* d<c^6>_i/dxi* expanded by the chain rule and dchi_i/dxi* taken from eq. (21) [eq:21],
+///
+///   (3/2) Lambda* [(3/2) xi* dlambda_i/dxi* - xi* da3_i/dxi*] + 3 nu_i (lambda_i - a3_i)
+///       - 3 zeta_i* (1 + 3 lambda_i/2 - a3_i) = 8 theta_i^3 Sigma6_i / (d(d+2)(d+4)),
+///
+/// nu_i = xi*/(M_i^{lambda-1} chi_i) (= theta_i n_i). Returns left minus right side. In the steady state
+/// (Lambda* = 0, nu_i = 2 gamma_i + zeta_i* by eq. (18)) it is
+/// 6 gamma_i (lambda_i - a3_i) - 3 zeta_i* (1 + lambda_i/2) - 8 theta_i^3 Sigma6_i/(d(d+2)(d+4)). The unknown rates xi* dlambda_i/dxi*, xi* da3_i/dxi* enter linearly,
+/// as in eq. (28), for the transient problem.
+#[allow(clippy::too_many_arguments)]
+pub fn sixth_degree_equation<D: DualNum<Primitive = f64> + Copy>(
+    d: usize,
+    theta_i: D,
+    lambda_i: D,
+    a3_i: D,
+    big_lambda: D,
+    xi_dlambda: D,
+    xi_da3: D,
+    nu_i: D,
+    zeta_i: D,
+    sixth_i: D,
+) -> D {
+    let df = d as f64;
+    let r = theta_i * theta_i * theta_i * (8.0 / (df * (df + 2.0) * (df + 4.0)));
+    big_lambda * (xi_dlambda * 1.5 - xi_da3) * 1.5 + nu_i * (lambda_i - a3_i) * 3.0
+        - zeta_i * (lambda_i * 1.5 - a3_i + 1.0) * 3.0
+        - r * sixth_i
+}
+
+// The pair integrals below are transcribed from docs/derivations/beyond_sonine.json by
+// docs/derivations/to_rust.py each over common sqrt(B_ij) w_ij.
+
+/// Pair integral `2:a3:1` (psi = c^2; gradings a3 x 1), over common sqrt(B) w_ij.
+///
+/// P = kappa*tj*(kappa*ti + kappa*tj - 4*ti - 2*tj)/(16*ti^2*(ti + tj)^2)
+///
+/// = tj^-2 t^-2 (1+t)^-2 sum_n c_n t^n, t = ti/tj.
+pub fn pair_c2_a3_m<T: Scalar>(kappa: &T, d: &T) -> PairPoly<T> {
+    let _ = d;
+    let c = vec![
+        T::ratio(1, 16) * kappa.clone() * (kappa.clone() - T::int(2)),
+        T::ratio(1, 16) * kappa.clone() * (kappa.clone() - T::int(4)),
+    ];
+    PairPoly { c, h: -2, a: 2, b: 2 }
+}
+
+/// Pair integral `2:1:a3` (psi = c^2; gradings 1 x a3), over common sqrt(B) w_ij.
+///
+/// P = kappa*ti*(kappa*ti + kappa*tj + 2*tj)/(16*tj^2*(ti + tj)^2)
+///
+/// = tj^-2 t^0 (1+t)^-2 sum_n c_n t^n, t = ti/tj.
+pub fn pair_c2_m_a3<T: Scalar>(kappa: &T, d: &T) -> PairPoly<T> {
+    let _ = d;
+    let c = vec![
+        T::int(0),
+        T::ratio(1, 16) * kappa.clone() * (kappa.clone() + T::int(2)),
+        T::ratio(1, 16) * kappa.clone().pow(2),
+    ];
+    PairPoly { c, h: -2, a: 0, b: 2 }
+}
+
+/// Pair integral `4:a3:1` (psi = c^4; gradings a3 x 1), over common sqrt(B) w_ij.
+///
+/// P = -kappa*(6*d*kappa*ti^3 + 17*d*kappa*ti^2*tj + 16*d*kappa*ti*tj^2 + 5*d*kappa*tj^3 - 16*d*ti^3 - 40*d*ti^2*tj - 34*d*ti*tj^2 - 10*d*tj^3 + 10*kappa^3*ti^3 + 30*kappa^3*ti^2*tj + 30*kappa^3*ti*tj^2 + 10*kappa^3*tj^3 - 48*kappa^2*ti^3 - 136*kappa^2*ti^2*tj - 128*kappa^2*ti*tj^2 - 40*kappa^2*tj^3 + 84*kappa*ti^3 + 214*kappa*ti^2*tj + 185*kappa*ti*tj^2 + 55*kappa*tj^3 - 64*ti^3 - 128*ti^2*tj - 104*ti*tj^2 - 30*tj^3)/(16*ti^3*(ti + tj)^3)
+///
+/// = tj^-3 t^-3 (1+t)^-3 sum_n c_n t^n, t = ti/tj.
+pub fn pair_c4_a3_m<T: Scalar>(kappa: &T, d: &T) -> PairPoly<T> {
+    let c = vec![
+        T::ratio(-5, 16)
+            * kappa.clone()
+            * (kappa.clone() - T::int(2))
+            * (d.clone() + T::int(2) * kappa.clone().pow(2) - T::int(4) * kappa.clone() + T::int(3)),
+        T::ratio(-1, 16)
+            * kappa.clone()
+            * (T::int(16) * d.clone() * kappa.clone() - T::int(34) * d.clone() + T::int(30) * kappa.clone().pow(3)
+                - T::int(128) * kappa.clone().pow(2)
+                + T::int(185) * kappa.clone()
+                - T::int(104)),
+        T::ratio(-1, 16)
+            * kappa.clone()
+            * (T::int(17) * d.clone() * kappa.clone() - T::int(40) * d.clone() + T::int(30) * kappa.clone().pow(3)
+                - T::int(136) * kappa.clone().pow(2)
+                + T::int(214) * kappa.clone()
+                - T::int(128)),
+        T::ratio(-1, 8)
+            * kappa.clone()
+            * (T::int(3) * d.clone() * kappa.clone() - T::int(8) * d.clone() + T::int(5) * kappa.clone().pow(3)
+                - T::int(24) * kappa.clone().pow(2)
+                + T::int(42) * kappa.clone()
+                - T::int(32)),
+    ];
+    PairPoly { c, h: -3, a: 3, b: 3 }
+}
+
+/// Pair integral `4:1:a3` (psi = c^4; gradings 1 x a3), over common sqrt(B) w_ij.
+///
+/// P = kappa*(d*kappa*ti^2*tj + 2*d*kappa*ti*tj^2 + d*kappa*tj^3 + 2*d*ti*tj^2 + 2*d*tj^3 - 10*kappa^3*ti^3 - 30*kappa^3*ti^2*tj - 30*kappa^3*ti*tj^2 - 10*kappa^3*tj^3 - 8*kappa^2*ti^2*tj - 16*kappa^2*ti*tj^2 - 8*kappa^2*tj^3 + 2*kappa*ti^2*tj - 5*kappa*ti*tj^2 - 7*kappa*tj^3 + 4*ti*tj^2 - 6*tj^3)/(16*tj^3*(ti + tj)^3)
+///
+/// = tj^-3 t^0 (1+t)^-3 sum_n c_n t^n, t = ti/tj.
+pub fn pair_c4_m_a3<T: Scalar>(kappa: &T, d: &T) -> PairPoly<T> {
+    let c = vec![
+        T::ratio(1, 16)
+            * kappa.clone()
+            * (d.clone() * kappa.clone() + T::int(2) * d.clone()
+                - T::int(10) * kappa.clone().pow(3)
+                - T::int(8) * kappa.clone().pow(2)
+                - T::int(7) * kappa.clone()
+                - T::int(6)),
+        T::ratio(1, 16)
+            * kappa.clone()
+            * (T::int(2) * d.clone() * kappa.clone() + T::int(2) * d.clone()
+                - T::int(30) * kappa.clone().pow(3)
+                - T::int(16) * kappa.clone().pow(2)
+                - T::int(5) * kappa.clone()
+                + T::int(4)),
+        T::ratio(1, 16)
+            * kappa.clone().pow(2)
+            * (d.clone() - T::int(30) * kappa.clone().pow(2) - T::int(8) * kappa.clone() + T::int(2)),
+        T::ratio(-5, 8) * kappa.clone().pow(4),
+    ];
+    PairPoly { c, h: -3, a: 0, b: 3 }
+}
+
+/// Pair integral `6:1:1` (psi = c^6; gradings 1 x 1), over common sqrt(B) w_ij.
+///
+/// P = 3*kappa*(kappa*ti + kappa*tj - 2*tj)*(d^2*ti^2*tj^2 + 2*d^2*ti*tj^3 + d^2*tj^4 + 4*d*kappa^2*ti^3*tj + 12*d*kappa^2*ti^2*tj^2 + 12*d*kappa^2*ti*tj^3 + 4*d*kappa^2*tj^4 - 8*d*kappa*ti^2*tj^2 - 16*d*kappa*ti*tj^3 - 8*d*kappa*tj^4 + 6*d*ti^2*tj^2 + 14*d*ti*tj^3 + 8*d*tj^4 + 8*kappa^4*ti^4 + 32*kappa^4*ti^3*tj + 48*kappa^4*ti^2*tj^2 + 32*kappa^4*ti*tj^3 + 8*kappa^4*tj^4 - 32*kappa^3*ti^3*tj - 96*kappa^3*ti^2*tj^2 - 96*kappa^3*ti*tj^3 - 32*kappa^3*tj^4 + 16*kappa^2*ti^3*tj + 84*kappa^2*ti^2*tj^2 + 120*kappa^2*ti*tj^3 + 52*kappa^2*tj^4 - 32*kappa*ti^2*tj^2 - 72*kappa*ti*tj^3 - 40*kappa*tj^4 + 8*ti^2*tj^2 + 24*ti*tj^3 + 15*tj^4)/(4*ti^4*tj^4*(ti + tj))
+///
+/// = tj^-4 t^-4 (1+t)^-1 sum_n c_n t^n, t = ti/tj.
+pub fn pair_c6_m_m<T: Scalar>(kappa: &T, d: &T) -> PairPoly<T> {
+    let c = vec![
+        T::ratio(3, 4)
+            * kappa.clone()
+            * (kappa.clone() - T::int(2))
+            * (d.clone().pow(2) + T::int(4) * d.clone() * kappa.clone().pow(2) - T::int(8) * d.clone() * kappa.clone()
+                + T::int(8) * d.clone()
+                + T::int(8) * kappa.clone().pow(4)
+                - T::int(32) * kappa.clone().pow(3)
+                + T::int(52) * kappa.clone().pow(2)
+                - T::int(40) * kappa.clone()
+                + T::int(15)),
+        T::ratio(3, 4)
+            * kappa.clone()
+            * (T::int(3) * kappa.clone() * d.clone().pow(2) - T::int(4) * d.clone().pow(2)
+                + T::int(16) * d.clone() * kappa.clone().pow(3)
+                - T::int(48) * d.clone() * kappa.clone().pow(2)
+                + T::int(54) * d.clone() * kappa.clone()
+                - T::int(28) * d.clone()
+                + T::int(40) * kappa.clone().pow(5)
+                - T::int(192) * kappa.clone().pow(4)
+                + T::int(364) * kappa.clone().pow(3)
+                - T::int(352) * kappa.clone().pow(2)
+                + T::int(183) * kappa.clone()
+                - T::int(48)),
+        T::ratio(3, 4)
+            * kappa.clone()
+            * (T::int(3) * kappa.clone() * d.clone().pow(2) - T::int(2) * d.clone().pow(2)
+                + T::int(24) * d.clone() * kappa.clone().pow(3)
+                - T::int(48) * d.clone() * kappa.clone().pow(2)
+                + T::int(36) * d.clone() * kappa.clone()
+                - T::int(12) * d.clone()
+                + T::int(80) * kappa.clone().pow(5)
+                - T::int(288) * kappa.clone().pow(4)
+                + T::int(396) * kappa.clone().pow(3)
+                - T::int(272) * kappa.clone().pow(2)
+                + T::int(96) * kappa.clone()
+                - T::int(16)),
+        T::ratio(3, 4)
+            * kappa.clone().pow(2)
+            * (d.clone().pow(2) + T::int(16) * d.clone() * kappa.clone().pow(2)
+                - T::int(16) * d.clone() * kappa.clone()
+                + T::int(6) * d.clone()
+                + T::int(80) * kappa.clone().pow(4)
+                - T::int(192) * kappa.clone().pow(3)
+                + T::int(164) * kappa.clone().pow(2)
+                - T::int(64) * kappa.clone()
+                + T::int(8)),
+        T::int(3)
+            * kappa.clone().pow(4)
+            * (d.clone() + T::int(10) * kappa.clone().pow(2) - T::int(12) * kappa.clone() + T::int(4)),
+        T::int(6) * kappa.clone().pow(6),
+    ];
+    PairPoly { c, h: -4, a: 4, b: 1 }
+}
+
+/// Pair integral `6:l:1` (psi = c^6; gradings l x 1), over common sqrt(B) w_ij.
+///
+/// P = 3*kappa*(8*d^2*kappa*ti^5 + 64*d^2*kappa*ti^4*tj + 179*d^2*kappa*ti^3*tj^2 + 233*d^2*kappa*ti^2*tj^3 + 145*d^2*kappa*ti*tj^4 + 35*d^2*kappa*tj^5 - 48*d^2*ti^4*tj - 216*d^2*ti^3*tj^2 - 358*d^2*ti^2*tj^3 - 260*d^2*ti*tj^4 - 70*d^2*tj^5 + 80*d*kappa^3*ti^5 + 460*d*kappa^3*ti^4*tj + 1040*d*kappa^3*ti^3*tj^2 + 1160*d*kappa^3*ti^2*tj^3 + 640*d*kappa^3*ti*tj^4 + 140*d*kappa^3*tj^5 - 128*d*kappa^2*ti^5 - 1024*d*kappa^2*ti^4*tj - 2864*d*kappa^2*ti^3*tj^2 - 3728*d*kappa^2*ti^2*tj^3 - 2320*d*kappa^2*ti*tj^4 - 560*d*kappa^2*tj^5 + 48*d*kappa*ti^5 + 816*d*kappa*ti^4*tj + 3018*d*kappa*ti^3*tj^2 + 4620*d*kappa*ti^2*tj^3 + 3210*d*kappa*ti*tj^4 + 840*d*kappa*tj^5 - 288*d*ti^4*tj - 1488*d*ti^3*tj^2 - 2660*d*ti^2*tj^3 - 2020*d*ti*tj^4 - 560*d*tj^5 + 280*kappa^5*ti^5 + 1400*kappa^5*ti^4*tj + 2800*kappa^5*ti^3*tj^2 + 2800*kappa^5*ti^2*tj^3 + 1400*kappa^5*ti*tj^4 + 280*kappa^5*tj^5 - 960*kappa^4*ti^5 - 5520*kappa^4*ti^4*tj - 12480*kappa^4*ti^3*tj^2 - 13920*kappa^4*ti^2*tj^3 - 7680*kappa^4*ti*tj^4 - 1680*kappa^4*tj^5 + 1120*kappa^3*ti^5 + 8240*kappa^3*ti^4*tj + 22060*kappa^3*ti^3*tj^2 + 27940*kappa^3*ti^2*tj^3 + 17060*kappa^3*ti*tj^4 + 4060*kappa^3*tj^5 - 512*kappa^2*ti^5 - 6016*kappa^2*ti^4*tj - 20096*kappa^2*ti^3*tj^2 - 29232*kappa^2*ti^2*tj^3 - 19680*kappa^2*ti*tj^4 - 5040*kappa^2*tj^5 + 64*kappa*ti^5 + 2240*kappa*ti^4*tj + 9928*kappa*ti^3*tj^2 + 16672*kappa*ti^2*tj^3 + 12245*kappa*ti*tj^4 + 3325*kappa*tj^5 - 384*ti^4*tj - 2496*ti^3*tj^2 - 4752*ti^2*tj^3 - 3720*ti*tj^4 - 1050*tj^5)/(64*ti^4*tj^2*(ti + tj)^3)
+///
+/// = tj^-4 t^-4 (1+t)^-3 sum_n c_n t^n, t = ti/tj.
+pub fn pair_c6_l_m<T: Scalar>(kappa: &T, d: &T) -> PairPoly<T> {
+    let c = vec![
+        T::ratio(105, 64)
+            * kappa.clone()
+            * (kappa.clone() - T::int(2))
+            * (d.clone().pow(2) + T::int(4) * d.clone() * kappa.clone().pow(2) - T::int(8) * d.clone() * kappa.clone()
+                + T::int(8) * d.clone()
+                + T::int(8) * kappa.clone().pow(4)
+                - T::int(32) * kappa.clone().pow(3)
+                + T::int(52) * kappa.clone().pow(2)
+                - T::int(40) * kappa.clone()
+                + T::int(15)),
+        T::ratio(15, 64)
+            * kappa.clone()
+            * (T::int(29) * kappa.clone() * d.clone().pow(2) - T::int(52) * d.clone().pow(2)
+                + T::int(128) * d.clone() * kappa.clone().pow(3)
+                - T::int(464) * d.clone() * kappa.clone().pow(2)
+                + T::int(642) * d.clone() * kappa.clone()
+                - T::int(404) * d.clone()
+                + T::int(280) * kappa.clone().pow(5)
+                - T::int(1536) * kappa.clone().pow(4)
+                + T::int(3412) * kappa.clone().pow(3)
+                - T::int(3936) * kappa.clone().pow(2)
+                + T::int(2449) * kappa.clone()
+                - T::int(744)),
+        T::ratio(3, 64)
+            * kappa.clone()
+            * (T::int(233) * kappa.clone() * d.clone().pow(2) - T::int(358) * d.clone().pow(2)
+                + T::int(1160) * d.clone() * kappa.clone().pow(3)
+                - T::int(3728) * d.clone() * kappa.clone().pow(2)
+                + T::int(4620) * d.clone() * kappa.clone()
+                - T::int(2660) * d.clone()
+                + T::int(2800) * kappa.clone().pow(5)
+                - T::int(13920) * kappa.clone().pow(4)
+                + T::int(27940) * kappa.clone().pow(3)
+                - T::int(29232) * kappa.clone().pow(2)
+                + T::int(16672) * kappa.clone()
+                - T::int(4752)),
+        T::ratio(3, 64)
+            * kappa.clone()
+            * (T::int(179) * kappa.clone() * d.clone().pow(2) - T::int(216) * d.clone().pow(2)
+                + T::int(1040) * d.clone() * kappa.clone().pow(3)
+                - T::int(2864) * d.clone() * kappa.clone().pow(2)
+                + T::int(3018) * d.clone() * kappa.clone()
+                - T::int(1488) * d.clone()
+                + T::int(2800) * kappa.clone().pow(5)
+                - T::int(12480) * kappa.clone().pow(4)
+                + T::int(22060) * kappa.clone().pow(3)
+                - T::int(20096) * kappa.clone().pow(2)
+                + T::int(9928) * kappa.clone()
+                - T::int(2496)),
+        T::ratio(3, 16)
+            * kappa.clone()
+            * (T::int(16) * kappa.clone() * d.clone().pow(2) - T::int(12) * d.clone().pow(2)
+                + T::int(115) * d.clone() * kappa.clone().pow(3)
+                - T::int(256) * d.clone() * kappa.clone().pow(2)
+                + T::int(204) * d.clone() * kappa.clone()
+                - T::int(72) * d.clone()
+                + T::int(350) * kappa.clone().pow(5)
+                - T::int(1380) * kappa.clone().pow(4)
+                + T::int(2060) * kappa.clone().pow(3)
+                - T::int(1504) * kappa.clone().pow(2)
+                + T::int(560) * kappa.clone()
+                - T::int(96)),
+        T::ratio(3, 8)
+            * kappa.clone().pow(2)
+            * (d.clone().pow(2) + T::int(10) * d.clone() * kappa.clone().pow(2)
+                - T::int(16) * d.clone() * kappa.clone()
+                + T::int(6) * d.clone()
+                + T::int(35) * kappa.clone().pow(4)
+                - T::int(120) * kappa.clone().pow(3)
+                + T::int(140) * kappa.clone().pow(2)
+                - T::int(64) * kappa.clone()
+                + T::int(8)),
+    ];
+    PairPoly { c, h: -4, a: 4, b: 3 }
+}
+
+/// Pair integral `6:1:l` (psi = c^6; gradings 1 x l), over common sqrt(B) w_ij.
+///
+/// P = 3*kappa*(3*d^2*kappa*ti^3*tj^2 + 9*d^2*kappa*ti^2*tj^3 + 9*d^2*kappa*ti*tj^4 + 3*d^2*kappa*tj^5 + 2*d^2*ti^2*tj^3 + 4*d^2*ti*tj^4 + 2*d^2*tj^5 + 60*d*kappa^3*ti^4*tj + 240*d*kappa^3*ti^3*tj^2 + 360*d*kappa^3*ti^2*tj^3 + 240*d*kappa^3*ti*tj^4 + 60*d*kappa^3*tj^5 - 48*d*kappa^2*ti^3*tj^2 - 144*d*kappa^2*ti^2*tj^3 - 144*d*kappa^2*ti*tj^4 - 48*d*kappa^2*tj^5 + 18*d*kappa*ti^3*tj^2 + 36*d*kappa*ti^2*tj^3 + 18*d*kappa*ti*tj^4 + 12*d*ti^2*tj^3 + 12*d*ti*tj^4 + 280*kappa^5*ti^5 + 1400*kappa^5*ti^4*tj + 2800*kappa^5*ti^3*tj^2 + 2800*kappa^5*ti^2*tj^3 + 1400*kappa^5*ti*tj^4 + 280*kappa^5*tj^5 - 720*kappa^4*ti^4*tj - 2880*kappa^4*ti^3*tj^2 - 4320*kappa^4*ti^2*tj^3 - 2880*kappa^4*ti*tj^4 - 720*kappa^4*tj^5 + 240*kappa^3*ti^4*tj + 1260*kappa^3*ti^3*tj^2 + 2340*kappa^3*ti^2*tj^3 + 1860*kappa^3*ti*tj^4 + 540*kappa^3*tj^5 - 192*kappa^2*ti^3*tj^2 - 496*kappa^2*ti^2*tj^3 - 416*kappa^2*ti*tj^4 - 112*kappa^2*tj^5 + 24*kappa*ti^3*tj^2 - 27*kappa*ti*tj^4 - 3*kappa*tj^5 + 16*ti^2*tj^3 - 16*ti*tj^4 - 2*tj^5)/(64*ti^2*tj^4*(ti + tj)^3)
+///
+/// = tj^-4 t^-2 (1+t)^-3 sum_n c_n t^n, t = ti/tj.
+pub fn pair_c6_m_l<T: Scalar>(kappa: &T, d: &T) -> PairPoly<T> {
+    let c = vec![
+        T::ratio(3, 64)
+            * kappa.clone()
+            * (T::int(3) * kappa.clone() * d.clone().pow(2)
+                + T::int(2) * d.clone().pow(2)
+                + T::int(60) * d.clone() * kappa.clone().pow(3)
+                - T::int(48) * d.clone() * kappa.clone().pow(2)
+                + T::int(280) * kappa.clone().pow(5)
+                - T::int(720) * kappa.clone().pow(4)
+                + T::int(540) * kappa.clone().pow(3)
+                - T::int(112) * kappa.clone().pow(2)
+                - T::int(3) * kappa.clone()
+                - T::int(2)),
+        T::ratio(3, 64)
+            * kappa.clone()
+            * (T::int(9) * kappa.clone() * d.clone().pow(2)
+                + T::int(4) * d.clone().pow(2)
+                + T::int(240) * d.clone() * kappa.clone().pow(3)
+                - T::int(144) * d.clone() * kappa.clone().pow(2)
+                + T::int(18) * d.clone() * kappa.clone()
+                + T::int(12) * d.clone()
+                + T::int(1400) * kappa.clone().pow(5)
+                - T::int(2880) * kappa.clone().pow(4)
+                + T::int(1860) * kappa.clone().pow(3)
+                - T::int(416) * kappa.clone().pow(2)
+                - T::int(27) * kappa.clone()
+                - T::int(16)),
+        T::ratio(3, 64)
+            * kappa.clone()
+            * (T::int(9) * kappa.clone() * d.clone().pow(2)
+                + T::int(2) * d.clone().pow(2)
+                + T::int(360) * d.clone() * kappa.clone().pow(3)
+                - T::int(144) * d.clone() * kappa.clone().pow(2)
+                + T::int(36) * d.clone() * kappa.clone()
+                + T::int(12) * d.clone()
+                + T::int(2800) * kappa.clone().pow(5)
+                - T::int(4320) * kappa.clone().pow(4)
+                + T::int(2340) * kappa.clone().pow(3)
+                - T::int(496) * kappa.clone().pow(2)
+                + T::int(16)),
+        T::ratio(3, 64)
+            * kappa.clone().pow(2)
+            * (T::int(3) * d.clone().pow(2) + T::int(240) * d.clone() * kappa.clone().pow(2)
+                - T::int(48) * d.clone() * kappa.clone()
+                + T::int(18) * d.clone()
+                + T::int(2800) * kappa.clone().pow(4)
+                - T::int(2880) * kappa.clone().pow(3)
+                + T::int(1260) * kappa.clone().pow(2)
+                - T::int(192) * kappa.clone()
+                + T::int(24)),
+        T::ratio(15, 16)
+            * kappa.clone().pow(4)
+            * (T::int(3) * d.clone() + T::int(70) * kappa.clone().pow(2) - T::int(36) * kappa.clone() + T::int(12)),
+        T::ratio(105, 8) * kappa.clone().pow(6),
+    ];
+    PairPoly { c, h: -4, a: 2, b: 3 }
+}
+
+/// Pair integral `6:a3:1` (psi = c^6; gradings a3 x 1), over common sqrt(B) w_ij.
+///
+/// P = -3*kappa*(24*d^2*kappa*ti^5 + 132*d^2*kappa*ti^4*tj + 287*d^2*kappa*ti^3*tj^2 + 309*d^2*kappa*ti^2*tj^3 + 165*d^2*kappa*ti*tj^4 + 35*d^2*kappa*tj^5 - 32*d^2*ti^5 - 208*d^2*ti^4*tj - 500*d^2*ti^3*tj^2 - 574*d^2*ti^2*tj^3 - 320*d^2*ti*tj^4 - 70*d^2*tj^5 + 120*d*kappa^3*ti^5 + 620*d*kappa^3*ti^4*tj + 1280*d*kappa^3*ti^3*tj^2 + 1320*d*kappa^3*ti^2*tj^3 + 680*d*kappa^3*ti*tj^4 + 140*d*kappa^3*tj^5 - 384*d*kappa^2*ti^5 - 2112*d*kappa^2*ti^4*tj - 4592*d*kappa^2*ti^3*tj^2 - 4944*d*kappa^2*ti^2*tj^3 - 2640*d*kappa^2*ti*tj^4 - 560*d*kappa^2*tj^5 + 432*d*kappa*ti^5 + 2664*d*kappa*ti^4*tj + 6222*d*kappa*ti^3*tj^2 + 7020*d*kappa*ti^2*tj^3 + 3870*d*kappa*ti*tj^4 + 840*d*kappa*tj^5 - 192*d*ti^5 - 1504*d*ti^4*tj - 3832*d*ti^3*tj^2 - 4500*d*ti^2*tj^3 - 2540*d*ti*tj^4 - 560*d*tj^5 + 280*kappa^5*ti^5 + 1400*kappa^5*ti^4*tj + 2800*kappa^5*ti^3*tj^2 + 2800*kappa^5*ti^2*tj^3 + 1400*kappa^5*ti*tj^4 + 280*kappa^5*tj^5 - 1440*kappa^4*ti^5 - 7440*kappa^4*ti^4*tj - 15360*kappa^4*ti^3*tj^2 - 15840*kappa^4*ti^2*tj^3 - 8160*kappa^4*ti*tj^4 - 1680*kappa^4*tj^5 + 2880*kappa^3*ti^5 + 15680*kappa^3*ti^4*tj + 33820*kappa^3*ti^3*tj^2 + 36180*kappa^3*ti^2*tj^3 + 19220*kappa^3*ti*tj^4 + 4060*kappa^3*tj^5 - 2816*kappa^2*ti^5 - 16768*kappa^2*ti^4*tj - 38368*kappa^2*ti^3*tj^2 - 42736*kappa^2*ti^2*tj^3 - 23360*kappa^2*ti*tj^4 - 5040*kappa^2*tj^5 + 1344*kappa*ti^5 + 9504*kappa*ti^4*tj + 23416*kappa*ti^3*tj^2 + 27096*kappa*ti^2*tj^3 + 15165*kappa*ti*tj^4 + 3325*kappa*tj^5 - 256*ti^5 - 2688*ti^4*tj - 7008*ti^3*tj^2 - 8336*ti^2*tj^3 - 4740*ti*tj^4 - 1050*tj^5)/(64*ti^4*tj*(ti + tj)^4)
+///
+/// = tj^-4 t^-4 (1+t)^-4 sum_n c_n t^n, t = ti/tj.
+pub fn pair_c6_a3_m<T: Scalar>(kappa: &T, d: &T) -> PairPoly<T> {
+    let c = vec![
+        T::ratio(-105, 64)
+            * kappa.clone()
+            * (kappa.clone() - T::int(2))
+            * (d.clone().pow(2) + T::int(4) * d.clone() * kappa.clone().pow(2) - T::int(8) * d.clone() * kappa.clone()
+                + T::int(8) * d.clone()
+                + T::int(8) * kappa.clone().pow(4)
+                - T::int(32) * kappa.clone().pow(3)
+                + T::int(52) * kappa.clone().pow(2)
+                - T::int(40) * kappa.clone()
+                + T::int(15)),
+        T::ratio(-15, 64)
+            * kappa.clone()
+            * (T::int(33) * kappa.clone() * d.clone().pow(2) - T::int(64) * d.clone().pow(2)
+                + T::int(136) * d.clone() * kappa.clone().pow(3)
+                - T::int(528) * d.clone() * kappa.clone().pow(2)
+                + T::int(774) * d.clone() * kappa.clone()
+                - T::int(508) * d.clone()
+                + T::int(280) * kappa.clone().pow(5)
+                - T::int(1632) * kappa.clone().pow(4)
+                + T::int(3844) * kappa.clone().pow(3)
+                - T::int(4672) * kappa.clone().pow(2)
+                + T::int(3033) * kappa.clone()
+                - T::int(948)),
+        T::ratio(-3, 64)
+            * kappa.clone()
+            * (T::int(309) * kappa.clone() * d.clone().pow(2) - T::int(574) * d.clone().pow(2)
+                + T::int(1320) * d.clone() * kappa.clone().pow(3)
+                - T::int(4944) * d.clone() * kappa.clone().pow(2)
+                + T::int(7020) * d.clone() * kappa.clone()
+                - T::int(4500) * d.clone()
+                + T::int(2800) * kappa.clone().pow(5)
+                - T::int(15840) * kappa.clone().pow(4)
+                + T::int(36180) * kappa.clone().pow(3)
+                - T::int(42736) * kappa.clone().pow(2)
+                + T::int(27096) * kappa.clone()
+                - T::int(8336)),
+        T::ratio(-3, 64)
+            * kappa.clone()
+            * (T::int(287) * kappa.clone() * d.clone().pow(2) - T::int(500) * d.clone().pow(2)
+                + T::int(1280) * d.clone() * kappa.clone().pow(3)
+                - T::int(4592) * d.clone() * kappa.clone().pow(2)
+                + T::int(6222) * d.clone() * kappa.clone()
+                - T::int(3832) * d.clone()
+                + T::int(2800) * kappa.clone().pow(5)
+                - T::int(15360) * kappa.clone().pow(4)
+                + T::int(33820) * kappa.clone().pow(3)
+                - T::int(38368) * kappa.clone().pow(2)
+                + T::int(23416) * kappa.clone()
+                - T::int(7008)),
+        T::ratio(-3, 16)
+            * kappa.clone()
+            * (T::int(33) * kappa.clone() * d.clone().pow(2) - T::int(52) * d.clone().pow(2)
+                + T::int(155) * d.clone() * kappa.clone().pow(3)
+                - T::int(528) * d.clone() * kappa.clone().pow(2)
+                + T::int(666) * d.clone() * kappa.clone()
+                - T::int(376) * d.clone()
+                + T::int(350) * kappa.clone().pow(5)
+                - T::int(1860) * kappa.clone().pow(4)
+                + T::int(3920) * kappa.clone().pow(3)
+                - T::int(4192) * kappa.clone().pow(2)
+                + T::int(2376) * kappa.clone()
+                - T::int(672)),
+        T::ratio(-3, 8)
+            * kappa.clone()
+            * (T::int(3) * kappa.clone() * d.clone().pow(2) - T::int(4) * d.clone().pow(2)
+                + T::int(15) * d.clone() * kappa.clone().pow(3)
+                - T::int(48) * d.clone() * kappa.clone().pow(2)
+                + T::int(54) * d.clone() * kappa.clone()
+                - T::int(24) * d.clone()
+                + T::int(35) * kappa.clone().pow(5)
+                - T::int(180) * kappa.clone().pow(4)
+                + T::int(360) * kappa.clone().pow(3)
+                - T::int(352) * kappa.clone().pow(2)
+                + T::int(168) * kappa.clone()
+                - T::int(32)),
+    ];
+    PairPoly { c, h: -4, a: 4, b: 4 }
+}
+
+/// Pair integral `6:1:a3` (psi = c^6; gradings 1 x a3), over common sqrt(B) w_ij.
+///
+/// P = 3*kappa*(d^2*kappa*ti^3*tj^2 + 3*d^2*kappa*ti^2*tj^3 + 3*d^2*kappa*ti*tj^4 + d^2*kappa*tj^5 + 2*d^2*ti^2*tj^3 + 4*d^2*ti*tj^4 + 2*d^2*tj^5 - 20*d*kappa^3*ti^4*tj - 80*d*kappa^3*ti^3*tj^2 - 120*d*kappa^3*ti^2*tj^3 - 80*d*kappa^3*ti*tj^4 - 20*d*kappa^3*tj^5 - 16*d*kappa^2*ti^3*tj^2 - 48*d*kappa^2*ti^2*tj^3 - 48*d*kappa^2*ti*tj^4 - 16*d*kappa^2*tj^5 + 6*d*kappa*ti^3*tj^2 - 18*d*kappa*ti*tj^4 - 12*d*kappa*tj^5 + 12*d*ti^2*tj^3 + 4*d*ti*tj^4 - 8*d*tj^5 - 280*kappa^5*ti^5 - 1400*kappa^5*ti^4*tj - 2800*kappa^5*ti^3*tj^2 - 2800*kappa^5*ti^2*tj^3 - 1400*kappa^5*ti*tj^4 - 280*kappa^5*tj^5 + 240*kappa^4*ti^4*tj + 960*kappa^4*ti^3*tj^2 + 1440*kappa^4*ti^2*tj^3 + 960*kappa^4*ti*tj^4 + 240*kappa^4*tj^5 - 80*kappa^3*ti^4*tj - 220*kappa^3*ti^3*tj^2 - 180*kappa^3*ti^2*tj^3 - 20*kappa^3*ti*tj^4 + 20*kappa^3*tj^5 - 64*kappa^2*ti^3*tj^2 - 112*kappa^2*ti^2*tj^3 - 32*kappa^2*ti*tj^4 + 16*kappa^2*tj^5 + 8*kappa*ti^3*tj^2 - 48*kappa*ti^2*tj^3 - 45*kappa*ti*tj^4 + 11*kappa*tj^5 + 16*ti^2*tj^3 - 48*ti*tj^4 + 6*tj^5)/(64*ti*tj^4*(ti + tj)^4)
+///
+/// = tj^-4 t^-1 (1+t)^-4 sum_n c_n t^n, t = ti/tj.
+pub fn pair_c6_m_a3<T: Scalar>(kappa: &T, d: &T) -> PairPoly<T> {
+    let c = vec![
+        T::ratio(3, 64)
+            * kappa.clone()
+            * (kappa.clone() * d.clone().pow(2) + T::int(2) * d.clone().pow(2)
+                - T::int(20) * d.clone() * kappa.clone().pow(3)
+                - T::int(16) * d.clone() * kappa.clone().pow(2)
+                - T::int(12) * d.clone() * kappa.clone()
+                - T::int(8) * d.clone()
+                - T::int(280) * kappa.clone().pow(5)
+                + T::int(240) * kappa.clone().pow(4)
+                + T::int(20) * kappa.clone().pow(3)
+                + T::int(16) * kappa.clone().pow(2)
+                + T::int(11) * kappa.clone()
+                + T::int(6)),
+        T::ratio(3, 64)
+            * kappa.clone()
+            * (T::int(3) * kappa.clone() * d.clone().pow(2) + T::int(4) * d.clone().pow(2)
+                - T::int(80) * d.clone() * kappa.clone().pow(3)
+                - T::int(48) * d.clone() * kappa.clone().pow(2)
+                - T::int(18) * d.clone() * kappa.clone()
+                + T::int(4) * d.clone()
+                - T::int(1400) * kappa.clone().pow(5)
+                + T::int(960) * kappa.clone().pow(4)
+                - T::int(20) * kappa.clone().pow(3)
+                - T::int(32) * kappa.clone().pow(2)
+                - T::int(45) * kappa.clone()
+                - T::int(48)),
+        T::ratio(3, 64)
+            * kappa.clone()
+            * (T::int(3) * kappa.clone() * d.clone().pow(2) + T::int(2) * d.clone().pow(2)
+                - T::int(120) * d.clone() * kappa.clone().pow(3)
+                - T::int(48) * d.clone() * kappa.clone().pow(2)
+                + T::int(12) * d.clone()
+                - T::int(2800) * kappa.clone().pow(5)
+                + T::int(1440) * kappa.clone().pow(4)
+                - T::int(180) * kappa.clone().pow(3)
+                - T::int(112) * kappa.clone().pow(2)
+                - T::int(48) * kappa.clone()
+                + T::int(16)),
+        T::ratio(3, 64)
+            * kappa.clone().pow(2)
+            * (d.clone().pow(2)
+                - T::int(80) * d.clone() * kappa.clone().pow(2)
+                - T::int(16) * d.clone() * kappa.clone()
+                + T::int(6) * d.clone()
+                - T::int(2800) * kappa.clone().pow(4)
+                + T::int(960) * kappa.clone().pow(3)
+                - T::int(220) * kappa.clone().pow(2)
+                - T::int(64) * kappa.clone()
+                + T::int(8)),
+        T::ratio(-15, 16)
+            * kappa.clone().pow(4)
+            * (d.clone() + T::int(70) * kappa.clone().pow(2) - T::int(12) * kappa.clone() + T::int(4)),
+        T::ratio(-105, 8) * kappa.clone().pow(6),
+    ];
+    PairPoly { c, h: -4, a: 1, b: 4 }
+}
