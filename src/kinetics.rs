@@ -24,17 +24,24 @@
 //! ([`Product::Full`]) and linearised in λ by the steady solver ([`Product::Linearised`]), an explicit option.
 //!
 //! # Closures
-//! ζ_i* and Σ_i as functions of (χ_1, λ) come from a [`Closure`]. Today: [`Closure::FirstSonineLinear`] (the
-//! paper's eqs. (31) [eq:31], (31.1) [eq:31.1] with the Appendix A coefficients of `moments::closed`) and
-//! [`Closure::Maxwellian`] (λ_i = 0 in the moments). A new closure is a new variant and one arm in
-//! [`Closure::moments`]: the non-linear first-Sonine forms (quadratic in λ) return the same [`Moments`]; a
-//! second-Sonine closure adds unknowns a_3,i, which extend the state `lambda` and the time map by one rate each.
+//! ζ_i* and Σ_i as functions of (χ_1, λ) come from a [`Closure`]: [`Closure::FirstSonineLinear`] (the
+//! paper's eqs. (31) [eq:31], (31.1) [eq:31.1] with the Appendix A coefficients of `moments::closed`),
+//! [`Closure::Maxwellian`] (λ_i = 0 in the moments), [`Closure::FirstSonineNonlinear`] (eq. (23) [eq:23]
+//! without linearisation in λ: `moments::nonlinear`) and [`Closure::SecondSonine`] (eq. (23) [eq:23] plus the
+//! third Sonine polynomial with coefficients a3_i, to first order in (λ, a3): `moments::sonine2`). The last
+//! adds two unknowns a3_i and, per species, the sixth-degree moment equation (eq. (16) [eq:16] times c⁶,
+//! `moments::sonine2::sixth_degree_equation`): [`Kinetics::rates_a3`] returns them as a [`Sixth`] next to
+//! the [`Rates`], [`Kinetics::time_map_a3`] is the six-component time map (docs/beyond-sonine.md).
+//! The closures beyond the first Sonine keep their κ- and d-only coefficient tables, built once per model,
+//! inside [`Kinetics`].
 
 use num_dual::DualNum;
 
 use crate::bath::Bath;
 use crate::mixture::Mixture;
 use crate::model::CollisionParameters;
+use crate::moments::nonlinear::Nonlinear;
+use crate::moments::sonine2::{self, Sonine2};
 use crate::moments::{Coefficients, closed};
 
 /// χ_1, χ_2 from ln(T_1/T_2): χ_1 = τ/(x_1τ + x_2), χ_2 = 1/(x_1τ + x_2) (eq. [temp]: x_1χ_1 + x_2χ_2 = 1).
@@ -153,6 +160,12 @@ pub enum Closure {
     /// Appendix A coefficients (`moments::closed`), as audited. The paper's closure.
     #[default]
     FirstSonineLinear,
+    /// First Sonine approximation (eq. (23) [eq:23]) without linearisation: ζ_i*, Σ_i exactly quadratic in λ
+    /// (`moments::nonlinear`, docs/beyond-sonine.md Sec. 1).
+    FirstSonineNonlinear,
+    /// Second Sonine approximation: eq. (23) [eq:23] plus a3_i S3(θ_i c²), moments to first order in (λ, a3)
+    /// (`moments::sonine2`); the a3_i are extra unknowns with the sixth-degree moment equations ([`Sixth`]).
+    SecondSonine,
 }
 
 /// The collision moments at one state and the Appendix coefficients they came from.
@@ -167,25 +180,173 @@ pub struct Moments<D> {
 }
 
 impl Closure {
-    /// ζ_i*, Σ_i at (θ_1, θ_2) and cumulants λ.
+    /// ζ_i*, Σ_i at (θ_1, θ_2) and cumulants λ (a3 = 0 for [`Closure::SecondSonine`]). One-off: the closures
+    /// beyond the first Sonine build their coefficient tables on each call; [`Kinetics`] keeps them.
     pub fn moments<D: DualNum<Primitive = f64> + Copy>(
         &self,
         p: &CollisionParameters,
         theta: [D; 2],
         lambda: [D; 2],
     ) -> Moments<D> {
-        let c = closed::at_theta(p, theta);
+        Forms::new(*self, p).moments(*self, p, theta, lambda, [D::from(0.0); 2]).0
+    }
+
+    /// Whether the closure carries the sixth-degree coefficients a3_i as unknowns.
+    pub fn has_a3(&self) -> bool {
+        *self == Closure::SecondSonine
+    }
+
+    /// The treatment of the HCS product ζ_i*(1 + λ_i/2) that matches the order of the closure: linearised for
+    /// the closures linear in the Sonine coefficients (the paper's, and the "linear" second Sonine of Santos &
+    /// Montanero 2009), whole for the non-linear first Sonine (whose point is to keep the O(λ²) terms).
+    pub fn hcs_product(&self) -> Product {
         match self {
-            Closure::Maxwellian => Moments {
-                zeta: [c.species[0].zeta0, c.species[1].zeta0],
-                sigma: [c.species[0].sigma0, c.species[1].sigma0],
-                coefficients: c,
-            },
-            Closure::FirstSonineLinear => Moments {
-                zeta: [c.zeta(0, lambda), c.zeta(1, lambda)],
-                sigma: [c.sigma(0, lambda), c.sigma(1, lambda)],
-                coefficients: c,
-            },
+            Closure::FirstSonineNonlinear => Product::Full,
+            _ => Product::Linearised,
+        }
+    }
+}
+
+/// The coefficient tables of the closures beyond the first Sonine (κ- and d-only, built once per model).
+#[derive(Debug, Clone, PartialEq)]
+enum Forms {
+    Appendix,
+    Nonlinear(Box<Nonlinear>),
+    Sonine2(Box<Sonine2>),
+}
+
+impl Forms {
+    fn new(closure: Closure, p: &CollisionParameters) -> Forms {
+        match closure {
+            Closure::Maxwellian | Closure::FirstSonineLinear => Forms::Appendix,
+            Closure::FirstSonineNonlinear => Forms::Nonlinear(Box::new(Nonlinear::new(p))),
+            Closure::SecondSonine => Forms::Sonine2(Box::new(Sonine2::new(p))),
+        }
+    }
+
+    /// The moments of `closure` at (θ, λ, a3); a3 is read by the second Sonine only.
+    fn moments<D: DualNum<Primitive = f64> + Copy>(
+        &self,
+        closure: Closure,
+        p: &CollisionParameters,
+        theta: [D; 2],
+        lambda: [D; 2],
+        a3: [D; 2],
+    ) -> (Moments<D>, Sixth<D>) {
+        let c = closed::at_theta(p, theta);
+        let zero = [D::from(0.0); 2];
+        let none = Sixth { a3: zero, sixth: zero, zeta_a3: zero };
+        match (closure, self) {
+            (Closure::Maxwellian, _) => (
+                Moments {
+                    zeta: [c.species[0].zeta0, c.species[1].zeta0],
+                    sigma: [c.species[0].sigma0, c.species[1].sigma0],
+                    coefficients: c,
+                },
+                none,
+            ),
+            (Closure::FirstSonineNonlinear, Forms::Nonlinear(nl)) => {
+                let m = nl.moments_at_theta(&c, theta, lambda);
+                (Moments { zeta: m.zeta, sigma: m.sigma, coefficients: c }, none)
+            }
+            (Closure::SecondSonine, Forms::Sonine2(s2)) => {
+                let m = s2.moments_at_theta(&c, theta, lambda, a3);
+                let zeta_a3 = [m.zeta[0] - c.zeta(0, lambda), m.zeta[1] - c.zeta(1, lambda)];
+                (Moments { zeta: m.zeta, sigma: m.sigma, coefficients: c }, Sixth { a3, sixth: m.sixth, zeta_a3 })
+            }
+            // FirstSonineLinear (a Forms built for another closure never reaches here: Kinetics builds its own)
+            _ => (
+                Moments {
+                    zeta: [c.zeta(0, lambda), c.zeta(1, lambda)],
+                    sigma: [c.sigma(0, lambda), c.sigma(1, lambda)],
+                    coefficients: c,
+                },
+                none,
+            ),
+        }
+    }
+}
+
+/// The second-Sonine part of a state (zero for the other closures): a3_i, the sixth-degree collision moments
+/// Σ6_i = Σ_j ∫c⁶ J*_ij, and the a3 terms of ζ_i* (which the linearised HCS product keeps, being linear).
+#[derive(Debug, Clone, Copy)]
+pub struct Sixth<D> {
+    pub a3: [D; 2],
+    pub sixth: [D; 2],
+    pub zeta_a3: [D; 2],
+}
+
+impl<D: DualNum<Primitive = f64> + Copy> Sixth<D> {
+    /// da3_i/dτ from the sixth-degree moment equation in the form of eq. (28) [eq:28]
+    /// (`sonine2::sixth_degree_equation`) with (3/2)ξ*Λ* d/dξ* = d/dτ: given dλ_i/dτ,
+    /// da3_i/dτ = (3/2) dλ_i/dτ + 3ν_i(λ_i − a3_i) − 3ζ_i*(1 + 3λ_i/2 − a3_i) − 8θ_i³Σ6_i/(d(d+2)(d+4)),
+    /// ν_i = ξ*/(M_i^{λ−1}χ_i) (zero without a bath).
+    pub fn a3_rate(&self, r: &Rates<D>, i: usize, dlambda: D) -> D {
+        let nu = r.noise[i] / r.chi[i];
+        // Λ* = 2/3 makes the factor (3/2)Λ* of the rates one; da3/dτ enters with coefficient −1.
+        sonine2::sixth_degree_equation(
+            r.dimension,
+            r.theta[i],
+            r.lambda[i],
+            self.a3[i],
+            D::from(2.0 / 3.0),
+            dlambda,
+            D::from(0.0),
+            nu,
+            r.moments.zeta[i],
+            self.sixth[i],
+        )
+    }
+
+    /// The steady sixth-degree equation on Λ_i* = 0 (ν_i = 2γ*/M_i^β + ζ_i*):
+    /// 6γ_i(λ_i − a3_i) − 3ζ_i*(1 + λ_i/2) − 8θ_i³Σ6_i/(d(d+2)(d+4)), the fixed point of [`Sixth::a3_rate`].
+    pub fn steady_sixth(&self, r: &Rates<D>, i: usize) -> D {
+        let zero = D::from(0.0);
+        let nu = r.drag[i] * 2.0 + r.moments.zeta[i];
+        sonine2::sixth_degree_equation(
+            r.dimension,
+            r.theta[i],
+            r.lambda[i],
+            self.a3[i],
+            zero,
+            zero,
+            zero,
+            nu,
+            r.moments.zeta[i],
+            self.sixth[i],
+        )
+    }
+
+    /// The HCS sixth-degree condition (no bath, fixed point): −3ζ_i*(1 + 3λ_i/2 − a3_i) − 8θ_i³Σ6_i/(d(d+2)(d+4)),
+    /// with the product whole or linearised (ζ_i0(1 + 3λ_i/2 − a3_i) + (ζ_i* − ζ_i0), the "linear" second
+    /// Sonine).
+    pub fn hcs_sixth(&self, r: &Rates<D>, i: usize, product: Product) -> D {
+        let zero = D::from(0.0);
+        let zeta0 = r.moments.coefficients.species[i].zeta0;
+        let (z, rest) = match product {
+            Product::Full => (r.moments.zeta[i], zero),
+            Product::Linearised => (zeta0, (r.moments.zeta[i] - zeta0) * -3.0),
+        };
+        sonine2::sixth_degree_equation(
+            r.dimension,
+            r.theta[i],
+            r.lambda[i],
+            self.a3[i],
+            zero,
+            zero,
+            zero,
+            zero,
+            z,
+            self.sixth[i],
+        ) + rest
+    }
+
+    /// The HCS cumulant condition ([`Rates::hcs_cumulant`]) with the a3 terms of ζ_i* kept in the linearised
+    /// product (they are linear).
+    pub fn hcs_cumulant(&self, r: &Rates<D>, i: usize, product: Product) -> D {
+        match product {
+            Product::Full => r.hcs_cumulant(i, product),
+            Product::Linearised => r.hcs_cumulant(i, product) + self.zeta_a3[i],
         }
     }
 }
@@ -207,6 +368,7 @@ pub struct Kinetics {
     /// The bath; `None` for the undriven (HCS) problem.
     pub drive: Option<Drive>,
     pub closure: Closure,
+    forms: Forms,
 }
 
 /// Every rate of eqs. (18) [eq:18], (28) [eq:28] at one state (χ_1, λ, ξ*), generic over the number type.
@@ -228,7 +390,7 @@ impl Kinetics {
     /// The kinetics of a model with a closure. A collisionless driven model (φ = 0) has ω* = ∞: the methods reject
     /// it with a typed error before they build the kinetics (`steady::System::new`, `transient::Transient::new`).
     pub fn new(params: CollisionParameters, bath: Option<(&Bath, &Mixture)>, closure: Closure) -> Kinetics {
-        Kinetics { params, drive: bath.map(|(b, m)| Drive::new(b, m)), closure }
+        Kinetics { params, drive: bath.map(|(b, m)| Drive::new(b, m)), closure, forms: Forms::new(closure, &params) }
     }
 
     /// χ_1, χ_2 from ln(T_1/T_2) ([`chis`]).
@@ -241,16 +403,28 @@ impl Kinetics {
         ln_tau(self.params.x, chi1)
     }
 
-    /// All rates at (ln(T_1/T_2), λ, ξ*); `xi_star` is ignored without a bath.
+    /// All rates at (ln(T_1/T_2), λ, ξ*); `xi_star` is ignored without a bath (a3 = 0 for the second Sonine).
     pub fn rates<D: DualNum<Primitive = f64> + Copy>(&self, ln_tau: D, lambda: [D; 2], xi_star: D) -> Rates<D> {
+        self.rates_a3(ln_tau, lambda, [D::from(0.0); 2], xi_star).0
+    }
+
+    /// All rates at (ln(T_1/T_2), λ, a3, ξ*) and the second-Sonine part of the state ([`Sixth`]; zero and
+    /// a3 ignored for the other closures).
+    pub fn rates_a3<D: DualNum<Primitive = f64> + Copy>(
+        &self,
+        ln_tau: D,
+        lambda: [D; 2],
+        a3: [D; 2],
+        xi_star: D,
+    ) -> (Rates<D>, Sixth<D>) {
         let chi = self.chis(ln_tau);
         let theta = thetas(self.params.big_m, chi);
-        let moments = self.closure.moments(&self.params, theta, lambda);
+        let (moments, sixth) = self.forms.moments(self.closure, &self.params, theta, lambda, a3);
         let (drag, noise) = match self.drive {
             Some(dr) => dr.rates(xi_star),
             None => ([D::from(0.0); 2], [D::from(0.0); 2]),
         };
-        Rates { dimension: self.params.dimension, x: self.params.x, chi, theta, lambda, moments, drag, noise }
+        (Rates { dimension: self.params.dimension, x: self.params.x, chi, theta, lambda, moments, drag, noise }, sixth)
     }
 
     /// The time map d y/dτ, y = (ln T, ln(T_1/T_2), λ_1, λ_2), in collision time τ (module docs): the
@@ -261,6 +435,19 @@ impl Kinetics {
             None => y[0] * 0.0,
         };
         self.rates(y[1], [y[2], y[3]], xi).time_map()
+    }
+
+    /// The time map of the second Sonine, y = (ln T, ln(T_1/T_2), λ_1, λ_2, a3_1, a3_2): [`Kinetics::time_map`]
+    /// at a3 and da3_i/dτ from the sixth-degree equation ([`Sixth::a3_rate`]). For the other closures a3 is
+    /// carried along by the same equation with Σ6 = 0 and does not feed back; use [`Kinetics::time_map`].
+    pub fn time_map_a3<D: DualNum<Primitive = f64> + Copy>(&self, y: [D; 6]) -> [D; 6] {
+        let xi = match self.drive {
+            Some(dr) => dr.xi_star_at(y[0]),
+            None => y[0] * 0.0,
+        };
+        let (r, six) = self.rates_a3(y[1], [y[2], y[3]], [y[4], y[5]], xi);
+        let m = r.time_map();
+        [m[0], m[1], m[2], m[3], six.a3_rate(&r, 0, m[2]), six.a3_rate(&r, 1, m[3])]
     }
 }
 

@@ -15,7 +15,7 @@ use serde::Serialize;
 
 use crate::bath::Bath;
 use crate::error::{Error, Result};
-use crate::kinetics::{Closure, Drive, Kinetics, Product};
+use crate::kinetics::{Closure, Drive, Kinetics};
 use crate::model::{CollisionParameters, Model};
 use crate::moments::{Coefficients, closed};
 use crate::newton::{self, NewtonOptions, NewtonReport};
@@ -31,6 +31,25 @@ pub enum Approximation {
     /// The paper's printed eqs. [lambda1], [lambda2], [Lambda1=0] (drag term without chi_i) with the printed
     /// Appendix: kept to show the difference the audit makes.
     Printed,
+    /// First Sonine without linearisation in lambda (`kinetics::Closure::FirstSonineNonlinear`): the same
+    /// equations with zeta_i*, Sigma_i quadratic in lambda; the HCS keeps the product zeta_i*(1 + lambda_i/2)
+    /// whole.
+    SonineNonlinear,
+    /// Second Sonine (`kinetics::Closure::SecondSonine`): unknowns a3_1, a3_2 in addition, with the
+    /// sixth-degree moment equations (`kinetics::Sixth::steady_sixth`, HCS: `Sixth::hcs_sixth` linearised).
+    Sonine2,
+}
+
+impl Approximation {
+    /// The collision-moment closure of the approximation.
+    pub fn closure(self) -> Closure {
+        match self {
+            Approximation::Maxwellian => Closure::Maxwellian,
+            Approximation::Sonine | Approximation::Printed => Closure::FirstSonineLinear,
+            Approximation::SonineNonlinear => Closure::FirstSonineNonlinear,
+            Approximation::Sonine2 => Closure::SecondSonine,
+        }
+    }
 }
 
 impl std::str::FromStr for Approximation {
@@ -40,7 +59,11 @@ impl std::str::FromStr for Approximation {
             "maxwellian" => Ok(Approximation::Maxwellian),
             "sonine" => Ok(Approximation::Sonine),
             "printed" => Ok(Approximation::Printed),
-            other => Err(format!("unknown approximation `{other}` (maxwellian | sonine | printed)")),
+            "sonine-nonlinear" => Ok(Approximation::SonineNonlinear),
+            "sonine2" => Ok(Approximation::Sonine2),
+            other => Err(format!(
+                "unknown approximation `{other}` (maxwellian | sonine | printed | sonine-nonlinear | sonine2)"
+            )),
         }
     }
 }
@@ -55,13 +78,16 @@ pub struct SteadyState {
     pub chi: [f64; 2],
     /// Fourth cumulants lambda_i (eq. (26) [eq:26]).
     pub lambda: [f64; 2],
+    /// Sixth-degree Sonine coefficients a3_i (second Sonine only; `None` and absent from JSON otherwise).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub a3: Option<[f64; 2]>,
     /// Reduced noise xi* (eq. (15) [eq:15]); `None` for the HCS.
     pub xi_star: Option<f64>,
     /// Reduced drag omega* (eq. omega); `None` for the HCS.
     pub omega_star: Option<f64>,
     /// Steady granular temperature T in T0; `None` for the HCS (it decays by Haff's law).
     pub temperature: Option<f64>,
-    /// Reduced partial cooling rates zeta_i* (eq. (31) [eq:31]) at the state.
+    /// Reduced partial cooling rates zeta_i* (eq. [zetaired]) at the state, from the approximation's closure.
     pub zeta: [f64; 2],
     /// Total reduced cooling rate zeta* = sum_i x_i chi_i zeta_i* (eq. zeta).
     pub cooling_rate: f64,
@@ -103,6 +129,19 @@ pub fn solve_with(model: &Model, approximation: Approximation, options: &NewtonO
                     max.residual,
                 ));
             }
+            if approximation == Approximation::Sonine2 {
+                let x0 = SVector::from([max.x[0], 0.0, 0.0, max.x[1], 0.0, 0.0]);
+                let full = check(newton_6(&system, x0, options), "Newton (second-Sonine steady state)")?;
+                return Ok(system.state_a3(
+                    full.x[0],
+                    [full.x[1], full.x[2]],
+                    Some([full.x[4], full.x[5]]),
+                    Some(full.x[3]),
+                    max.iterations + full.iterations,
+                    max.evaluations + full.evaluations,
+                    full.residual,
+                ));
+            }
             let full = newton_4(&system, SVector::from([max.x[0], 0.0, 0.0, max.x[1]]), options);
             let full = check(full, "Newton (Sonine steady state)")?;
             Ok(system.state(
@@ -120,8 +159,25 @@ pub fn solve_with(model: &Model, approximation: Approximation, options: &NewtonO
             if approximation == Approximation::Maxwellian {
                 return Ok(system.state(max.x[0], [0.0; 2], None, max.iterations, max.evaluations, max.residual));
             }
+            if approximation == Approximation::Sonine2 {
+                // From the first-Sonine HCS (its own fallback included), then the five HCS equations.
+                let first = solve_with(model, Approximation::Sonine, options)?;
+                let x0 = SVector::from([first.temperature_ratio.ln(), first.lambda[0], first.lambda[1], 0.0, 0.0]);
+                let full = check(newton_5(&system, x0, options), "Newton (second-Sonine HCS)")?;
+                return Ok(system.state_a3(
+                    full.x[0],
+                    [full.x[1], full.x[2]],
+                    Some([full.x[3], full.x[4]]),
+                    None,
+                    first.iterations + full.iterations,
+                    first.evaluations + full.evaluations,
+                    full.residual,
+                ));
+            }
             let mut full = newton_3(&system, SVector::from([max.x[0], 0.0, 0.0]), options);
-            if !full.converged {
+            // The scan below reduces the HCS to one equation in ln(T1/T2) by solving the cumulant equations,
+            // which is exact only when they are linear in lambda (not for the non-linear closure).
+            if !full.converged && approximation != Approximation::SonineNonlinear {
                 // Fallback: the HCS cumulant equations are linear in lambda, so the problem reduces exactly to one
                 // equation in ln(T1/T2); bracket its roots on a scan, then polish each with Newton.
                 let (roots, poles) = system.hcs_brackets(max.x[0]);
@@ -235,11 +291,7 @@ impl System {
                 b.bare_temperature(model.mixture.mass(1))
             )));
         }
-        let closure = match approximation {
-            Approximation::Maxwellian => Closure::Maxwellian,
-            Approximation::Sonine | Approximation::Printed => Closure::FirstSonineLinear,
-        };
-        let kinetics = model.kinetics(closure);
+        let kinetics = model.kinetics(approximation.closure());
         Ok(System {
             params: kinetics.params,
             driving: kinetics.drive,
@@ -263,32 +315,56 @@ impl System {
         (own + cross) * p.prefactor
     }
 
-    /// All balance equations at (ln tau, lambda, ln xi*); `ln_xi` is ignored for the HCS.
+    /// All balance equations at (ln tau, lambda, ln xi*); `ln_xi` is ignored for the HCS (a3 = 0 for
+    /// [`Approximation::Sonine2`]).
     pub fn balance<D: DualNum<Primitive = f64> + Copy>(&self, ln_tau: D, lambda: [D; 2], ln_xi: D) -> Balance<D> {
+        self.balance_a3(ln_tau, lambda, [ln_tau * 0.0; 2], ln_xi).0
+    }
+
+    /// [`System::balance`] at sixth-degree coefficients a3, with the sixth-degree equations of the second
+    /// Sonine (each divided by the same rate scale as the cumulant equation; zero-valued for the other
+    /// approximations, which have no a3).
+    pub fn balance_a3<D: DualNum<Primitive = f64> + Copy>(
+        &self,
+        ln_tau: D,
+        lambda: [D; 2],
+        a3: [D; 2],
+        ln_xi: D,
+    ) -> (Balance<D>, [D; 2]) {
         let driven = self.driving.is_some();
-        let r = self.kinetics.rates(ln_tau, lambda, if driven { ln_xi.exp() } else { ln_xi });
+        let (r, six) = self.kinetics.rates_a3(ln_tau, lambda, a3, if driven { ln_xi.exp() } else { ln_xi });
         let zeta = r.moments.zeta;
+        let product = self.kinetics.closure.hcs_product();
+        let has_a3 = self.kinetics.closure.has_a3();
         let mut energy = [D::from(0.0); 2];
         let mut cumulant = [D::from(0.0); 2];
+        let mut sixth = [D::from(0.0); 2];
         let nu = [self.frequency(0, r.theta), self.frequency(1, r.theta)];
         let hcs = (zeta[0] - zeta[1]) / (nu[0] + nu[1]);
         for i in 0..2 {
             if driven {
                 let scale = r.noise[i] + r.chi[i] * nu[i];
                 let (e, c) = match self.approximation {
-                    // The fixed point of eqs. (18) [eq:18], (28) [eq:28]: Lambda_i* = 0 and eq. (28) [eq:28] on it.
-                    Approximation::Sonine | Approximation::Maxwellian => (r.energy_rate(i), r.steady_cumulant(i)),
                     Approximation::Printed => (printed::energy_rate(&r, i), printed::steady_cumulant(&r, i)),
+                    // The fixed point of eqs. (18) [eq:18], (28) [eq:28]: Lambda_i* = 0 and eq. (28) [eq:28] on it.
+                    _ => (r.energy_rate(i), r.steady_cumulant(i)),
                 };
                 energy[i] = e / scale;
                 // Scale of the cumulant equation: its collisional and drag rates.
                 cumulant[i] = c / (nu[i] + r.drag[i]);
+                if has_a3 {
+                    sixth[i] = six.steady_sixth(&r, i) / (nu[i] + r.drag[i]);
+                }
             } else {
-                // The HCS: eq. (28) [eq:28] without the bath, linearised in lambda.
-                cumulant[i] = r.hcs_cumulant(i, Product::Linearised) / nu[i];
+                // The HCS: eq. (28) [eq:28] without the bath, the product as the closure's order asks
+                // (linearised for the linear closures).
+                cumulant[i] = six.hcs_cumulant(&r, i, product) / nu[i];
+                if has_a3 {
+                    sixth[i] = six.hcs_sixth(&r, i, product) / nu[i];
+                }
             }
         }
-        Balance { energy, cumulant, hcs }
+        (Balance { energy, cumulant, hcs }, sixth)
     }
 
     /// lambda(ln tau) from the HCS cumulant equations, which are linear in lambda, and the HCS residual there.
@@ -377,9 +453,30 @@ impl System {
         evaluations: usize,
         residual: f64,
     ) -> SteadyState {
+        self.state_a3(ln_tau, lambda, None, ln_xi, iterations, evaluations, residual)
+    }
+
+    /// Assemble the reported state, with the a3_i of the second Sonine.
+    #[allow(clippy::too_many_arguments)]
+    fn state_a3(
+        &self,
+        ln_tau: f64,
+        lambda: [f64; 2],
+        a3: Option<[f64; 2]>,
+        ln_xi: Option<f64>,
+        iterations: usize,
+        evaluations: usize,
+        residual: f64,
+    ) -> SteadyState {
         let chi = self.chis(ln_tau);
         let c = closed::at_chi1(&self.params, chi[0]);
-        let zeta = [c.zeta(0, lambda), c.zeta(1, lambda)];
+        let zeta = match self.approximation {
+            // As before the closures beyond first Sonine: the linear forms at chi_1 (eq. (31) [eq:31]).
+            Approximation::Maxwellian | Approximation::Sonine | Approximation::Printed => {
+                [c.zeta(0, lambda), c.zeta(1, lambda)]
+            }
+            _ => self.kinetics.rates_a3(ln_tau, lambda, a3.unwrap_or([0.0; 2]), 1.0).0.moments.zeta,
+        };
         let xi_star = ln_xi.map(f64::exp);
         let temperature = match (&self.bath, xi_star) {
             (Some((b, m)), Some(xi)) => Some(b.temperature(m, xi)),
@@ -390,6 +487,7 @@ impl System {
             temperature_ratio: ln_tau.exp(),
             chi,
             lambda,
+            a3,
             xi_star,
             omega_star: self.driving.map(|d| d.omega_star),
             temperature,
@@ -444,6 +542,33 @@ fn newton_4(s: &System, x0: SVector<f64, 4>, o: &NewtonOptions) -> NewtonReport<
             |v| {
                 let b = s.balance(v[0], [v[1], v[2]], v[3]);
                 SVector::from([b.energy[0], b.energy[1], b.cumulant[0], b.cumulant[1]])
+            },
+            x,
+        ))
+    };
+    newton::solve(eval, x0, o)
+}
+
+fn newton_5(s: &System, x0: SVector<f64, 5>, o: &NewtonOptions) -> NewtonReport<5> {
+    let eval = |x: &SVector<f64, 5>| -> Jac<5> {
+        Some(jacobian(
+            |v| {
+                let (b, six) = s.balance_a3(v[0], [v[1], v[2]], [v[3], v[4]], v[0] * 0.0);
+                SVector::from([b.hcs, b.cumulant[0], b.cumulant[1], six[0], six[1]])
+            },
+            x,
+        ))
+    };
+    newton::solve(eval, x0, o)
+}
+
+/// The driven second-Sonine system, x = (ln tau, lambda_1, lambda_2, ln xi*, a3_1, a3_2).
+fn newton_6(s: &System, x0: SVector<f64, 6>, o: &NewtonOptions) -> NewtonReport<6> {
+    let eval = |x: &SVector<f64, 6>| -> Jac<6> {
+        Some(jacobian(
+            |v| {
+                let (b, six) = s.balance_a3(v[0], [v[1], v[2]], [v[4], v[5]], v[3]);
+                SVector::from([b.energy[0], b.energy[1], b.cumulant[0], b.cumulant[1], six[0], six[1]])
             },
             x,
         ))

@@ -522,6 +522,26 @@ fn steady_states_with_each_closure() {
         for closure in [Closure::Sonine, Closure::Nonlinear, Closure::Sonine2] {
             let (x, res) = steady_solve(&sys, closure, start);
             assert!(res < 1e-12, "{name} {closure:?}: residual {res}");
+            // The real solver (cold start from the Maxwellian state) agrees with the test-local Newton.
+            let approximation = match closure {
+                Closure::Sonine => Approximation::Sonine,
+                Closure::Nonlinear => Approximation::SonineNonlinear,
+                Closure::Sonine2 => Approximation::Sonine2,
+            };
+            let real = steady::solve(&model, approximation).unwrap();
+            let a3 = real.a3.unwrap_or([0.0; 2]);
+            assert_eq!(real.a3.is_some(), closure == Closure::Sonine2);
+            let pairs = [
+                (real.temperature_ratio.ln(), x[0]),
+                (real.lambda[0], x[1]),
+                (real.lambda[1], x[2]),
+                (real.xi_star.unwrap().ln(), x[3]),
+                (a3[0], x[4]),
+                (a3[1], x[5]),
+            ];
+            for (a, b) in pairs {
+                assert!((a - b).abs() <= 1e-10 * (1.0 + b.abs()), "{name} {closure:?}: steady::solve {a} vs {b}");
+            }
             println!(
                 "{name:9} {:10} T1/T2 = {:.6}  lambda = ({:+.6}, {:+.6})  a3 = ({:+.6}, {:+.6})  xi* = {:.6e}",
                 format!("{closure:?}"),

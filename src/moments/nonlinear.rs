@@ -24,7 +24,7 @@ use num_dual::DualNum;
 use serde::Serialize;
 
 use super::ring::{Lift, Pair, PairPoly, Parts, RingParameters, Scalar};
-use super::{Form, closed};
+use super::{Coefficients, Form, closed};
 use crate::error::{Error, Result};
 use crate::model::CollisionParameters;
 
@@ -146,6 +146,17 @@ impl Nonlinear {
         let p = &self.params;
         let theta = closed::thetas(p, chi1);
         let lin = closed::coefficients_at_theta(p, theta, Form::Audited);
+        self.moments_at_theta(&lin, theta, lambda)
+    }
+
+    /// [`Nonlinear::moments`] at (theta_1, theta_2) with the Appendix A coefficients `lin` already evaluated
+    /// there (the kinetics core evaluates them once per state for every closure).
+    pub fn moments_at_theta<D: DualNum<Primitive = f64> + Copy>(
+        &self,
+        lin: &Coefficients<D>,
+        theta: [D; 2],
+        lambda: [D; 2],
+    ) -> NonlinearMoments<D> {
         let quad = self.quadratic_coefficients_at_theta(theta);
         let mut zeta = [D::zero(); 2];
         let mut sigma = [D::zero(); 2];

@@ -34,7 +34,7 @@ use num_dual::DualNum;
 use serde::Serialize;
 
 use super::ring::{Lift, Pair, PairPoly, Parts, RingParameters, Scalar};
-use super::{Form, closed};
+use super::{Coefficients, Form, closed};
 use crate::error::{Error, Result};
 use crate::model::CollisionParameters;
 
@@ -195,6 +195,18 @@ impl Sonine2 {
         let p = &self.params;
         let theta = closed::thetas(p, chi1);
         let lin = closed::coefficients_at_theta(p, theta, Form::Audited);
+        self.moments_at_theta(&lin, theta, lambda, a3)
+    }
+
+    /// [`Sonine2::moments`] at (theta_1, theta_2) with the Appendix A coefficients `lin` already evaluated
+    /// there (the kinetics core evaluates them once per state for every closure).
+    pub fn moments_at_theta<D: DualNum<Primitive = f64> + Copy>(
+        &self,
+        lin: &Coefficients<D>,
+        theta: [D; 2],
+        lambda: [D; 2],
+        a3: [D; 2],
+    ) -> Sonine2Moments<D> {
         let c = self.coefficients_at_theta(theta);
         let mut m = Sonine2Moments { zeta: [D::zero(); 2], sigma: [D::zero(); 2], sixth: [D::zero(); 2] };
         for i in 0..2 {
