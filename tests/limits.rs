@@ -249,3 +249,217 @@ fn printed_cumulant_equations_fail_the_white_noise_limit() {
     assert!((audited.lambda[0] - expected).abs() < 1e-12);
     assert!((printed.lambda[0] - expected).abs() > 0.5, "printed lambda1 = {}", printed.lambda[0]);
 }
+
+// ---- The approximations beyond the first Sonine (issue 12): the same limits through `steady::solve`. ----
+
+const BEYOND: [Approximation; 2] = [Approximation::SonineNonlinear, Approximation::Sonine2];
+
+/// The single-gas HCS of the linear second Sonine in closed form (docs/beyond-sonine.md Sec. 4, derived by
+/// `docs/derivations/single_gas.py` from the same pair integrals; d = 2, 3): (a2, a3).
+fn second_sonine_hcs(d: usize, a: f64) -> (f64, f64) {
+    let pw = |k: i32| a.powi(k);
+    let (n2, n3, den) = match d {
+        3 => (
+            1623.0 - 311.0 * a - 1206.0 * pw(2) - 842.0 * pw(3) - 4352.0 * pw(4) + 3072.0 * pw(5) - 240.0 * pw(6)
+                + 240.0 * pw(7),
+            -217.0 + 169.0 * a + 838.0 * pw(2) - 710.0 * pw(3) - 864.0 * pw(4) + 736.0 * pw(5) - 80.0 * pw(6)
+                + 80.0 * pw(7),
+            214357.0 - 172458.0 * a + 112155.0 * pw(2) + 25716.0 * pw(3) - 4410.0 * pw(4) - 84480.0 * pw(5)
+                + 34800.0 * pw(6)
+                - 5600.0 * pw(7)
+                + 2800.0 * pw(8),
+        ),
+        2 => (
+            849.0 - 321.0 * a - 30.0 * pw(2) - 738.0 * pw(3) - 3520.0 * pw(4) + 2880.0 * pw(5) - 240.0 * pw(6)
+                + 240.0 * pw(7),
+            -183.0 + 159.0 * a + 702.0 * pw(2) - 638.0 * pw(3) - 704.0 * pw(4) + 640.0 * pw(5) - 80.0 * pw(6)
+                + 80.0 * pw(7),
+            102195.0 - 128358.0 * a + 70017.0 * pw(2) + 9060.0 * pw(3) + 15950.0 * pw(4) - 74240.0 * pw(5)
+                + 34800.0 * pw(6)
+                - 5600.0 * pw(7)
+                + 2800.0 * pw(8),
+        ),
+        _ => unreachable!("closed forms for d = 2, 3 only"),
+    };
+    (16.0 * (1.0 - a) * n2 / den, 128.0 * (1.0 - a) * n3 / den)
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 24, ..ProptestConfig::default() })]
+
+    /// Elastic limit for both closures: T1 = T2 = T_bath, lambda_i = 0 and a3_i = 0.
+    #[test]
+    fn beyond_sonine_elastic_limit(
+        d in 2usize..=3,
+        phi in 0.001f64..0.4,
+        log_mass_ratio in -3.0f64..3.0,
+        log_size_ratio in -1.0f64..1.0,
+        x1 in 0.01f64..0.99,
+        gamma_b in 0.01f64..2.0,
+        xi_b2 in 0.01f64..2.0,
+    ) {
+        let m = model(&scene_text(
+            d, phi, [10f64.powf(log_mass_ratio), 1.0], [10f64.powf(log_size_ratio), 1.0], x1,
+            [1.0; 3], Some([gamma_b, xi_b2, 1.0, 2.0]), None));
+        let t_bath = xi_b2 / (2.0 * gamma_b);
+        for approximation in BEYOND {
+            let s = steady::solve(&m, approximation).unwrap();
+            prop_assert!((s.temperature_ratio - 1.0).abs() < 1e-10, "{approximation:?}: T1/T2 = {}", s.temperature_ratio);
+            prop_assert!(s.lambda[0].abs() < 1e-10 && s.lambda[1].abs() < 1e-10, "{approximation:?}: {:?}", s.lambda);
+            let a3 = s.a3.unwrap_or([0.0; 2]);
+            prop_assert!(a3[0].abs() < 1e-10 && a3[1].abs() < 1e-10, "{approximation:?}: a3 = {a3:?}");
+            prop_assert!((s.temperature.unwrap() / t_bath - 1.0).abs() < 1e-10);
+        }
+    }
+
+    /// Mechanically equal species are one gas for both closures, in d = 2..5, undriven (HCS), pure noise
+    /// (gamma_b = 0) and drag + noise: chi_1 = 1, lambda_1 = lambda_2, a3_1 = a3_2, independent of the
+    /// composition (against x1 = 1/2). In the HCS, d = 2, 3, the second Sonine equals the closed-form
+    /// single-gas solution, which is density independent.
+    #[test]
+    fn beyond_sonine_equal_species_are_one_gas(
+        d in 2usize..=5,
+        alpha in 0.3f64..0.99,
+        x1 in 0.01f64..0.99,
+        phi in 0.0f64..0.2,
+        gamma_b in prop_oneof![Just(0.0), 0.0f64..3.0],
+        driven in proptest::bool::ANY,
+    ) {
+        let contact = if d <= 3 { None } else { Some("dilute") };
+        let phi = if d <= 3 { phi.max(1e-4) } else { 0.01 };
+        let bath = driven.then_some([gamma_b, 1.0, 1.0, 2.0]);
+        let at = |x1: f64, approximation| {
+            steady::solve(&model(&scene_text(d, phi, [1.0; 2], [1.0; 2], x1, [alpha; 3], bath, contact)), approximation)
+                .unwrap()
+        };
+        for approximation in BEYOND {
+            let (s, half) = (at(x1, approximation), at(0.5, approximation));
+            let a3 = s.a3.unwrap_or([0.0; 2]);
+            prop_assert!((s.temperature_ratio - 1.0).abs() < 1e-10, "{approximation:?}: {}", s.temperature_ratio);
+            prop_assert!((s.lambda[0] - s.lambda[1]).abs() < 1e-10, "{approximation:?}: {:?}", s.lambda);
+            prop_assert!((a3[0] - a3[1]).abs() < 1e-10, "{approximation:?}: {a3:?}");
+            prop_assert!((s.lambda[0] - half.lambda[0]).abs() < 1e-10, "{approximation:?}: {:?} vs {:?}", s.lambda, half.lambda);
+            prop_assert!((a3[0] - half.a3.unwrap_or([0.0; 2])[0]).abs() < 1e-10);
+            if approximation == Approximation::Sonine2 && !driven && d <= 3 {
+                let (a2, a3_ref) = second_sonine_hcs(d, alpha);
+                prop_assert!((s.lambda[0] / 2.0 - a2).abs() < 1e-10, "d={d} alpha={alpha}: a2 {} vs {a2}", s.lambda[0] / 2.0);
+                prop_assert!((a3[0] - a3_ref).abs() < 1e-10, "d={d} alpha={alpha}: a3 {} vs {a3_ref}", a3[0]);
+            }
+        }
+    }
+
+    /// Relabelling 1 <-> 2 for both closures (a3 swaps with lambda).
+    #[test]
+    fn beyond_sonine_relabelling_is_a_symmetry(
+        d in 2usize..=3,
+        phi in 0.001f64..0.3,
+        log_mass_ratio in -1.5f64..1.5,
+        log_size_ratio in -0.7f64..0.7,
+        x1 in 0.05f64..0.95,
+        a in 0.5f64..1.0, b in 0.5f64..1.0, c in 0.5f64..1.0,
+        driven in proptest::bool::ANY,
+    ) {
+        let bath = driven.then_some([0.1, 0.2, 1.0, 2.0]);
+        let m = model(&scene_text(d, phi, [10f64.powf(log_mass_ratio), 1.0], [10f64.powf(log_size_ratio), 1.0], x1, [a, b, c], bath, None));
+        for approximation in BEYOND {
+            let s = steady::solve(&m, approximation).unwrap();
+            let r = steady::solve(&m.relabelled(), approximation).unwrap();
+            prop_assert!((s.temperature_ratio * r.temperature_ratio - 1.0).abs() < 1e-10);
+            prop_assert!((s.lambda[0] - r.lambda[1]).abs() < 1e-10 && (s.lambda[1] - r.lambda[0]).abs() < 1e-10);
+            let (sa, ra) = (s.a3.unwrap_or([0.0; 2]), r.a3.unwrap_or([0.0; 2]));
+            prop_assert!((sa[0] - ra[1]).abs() < 1e-10 && (sa[1] - ra[0]).abs() < 1e-10, "{sa:?} vs {ra:?}");
+            if driven {
+                prop_assert!((s.xi_star.unwrap() / r.xi_star.unwrap() - 1.0).abs() < 1e-10);
+            }
+        }
+    }
+
+    /// The tracer limit is continuous for both closures: x1 = 1e-9 and 1e-7 agree to O(x1).
+    #[test]
+    fn beyond_sonine_tracer_limit_is_continuous(
+        log_mass_ratio in -2.0f64..2.0,
+        log_size_ratio in -0.5f64..0.5,
+        alpha in 0.5f64..1.0,
+        phi in 0.001f64..0.3,
+    ) {
+        for approximation in BEYOND {
+            let at = |x1: f64| {
+                let m = model(&scene_text(3, phi, [10f64.powf(log_mass_ratio), 1.0], [10f64.powf(log_size_ratio), 1.0], x1, [alpha; 3], Some([0.1, 0.2, 1.0, 2.0]), None));
+                steady::solve(&m, approximation).unwrap()
+            };
+            let (a, b) = (at(1e-9), at(1e-7));
+            prop_assert!((a.temperature_ratio / b.temperature_ratio - 1.0).abs() < 1e-5);
+            prop_assert!((a.lambda[0] - b.lambda[0]).abs() < 1e-5 && (a.lambda[1] - b.lambda[1]).abs() < 1e-5);
+            let (aa, ba) = (a.a3.unwrap_or([0.0; 2]), b.a3.unwrap_or([0.0; 2]));
+            prop_assert!((aa[0] - ba[0]).abs() < 1e-5 && (aa[1] - ba[1]).abs() < 1e-5);
+        }
+    }
+}
+
+/// The closed-form reference of the single-gas test above can fail: it is not the first-Sonine value
+/// (van Noije & Ernst), from which the second Sonine differs by more than the tolerance at alpha = 0.5.
+#[test]
+fn second_sonine_single_gas_reference_is_not_the_first_sonine() {
+    let m = model(&scene_text(3, 0.01, [1.0; 2], [1.0; 2], 0.5, [0.5; 3], None, None));
+    let s = steady::solve(&m, Approximation::Sonine2).unwrap();
+    let (a2, _) = second_sonine_hcs(3, 0.5);
+    assert!((s.lambda[0] / 2.0 - a2).abs() < 1e-10);
+    assert!((a2 - a2_hcs(3.0, 0.5)).abs() > 1e-3, "{a2} vs {}", a2_hcs(3.0, 0.5));
+}
+
+/// The num-dual Jacobians of the second-Sonine steady systems (driven: 6 equations in ln tau, lambda, ln xi*,
+/// a3; HCS: 5) and of the non-linear closure equal central differences.
+#[test]
+fn beyond_sonine_jacobians_match_central_differences() {
+    fn check<const N: usize>(f: impl Fn(&[num_dual::Dual64; N]) -> [num_dual::Dual64; N], x: [f64; N]) {
+        let value = |v: [f64; N]| f(&v.map(num_dual::Dual64::from)).map(|d| d.re);
+        let h = 1e-5;
+        for k in 0..N {
+            let mut seeded = x.map(num_dual::Dual64::from);
+            seeded[k].eps = 1.0;
+            let ad = f(&seeded);
+            let (mut up, mut dn) = (x, x);
+            up[k] += h;
+            dn[k] -= h;
+            let (fu, fd) = (value(up), value(dn));
+            for r in 0..N {
+                let cd = (fu[r] - fd[r]) / (2.0 * h);
+                assert!((cd - ad[r].eps).abs() < 1e-8 * (1.0 + cd.abs()), "dF{r}/dx{k}: {cd} vs {}", ad[r].eps);
+            }
+        }
+        let any = (0..N).any(|k| {
+            let mut seeded = x.map(num_dual::Dual64::from);
+            seeded[k].eps = 1.0;
+            f(&seeded).iter().filter(|d| d.eps.abs() > 1e-6).count() >= N / 2
+        });
+        assert!(any);
+    }
+    let driven = common::model("fig1");
+    let sys = System::new(&driven, Approximation::Sonine2).unwrap();
+    check(
+        |v: &[num_dual::Dual64; 6]| {
+            let (b, six) = sys.balance_a3(v[0], [v[1], v[2]], [v[4], v[5]], v[3]);
+            [b.energy[0], b.energy[1], b.cumulant[0], b.cumulant[1], six[0], six[1]]
+        },
+        [-0.3, 0.05, -0.02, -0.4, 0.01, -0.03],
+    );
+    let mut scene = common::scene("fig1");
+    scene.bath = None;
+    let hcs = scene.to_model().unwrap();
+    let sys = System::new(&hcs, Approximation::Sonine2).unwrap();
+    check(
+        |v: &[num_dual::Dual64; 5]| {
+            let (b, six) = sys.balance_a3(v[0], [v[1], v[2]], [v[3], v[4]], v[0] * 0.0);
+            [b.hcs, b.cumulant[0], b.cumulant[1], six[0], six[1]]
+        },
+        [-0.3, 0.05, -0.02, 0.01, -0.03],
+    );
+    let sys = System::new(&driven, Approximation::SonineNonlinear).unwrap();
+    check(
+        |v: &[num_dual::Dual64; 4]| {
+            let b = sys.balance(v[0], [v[1], v[2]], v[3]);
+            [b.energy[0], b.energy[1], b.cumulant[0], b.cumulant[1]]
+        },
+        [-0.3, 0.05, -0.02, -0.4],
+    );
+}

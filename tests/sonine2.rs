@@ -9,6 +9,8 @@
 //! points here (3 per d) with probability <= (7.5e-8)^15 < 1e-106.
 #![cfg(feature = "exact")]
 
+mod common;
+
 use num_rational::BigRational;
 
 use enskog::mixture::appendix_prefactor;
@@ -557,11 +559,13 @@ fn steady_states_with_each_closure() {
 }
 
 /// One sweep of Fig. 3 (case I: m1/m2 varied at sigma1 = sigma2, phi1 = phi2, alpha = 0.8) at phi = 0.00785
-/// and 0.2 with the three closures, printed for docs/beyond-sonine.md:
-/// `cargo test --test sonine2 fig3_sweep_with_each_closure -- --nocapture`. Asserts convergence only.
+/// and 0.2 with the paper's, the non-linear and the second-Sonine closures through `steady::solve` (cold
+/// start), printed for docs/beyond-sonine.md: `cargo test --test sonine2 fig3_sweep_with_each_closure --
+/// --nocapture`. Asserts convergence, and that the second Sonine moves the lighter species' lambda by more
+/// than the non-linear terms do (the statement of the docs).
 #[test]
 fn fig3_sweep_with_each_closure() {
-    use enskog::steady::{self, Approximation, System};
+    use enskog::steady::{self, Approximation};
     for phi in [0.00785, 0.2] {
         for ratio in [0.1, 0.25, 0.5, 2.0, 4.0, 10.0] {
             let mut scene = Scene::default_scene();
@@ -570,27 +574,62 @@ fn fig3_sweep_with_each_closure() {
             scene.species[1].mass = 1.0;
             scene.restitution.alpha = Some(0.8);
             let model = scene.to_model().unwrap();
-            let paper = steady::solve(&model, Approximation::Sonine).unwrap();
-            let sys = System::new(&model, Approximation::Sonine).unwrap();
-            let start =
-                [paper.temperature_ratio.ln(), paper.lambda[0], paper.lambda[1], paper.xi_star.unwrap().ln(), 0.0, 0.0];
+            let light = if ratio < 1.0 { 0 } else { 1 };
             let mut line = format!("phi={phi:<7} m1/m2={ratio:<5}");
-            for closure in [Closure::Sonine, Closure::Nonlinear, Closure::Sonine2] {
-                let (x, res) = steady_solve(&sys, closure, start);
-                assert!(res < 1e-12, "phi {phi} ratio {ratio} {closure:?}: residual {res}");
+            let mut lambda_light = Vec::new();
+            for approximation in [Approximation::Sonine, Approximation::SonineNonlinear, Approximation::Sonine2] {
+                let s = steady::solve(&model, approximation).unwrap();
+                assert!(s.residual < 1e-10, "phi {phi} ratio {ratio} {approximation:?}: residual {}", s.residual);
+                let a3 = s.a3.unwrap_or([0.0; 2]);
+                lambda_light.push(s.lambda[light]);
                 line += &format!(
-                    " | {:?}: T1/T2={:.5} l1={:+.5} l2={:+.5} a3=({:+.5},{:+.5})",
-                    closure,
-                    x[0].exp(),
-                    x[1],
-                    x[2],
-                    x[4],
-                    x[5]
+                    " | {:?}: T1/T2={:.5} l1={:+.5} l2={:+.5} a3=({:+.5},{:+.5}) it={}",
+                    approximation, s.temperature_ratio, s.lambda[0], s.lambda[1], a3[0], a3[1], s.iterations
                 );
             }
+            assert!((lambda_light[2] - lambda_light[0]).abs() > 10.0 * (lambda_light[1] - lambda_light[0]).abs());
             println!("{line}");
         }
     }
+}
+
+/// The real solver in the single-gas limits (m1 = m2, equal sizes; any x1): the undriven HCS equals the
+/// test-local "linear" second-Sonine solution (the literature's linear version, which the steady HCS uses),
+/// the pure-noise (white-noise) state equals the test-local solution of the moment equations as they stand
+/// (the driven steady equations keep the products), for d = 2..5. And the two readings differ (the check can
+/// fail) at strong dissipation.
+#[test]
+fn real_solver_reproduces_the_single_gas_second_sonine() {
+    use enskog::steady::{self, Approximation};
+    for d in 2..=5 {
+        for alpha in [0.3, 0.5, 0.8, 0.95] {
+            let contact = if d <= 3 { None } else { Some("dilute") };
+            let spec = |bath| common::SceneSpec {
+                dimension: d,
+                volume_fraction: 0.01,
+                mass: [1.0; 2],
+                diameter: [1.0; 2],
+                composition: common::Composition::MoleFraction(0.3),
+                alpha: [alpha; 3],
+                bath,
+                contact,
+            };
+            let hcs = steady::solve(&spec(None).model(), Approximation::Sonine2).unwrap();
+            let (l, a) = solve(d, alpha, State::Cooling, true, true);
+            let a3 = hcs.a3.unwrap();
+            for i in 0..2 {
+                assert!((hcs.lambda[i] - l).abs() < 1e-10 && (a3[i] - a).abs() < 1e-10, "HCS d={d} alpha={alpha}");
+            }
+            let wn = steady::solve(&spec(Some([0.0, 1.0, 1.0, 2.0])).model(), Approximation::Sonine2).unwrap();
+            let (l, a) = solve(d, alpha, State::WhiteNoise, false, true);
+            let a3 = wn.a3.unwrap();
+            for i in 0..2 {
+                assert!((wn.lambda[i] - l).abs() < 1e-10 && (a3[i] - a).abs() < 1e-10, "WN d={d} alpha={alpha}");
+            }
+        }
+    }
+    let (linear, kept) = (solve(3, 0.3, State::Cooling, true, true), solve(3, 0.3, State::Cooling, false, true));
+    assert!((linear.1 - kept.1).abs() > 1e-3);
 }
 
 /// The eq.-(28)-style sixth-degree equation agrees with the direct form in the steady state (Lambda* = 0,
