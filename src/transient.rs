@@ -157,6 +157,10 @@ pub struct Sample {
     pub chi1: f64,
     pub lambda1: f64,
     pub lambda2: f64,
+    /// a3_1, a3_2 of the second Sonine ([`run_with`] with [`Approximation::Sonine2`]); `None` and absent from
+    /// JSON otherwise.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub a3: Option<[f64; 2]>,
 }
 
 /// What the integrator did.
@@ -193,8 +197,27 @@ pub struct Transient {
 }
 
 impl Transient {
-    /// Set up the equations; a scene without collisions (φ = 0) has no collision clock and is unsupported.
+    /// Set up the equations (the paper's closure); a scene without collisions (φ = 0) has no collision clock
+    /// and is unsupported.
     pub fn new(model: &Model) -> Result<Transient> {
+        Transient::with_closure(model, Closure::FirstSonineLinear)
+    }
+
+    /// [`Transient::new`] with the collision moments of another approximation: `maxwellian`, `sonine`,
+    /// `sonine-nonlinear`, `sonine2` (whose state has the two more components a3_i:
+    /// [`Transient::reduced_rhs_a3`]). The printed equations are steady-only (`Error::field("approximation")`).
+    pub fn with_approximation(model: &Model, approximation: Approximation) -> Result<Transient> {
+        if approximation == Approximation::Printed {
+            return Err(Error::field(
+                "approximation",
+                "`printed` is the paper's printed steady equations, which have no time map; use maxwellian | \
+                 sonine | sonine-nonlinear | sonine2",
+            ));
+        }
+        Transient::with_closure(model, approximation.closure())
+    }
+
+    fn with_closure(model: &Model, closure: Closure) -> Result<Transient> {
         let m = &model.mixture;
         if m.number_density <= 0.0 {
             return Err(Error::Unsupported(
@@ -203,7 +226,7 @@ impl Transient {
             ));
         }
         Ok(Transient {
-            kinetics: model.kinetics(Closure::FirstSonineLinear),
+            kinetics: model.kinetics(closure),
             clock: m.collision_density() * (2.0 / m.reduced_mass()).sqrt(),
         })
     }
@@ -224,6 +247,27 @@ impl Transient {
         self.reduced_rhs(y).map(|v| v * rate)
     }
 
+    /// d y/dτ of the second Sonine, y = (ln T, ln(T_1/T_2), λ_1, λ_2, a3_1, a3_2)
+    /// ([`crate::kinetics::Kinetics::time_map_a3`]: da3_i/dτ from the sixth-degree moment equation).
+    pub fn reduced_rhs_a3<D: DualNum<Primitive = f64> + Copy>(&self, y: [D; 6]) -> [D; 6] {
+        self.kinetics.time_map_a3(y)
+    }
+
+    /// d y/dt in code time of the second Sonine (the collision clock times [`Transient::reduced_rhs_a3`]).
+    pub fn rhs_a3<D: DualNum<Primitive = f64> + Copy>(&self, y: [D; 6]) -> [D; 6] {
+        let rate = (y[0] * 0.5).exp() * self.clock;
+        self.reduced_rhs_a3(y).map(|v| v * rate)
+    }
+
+    /// Jacobian of [`Transient::rhs_a3`] by forward-mode dual numbers.
+    pub fn jacobian_a3(&self, y: &[f64; 6]) -> SMatrix<f64, 6, 6> {
+        let (_, j) = jacobian(
+            |v: SVector<_, 6>| SVector::from(self.rhs_a3([v[0], v[1], v[2], v[3], v[4], v[5]])),
+            &SVector::from(*y),
+        );
+        j
+    }
+
     /// The state vector of an initial condition.
     pub fn state(&self, initial: &Initial) -> [f64; 4] {
         [initial.temperature.ln(), self.kinetics.ln_tau(initial.chi1), initial.lambda[0], initial.lambda[1]]
@@ -239,6 +283,7 @@ impl Transient {
             chi1: self.kinetics.chis(y[1])[0],
             lambda1: y[2],
             lambda2: y[3],
+            a3: None,
         }
     }
 
@@ -265,25 +310,61 @@ impl Transient {
     }
 }
 
+/// The ODE of one closure in code time: 4 components (first Sonine) or 6 (second Sonine, with a3_i).
+trait Field<const N: usize> {
+    fn rhs(&self, y: [f64; N]) -> [f64; N];
+    fn jacobian(&self, y: &[f64; N]) -> SMatrix<f64, N, N>;
+    fn describe(&self, t: f64, y: &[f64; N]) -> String;
+}
+
+/// The four-component system (ln T, ln(T_1/T_2), λ_1, λ_2).
+struct Four<'a>(&'a Transient);
+/// The six-component system of the second Sonine (…, a3_1, a3_2).
+struct Six<'a>(&'a Transient);
+
+impl Field<4> for Four<'_> {
+    fn rhs(&self, y: [f64; 4]) -> [f64; 4] {
+        self.0.rhs(y)
+    }
+    fn jacobian(&self, y: &[f64; 4]) -> SMatrix<f64, 4, 4> {
+        self.0.jacobian(y)
+    }
+    fn describe(&self, t: f64, y: &[f64; 4]) -> String {
+        self.0.describe(t, y)
+    }
+}
+
+impl Field<6> for Six<'_> {
+    fn rhs(&self, y: [f64; 6]) -> [f64; 6] {
+        self.0.rhs_a3(y)
+    }
+    fn jacobian(&self, y: &[f64; 6]) -> SMatrix<f64, 6, 6> {
+        self.0.jacobian_a3(y)
+    }
+    fn describe(&self, t: f64, y: &[f64; 6]) -> String {
+        format!("{}, a3 = [{:.3e}, {:.3e}]", self.0.describe(t, &[y[0], y[1], y[2], y[3]]), y[4], y[5])
+    }
+}
+
 /// The system as the integrator sees it, counting its own right-hand-side and Jacobian evaluations (the
 /// counts do not depend on what the integrating crate chooses to report).
-struct Counted<'a> {
-    system: &'a Transient,
+struct Counted<'a, F> {
+    system: &'a F,
     functions: std::cell::Cell<usize>,
     jacobians: std::cell::Cell<usize>,
 }
 
-impl ODE<f64, [f64; 4]> for Counted<'_> {
-    fn diff(&self, _t: f64, y: &[f64; 4], dydt: &mut [f64; 4]) {
+impl<const N: usize, F: Field<N>> ODE<f64, [f64; N]> for Counted<'_, F> {
+    fn diff(&self, _t: f64, y: &[f64; N], dydt: &mut [f64; N]) {
         self.functions.set(self.functions.get() + 1);
         *dydt = self.system.rhs(*y);
     }
 
-    fn jacobian(&self, _t: f64, y: &[f64; 4], j: &mut Matrix<f64>) {
+    fn jacobian(&self, _t: f64, y: &[f64; N], j: &mut Matrix<f64>) {
         self.jacobians.set(self.jacobians.get() + 1);
         let jac = self.system.jacobian(y);
-        for r in 0..4 {
-            for c in 0..4 {
+        for r in 0..N {
+            for c in 0..N {
                 j[(r, c)] = jac[(r, c)];
             }
         }
@@ -293,9 +374,40 @@ impl ODE<f64, [f64; 4]> for Counted<'_> {
 /// Integrate from `initial` and report the state at `times` (in t_0, sorted ascending, ≥ 0; the last one is
 /// the end of the run). A failed or non-finite integration is an error naming the time reached.
 pub fn run(model: &Model, initial: &Initial, times: &[f64], options: &Options) -> Result<Path> {
+    run_with(model, Approximation::Sonine, initial, times, options)
+}
+
+/// [`run`] with the collision moments of `approximation` ([`Transient::with_approximation`]). For
+/// [`Approximation::Sonine2`] the state carries a3_1, a3_2 (zero at t = 0) and each sample reports them; with a
+/// bath the end state is the steady state of `steady::solve` with the same approximation (the time map's
+/// fixed point, `kinetics::Sixth::steady_sixth`).
+pub fn run_with(
+    model: &Model,
+    approximation: Approximation,
+    initial: &Initial,
+    times: &[f64],
+    options: &Options,
+) -> Result<Path> {
     initial.validate(model)?;
     check_options(options)?;
-    let system = Transient::new(model)?;
+    let system = Transient::with_approximation(model, approximation)?;
+    check_times(times)?;
+    let y0 = system.state(initial);
+    if approximation == Approximation::Sonine2 {
+        let y0 = [y0[0], y0[1], y0[2], y0[3], 0.0, 0.0];
+        let (states, statistics) = integrate(&Six(&system), y0, times, options)?;
+        let samples = states
+            .iter()
+            .map(|(t, y)| Sample { a3: Some([y[4], y[5]]), ..system.sample(*t, &[y[0], y[1], y[2], y[3]]) })
+            .collect();
+        Ok(Path { samples, statistics })
+    } else {
+        let (states, statistics) = integrate(&Four(&system), y0, times, options)?;
+        Ok(Path { samples: states.iter().map(|(t, y)| system.sample(*t, y)).collect(), statistics })
+    }
+}
+
+fn check_times(times: &[f64]) -> Result<()> {
     if times.is_empty() {
         return Err(Error::field("times", "needs at least one sample time"));
     }
@@ -314,7 +426,17 @@ pub fn run(model: &Model, initial: &Initial, times: &[f64], options: &Options) -
     if until <= 0.0 {
         return Err(Error::field("until", format!("must be > 0, got {until}")));
     }
-    let y0 = system.state(initial);
+    Ok(())
+}
+
+/// Integrate `system` from y0 at t = 0 through `times` (in t_0, checked); the state at each time.
+#[allow(clippy::type_complexity)]
+fn integrate<const N: usize, F: Field<N>>(
+    system: &F,
+    y0: [f64; N],
+    times: &[f64],
+    options: &Options,
+) -> Result<(Vec<(f64, [f64; N])>, Statistics)> {
     let f0 = system.rhs(y0);
     if !f0.iter().all(|v| v.is_finite()) {
         return Err(Error::Numerical {
@@ -322,7 +444,7 @@ pub fn run(model: &Model, initial: &Initial, times: &[f64], options: &Options) -
             reason: format!("the right-hand side is not finite at the initial state {y0:?}: {f0:?}"),
         });
     }
-    let counted = Counted { system: &system, functions: 0.into(), jacobians: 0.into() };
+    let counted = Counted { system, functions: 0.into(), jacobians: 0.into() };
     let mut statistics = Statistics {
         method: options.method,
         steps: 0,
@@ -375,11 +497,11 @@ pub fn run(model: &Model, initial: &Initial, times: &[f64], options: &Options) -
             }
             (t, y) = (target, end);
         }
-        samples.push(system.sample(requested, &y));
+        samples.push((requested, y));
     }
     statistics.function_evaluations = counted.functions.get();
     statistics.jacobian_evaluations = counted.jacobians.get();
-    Ok(Path { samples, statistics })
+    Ok((samples, statistics))
 }
 
 fn method_name(m: Method) -> &'static str {
@@ -392,20 +514,20 @@ fn method_name(m: Method) -> &'static str {
 
 /// First step: 1e-3 of the fastest local time scale, bounded by the infinity norm of the Jacobian (which is
 /// at least its spectral radius), and at most the segment.
-fn first_step(system: &Transient, y0: &[f64; 4], span: f64) -> f64 {
+fn first_step<const N: usize, F: Field<N>>(system: &F, y0: &[f64; N], span: f64) -> f64 {
     let norm = system.jacobian(y0).row_iter().map(|r| r.iter().map(|v| v.abs()).sum::<f64>()).fold(0.0, f64::max);
     if norm > 0.0 { (1e-3 / norm).min(span) } else { span * 1e-6 }
 }
 
 /// One integration from (t0, y0) to t1 (code time); returns the end state and the crate's step counts.
-fn segment(
-    counted: &Counted<'_>,
+fn segment<const N: usize, F: Field<N>>(
+    counted: &Counted<'_, F>,
     t0: f64,
     t1: f64,
-    y0: [f64; 4],
+    y0: [f64; N],
     options: &Options,
     max_steps: usize,
-) -> Result<([f64; 4], Statistics)> {
+) -> Result<([f64; N], Statistics)> {
     let ivp = IVP::ode(counted, t0, t1, y0);
     let outcome = match options.method {
         Method::Radau5 => ivp
@@ -474,14 +596,15 @@ fn check_options(o: &Options) -> Result<()> {
     Ok(())
 }
 
-fn integrator_error(
+fn integrator_error<const N: usize>(
     name: &'static str,
     max_steps: usize,
-    e: differential_equations::error::Error<f64, [f64; 4]>,
+    e: differential_equations::error::Error<f64, [f64; N]>,
 ) -> Error {
     use differential_equations::error::Error as E;
-    let at =
-        |t: f64, y: &[f64; 4]| format!("at t/t0 = {:.6e}, y = (ln T, ln T1/T2, l1, l2) = {y:?}", t * T0_PER_CODE_TIME);
+    let at = |t: f64, y: &[f64; N]| {
+        format!("at t/t0 = {:.6e}, y = (ln T, ln T1/T2, l1, l2[, a3_1, a3_2]) = {y:?}", t * T0_PER_CODE_TIME)
+    };
     let reason = match &e {
         E::BadInput { msg } => format!("bad input: {msg}"),
         E::MaxSteps { t, y } => format!("step cap {max_steps} reached {}", at(*t, y)),

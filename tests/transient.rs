@@ -528,3 +528,102 @@ mod cli {
         std::fs::remove_dir_all(&dir).ok();
     }
 }
+
+/// The closures beyond the first Sonine (issue 12) in the transient problem (library entry point
+/// `transient::run_with`; the CLI has no approximation flag for `transient`): with a bath the end state is the
+/// steady state of `steady::solve` with the same approximation (χ_1, λ_i, ξ* and, for the second Sonine, a3_i),
+/// with Radau5 and BDF; the time map vanishes there to rounding; and the end states of the three closures
+/// differ (the check can fail: comparing the second-Sonine run with the paper's steady state fails).
+#[test]
+fn beyond_sonine_end_state_is_the_steady_state() {
+    let scenes = [
+        ("fig1", common::model("fig1")),
+        ("phi=0.2 m1/m2=3 alpha=0.8", model(&scene(3, 0.2, 3.0, 0.01, "volume_share", 0.5, 0.8, MD_BATH))),
+        ("d=2 sigma1/sigma2=2 alpha=0.7", model(&scene(2, 0.1, 1.0, 0.02, "mole_fraction", 0.3, 0.7, MD_BATH))),
+    ];
+    for (name, m) in &scenes {
+        for approximation in [Approximation::SonineNonlinear, Approximation::Sonine2] {
+            let s = steady::solve(m, approximation).unwrap();
+            let sys = Transient::with_approximation(m, approximation).unwrap();
+            let a3 = s.a3.unwrap_or([0.0; 2]);
+            let y = [s.temperature.unwrap().ln(), s.temperature_ratio.ln(), s.lambda[0], s.lambda[1], a3[0], a3[1]];
+            // a3 is a state only for the second Sonine (Kinetics::time_map_a3).
+            let r = if approximation == Approximation::Sonine2 {
+                sys.reduced_rhs_a3(y).to_vec()
+            } else {
+                sys.reduced_rhs([y[0], y[1], y[2], y[3]]).to_vec()
+            };
+            for &v in &r {
+                assert!(v.abs() < 1e-12, "{name} {approximation:?}: time map at the steady state {r:?}");
+            }
+            for method in [Method::Radau5, Method::Bdf] {
+                // The paper's closure gives the relaxation time; twice its default length covers the others.
+                let until = 2.0 * transient::default_until(m, &Initial::PAPER).unwrap();
+                let times = transient::log_times(until, 30, 6.0);
+                let p = transient::run_with(
+                    m,
+                    approximation,
+                    &Initial::PAPER,
+                    &times,
+                    &Options { method, ..Options::default() },
+                )
+                .unwrap();
+                let e = last(&p);
+                let ea3 = e.a3.unwrap_or([0.0; 2]);
+                assert_eq!(e.a3.is_some(), approximation == Approximation::Sonine2);
+                let err = [
+                    (e.chi1 - s.chi[0]).abs(),
+                    (e.lambda1 - s.lambda[0]).abs(),
+                    (e.lambda2 - s.lambda[1]).abs(),
+                    (e.xi_star.unwrap() / s.xi_star.unwrap() - 1.0).abs(),
+                    (ea3[0] - a3[0]).abs(),
+                    (ea3[1] - a3[1]).abs(),
+                ];
+                println!(
+                    "{name} {approximation:?} {method:?}: |d chi1|, |d l1|, |d l2|, |d xi*/xi*|, |d a3_i| = {}",
+                    sci(&err)
+                );
+                print_stats(name, &p);
+                for v in err {
+                    assert!(v <= 1e-8, "{name} {approximation:?} {method:?}: end state vs steady::solve {err:?}");
+                }
+                if approximation == Approximation::Sonine2 {
+                    let paper = steady::solve(m, Approximation::Sonine).unwrap();
+                    assert!((e.lambda2 - paper.lambda[1]).abs() > 1e-4, "{name}: sonine2 end state is the paper's");
+                }
+            }
+        }
+    }
+}
+
+/// Without a bath the non-linear closure's steady HCS keeps the product ζ_i*(1 + λ_i/2) whole, as the
+/// transient does, so the run's (χ_1, λ) tend to the steady solver's HCS exactly; and `printed` has no time map.
+#[test]
+fn beyond_sonine_hcs_and_bad_approximation() {
+    let mut sc = common::scene("fig1");
+    sc.bath = None;
+    let m = sc.to_model().unwrap();
+    let s = steady::solve(&m, Approximation::SonineNonlinear).unwrap();
+    let sys = Transient::with_approximation(&m, Approximation::SonineNonlinear).unwrap();
+    let r = sys.reduced_rhs([0.0, s.temperature_ratio.ln(), s.lambda[0], s.lambda[1]]);
+    for v in &r[1..] {
+        assert!(v.abs() < 1e-12, "HCS time map at the non-linear steady HCS: {r:?}");
+    }
+    let until = transient::default_until(&m, &Initial::PAPER).unwrap();
+    let p = transient::run_with(
+        &m,
+        Approximation::SonineNonlinear,
+        &Initial::PAPER,
+        &transient::log_times(until, 20, 6.0),
+        &Options::default(),
+    )
+    .unwrap();
+    let e = last(&p);
+    let err = [(e.chi1 - s.chi[0]).abs(), (e.lambda1 - s.lambda[0]).abs(), (e.lambda2 - s.lambda[1]).abs()];
+    println!("HCS non-linear: |d chi1|, |d l1|, |d l2| = {}", sci(&err));
+    for v in err {
+        assert!(v <= 1e-7, "HCS non-linear end state vs steady::solve {err:?}");
+    }
+    let bad = transient::run_with(&m, Approximation::Printed, &Initial::PAPER, &[0.0, 1.0], &Options::default());
+    assert!(matches!(bad, Err(enskog::Error::InvalidField { .. })), "{bad:?}");
+}
