@@ -1,5 +1,5 @@
-//! Closed forms in f64 and in the dual type, and one cold-start steady solve (issue: Enskog theory core).
-//! Run: `cargo bench --bench steady`.
+//! Closed forms in f64 and in the dual type, and cold-start steady solves (issue: Enskog theory core; the
+//! second-Sonine target of issue 12 is `steady_cold_start_sonine2` <= 20 us). Run: `cargo bench --bench steady`.
 
 use std::hint::black_box;
 
@@ -18,6 +18,13 @@ fn benches(c: &mut Criterion) {
     c.bench_function("steady_cold_start_sonine", |b| {
         b.iter(|| steady::solve(black_box(&model), Approximation::Sonine).unwrap())
     });
+    // Issue 12: the closures beyond the first Sonine, cold start (System built, closure tables included).
+    c.bench_function("steady_cold_start_sonine_nonlinear", |b| {
+        b.iter(|| steady::solve(black_box(&model), Approximation::SonineNonlinear).unwrap())
+    });
+    c.bench_function("steady_cold_start_sonine2", |b| {
+        b.iter(|| steady::solve(black_box(&model), Approximation::Sonine2).unwrap())
+    });
     c.bench_function("steady_cold_start_maxwellian", |b| {
         b.iter(|| steady::solve(black_box(&model), Approximation::Maxwellian).unwrap())
     });
@@ -28,6 +35,9 @@ fn benches(c: &mut Criterion) {
     };
     c.bench_function("hcs_cold_start_sonine", |b| {
         b.iter(|| steady::solve(black_box(&hcs), Approximation::Sonine).unwrap())
+    });
+    c.bench_function("hcs_cold_start_sonine2", |b| {
+        b.iter(|| steady::solve(black_box(&hcs), Approximation::Sonine2).unwrap())
     });
 }
 

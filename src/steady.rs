@@ -109,6 +109,13 @@ pub fn solve(model: &Model, approximation: Approximation) -> Result<SteadyState>
 pub fn solve_with(model: &Model, approximation: Approximation, options: &NewtonOptions) -> Result<SteadyState> {
     let system = System::new(model, approximation)?;
     let start = system.maxwellian_start();
+    // The Maxwellian stage (lambda = a3 = 0) has the same equations with every closure; the closures beyond the
+    // first Sonine would evaluate their higher terms there for nothing, so that stage runs on the Maxwellian one.
+    let maxwellian_system = match approximation {
+        Approximation::SonineNonlinear | Approximation::Sonine2 => Some(System::new(model, Approximation::Maxwellian)?),
+        _ => None,
+    };
+    let stage_system = maxwellian_system.as_ref().unwrap_or(&system);
     match system.driving {
         Some(_) => {
             // As a start for the Sonine stage the Maxwellian state need not be polished.
@@ -117,7 +124,7 @@ pub fn solve_with(model: &Model, approximation: Approximation, options: &NewtonO
             } else {
                 NewtonOptions { tolerance: options.tolerance.max(1e-6), ..*options }
             };
-            let max = newton_2(&system, SVector::from([start.0, start.1]), &stage);
+            let max = newton_2(stage_system, SVector::from([start.0, start.1]), &stage);
             let max = check(max, "Newton (Maxwellian steady state)")?;
             if approximation == Approximation::Maxwellian {
                 return Ok(system.state(
@@ -154,7 +161,7 @@ pub fn solve_with(model: &Model, approximation: Approximation, options: &NewtonO
             ))
         }
         None => {
-            let max = newton_1(&system, SVector::from([start.0]), options);
+            let max = newton_1(stage_system, SVector::from([start.0]), options);
             let max = check(max, "Newton (Maxwellian HCS)")?;
             if approximation == Approximation::Maxwellian {
                 return Ok(system.state(max.x[0], [0.0; 2], None, max.iterations, max.evaluations, max.residual));

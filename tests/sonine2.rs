@@ -617,14 +617,14 @@ fn real_solver_reproduces_the_single_gas_second_sonine() {
             let hcs = steady::solve(&spec(None).model(), Approximation::Sonine2).unwrap();
             let (l, a) = solve(d, alpha, State::Cooling, true, true);
             let a3 = hcs.a3.unwrap();
-            for i in 0..2 {
-                assert!((hcs.lambda[i] - l).abs() < 1e-10 && (a3[i] - a).abs() < 1e-10, "HCS d={d} alpha={alpha}");
+            for (li, ai) in hcs.lambda.iter().zip(a3) {
+                assert!((li - l).abs() < 1e-10 && (ai - a).abs() < 1e-10, "HCS d={d} alpha={alpha}");
             }
             let wn = steady::solve(&spec(Some([0.0, 1.0, 1.0, 2.0])).model(), Approximation::Sonine2).unwrap();
             let (l, a) = solve(d, alpha, State::WhiteNoise, false, true);
             let a3 = wn.a3.unwrap();
-            for i in 0..2 {
-                assert!((wn.lambda[i] - l).abs() < 1e-10 && (a3[i] - a).abs() < 1e-10, "WN d={d} alpha={alpha}");
+            for (li, ai) in wn.lambda.iter().zip(a3) {
+                assert!((li - l).abs() < 1e-10 && (ai - a).abs() < 1e-10, "WN d={d} alpha={alpha}");
             }
         }
     }
