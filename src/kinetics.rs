@@ -560,6 +560,31 @@ mod tests {
         }
     }
 
+    /// The second-Sonine analogue: on the energy shell (Λ_i* = 0) and at dλ_i/dτ = 0 the a3 rate of the time
+    /// map is the steady sixth-degree equation, at an arbitrary (non-steady) state; off the shell they differ.
+    /// And a3 feeds back: the second-Sonine ζ_i*, Σ_i at a3 ≠ 0 differ from the paper's closure.
+    #[test]
+    fn steady_sixth_is_the_a3_rate_on_the_energy_shell() {
+        let model = Scene::default_scene().to_model().unwrap();
+        let k = model.kinetics(Closure::SecondSonine);
+        let (r, six) = k.rates_a3(0.3f64, [0.05, -0.02], [0.01, -0.03], 0.4);
+        let shell = Rates {
+            noise: [r.chi[0] * (2.0 * r.drag[0] + r.moments.zeta[0]), r.chi[1] * (2.0 * r.drag[1] + r.moments.zeta[1])],
+            ..r
+        };
+        for i in 0..2 {
+            assert!(shell.energy_rate(i).abs() < 1e-14);
+            let (lhs, rhs) = (six.a3_rate(&shell, i, 0.0), six.steady_sixth(&shell, i));
+            assert!((lhs - rhs).abs() < 1e-13 * (1.0 + rhs.abs()), "{lhs} vs {rhs}");
+            assert!(rhs.abs() > 1e-3, "not vacuous");
+            assert!((six.a3_rate(&r, i, 0.0) - six.steady_sixth(&r, i)).abs() > 1e-3);
+        }
+        let linear = model.kinetics(Closure::FirstSonineLinear).rates(0.3f64, [0.05, -0.02], 0.4);
+        assert!((linear.moments.zeta[1] - r.moments.zeta[1]).abs() > 1e-6);
+        assert!((linear.moments.sigma[1] - r.moments.sigma[1]).abs() > 1e-6);
+        assert_eq!(six.zeta_a3[1], r.moments.zeta[1] - linear.moments.zeta[1]);
+    }
+
     /// The two treatments of the HCS product ζ_i*(1 + λ_i/2) differ by the dropped O(λ²) terms
     /// (ζ_ii λ_i + ζ_ij λ_j) λ_i/2 exactly, and the Maxwellian closure is the linear one at λ = 0.
     #[test]

@@ -82,6 +82,9 @@ pub struct SweepPoint {
     pub temperature_ratio: Option<f64>,
     pub lambda1: Option<f64>,
     pub lambda2: Option<f64>,
+    /// a3_1, a3_2 of the second Sonine (`--approximation sonine2`); absent from JSON otherwise.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub a3: Option<[f64; 2]>,
     pub xi_star: Option<f64>,
     pub temperature: Option<f64>,
     pub error: Option<String>,
@@ -124,6 +127,7 @@ pub fn run(
                     temperature_ratio: Some(s.temperature_ratio),
                     lambda1: Some(s.lambda[0]),
                     lambda2: Some(s.lambda[1]),
+                    a3: s.a3,
                     xi_star: s.xi_star,
                     temperature: s.temperature,
                     error: None,
@@ -133,6 +137,7 @@ pub fn run(
                     temperature_ratio: None,
                     lambda1: None,
                     lambda2: None,
+                    a3: None,
                     xi_star: None,
                     temperature: None,
                     error: Some(e.to_string()),

@@ -593,6 +593,27 @@ fn fig3_sweep_with_each_closure() {
     }
 }
 
+/// `sweep::run` carries the approximation through: a second-Sonine mass-ratio sweep equals single solves and
+/// reports a3 (the paper's closure reports none).
+#[test]
+fn sweep_with_the_second_sonine() {
+    use enskog::steady::{self, Approximation};
+    use enskog::sweep::{self, Parameter};
+    let scene = Scene::default_scene();
+    let points = sweep::run(&scene, Parameter::MassRatio, &[0.5, 1.0, 4.0], Approximation::Sonine2).unwrap();
+    for p in &points {
+        let model = Parameter::MassRatio.apply(&scene, p.value).unwrap().to_model().unwrap();
+        let s = steady::solve(&model, Approximation::Sonine2).unwrap();
+        assert_eq!(p.a3, s.a3);
+        assert_eq!(p.lambda2, Some(s.lambda[1]));
+    }
+    // m1 = m2: one gas
+    let a3 = points[1].a3.unwrap();
+    assert!((a3[0] - a3[1]).abs() < 1e-12 && a3[0].abs() > 1e-4);
+    let paper = sweep::run(&scene, Parameter::MassRatio, &[4.0], Approximation::Sonine).unwrap();
+    assert!(paper[0].a3.is_none());
+}
+
 /// The real solver in the single-gas limits (m1 = m2, equal sizes; any x1): the undriven HCS equals the
 /// test-local "linear" second-Sonine solution (the literature's linear version, which the steady HCS uses),
 /// the pure-noise (white-noise) state equals the test-local solution of the moment equations as they stand
