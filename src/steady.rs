@@ -8,6 +8,12 @@
 //! zeta_i* and Sigma_i are (eqs. (31) [eq:31], (31.1) [eq:31.1]). The printed eqs. [lambda1]-[lambda2] differ; they are reachable
 //! as [`Approximation::Printed`]. In the HCS (no bath), eq. (28) [eq:28] with xi* = gamma* = 0 linearised in lambda
 //! gives `zeta_i0 (1 + lambda_i/2) + zeta_ii lambda_i + zeta_ij lambda_j + 2 theta_i^2 Sigma_i / (d(d+2)) = 0`.
+//!
+//! Beyond the first Sonine approximation (issue 12, docs/beyond-sonine.md): [`Approximation::SonineNonlinear`]
+//! solves the same equations with zeta_i*, Sigma_i quadratic in lambda (and the HCS product kept whole);
+//! [`Approximation::Sonine2`] adds the unknowns a3_1, a3_2 and the sixth-degree moment equations
+//! (`kinetics::Sixth::steady_sixth` on Lambda_i* = 0, `Sixth::hcs_sixth` without a bath), so Newton runs on 6
+//! unknowns (ln tau, lambda_1, lambda_2, ln xi*, a3_1, a3_2) driven and 5 in the HCS, Jacobian from num-dual.
 
 use nalgebra::SVector;
 use num_dual::{DualNum, jacobian};

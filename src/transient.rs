@@ -10,7 +10,9 @@
 //!   d ln(T_1/T_2)/dτ = −Λ_1*/χ_1 + Λ_2*/χ_2 is eq. (21) [eq:21];
 //! * dλ_i/dτ from eq. (28) [eq:28] with (3/2)ξ*Λ* dλ_i/dξ* = dλ_i/dτ;
 //! * ζ_i* and Σ_i linear in λ (eqs. (31) [eq:31], (31.1) [eq:31.1]) with the Appendix A coefficients
-//!   ([`Closure::FirstSonineLinear`]).
+//!   ([`Closure::FirstSonineLinear`]); [`run_with`] takes another approximation's closure, and for the second
+//!   Sonine the state grows by a3_1, a3_2 with da3_i/dτ from the sixth-degree moment equation
+//!   ([`crate::kinetics::Kinetics::time_map_a3`], docs/transient.md "Beyond first Sonine").
 //!
 //! The state is y = (ln T, ln(T_1/T_2), λ_1, λ_2), so T > 0 and χ_1 ∈ (0, 1/x_1) hold by construction. The
 //! solver's Jacobian is the exact derivative of the time map from `num_dual::jacobian`.
