@@ -1,6 +1,7 @@
 //! Time of the closed forms beyond the first Sonine approximation (src/moments/nonlinear.rs,
 //! src/moments/sonine2.rs), in f64 and with a dual number carrying the derivative in chi_1, next to the
-//! Appendix A coefficients they extend. Run: `cargo bench --bench beyond_sonine`.
+//! Appendix A coefficients they extend; and (feature `ode`) one transient run of the Fig. 1 mixture to its
+//! steady state with each closure (`transient::run_with`). Run: `cargo bench --bench beyond_sonine`.
 
 use std::hint::black_box;
 
@@ -39,5 +40,30 @@ fn bench(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, bench);
+/// The transient problem of Fig. 1 (paper's start, default run length, 25 samples, Radau5) with the paper's,
+/// the non-linear and the second-Sonine closures: what the larger state (6 components) costs the ODE.
+#[cfg(feature = "ode")]
+fn transient(c: &mut Criterion) {
+    use enskog::steady::Approximation;
+    use enskog::transient::{self, Initial, Options};
+    let model = Scene::default_scene().to_model().unwrap();
+    let until = transient::default_until(&model, &Initial::PAPER).unwrap();
+    let times = transient::log_times(until, 25, 6.0);
+    let mut g = c.benchmark_group("beyond_sonine_transient");
+    g.sample_size(20);
+    for approximation in [Approximation::Sonine, Approximation::SonineNonlinear, Approximation::Sonine2] {
+        g.bench_function(format!("fig1 radau5 {approximation:?}"), |b| {
+            b.iter(|| {
+                transient::run_with(black_box(&model), approximation, &Initial::PAPER, &times, &Options::default())
+                    .unwrap()
+            })
+        });
+    }
+    g.finish();
+}
+
+#[cfg(not(feature = "ode"))]
+fn transient(_: &mut Criterion) {}
+
+criterion_group!(benches, bench, transient);
 criterion_main!(benches);
