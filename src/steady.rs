@@ -190,7 +190,14 @@ pub fn solve_with(model: &Model, approximation: Approximation, options: &NewtonO
             let mut full = newton_3(&system, SVector::from([max.x[0], 0.0, 0.0]), options);
             // The scan below reduces the HCS to one equation in ln(T1/T2) by solving the cumulant equations,
             // which is exact only when they are linear in lambda (not for the non-linear closure).
-            if !full.converged && approximation != Approximation::SonineNonlinear {
+            if !full.converged && approximation == Approximation::SonineNonlinear {
+                // Fallback for the non-linear closure: start from the paper's HCS (with its own scan), which
+                // differs from this one by the O(lambda^2) terms only.
+                let first = solve_with(model, Approximation::Sonine, options)?;
+                let x0 = SVector::from([first.temperature_ratio.ln(), first.lambda[0], first.lambda[1]]);
+                let again = newton_3(&system, x0, options);
+                full = NewtonReport { iterations: full.iterations + again.iterations, ..again };
+            } else if !full.converged {
                 // Fallback: the HCS cumulant equations are linear in lambda, so the problem reduces exactly to one
                 // equation in ln(T1/T2); bracket its roots on a scan, then polish each with Newton.
                 let (roots, poles) = system.hcs_brackets(max.x[0]);

@@ -463,3 +463,38 @@ fn beyond_sonine_jacobians_match_central_differences() {
         [-0.3, 0.05, -0.02, -0.4],
     );
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 400, ..ProptestConfig::default() })]
+
+    /// Physically valid but extreme scenes (as tests/robustness.rs for the paper's closure) never panic nor
+    /// return NaN with the closures beyond the first Sonine: a finite state or a typed error.
+    #[test]
+    fn beyond_sonine_extreme_scenes_never_return_nan(
+        phi in 0.0f64..0.5,
+        log_m1 in -4.0f64..4.0,
+        log_s1 in -1.5f64..1.5,
+        x1 in 1e-7f64..(1.0 - 1e-7),
+        alpha in 1e-3f64..1.0,
+        driven in proptest::bool::ANY,
+    ) {
+        let bath = driven.then_some([0.1, 0.2, 1.0, 2.0]);
+        let text = scene_text(3, phi.max(1e-6), [10f64.powf(log_m1), 1.0], [10f64.powf(log_s1), 1.0], x1, [alpha; 3], bath, None);
+        let Ok(scene) = enskog::scene::Scene::from_toml(&text) else { return Ok(()) };
+        let Ok(m) = scene.to_model() else { return Ok(()) };
+        for approximation in BEYOND {
+            let outcome = std::panic::catch_unwind(|| steady::solve(&m, approximation));
+            prop_assert!(outcome.is_ok(), "{approximation:?} panicked on {text}");
+            match outcome.unwrap() {
+                Ok(s) => {
+                    let finite = s.temperature_ratio.is_finite()
+                        && s.lambda.iter().all(|l| l.is_finite())
+                        && s.a3.is_none_or(|a| a.iter().all(|v| v.is_finite()))
+                        && s.xi_star.is_none_or(f64::is_finite);
+                    prop_assert!(finite, "{approximation:?}: non-finite state {s:?}");
+                }
+                Err(e) => prop_assert!(!e.to_string().contains("NaN"), "{approximation:?}: {e}"),
+            }
+        }
+    }
+}
