@@ -129,3 +129,29 @@ fn a_scene_past_the_fluid_range_warns_on_stderr_and_keeps_stdout_json() {
     let out = with_scene(GOOD, &["steady", "--json"]);
     assert!(!String::from_utf8(out.stderr).unwrap().contains("warning"));
 }
+
+#[test]
+fn second_sonine_reports_a3_and_the_transient_ends_at_the_steady_state() {
+    let steady = with_scene(GOOD, &["steady", "--approximation", "sonine2", "--json"]);
+    assert!(steady.status.success());
+    let s: serde_json::Value = serde_json::from_slice(&steady.stdout).unwrap();
+    let a3 = s["a3"].as_array().expect("a3 with sonine2");
+    assert_eq!(a3.len(), 2);
+    // The first Sonine approximation has no a3 key (the earlier JSON layout is unchanged).
+    let first: serde_json::Value = serde_json::from_slice(&with_scene(GOOD, &["steady", "--json"]).stdout).unwrap();
+    assert!(first.get("a3").is_none());
+    let path = with_scene(GOOD, &["transient", "--approximation", "sonine2", "--json", "--samples", "5"]);
+    assert!(path.status.success(), "{}", String::from_utf8_lossy(&path.stderr));
+    let p: serde_json::Value = serde_json::from_slice(&path.stdout).unwrap();
+    let end = p.as_array().unwrap().last().unwrap();
+    for (key, steady_value) in [("chi1", &s["chi1"]), ("lambda2", &s["lambda2"])] {
+        let (a, b) = (end[key].as_f64().unwrap(), steady_value.as_f64().unwrap());
+        assert!((a - b).abs() < 1e-8, "{key}: transient end {a} vs steady {b}");
+    }
+    let (a, b) = (end["a3"][1].as_f64().unwrap(), a3[1].as_f64().unwrap());
+    assert!((a - b).abs() < 1e-8, "a3_2: transient end {a} vs steady {b}");
+    // The printed equations have no time map: a named flag error, exit 2.
+    let printed = with_scene(GOOD, &["transient", "--approximation", "printed"]);
+    assert_eq!(printed.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&printed.stderr).contains("--approximation"));
+}

@@ -12,7 +12,8 @@ use super::{load_scene, print};
 pub struct SteadyArgs {
     /// Scene file (TOML); the embedded default scene (Fig. 1) when omitted.
     pub scene: Option<PathBuf>,
-    /// maxwellian | sonine | printed (the paper's printed equations, for comparison).
+    /// maxwellian | sonine (the paper, linear in lambda) | sonine-nonlinear | sonine2 (second Sonine, adds a3_i) |
+    /// printed (the paper's printed equations, for comparison).
     #[arg(long, default_value = "sonine")]
     pub approximation: Option<Approximation>,
     /// Print one JSON object instead of the table.

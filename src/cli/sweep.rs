@@ -29,7 +29,7 @@ pub struct SweepArgs {
     /// Log-spaced values.
     #[arg(long)]
     pub log: bool,
-    /// maxwellian | sonine | printed.
+    /// maxwellian | sonine | sonine-nonlinear | sonine2 | printed.
     #[arg(long, default_value = "sonine")]
     pub approximation: Approximation,
     /// Print a JSON list of points instead of the table.

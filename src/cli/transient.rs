@@ -5,6 +5,7 @@ use std::path::PathBuf;
 use clap::Args;
 use enskog::Error;
 use enskog::report;
+use enskog::steady::Approximation;
 use enskog::transient::{self, Initial, Method, Options};
 
 use super::{flag_names, load_scene, print};
@@ -35,13 +36,17 @@ pub struct TransientArgs {
     /// radau5 (default, stiff) | bdf (stiff, second method) | dop853 (explicit, non-stiff scenes only).
     #[arg(long, default_value = "radau5")]
     pub method: Method,
+    /// Collision moments: sonine (the paper, linear in lambda) | maxwellian | sonine-nonlinear | sonine2 (adds
+    /// a3_1, a3_2, zero at t = 0).
+    #[arg(long, default_value = "sonine")]
+    pub approximation: Approximation,
     /// Relative tolerance of the integrator (on ln T, ln(T1/T2), lambda1, lambda2).
     #[arg(long, default_value_t = 1e-10)]
     pub rtol: f64,
     /// Absolute tolerance of the integrator.
     #[arg(long, default_value_t = 1e-12)]
     pub atol: f64,
-    /// Print the samples as a JSON list of {t, temperature, xi_star, chi1, lambda1, lambda2}.
+    /// Print the samples as a JSON list of {t, temperature, xi_star, chi1, lambda1, lambda2} (and a3 with sonine2).
     #[arg(long)]
     pub json: bool,
     /// Write Fig. 1 (chi1, lambda1, lambda2 vs xi*) and Fig. 2 (T/T0 vs t/t0) as SVG and PNG into DIR.
@@ -74,10 +79,12 @@ pub fn run(args: &TransientArgs) -> enskog::Result<()> {
         None => transient::default_until(&model, &initial)?,
     };
     let options = Options { method: args.method, rtol: args.rtol, atol: args.atol, ..Options::default() };
-    let path = transient::run(&model, &initial, &transient::log_times(until, args.samples, DECADES), &options)
+    let times = transient::log_times(until, args.samples, DECADES);
+    let path = transient::run_with(&model, args.approximation, &initial, &times, &options)
         .map_err(|e| flag_names(e, FLAGS))?;
     if let Some(dir) = &args.plot {
-        let dense = transient::run(&model, &initial, &transient::log_times(until, PLOT_SAMPLES, DECADES), &options)?;
+        let dense_times = transient::log_times(until, PLOT_SAMPLES, DECADES);
+        let dense = transient::run_with(&model, args.approximation, &initial, &dense_times, &options)?;
         for f in report::transient::figures(&dense, model.bath.is_some(), dir)? {
             eprintln!("wrote {}", f.display());
         }
@@ -100,4 +107,5 @@ const FLAGS: &[(&str, &str)] = &[
     ("rtol", "--rtol"),
     ("atol", "--atol"),
     ("until", "--until"),
+    ("approximation", "--approximation"),
 ];

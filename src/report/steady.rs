@@ -10,6 +10,9 @@ use crate::steady::{Approximation, SteadyState};
 /// the earlier hand-built output).
 #[derive(Debug, Clone, Serialize)]
 pub struct SteadyRecord {
+    /// a3_1, a3_2 of the second Sonine approximation; absent for the other approximations.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub a3: Option<[f64; 2]>,
     pub approximation: Approximation,
     pub chi1: f64,
     pub chi2: f64,
@@ -32,6 +35,7 @@ pub struct SteadyRecord {
 impl From<&SteadyState> for SteadyRecord {
     fn from(s: &SteadyState) -> Self {
         SteadyRecord {
+            a3: s.a3,
             approximation: s.approximation,
             chi1: s.chi[0],
             chi2: s.chi[1],
@@ -82,6 +86,9 @@ pub fn text(model: &Model, s: &SteadyState, scene: &str) -> String {
     line(format!("  chi1, chi2   {:.10}, {:.10}", s.chi[0], s.chi[1]));
     line(format!("  lambda1      {:.10}", s.lambda[0]));
     line(format!("  lambda2      {:.10}", s.lambda[1]));
+    if let Some(a3) = s.a3 {
+        line(format!("  a3_1, a3_2   {:.10}, {:.10}", a3[0], a3[1]));
+    }
     line(format!("  xi*          {}", opt(s.xi_star)));
     line(format!("  omega*       {}", opt(s.omega_star)));
     line(format!("  T / T0       {}", opt(s.temperature)));

@@ -23,16 +23,25 @@ pub fn text(model: &Model, initial: &Initial, until: f64, options: &Options, pat
         .column("chi1", 14, Align::Right)
         .column("lambda1", 14, Align::Right)
         .column("lambda2", 14, Align::Right);
+    let sixth = path.samples.iter().any(|s| s.a3.is_some());
+    if sixth {
+        table = table.column("a3_1", 14, Align::Right).column("a3_2", 14, Align::Right);
+    }
     for s in &path.samples {
         let xi = s.xi_star.map_or_else(|| "-".to_string(), |x| format!("{x:.8e}"));
-        table.row([
+        let mut row = vec![
             format!("{:.6e}", s.t),
             format!("{:.10e}", s.temperature),
             xi,
             format!("{:.10}", s.chi1),
             format!("{:.10}", s.lambda1),
             format!("{:.10}", s.lambda2),
-        ]);
+        ];
+        if sixth {
+            let a3 = s.a3.unwrap_or([f64::NAN; 2]);
+            row.extend([format!("{:.10}", a3[0]), format!("{:.10}", a3[1])]);
+        }
+        table.row(row);
     }
     out.push_str(&table.render());
     let st = &path.statistics;
