@@ -6,7 +6,7 @@
 use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use enskog::moments::{Form, closed, nonlinear, sonine2};
+use enskog::moments::{closed, nonlinear, sonine2};
 use enskog::scene::Scene;
 use num_dual::{Dual64, DualSVec64};
 
@@ -19,7 +19,7 @@ fn bench(c: &mut Criterion) {
         b.iter(|| (nonlinear::Nonlinear::new(black_box(&p)), sonine2::Sonine2::new(black_box(&p))))
     });
     g.bench_function("appendix twelve coefficients f64", |b| {
-        b.iter(|| closed::coefficients(black_box(&p), black_box(chi1), Form::Audited))
+        b.iter(|| closed::at_chi1(black_box(&p), black_box(chi1)))
     });
     g.bench_function("nonlinear moments f64", |b| b.iter(|| nl.moments(black_box(chi1), black_box(lambda))));
     g.bench_function("sonine2 moments f64", |b| {

@@ -7,7 +7,7 @@
 
 use enskog::dsmc::{self, Report};
 use enskog::mixture::gamma_half;
-use enskog::moments::{Form, closed};
+use enskog::moments::closed;
 use enskog::scene::Scene;
 use enskog::stats::{Estimate, bonferroni_threshold, detectable_deviation};
 use enskog::steady::{self, Approximation};
@@ -263,7 +263,7 @@ fn fig1_mixture_against_first_sonine_and_the_appendix() {
             th.lambda[i] - r.lambda[i].value
         );
     }
-    let c = closed::coefficients(&model.collision_parameters(), r.chi1.value, Form::Audited);
+    let c = closed::at_chi1(&model.collision_parameters(), r.chi1.value);
     let lambda = [r.lambda[0].value, r.lambda[1].value];
     for i in 0..2 {
         let app = c.zeta(i, lambda);

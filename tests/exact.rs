@@ -7,8 +7,8 @@ use num_rational::BigRational;
 use enskog::audit::{self, Verdict};
 use enskog::mixture::appendix_prefactor;
 use enskog::model::CollisionParameters;
+use enskog::moments::closed;
 use enskog::moments::exact::{self, ExactParameters, Field, Surd, appendix, sample};
-use enskog::moments::{Form, closed};
 
 type Q = BigRational;
 
@@ -32,7 +32,7 @@ fn exact_equals_audited_appendix_identically() {
             let (p, theta) = sample::point(&mut rng, d);
             let e = exact::expansion(&p, &theta).unwrap();
             for (i, ei) in e.iter().enumerate() {
-                let a = appendix::species(&p, &theta, i, Form::Audited);
+                let a = appendix::species(&p, &theta, i);
                 for (k, (x, y)) in exact_six(ei).into_iter().zip(a.values()).enumerate() {
                     assert_eq!(x, y, "d = {d}, species {}, coefficient {k}, theta = {theta:?}", i + 1);
                 }
@@ -53,16 +53,13 @@ fn rational_appendix_matches_closed_rs() {
             let pf = collision_f64(&p);
             let thf = [theta[0].to_f64(), theta[1].to_f64()];
             let c = closed::at_theta(&pf, thf).values();
-            // The rational Appendix in both of its readings (they coincide) against the one closed form.
-            for form in [Form::Printed, Form::Audited] {
-                for i in 0..2 {
-                    let a = appendix::species(&p, &theta, i, form);
-                    for (k, s) in a.values().into_iter().enumerate() {
-                        let v = s.value(thf[i], thf[1 - i], pf.prefactor);
-                        let scale = magnitude(s, thf[i], thf[1 - i], pf.prefactor);
-                        let got = c[6 * i + k];
-                        assert!((got - v).abs() <= 1e-12 * scale, "d={d} i={i} k={k}: closed {got} vs {v}");
-                    }
+            for i in 0..2 {
+                let a = appendix::species(&p, &theta, i);
+                for (k, s) in a.values().into_iter().enumerate() {
+                    let v = s.value(thf[i], thf[1 - i], pf.prefactor);
+                    let scale = magnitude(s, thf[i], thf[1 - i], pf.prefactor);
+                    let got = c[6 * i + k];
+                    assert!((got - v).abs() <= 1e-12 * scale, "d={d} i={i} k={k}: closed {got} vs {v}");
                 }
             }
         }

@@ -6,7 +6,7 @@ use enskog::Error;
 use enskog::model::CollisionParameters;
 use enskog::moments::monte_carlo::{self, Config, Quadrature, Variant};
 use enskog::moments::sampling::inverse_normal_cdf;
-use enskog::moments::{Form, closed, qmc};
+use enskog::moments::{closed, qmc};
 use enskog::stats::Estimate;
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -83,7 +83,7 @@ fn mc(p: &CollisionParameters, chi1: f64, samples: u64, seed: u64, variant: Vari
 
 /// Compare the twelve coefficients with the audited closed form; returns the failures and the count.
 fn compare_closed(p: &CollisionParameters, chi1: f64, r: &Quadrature, label: &str) -> (Vec<String>, usize) {
-    let c = closed::coefficients(p, chi1, Form::Audited).values();
+    let c = closed::at_chi1(p, chi1).values();
     let zt = threshold(r);
     let mut bad = Vec::new();
     let mut n = 0;
@@ -348,7 +348,7 @@ fn stiff_cases_are_unbiased_or_flagged() {
         let (m1, m2) = (p.big_m[0], p.big_m[1]);
         let chi1 = 1.0 / (p.x[0] + p.x[1] * ratio * m2 / m1);
         let r = mc(&p, chi1, 1 << 18, 300 + k as u64, Variant::Antithetic);
-        let c = closed::coefficients(&p, chi1, Form::Audited).values();
+        let c = closed::at_chi1(&p, chi1).values();
         for ((name, e), cv) in r.named_coefficients().iter().zip(c.iter()) {
             n += 1;
             let zz = z(e, *cv, 0.0);

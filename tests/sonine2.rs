@@ -440,7 +440,7 @@ fn steady_residuals(sys: &enskog::steady::System, closure: Closure, x: &[f64; 6]
     let theta = [p.big_m[0] / chi[0], p.big_m[1] / chi[1]];
     let (zeta, sigma, sixth) = match closure {
         Closure::Sonine => {
-            let c = closed::coefficients(p, chi[0], enskog::moments::Form::Audited);
+            let c = closed::at_chi1(p, chi[0]);
             ([c.zeta(0, lambda), c.zeta(1, lambda)], [c.sigma(0, lambda), c.sigma(1, lambda)], [0.0; 2])
         }
         Closure::Nonlinear => {

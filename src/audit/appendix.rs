@@ -87,7 +87,6 @@ mod imp {
     use num_rational::BigRational;
 
     use super::{DIMENSIONS, Finding, POINTS_PER_DIMENSION, Verdict};
-    use crate::moments::Form;
     use crate::moments::exact::{self, ExactParameters, Field, Surd, Want, appendix, sample};
 
     /// Index into (zeta0, zeta_self, zeta_other, sigma0, sigma_self, sigma_other).
@@ -115,16 +114,16 @@ mod imp {
         }
     }
 
-    /// Compare coefficient k of species i with the Appendix (`form`) at `per_d` random points for each
+    /// Compare coefficient k of species i with the Appendix at `per_d` random points for each
     /// d in 2..=6; returns the number of points and the first mismatch (point, both values).
-    pub fn identity(k: usize, i: usize, form: Form, per_d: usize, seed: u64) -> (usize, Option<String>) {
+    pub fn identity(k: usize, i: usize, per_d: usize, seed: u64) -> (usize, Option<String>) {
         let mut rng = sample::SplitMix(seed);
         let mut n = 0;
         for d in DIMENSIONS {
             for _ in 0..per_d {
                 let (p, theta) = sample::point(&mut rng, d);
                 let e = exact_coefficient(&p, &theta, i, k);
-                let a = appendix::species(&p, &theta, i, form).values()[k].clone();
+                let a = appendix::species(&p, &theta, i).values()[k].clone();
                 n += 1;
                 if e != a {
                     return (
@@ -157,7 +156,7 @@ mod imp {
     }
 
     pub fn verified(k: usize, i: usize, seed: u64, note: &str, verdict: Verdict) -> Finding {
-        let (n, mismatch) = identity(k, i, Form::Printed, POINTS_PER_DIMENSION, seed);
+        let (n, mismatch) = identity(k, i, POINTS_PER_DIMENSION, seed);
         match mismatch {
             None => Finding {
                 verdict,
@@ -286,7 +285,7 @@ fn run_species_2_rule() -> Finding {
     // species-1 lines under 1 <-> 2, theta -> 1/theta, one coefficient per dimension block.
     let mut total = 0;
     for k in 0..6 {
-        let (n, mismatch) = imp::identity(k, 1, crate::moments::Form::Printed, POINTS_PER_DIMENSION, 0x2000 + k as u64);
+        let (n, mismatch) = imp::identity(k, 1, POINTS_PER_DIMENSION, 0x2000 + k as u64);
         total += n;
         if let Some(m) = mismatch {
             return Finding { verdict: Verdict::Inconsistent, detail: format!("{} of species 2: {m}", imp::NAMES[k]) };
@@ -320,7 +319,6 @@ fn run_single_gas() -> Finding {
 pub mod single_gas {
     use num_rational::BigRational;
 
-    use crate::moments::Form;
     use crate::moments::exact::{ExactParameters, Field, appendix, sample};
 
     type Q = BigRational;
@@ -367,7 +365,7 @@ pub mod single_gas {
                 let theta = [Q::int(2), Q::int(2)];
                 let want = ne98(d, &alpha, &g);
                 for i in 0..2 {
-                    let a = appendix::species(&p, &theta, i, Form::Audited);
+                    let a = appendix::species(&p, &theta, i);
                     // theta_i = 2: sqrt(theta_i/2) = 1 and sqrt(theta_i theta_j/(theta_i+theta_j)) = 1
                     let v = |s: &crate::moments::exact::Surd<Q>| s.self_part.add(&s.cross_part);
                     let got = [

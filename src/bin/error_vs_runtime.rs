@@ -15,7 +15,7 @@ use std::time::Instant;
 
 use enskog::model::CollisionParameters;
 use enskog::moments::monte_carlo::{self, Quadrature, Variant};
-use enskog::moments::{Form, closed, qmc};
+use enskog::moments::{closed, qmc};
 use enskog::report::Csv;
 
 /// Collision parameters from masses, diameters, x1, contact values (g11, g22, g12), restitution (a11, a22, a12).
@@ -180,7 +180,7 @@ fn main() -> std::process::ExitCode {
     let chi1 = chi_for_ratio(&p, 1.0);
     let lambda = [0.1, -0.05];
     let t = Instant::now();
-    let closed_values = closed::coefficients(&p, chi1, Form::Audited).values();
+    let closed_values = closed::at_chi1(&p, chi1).values();
     let closed_seconds = t.elapsed().as_secs_f64();
     // The exact engine, when built, is the reference; otherwise the closed form (right at theta1 = theta2).
     let exact = exact_reference(&p, chi1);
@@ -383,7 +383,7 @@ fn main() -> std::process::ExitCode {
                 )
             })
             .expect("valid input");
-        let c = closed::coefficients(q, c1, Form::Audited).values();
+        let c = closed::at_chi1(q, c1).values();
         let (mut zmax, mut which) = (0.0f64, "");
         for ((name, e), cv) in r.named_coefficients().iter().zip(c.iter()) {
             let floor = 1e-12 * cv.abs();
@@ -429,7 +429,7 @@ fn main() -> std::process::ExitCode {
                 )
             })
             .expect("valid input");
-        let c = closed::coefficients(&p, c1, Form::Audited).values();
+        let c = closed::at_chi1(&p, c1).values();
         write!(md, "| {ratio} |").unwrap();
         for ((_, e), cv) in r.named_coefficients().iter().zip(c.iter()) {
             let floor = 1e-12 * cv.abs();

@@ -10,7 +10,7 @@ use clap::Args;
 use enskog::Error;
 use enskog::dsmc::{self, Report, Spec};
 use enskog::model::Model;
-use enskog::moments::{Form, closed};
+use enskog::moments::closed;
 use enskog::run::Hooks;
 use enskog::scene::Scene;
 use enskog::stats::Estimate;
@@ -120,7 +120,7 @@ fn theory(model: &Model, spec: &Spec, report: &Report) -> Theory {
     let p = model.collision_parameters();
     let chi1 = report.chi1.value;
     let lambda = [report.lambda[0].value, report.lambda[1].value];
-    let c = closed::coefficients(&p, chi1, Form::Audited);
+    let c = closed::at_chi1(&p, chi1);
     Theory {
         sonine: steady::solve(model, Approximation::Sonine).ok(),
         maxwellian: steady::solve(model, Approximation::Maxwellian).ok(),

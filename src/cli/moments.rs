@@ -6,7 +6,6 @@ use std::path::PathBuf;
 use std::time::Instant;
 
 use clap::{Args, ValueEnum};
-use enskog::moments::Form;
 use enskog::moments::source::{Closed, MomentSource};
 use enskog::report::{self, moments::MomentsRecord};
 use enskog::state_point::StatePoint;
@@ -100,7 +99,7 @@ pub fn run(args: &MomentsArgs) -> enskog::Result<()> {
 /// The source the flags select.
 fn source(args: &MomentsArgs) -> enskog::Result<Box<dyn MomentSource>> {
     Ok(match args.method {
-        Method::Closed => Box::new(Closed { form: Form::Audited }),
+        Method::Closed => Box::new(Closed),
         Method::Mc | Method::Qmc => quadrature(args)?,
         Method::Exact => exact()?,
     })

@@ -6,14 +6,15 @@
 //!
 //! The printed eqs. [a13] and [a19] contain an undefined theta_12; the only reading that agrees with
 //! the exact collision integrals is theta_12 = theta (`proofs/appendix-a13.md`, `proofs/appendix-a19.md`), so
-//! the printed and the audited Appendix are one function here. [`coefficients`] and [`coefficients_at_theta`]
-//! keep their `Form` argument for existing callers; it selects nothing.
+//! the printed and the audited Appendix are one function here ([`at_chi1`], [`at_theta`]). Where the paper's
+//! printed equations do differ from the audited ones (the steady eqs. [lambda1], [Lambda1=0]), the difference
+//! lives in `steady::printed`.
 
 use std::f64::consts::SQRT_2;
 
 use num_dual::DualNum;
 
-use super::{Coefficients, Form, SpeciesCoefficients};
+use super::{Coefficients, SpeciesCoefficients};
 use crate::model::CollisionParameters;
 
 /// theta_i = M_i / chi_i for both species (eq. (24) [eq:24]), with chi_2 = (1 - x1 chi1) / x2.
@@ -31,24 +32,6 @@ pub fn at_chi1<D: DualNum<Primitive = f64> + Copy>(p: &CollisionParameters, chi1
 /// The twelve coefficients at given (theta_1, theta_2).
 pub fn at_theta<D: DualNum<Primitive = f64> + Copy>(p: &CollisionParameters, theta: [D; 2]) -> Coefficients<D> {
     Coefficients { species: [species(p, 0, theta), species(p, 1, theta)] }
-}
-
-/// [`at_chi1`]; `form` selects nothing (module docs).
-pub fn coefficients<D: DualNum<Primitive = f64> + Copy>(
-    p: &CollisionParameters,
-    chi1: D,
-    _form: Form,
-) -> Coefficients<D> {
-    at_chi1(p, chi1)
-}
-
-/// [`at_theta`]; `form` selects nothing (module docs).
-pub fn coefficients_at_theta<D: DualNum<Primitive = f64> + Copy>(
-    p: &CollisionParameters,
-    theta: [D; 2],
-    _form: Form,
-) -> Coefficients<D> {
-    at_theta(p, theta)
 }
 
 /// Coefficients of species i ("self"); j = 1 - i is the other species.

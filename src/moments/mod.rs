@@ -101,13 +101,3 @@ pub struct Moments {
     pub zeta: [f64; 2],
     pub sigma: [f64; 2],
 }
-
-/// Which version of the Appendix expressions.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub enum Form {
-    /// As printed in the paper (with the undefined theta_12 read as theta).
-    Printed,
-    /// As corrected by the audit (`proofs/`).
-    #[default]
-    Audited,
-}

@@ -34,7 +34,7 @@ use num_dual::DualNum;
 use serde::Serialize;
 
 use super::ring::{Lift, Pair, PairPoly, Parts, RingParameters, Scalar};
-use super::{Coefficients, Form, closed};
+use super::{Coefficients, closed};
 use crate::error::{Error, Result};
 use crate::model::CollisionParameters;
 
@@ -194,7 +194,7 @@ impl Sonine2 {
     ) -> Sonine2Moments<D> {
         let p = &self.params;
         let theta = closed::thetas(p, chi1);
-        let lin = closed::coefficients_at_theta(p, theta, Form::Audited);
+        let lin = closed::at_theta(p, theta);
         self.moments_at_theta(&lin, theta, lambda, a3)
     }
 

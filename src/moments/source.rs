@@ -10,7 +10,7 @@
 
 use serde::Serialize;
 
-use super::{Coefficients, Form, SpeciesCoefficients, closed};
+use super::{Coefficients, SpeciesCoefficients, closed};
 use crate::error::Result;
 use crate::model::CollisionParameters;
 use crate::state_point::StatePoint;
@@ -65,18 +65,12 @@ fn exact_coefficients(c: &Coefficients<f64>) -> Coefficients<Estimate> {
 
 /// The closed forms of Appendix A (eqs. [a11]-[a13], [a17]-[a19]); the moments linear in λ.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub struct Closed {
-    pub form: Form,
-}
+pub struct Closed;
 
 impl MomentSource for Closed {
     fn estimate(&self, p: &CollisionParameters, state: &StatePoint) -> Result<MomentEstimate> {
-        let c = closed::coefficients(p, state.chi()[0], self.form);
+        let c = closed::at_chi1(p, state.chi()[0]);
         let lambda = state.lambda();
-        let form = match self.form {
-            Form::Printed => "as printed",
-            Form::Audited => "audited",
-        };
         Ok(MomentEstimate {
             method: "closed",
             state: *state,
@@ -84,7 +78,7 @@ impl MomentSource for Closed {
             zeta: [0, 1].map(|i| Estimate::exact(c.zeta(i, lambda))),
             sigma: [0, 1].map(|i| Estimate::exact(c.sigma(i, lambda))),
             linearised: true,
-            description: format!("Appendix A closed forms ({form}); moments linear in lambda (eqs. 31, 31.1)"),
+            description: "Appendix A closed forms (audited); moments linear in lambda (eqs. 31, 31.1)".to_string(),
             warnings: Vec::new(),
         })
     }
@@ -169,8 +163,8 @@ mod tests {
     fn closed_source_gives_the_closed_forms_without_error() {
         let p = Scene::default_scene().to_model().unwrap().collision_parameters();
         let state = StatePoint::new(&p, 0.9, [0.1, -0.05]).unwrap();
-        let e = Closed { form: Form::Audited }.estimate(&p, &state).unwrap();
-        let c = closed::coefficients(&p, 0.9, Form::Audited);
+        let e = Closed.estimate(&p, &state).unwrap();
+        let c = closed::at_chi1(&p, 0.9);
         for ((_, got), want) in e.named_coefficients().iter().zip(c.values()) {
             assert_eq!((got.value, got.err), (want, 0.0));
         }

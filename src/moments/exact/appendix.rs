@@ -16,7 +16,6 @@
 
 use super::field::Field;
 use super::{ExactParameters, Surd};
-use crate::moments::Form;
 
 /// The six Appendix coefficients of species i, each without the common factor pi^{(d-1)/2}/Gamma(d/2).
 #[derive(Debug, Clone, PartialEq)]
@@ -37,13 +36,11 @@ impl<T> AppendixSpecies<T> {
 }
 
 /// The Appendix coefficients of species i (i = 0: eqs. a11-a13, a17-a19 as printed; i = 1: their image
-/// under 1 <-> 2). `form` selects the printed or the audited expressions; the audit found every printed
-/// expression correct once theta_12 is read as theta, so both forms give the same lines.
-pub fn species<T: Field>(p: &ExactParameters<T>, theta: &[T; 2], i: usize, form: Form) -> AppendixSpecies<T> {
-    let theta12 = match form {
-        Form::Printed | Form::Audited => theta[i].div(&theta[1 - i]),
-    };
-    species_with_theta12(p, theta, i, &theta12)
+/// under 1 <-> 2), with the undefined theta_12 of eqs. (a13), (a19) read as theta = theta_i/theta_j: the audit
+/// found every printed expression correct with that reading (`proofs/appendix-a13.md`), so the printed and the
+/// audited Appendix are these same lines.
+pub fn species<T: Field>(p: &ExactParameters<T>, theta: &[T; 2], i: usize) -> AppendixSpecies<T> {
+    species_with_theta12(p, theta, i, &theta[i].div(&theta[1 - i]))
 }
 
 /// As [`species`], with an explicit value for the undefined symbol theta_12 of eqs. (a13), (a19)
