@@ -37,7 +37,7 @@ fn fig1(particles: usize, dt: f64, replicas: usize, duration: f64) -> Spec {
 
 fn collide(c: &mut Criterion) {
     let spec = fig1(10_000, 0.05, 1, 1.0);
-    let collider = Collider::new(&spec);
+    let mut collider = Collider::new(&spec);
     // Near the steady state: Maxwellians at T_1 = 0.278, T_2 = 0.300 (DSMC values of the Fig. 1 state).
     let mut rng = ChaCha8Rng::seed_from_u64(1);
     let mut a: State<3> = State::maxwellian(spec.counts, spec.mass, 0.278, &mut rng);
@@ -47,7 +47,8 @@ fn collide(c: &mut Criterion) {
     // About 1.5 collisions per particle per interval.
     let interval = 0.5;
     let mut probe = a.clone();
-    let per_call = collider.advance(&mut probe, &mut rng, interval).collisions;
+    let probe_tally = collider.advance(&mut probe, &mut rng, interval);
+    let per_call = probe_tally.collisions;
     let mut g = c.benchmark_group("dsmc");
     g.throughput(Throughput::Elements(per_call));
     g.bench_function("collision_step_cpu", |bench| {
@@ -61,7 +62,10 @@ fn collide(c: &mut Criterion) {
         })
     });
     g.finish();
-    println!("collision step: {per_call} collisions per call (N = 10^4, Fig. 1 state)");
+    println!(
+        "collision step: {per_call} collisions per call, {:.3} candidates per collision (N = 10^4, Fig. 1 state)",
+        probe_tally.candidates as f64 / per_call as f64
+    );
 }
 
 fn intervals(c: &mut Criterion) {

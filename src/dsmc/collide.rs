@@ -9,12 +9,19 @@
 //! w_ii = K_ii N_i / ((N_i - 1) V), so that every particle sees exactly the kinetic equation's collision
 //! frequency (the N_i - 1 is the like-pair count per particle; the 1/2 for like pairs is the unordered pair).
 //!
-//! Majorant: |g_ab| <= |v_a| + |v_b| <= G_ij = vmax_i + vmax_j, with vmax_s a rigorous bound of the speeds of
-//! species s (recomputed after every bath step, raised when a collision produces a faster particle).
-//! Candidates arrive at total rate R = sum_types P_ij w_ij G_ij (P_ij the number of pairs); a candidate picks
-//! a type with probability P_ij w_ij G_ij / R, a uniform pair of that type, and is accepted with probability
-//! |g|/G_ij (the test (u G)^2 < |g|^2 needs no square root). Thinning a Poisson process this way is exact;
-//! when a bound rises, R is recomputed for the rest of the interval (memorylessness). The collision rule is
+//! Majorant (speed classes; derivation in docs/dsmc.md). |g_ab| <= |v_a| + |v_b| <= B_a + B_b, with B_k the
+//! bound of particle k's speed class (half-octave classes of |v|^2 per species, [`Classes`]; the top class
+//! bound is the largest speed it has held). The pair majorant w_ij (B_a + B_b) splits into two terms, each
+//! the rate of a sub-process that picks one particle with probability proportional to its class bound and
+//! the other uniformly: sub-process (i, j) picks a of species i with probability B_a / S_i
+//! (S_i = sum_c N_c B_c: a class c with probability N_c B_c / S_i, then a uniform member) and a uniform
+//! partner b of species j (b != a for i = j), at total rate c_ij S_i with c_ii = 2 P_ii w_ii / N_i,
+//! c_ij = P_ij w_ij / N_i (i != j). Summed over the sub-processes, every unordered pair is proposed at rate
+//! w_ij (B_a + B_b) exactly; a candidate is accepted with probability |g|/(B_a + B_b) (the test
+//! (u G)^2 < |g|^2 needs no square root), so every pair collides at rate w_ij |g_ab|: thinning a Poisson
+//! process is exact. When a collision moves a particle to another class (or raises the top bound), the S_i
+//! and the rates are recomputed for the rest of the interval (memorylessness). The classes are rebuilt from
+//! the velocities at the start of every step. The collision rule is
 //! the direct one (inverse of eq. (3) [eq:3]): v_a' = v_a - mu_ji (1 + alpha_ij)(s.g) s,
 //! v_b' = v_b + mu_ij (1 + alpha_ij)(s.g) s.
 
@@ -28,16 +35,20 @@ use super::state::{State, norm2};
 /// Pair types in the order 11, 22, 12.
 const TYPES: [(usize, usize); 3] = [(0, 0), (1, 1), (0, 1)];
 
-/// State-independent constants of the collision step.
-#[derive(Debug, Clone, Copy, PartialEq)]
+/// The collision step: state-independent constants and the speed-class scratch of each species.
+#[derive(Debug, Clone, PartialEq)]
 pub struct Collider {
     counts: [usize; 2],
     /// P_t w_t per pair type: the candidate rate per unit majorant speed.
     pair_rate: [f64; 3],
+    /// Candidate rate per unit of S_i of the four sub-processes (weighted species i = p / 2, partner like
+    /// for even p, unlike for odd p): 2 P_ii w_ii / N_i and P_12 w_12 / N_i.
+    coef: [f64; 4],
     /// (1 + alpha_ij) mu_ji, (1 + alpha_ij) mu_ij per type (factors for a and b).
     factor: [(f64, f64); 3],
     /// 2/(d-1), the exponent of y = 1 - (s.g_hat)^2 = u^{2/(d-1)}.
     exponent: f64,
+    classes: [Classes; 2],
 }
 
 /// What one collision step did.
@@ -77,7 +88,17 @@ impl Collider {
             let a = 1.0 + spec.alpha[i][j];
             factor[t] = (a * mj / (mi + mj), a * mi / (mi + mj));
         }
-        Collider { counts: spec.counts, pair_rate, factor, exponent: 2.0 / (spec.dimension as f64 - 1.0) }
+        let per = |rate: f64, count: usize| if count > 0 { rate / count as f64 } else { 0.0 };
+        let like = |s: usize| if spec.counts[s] >= 2 { 2.0 * per(pair_rate[s], spec.counts[s]) } else { 0.0 };
+        let coef = [like(0), per(pair_rate[2], spec.counts[0]), like(1), per(pair_rate[2], spec.counts[1])];
+        Collider {
+            counts: spec.counts,
+            pair_rate,
+            coef,
+            factor,
+            exponent: 2.0 / (spec.dimension as f64 - 1.0),
+            classes: [Classes::new(), Classes::new()],
+        }
     }
 
     /// Expected collisions per unit time of each pair type for a state with the given mean relative speeds
@@ -87,13 +108,17 @@ impl Collider {
     }
 
     /// Run the collision process for a time `duration` (code units).
-    pub fn advance<const D: usize>(&self, state: &mut State<D>, rng: &mut ChaCha8Rng, duration: f64) -> Tally {
+    pub fn advance<const D: usize>(&mut self, state: &mut State<D>, rng: &mut ChaCha8Rng, duration: f64) -> Tally {
         let mut tally = Tally::default();
-        let mut bound = [state.vmax2[0].sqrt(), state.vmax2[1].sqrt()];
-        let mut cum = [0.0; 3];
-        let mut gmax = [0.0; 3];
-        let mut total = self.rates(bound, &mut cum, &mut gmax);
-        // No possible collision, or a non-finite velocity (reported by the caller's finiteness check).
+        if !(state.vmax2[0].is_finite() && state.vmax2[1].is_finite()) {
+            // A non-finite velocity: reported by the caller's finiteness check.
+            return tally;
+        }
+        for s in 0..2 {
+            self.classes[s].rebuild(&state.v[s], state.vmax2[s]);
+        }
+        let mut cum = [0.0; 4];
+        let mut total = self.rates(&mut cum);
         if !(total > 0.0 && total.is_finite()) {
             return tally;
         }
@@ -105,19 +130,32 @@ impl Collider {
                 break;
             }
             tally.candidates += 1;
+            // One uniform chooses the sub-process, the class, the member and the acceptance in turn: each
+            // stage rescales the position inside the interval it fell in to a fresh uniform.
             let u = unit(rng.next_u64()) * total;
-            let ty = if u < cum[0] {
+            let p = if u < cum[0] {
                 0
             } else if u < cum[1] {
                 1
-            } else {
+            } else if u < cum[2] {
                 2
+            } else {
+                3
             };
-            let lo = if ty == 0 { 0.0 } else { cum[ty - 1] };
-            // Uniform in [0, 1) again, from the position inside the chosen type's interval.
-            let accept = (u - lo) / (cum[ty] - lo);
-            let (i, j) = TYPES[ty];
-            let (a, b) = if i == j { self.like_pair(i, rng) } else { pair(rng, self.counts[0], self.counts[1]) };
+            let lo = if p == 0 { 0.0 } else { cum[p - 1] };
+            // Sub-process p: the weighted particle is of species p / 2, its partner like (p even) or unlike.
+            let i = p >> 1;
+            let j = if p & 1 == 0 { i } else { 1 - i };
+            let (a, frac) = self.classes[i].weighted((u - lo) / self.coef[p]);
+            let b = if i == j {
+                let mut b = uniform(rng, self.counts[i] - 1);
+                if b >= a {
+                    b += 1;
+                }
+                b
+            } else {
+                uniform(rng, self.counts[j])
+            };
             let va = state.v[i][a];
             let vb = state.v[j][b];
             let mut g = [0.0; D];
@@ -125,7 +163,7 @@ impl Collider {
                 g[k] = va[k] - vb[k];
             }
             let g2 = norm2(&g);
-            let ag = accept * gmax[ty];
+            let ag = frac * (self.classes[i].bound_of(a) + self.classes[j].bound_of(b));
             if ag * ag >= g2 {
                 continue;
             }
@@ -148,7 +186,8 @@ impl Collider {
                 let s = cos * g[k] / gn + sin * perp[k];
                 dv[k] = cos * gn * s;
             }
-            let (fa, fb) = self.factor[ty];
+            let ty = if i == j { i } else { 2 };
+            let (fa, fb) = if i <= j { self.factor[ty] } else { (self.factor[ty].1, self.factor[ty].0) };
             let mut na = va;
             let mut nb = vb;
             for k in 0..D {
@@ -162,46 +201,180 @@ impl Collider {
             state.v[i][a] = na;
             state.v[j][b] = nb;
             tally.collisions += 1;
-            let mut raised = false;
-            if ea1 > state.vmax2[i] {
-                state.vmax2[i] = ea1;
-                raised = true;
-            }
-            if eb1 > state.vmax2[j] {
-                state.vmax2[j] = eb1;
-                raised = true;
-            }
-            if raised {
-                bound = [state.vmax2[0].sqrt(), state.vmax2[1].sqrt()];
-                total = self.rates(bound, &mut cum, &mut gmax);
+            state.vmax2[i] = state.vmax2[i].max(ea1);
+            state.vmax2[j] = state.vmax2[j].max(eb1);
+            let moved_a = self.classes[i].place(a, ea1);
+            let moved_b = self.classes[j].place(b, eb1);
+            if moved_a || moved_b {
+                if moved_a {
+                    self.classes[i].resum();
+                }
+                if moved_b && (j != i || !moved_a) {
+                    self.classes[j].resum();
+                }
+                total = self.rates(&mut cum);
             }
         }
         tally
     }
 
-    /// Cumulative candidate rates of the three types for speed bounds `bound`; returns the total.
-    fn rates(&self, bound: [f64; 2], cum: &mut [f64; 3], gmax: &mut [f64; 3]) -> f64 {
+    /// Cumulative candidate rates of the four sub-processes for the current class sums; returns the total.
+    fn rates(&self, cum: &mut [f64; 4]) -> f64 {
+        let s = [self.classes[0].sum, self.classes[1].sum];
         let mut acc = 0.0;
-        for (t, &(i, j)) in TYPES.iter().enumerate() {
-            gmax[t] = bound[i] + bound[j];
-            let like_ok = i != j || self.counts[i] >= 2;
-            if like_ok {
-                acc += self.pair_rate[t] * gmax[t];
-            }
-            cum[t] = acc;
+        for (p, c) in cum.iter_mut().enumerate() {
+            acc += self.coef[p] * s[p >> 1];
+            *c = acc;
         }
         acc
     }
+}
 
-    /// A uniform unordered pair of distinct particles of species s.
-    #[inline]
-    fn like_pair(&self, s: usize, rng: &mut ChaCha8Rng) -> (usize, usize) {
-        let n = self.counts[s];
-        let (a, mut b) = pair(rng, n, n - 1);
-        if b >= a {
-            b += 1;
+/// Number of speed classes per species: class 0 holds |v|^2 >= 3/4 of the reference, class c >= 1 the
+/// half-octave below class c - 1 (edges 3/4, 1/2, 3/8, 1/4, ... of the reference), the last one everything
+/// below its upper edge.
+const CLASSES: usize = 20;
+
+/// Relative margin on the class bounds: the class index is computed from |v|^2 / ref in floating point
+/// (two roundings), so a speed may exceed its class edge by a few ulp.
+const MARGIN: f64 = 1.0 + 1e-12;
+
+/// The speed classes of one species: every particle belongs to one class c, whose bound B_c is >= its speed.
+/// Rebuilt from the velocities at the start of every collision step; kept exact through the step.
+#[derive(Debug, Clone, PartialEq)]
+struct Classes {
+    /// `members[c]`: the particles of class c.
+    members: Vec<Vec<u32>>,
+    /// Class of each particle, and its position in `members`.
+    class: Vec<u8>,
+    pos: Vec<u32>,
+    /// B_c, the speed bound of class c (class 0: the largest |v| it has held since the rebuild).
+    bound: [f64; CLASSES],
+    /// Squared bound of class 0.
+    top2: f64,
+    /// 1 / the reference |v|^2 that sets the class edges.
+    inv_ref: f64,
+    /// S = sum_c N_c B_c.
+    sum: f64,
+}
+
+impl Classes {
+    fn new() -> Classes {
+        Classes {
+            members: vec![Vec::new(); CLASSES],
+            class: Vec::new(),
+            pos: Vec::new(),
+            bound: [0.0; CLASSES],
+            top2: 0.0,
+            inv_ref: 0.0,
+            sum: 0.0,
         }
-        (a, b)
+    }
+
+    /// The class of a particle with |v|^2 = v2: from the exponent and first mantissa bit of v2 / ref.
+    #[inline(always)]
+    fn class_of(&self, v2: f64) -> usize {
+        // For x = v2/ref in [0.75, 2) (bits >> 51) = 2045 (x in [0.75, 1)), 2046 or 2047; each step down is a
+        // half octave. NaN or x >= 2 (a raised maximum) also lands in class 0.
+        let h = ((v2 * self.inv_ref).to_bits() >> 51) as usize;
+        2045usize.saturating_sub(h).min(CLASSES - 1)
+    }
+
+    /// Put every particle of `v` in its class; `vmax2` is the exact max |v|^2 (the reference).
+    fn rebuild<const D: usize>(&mut self, v: &[[f64; D]], vmax2: f64) {
+        let reference = if vmax2 > 0.0 { vmax2 } else { 1.0 };
+        self.inv_ref = 1.0 / reference;
+        self.top2 = vmax2;
+        self.bound[0] = vmax2.sqrt() * MARGIN;
+        for c in 1..CLASSES {
+            // Upper edge of class c in units of ref: the float whose top 13 bits are 2046 - c.
+            let edge = f64::from_bits(((2046 - c) as u64) << 51);
+            self.bound[c] = (edge * reference).sqrt() * MARGIN;
+        }
+        for m in self.members.iter_mut() {
+            m.clear();
+        }
+        self.class.clear();
+        self.pos.clear();
+        for (k, u) in v.iter().enumerate() {
+            let c = self.class_of(norm2(u));
+            self.class.push(c as u8);
+            self.pos.push(self.members[c].len() as u32);
+            self.members[c].push(k as u32);
+        }
+        self.resum();
+    }
+
+    /// Recompute S = sum_c N_c B_c.
+    #[inline]
+    fn resum(&mut self) {
+        let mut s = 0.0;
+        for c in 0..CLASSES {
+            s += self.members[c].len() as f64 * self.bound[c];
+        }
+        self.sum = s;
+    }
+
+    /// B of particle k's class.
+    #[inline(always)]
+    fn bound_of(&self, k: usize) -> f64 {
+        self.bound[self.class[k] as usize]
+    }
+
+    /// A particle chosen with probability B_{c(k)} / S from x uniform in [0, S), and the position inside
+    /// its share rescaled to [0, 1) (a fresh uniform).
+    #[inline(always)]
+    fn weighted(&self, x: f64) -> (usize, f64) {
+        let mut x = x;
+        let mut c = 0;
+        loop {
+            let n = self.members[c].len();
+            let w = n as f64 * self.bound[c];
+            if x < w || c == CLASSES - 1 {
+                if n == 0 {
+                    // Only reachable by rounding at the very end of the scan: take the last non-empty class.
+                    return self.last_member();
+                }
+                let y = x / self.bound[c];
+                let k = (y as usize).min(n - 1);
+                return (self.members[c][k] as usize, (y - k as f64).clamp(0.0, 1.0));
+            }
+            x -= w;
+            c += 1;
+        }
+    }
+
+    #[cold]
+    fn last_member(&self) -> (usize, f64) {
+        let m = self.members.iter().rev().find(|m| !m.is_empty()).expect("a non-empty class");
+        (*m.last().unwrap() as usize, 0.5)
+    }
+
+    /// Particle k now has |v|^2 = v2: move it to its class (raising B_0 if it is the fastest so far).
+    /// Returns whether S changed (the caller then calls [`Classes::resum`]).
+    #[inline(always)]
+    fn place(&mut self, k: usize, v2: f64) -> bool {
+        let new = self.class_of(v2);
+        let mut changed = false;
+        if new == 0 && v2 > self.top2 {
+            self.top2 = v2;
+            self.bound[0] = v2.sqrt() * MARGIN;
+            changed = true;
+        }
+        let old = self.class[k] as usize;
+        if new != old {
+            let p = self.pos[k] as usize;
+            let list = &mut self.members[old];
+            list.swap_remove(p);
+            if let Some(&moved) = list.get(p) {
+                self.pos[moved as usize] = p as u32;
+            }
+            self.class[k] = new as u8;
+            self.pos[k] = self.members[new].len() as u32;
+            self.members[new].push(k as u32);
+            changed = true;
+        }
+        changed
     }
 }
 
@@ -220,39 +393,14 @@ fn lemire(x: u64, n: u64) -> Option<usize> {
     if low >= n || low >= ((1u64 << 32) - n) % n { Some((m >> 32) as usize) } else { None }
 }
 
-/// Uniform integer in 0..n (n < 2^32), unbiased.
+/// Uniform integer in 0..n (0 < n < 2^32), unbiased.
 #[inline(always)]
-#[cfg(test)]
-fn index(rng: &mut ChaCha8Rng, n: usize) -> usize {
+fn uniform(rng: &mut ChaCha8Rng, n: usize) -> usize {
     loop {
         if let Some(k) = lemire(rng.next_u64() >> 32, n as u64) {
             return k;
         }
     }
-}
-
-/// Two independent uniform integers in 0..n and 0..m from the two halves of one 64-bit word (unbiased; a
-/// rejected half draws a fresh word for that index only).
-#[inline(always)]
-fn pair(rng: &mut ChaCha8Rng, n: usize, m: usize) -> (usize, usize) {
-    let x = rng.next_u64();
-    let a = match lemire(x >> 32, n as u64) {
-        Some(a) => a,
-        None => loop {
-            if let Some(a) = lemire(rng.next_u64() >> 32, n as u64) {
-                break a;
-            }
-        },
-    };
-    let b = match lemire(x & 0xffff_ffff, m as u64) {
-        Some(b) => b,
-        None => loop {
-            if let Some(b) = lemire(rng.next_u64() >> 32, m as u64) {
-                break b;
-            }
-        },
-    };
-    (a, b)
 }
 
 /// A uniform unit vector perpendicular to g (|g| = gn > 0): a Gaussian vector with its g-component removed.
@@ -292,7 +440,7 @@ mod tests {
         let mut rng = ChaCha8Rng::seed_from_u64(3);
         let mut seen = [0u32; 7];
         for _ in 0..7000 {
-            seen[index(&mut rng, 7)] += 1;
+            seen[uniform(&mut rng, 7)] += 1;
         }
         assert!(seen.iter().all(|&c| c > 800 && c < 1200), "{seen:?}");
     }
