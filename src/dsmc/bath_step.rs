@@ -67,10 +67,14 @@ impl Linear {
             let (a, b) = (self.decay[s], self.amplitude[s]);
             let mut vmax2: f64 = 0.0;
             for u in state.v[s].iter_mut() {
+                // |v|^2 from the new components in registers (reading back the stored ones stalls).
+                let mut v2 = 0.0;
                 for c in u.iter_mut() {
-                    *c = a * *c + b * draw(rng);
+                    let x = a * *c + b * draw(rng);
+                    *c = x;
+                    v2 += x * x;
                 }
-                vmax2 = vmax2.max(norm2(u));
+                vmax2 = vmax2.max(v2);
             }
             state.vmax2[s] = vmax2;
         }

@@ -239,13 +239,27 @@ const CLASSES: usize = 20;
 /// (two roundings), so a speed may exceed its class edge by a few ulp.
 const MARGIN: f64 = 1.0 + 1e-12;
 
+/// The class of a particle with |v|^2 = v2 for class edges set by 1/ref = `inv_ref`: from the exponent and
+/// first mantissa bit of x = v2 / ref.
+#[inline(always)]
+fn class_index(v2: f64, inv_ref: f64) -> usize {
+    // For x in [0.75, 2) (bits >> 51) = 2045 (x in [0.75, 1)), 2046 or 2047; each step down is a half
+    // octave. NaN or x >= 2 (a raised maximum) also lands in class 0.
+    let h = ((v2 * inv_ref).to_bits() >> 51) as usize;
+    2045usize.saturating_sub(h).min(CLASSES - 1)
+}
+
 /// The speed classes of one species: every particle belongs to one class c, whose bound B_c is >= its speed.
-/// Rebuilt from the velocities at the start of every collision step; kept exact through the step.
+/// The particles are kept sorted by class in one array (class c is `order[start[c]..start[c + 1]]`), so a
+/// rebuild is a counting sort and a move to a neighbouring class one swap at the class boundary. Rebuilt from
+/// the velocities at the start of every collision step; kept exact through the step.
 #[derive(Debug, Clone, PartialEq)]
 struct Classes {
-    /// `members[c]`: the particles of class c.
-    members: Vec<Vec<u32>>,
-    /// Class of each particle, and its position in `members`.
+    /// The particles, sorted by class.
+    order: Vec<u32>,
+    /// Class c occupies `order[start[c]..start[c + 1]]`.
+    start: [u32; CLASSES + 1],
+    /// Class of each particle, and its position in `order`.
     class: Vec<u8>,
     pos: Vec<u32>,
     /// B_c, the speed bound of class c (class 0: the largest |v| it has held since the rebuild).
@@ -261,7 +275,8 @@ struct Classes {
 impl Classes {
     fn new() -> Classes {
         Classes {
-            members: vec![Vec::new(); CLASSES],
+            order: Vec::new(),
+            start: [0; CLASSES + 1],
             class: Vec::new(),
             pos: Vec::new(),
             bound: [0.0; CLASSES],
@@ -274,13 +289,10 @@ impl Classes {
     /// The class of a particle with |v|^2 = v2: from the exponent and first mantissa bit of v2 / ref.
     #[inline(always)]
     fn class_of(&self, v2: f64) -> usize {
-        // For x = v2/ref in [0.75, 2) (bits >> 51) = 2045 (x in [0.75, 1)), 2046 or 2047; each step down is a
-        // half octave. NaN or x >= 2 (a raised maximum) also lands in class 0.
-        let h = ((v2 * self.inv_ref).to_bits() >> 51) as usize;
-        2045usize.saturating_sub(h).min(CLASSES - 1)
+        class_index(v2, self.inv_ref)
     }
 
-    /// Put every particle of `v` in its class; `vmax2` is the exact max |v|^2 (the reference).
+    /// Sort every particle of `v` into its class; `vmax2` (>= every |v|^2) sets the class edges.
     fn rebuild<const D: usize>(&mut self, v: &[[f64; D]], vmax2: f64) {
         let reference = if vmax2 > 0.0 { vmax2 } else { 1.0 };
         self.inv_ref = 1.0 / reference;
@@ -291,16 +303,29 @@ impl Classes {
             let edge = f64::from_bits(((2046 - c) as u64) << 51);
             self.bound[c] = (edge * reference).sqrt() * MARGIN;
         }
-        for m in self.members.iter_mut() {
-            m.clear();
+        let n = v.len();
+        self.class.resize(n, 0);
+        self.pos.resize(n, 0);
+        self.order.resize(n, 0);
+        let mut count = [0u32; CLASSES];
+        for (u, slot) in v.iter().zip(self.class.iter_mut()) {
+            let c = class_index(norm2(u), self.inv_ref);
+            *slot = c as u8;
+            count[c] += 1;
         }
-        self.class.clear();
-        self.pos.clear();
-        for (k, u) in v.iter().enumerate() {
-            let c = self.class_of(norm2(u));
-            self.class.push(c as u8);
-            self.pos.push(self.members[c].len() as u32);
-            self.members[c].push(k as u32);
+        let mut next = [0u32; CLASSES];
+        let mut acc = 0;
+        for c in 0..CLASSES {
+            self.start[c] = acc;
+            next[c] = acc;
+            acc += count[c];
+        }
+        self.start[CLASSES] = acc;
+        for (k, (&c, pos)) in self.class.iter().zip(self.pos.iter_mut()).enumerate() {
+            let p = &mut next[c as usize];
+            self.order[*p as usize] = k as u32;
+            *pos = *p;
+            *p += 1;
         }
         self.resum();
     }
@@ -310,7 +335,7 @@ impl Classes {
     fn resum(&mut self) {
         let mut s = 0.0;
         for c in 0..CLASSES {
-            s += self.members[c].len() as f64 * self.bound[c];
+            s += (self.start[c + 1] - self.start[c]) as f64 * self.bound[c];
         }
         self.sum = s;
     }
@@ -328,30 +353,36 @@ impl Classes {
         let mut x = x;
         let mut c = 0;
         loop {
-            let n = self.members[c].len();
+            let (lo, hi) = (self.start[c] as usize, self.start[c + 1] as usize);
+            let n = hi - lo;
             let w = n as f64 * self.bound[c];
             if x < w || c == CLASSES - 1 {
                 if n == 0 {
-                    // Only reachable by rounding at the very end of the scan: take the last non-empty class.
-                    return self.last_member();
+                    // Only reachable by rounding at the very end of the scan: take the last particle of the
+                    // last non-empty class.
+                    return (self.order[self.order.len() - 1] as usize, 0.5);
                 }
                 let y = x / self.bound[c];
                 let k = (y as usize).min(n - 1);
-                return (self.members[c][k] as usize, (y - k as f64).clamp(0.0, 1.0));
+                return (self.order[lo + k] as usize, (y - k as f64).clamp(0.0, 1.0));
             }
             x -= w;
             c += 1;
         }
     }
 
-    #[cold]
-    fn last_member(&self) -> (usize, f64) {
-        let m = self.members.iter().rev().find(|m| !m.is_empty()).expect("a non-empty class");
-        (*m.last().unwrap() as usize, 0.5)
+    /// Swap the particles at positions p and q of `order`.
+    #[inline(always)]
+    fn swap(&mut self, p: usize, q: usize) {
+        let (a, b) = (self.order[p], self.order[q]);
+        self.order[p] = b;
+        self.order[q] = a;
+        self.pos[b as usize] = p as u32;
+        self.pos[a as usize] = q as u32;
     }
 
-    /// Particle k now has |v|^2 = v2: move it to its class (raising B_0 if it is the fastest so far).
-    /// Returns whether S changed (the caller then calls [`Classes::resum`]).
+    /// Particle k now has |v|^2 = v2: move it to its class (raising B_0 if it is the fastest so far), one
+    /// class boundary at a time. Returns whether S changed (the caller then calls [`Classes::resum`]).
     #[inline(always)]
     fn place(&mut self, k: usize, v2: f64) -> bool {
         let new = self.class_of(v2);
@@ -361,20 +392,45 @@ impl Classes {
             self.bound[0] = v2.sqrt() * MARGIN;
             changed = true;
         }
-        let old = self.class[k] as usize;
-        if new != old {
-            let p = self.pos[k] as usize;
-            let list = &mut self.members[old];
-            list.swap_remove(p);
-            if let Some(&moved) = list.get(p) {
-                self.pos[moved as usize] = p as u32;
+        let mut c = self.class[k] as usize;
+        if c != new {
+            changed = true;
+            while c < new {
+                // Last slot of class c, then class c + 1 starts one earlier.
+                let last = self.start[c + 1] as usize - 1;
+                self.swap(self.pos[k] as usize, last);
+                self.start[c + 1] -= 1;
+                c += 1;
+            }
+            while c > new {
+                // First slot of class c, then class c starts one later (k is the last of class c - 1).
+                let first = self.start[c] as usize;
+                self.swap(self.pos[k] as usize, first);
+                self.start[c] += 1;
+                c -= 1;
             }
             self.class[k] = new as u8;
-            self.pos[k] = self.members[new].len() as u32;
-            self.members[new].push(k as u32);
-            changed = true;
         }
         changed
+    }
+
+    /// Every particle is in its class, inside its bound, and the bookkeeping is consistent.
+    #[cfg(test)]
+    fn check<const D: usize>(&self, v: &[[f64; D]]) {
+        let mut s = 0.0;
+        for c in 0..CLASSES {
+            let (lo, hi) = (self.start[c] as usize, self.start[c + 1] as usize);
+            s += (hi - lo) as f64 * self.bound[c];
+            for p in lo..hi {
+                let k = self.order[p] as usize;
+                assert_eq!(self.pos[k] as usize, p);
+                assert_eq!(self.class[k] as usize, c);
+                assert_eq!(self.class_of(norm2(&v[k])), c);
+                assert!(norm2(&v[k]).sqrt() <= self.bound[c], "particle {k} above its class bound");
+            }
+        }
+        assert_eq!(self.start[CLASSES] as usize, v.len());
+        assert!((s - self.sum).abs() <= 1e-9 * s, "S = {} against {s}", self.sum);
     }
 }
 
@@ -443,6 +499,23 @@ mod tests {
             seen[uniform(&mut rng, 7)] += 1;
         }
         assert!(seen.iter().all(|&c| c > 800 && c < 1200), "{seen:?}");
+    }
+
+    /// After many collisions every particle is still inside its class bound (the majorant stays rigorous)
+    /// and the class bookkeeping is consistent.
+    #[test]
+    fn classes_stay_rigorous_through_a_step() {
+        let mut scene = crate::scene::Scene::default_scene();
+        scene.dsmc = Some(crate::scene::DsmcRecord { particles: 500, ..Default::default() });
+        let spec = scene.dsmc_spec().unwrap();
+        let mut collider = Collider::new(&spec);
+        let mut rng = ChaCha8Rng::seed_from_u64(5);
+        let mut state: State<3> = State::maxwellian(spec.counts, spec.mass, 1.0, &mut rng);
+        let tally = collider.advance(&mut state, &mut rng, 5.0);
+        assert!(tally.collisions > 2000, "{tally:?}");
+        for s in 0..2 {
+            collider.classes[s].check(&state.v[s]);
+        }
     }
 
     #[test]
