@@ -37,7 +37,7 @@ fn fig1(particles: usize, dt: f64, replicas: usize, duration: f64) -> Spec {
 
 fn collide(c: &mut Criterion) {
     let spec = fig1(10_000, 0.05, 1, 1.0);
-    let collider = Collider::new(&spec);
+    let mut collider = Collider::new(&spec);
     // Near the steady state: Maxwellians at T_1 = 0.278, T_2 = 0.300 (DSMC values of the Fig. 1 state).
     let mut rng = ChaCha8Rng::seed_from_u64(1);
     let mut a: State<3> = State::maxwellian(spec.counts, spec.mass, 0.278, &mut rng);

@@ -43,7 +43,7 @@ impl Linear {
         Linear { decay: [f[0].0, f[1].0], amplitude: [f[0].1, f[1].1], noise }
     }
 
-    /// Apply to every particle, recomputing the exact speed bounds and speed sums on the way.
+    /// Apply to every particle, then recompute the exact speed bounds.
     pub fn apply<const D: usize>(&self, state: &mut State<D>, rng: &mut ChaCha8Rng) {
         // One loop per noise kind, so the draw is inlined without a branch per component.
         match self.noise {
@@ -66,7 +66,6 @@ impl Linear {
         for s in 0..2 {
             let (a, b) = (self.decay[s], self.amplitude[s]);
             let mut vmax2: f64 = 0.0;
-            let mut speed = 0.0;
             for u in state.v[s].iter_mut() {
                 // |v|^2 from the new components in registers (reading back the stored ones stalls).
                 let mut v2 = 0.0;
@@ -76,10 +75,8 @@ impl Linear {
                     v2 += x * x;
                 }
                 vmax2 = vmax2.max(v2);
-                speed += v2.sqrt();
             }
             state.vmax2[s] = vmax2;
-            state.speed_sum[s] = speed;
         }
     }
 }
@@ -87,7 +84,7 @@ impl Linear {
 /// Remove the centre-of-mass velocity, then rescale every velocity by sqrt(target / T),
 /// T = sum_s m_s sum |v|^2 / (d N): the granular temperature (eq. temp) becomes `target`. Collisions conserve
 /// the total momentum, and the rescaling would amplify it (and its rounding errors) by e^{zeta t / 2}, so
-/// without a bath the velocities are kept in the centre-of-mass frame. The speed bounds and sums are recomputed.
+/// without a bath the velocities are kept in the centre-of-mass frame. The speed bounds are recomputed.
 /// Returns T before the rescaling.
 #[allow(clippy::needless_range_loop)] // parallel per-species arrays
 pub fn rescale<const D: usize>(state: &mut State<D>, mass: [f64; 2], target: f64) -> f64 {
@@ -118,18 +115,13 @@ pub fn rescale<const D: usize>(state: &mut State<D>, mass: [f64; 2], target: f64
     let f = (target / t).sqrt();
     for s in 0..2 {
         let mut vmax2: f64 = 0.0;
-        let mut speed = 0.0;
         for u in state.v[s].iter_mut() {
-            let mut v2 = 0.0;
             for c in u.iter_mut() {
                 *c *= f;
-                v2 += *c * *c;
             }
-            vmax2 = vmax2.max(v2);
-            speed += v2.sqrt();
+            vmax2 = vmax2.max(norm2(u));
         }
         state.vmax2[s] = vmax2;
-        state.speed_sum[s] = speed;
     }
     t
 }

@@ -9,17 +9,19 @@
 //! w_ii = K_ii N_i / ((N_i - 1) V), so that every particle sees exactly the kinetic equation's collision
 //! frequency (the N_i - 1 is the like-pair count per particle; the 1/2 for like pairs is the unordered pair).
 //!
-//! Majorant (per-particle speeds; derivation in docs/dsmc.md). |g_ab| <= |v_a| + |v_b|. The pair majorant
-//! w_ij (|v_a| + |v_b|) splits into two terms, each the rate of a sub-process that picks one particle with
-//! probability proportional to its speed and the other uniformly: sub-process (i, j) picks a of species i
-//! with probability |v_a| / S_i (S_i = sum of the speeds of species i; uniform proposals accepted with
-//! probability |v_a| / vmax_i, vmax_i a rigorous bound) and a uniform partner b of species j (b != a for
-//! i = j), at total rate c_ij S_i with c_ii = 2 P_ii w_ii / N_i, c_ij = P_ij w_ij / N_i (i != j). Summed
-//! over the sub-processes every unordered pair is proposed at rate w_ij (|v_a| + |v_b|) exactly; a candidate
-//! is accepted with probability |g|/(|v_a| + |v_b|) (the test (u G)^2 < |g|^2), so every pair collides at
-//! rate w_ij |g_ab|: thinning a Poisson process is exact. The S_i are computed in every pass over all
-//! particles (bath, rescaling, start) and updated with each collision; the rates are recomputed after every
-//! collision for the rest of the interval (memorylessness). The collision rule is
+//! Majorant (speed classes; derivation in docs/dsmc.md). |g_ab| <= |v_a| + |v_b| <= B_a + B_b, with B_k the
+//! bound of particle k's speed class (half-octave classes of |v|^2 per species, [`Classes`]; the top class
+//! bound is the largest speed it has held). The pair majorant w_ij (B_a + B_b) splits into two terms, each
+//! the rate of a sub-process that picks one particle with probability proportional to its class bound and
+//! the other uniformly: sub-process (i, j) picks a of species i with probability B_a / S_i
+//! (S_i = sum_c N_c B_c: a class c with probability N_c B_c / S_i, then a uniform member) and a uniform
+//! partner b of species j (b != a for i = j), at total rate c_ij S_i with c_ii = 2 P_ii w_ii / N_i,
+//! c_ij = P_ij w_ij / N_i (i != j). Summed over the sub-processes, every unordered pair is proposed at rate
+//! w_ij (B_a + B_b) exactly; a candidate is accepted with probability |g|/(B_a + B_b) (the test
+//! (u G)^2 < |g|^2 needs no square root), so every pair collides at rate w_ij |g_ab|: thinning a Poisson
+//! process is exact. When a collision moves a particle to another class (or raises the top bound), the S_i
+//! and the rates are recomputed for the rest of the interval (memorylessness). The classes are rebuilt from
+//! the velocities at the start of every step. The collision rule is
 //! the direct one (inverse of eq. (3) [eq:3]): v_a' = v_a - mu_ji (1 + alpha_ij)(s.g) s,
 //! v_b' = v_b + mu_ij (1 + alpha_ij)(s.g) s.
 
@@ -33,19 +35,20 @@ use super::state::{State, norm2};
 /// Pair types in the order 11, 22, 12.
 const TYPES: [(usize, usize); 3] = [(0, 0), (1, 1), (0, 1)];
 
-/// State-independent constants of the collision step.
-#[derive(Debug, Clone, Copy, PartialEq)]
+/// The collision step: state-independent constants and the speed-class scratch of each species.
+#[derive(Debug, Clone, PartialEq)]
 pub struct Collider {
     counts: [usize; 2],
     /// P_t w_t per pair type: the candidate rate per unit majorant speed.
     pair_rate: [f64; 3],
-    /// Candidate rate per unit of S_i = sum of the speeds of species i, of the four sub-processes (weighted
-    /// species i = p / 2, partner like for even p, unlike for odd p): 2 P_ii w_ii / N_i and P_12 w_12 / N_i.
+    /// Candidate rate per unit of S_i of the four sub-processes (weighted species i = p / 2, partner like
+    /// for even p, unlike for odd p): 2 P_ii w_ii / N_i and P_12 w_12 / N_i.
     coef: [f64; 4],
     /// (1 + alpha_ij) mu_ji, (1 + alpha_ij) mu_ij per type (factors for a and b).
     factor: [(f64, f64); 3],
     /// 2/(d-1), the exponent of y = 1 - (s.g_hat)^2 = u^{2/(d-1)}.
     exponent: f64,
+    classes: [Classes; 2],
 }
 
 /// What one collision step did.
@@ -88,7 +91,14 @@ impl Collider {
         let per = |rate: f64, count: usize| if count > 0 { rate / count as f64 } else { 0.0 };
         let like = |s: usize| if spec.counts[s] >= 2 { 2.0 * per(pair_rate[s], spec.counts[s]) } else { 0.0 };
         let coef = [like(0), per(pair_rate[2], spec.counts[0]), like(1), per(pair_rate[2], spec.counts[1])];
-        Collider { counts: spec.counts, pair_rate, coef, factor, exponent: 2.0 / (spec.dimension as f64 - 1.0) }
+        Collider {
+            counts: spec.counts,
+            pair_rate,
+            coef,
+            factor,
+            exponent: 2.0 / (spec.dimension as f64 - 1.0),
+            classes: [Classes::new(), Classes::new()],
+        }
     }
 
     /// Expected collisions per unit time of each pair type for a state with the given mean relative speeds
@@ -98,14 +108,18 @@ impl Collider {
     }
 
     /// Run the collision process for a time `duration` (code units).
-    pub fn advance<const D: usize>(&self, state: &mut State<D>, rng: &mut ChaCha8Rng, duration: f64) -> Tally {
+    pub fn advance<const D: usize>(&mut self, state: &mut State<D>, rng: &mut ChaCha8Rng, duration: f64) -> Tally {
         let mut tally = Tally::default();
-        let mut vmax = [state.vmax2[0].sqrt(), state.vmax2[1].sqrt()];
-        let mut sum = state.speed_sum;
+        if !(state.vmax2[0].is_finite() && state.vmax2[1].is_finite()) {
+            // A non-finite velocity: reported by the caller's finiteness check.
+            return tally;
+        }
+        for s in 0..2 {
+            self.classes[s].rebuild(&state.v[s], state.vmax2[s]);
+        }
         let mut cum = [0.0; 4];
-        let mut total = self.rates(sum, &mut cum);
-        // No possible collision, or a non-finite velocity (reported by the caller's finiteness check).
-        if !(total > 0.0 && total.is_finite() && vmax[0].is_finite() && vmax[1].is_finite()) {
+        let mut total = self.rates(&mut cum);
+        if !(total > 0.0 && total.is_finite()) {
             return tally;
         }
         let mut t = 0.0;
@@ -116,6 +130,8 @@ impl Collider {
                 break;
             }
             tally.candidates += 1;
+            // One uniform chooses the sub-process, the class, the member and the acceptance in turn: each
+            // stage rescales the position inside the interval it fell in to a fresh uniform.
             let u = unit(rng.next_u64()) * total;
             let p = if u < cum[0] {
                 0
@@ -127,12 +143,10 @@ impl Collider {
                 3
             };
             let lo = if p == 0 { 0.0 } else { cum[p - 1] };
-            // Uniform in [0, 1) again, from the position inside the chosen sub-process's interval.
-            let accept = (u - lo) / (cum[p] - lo);
-            // Sub-process p: the weighted particle a is of species i = p / 2, its partner like (p even) or not.
+            // Sub-process p: the weighted particle is of species p / 2, its partner like (p even) or unlike.
             let i = p >> 1;
             let j = if p & 1 == 0 { i } else { 1 - i };
-            let (a, va, ea0) = self.speed_weighted(state, i, vmax[i], rng);
+            let (a, frac) = self.classes[i].weighted((u - lo) / self.coef[p]);
             let b = if i == j {
                 let mut b = uniform(rng, self.counts[i] - 1);
                 if b >= a {
@@ -142,15 +156,14 @@ impl Collider {
             } else {
                 uniform(rng, self.counts[j])
             };
+            let va = state.v[i][a];
             let vb = state.v[j][b];
-            let eb0 = norm2(&vb);
             let mut g = [0.0; D];
             for k in 0..D {
                 g[k] = va[k] - vb[k];
             }
             let g2 = norm2(&g);
-            let (sa, sb) = (ea0.sqrt(), eb0.sqrt());
-            let ag = accept * (sa + sb);
+            let ag = frac * (self.classes[i].bound_of(a) + self.classes[j].bound_of(b));
             if ag * ag >= g2 {
                 continue;
             }
@@ -181,61 +194,243 @@ impl Collider {
                 na[k] -= fa * dv[k];
                 nb[k] += fb * dv[k];
             }
+            let (ea0, eb0) = (norm2(&va), norm2(&vb));
             let (ea1, eb1) = (norm2(&na), norm2(&nb));
             tally.energy[i] += ea1 - ea0;
             tally.energy[j] += eb1 - eb0;
             state.v[i][a] = na;
             state.v[j][b] = nb;
             tally.collisions += 1;
-            sum[i] += ea1.sqrt() - sa;
-            sum[j] += eb1.sqrt() - sb;
-            if ea1 > state.vmax2[i] {
-                state.vmax2[i] = ea1;
-                vmax[i] = ea1.sqrt();
+            state.vmax2[i] = state.vmax2[i].max(ea1);
+            state.vmax2[j] = state.vmax2[j].max(eb1);
+            let moved_a = self.classes[i].place(a, ea1);
+            let moved_b = self.classes[j].place(b, eb1);
+            if moved_a || moved_b {
+                if moved_a {
+                    self.classes[i].resum();
+                }
+                if moved_b && (j != i || !moved_a) {
+                    self.classes[j].resum();
+                }
+                total = self.rates(&mut cum);
             }
-            if eb1 > state.vmax2[j] {
-                state.vmax2[j] = eb1;
-                vmax[j] = eb1.sqrt();
-            }
-            total = self.rates(sum, &mut cum);
         }
-        state.speed_sum = sum;
         tally
     }
 
-    /// A particle of species s with probability |v_a| / S_s: uniform proposals accepted with probability
-    /// |v_a| / vmax_s (the acceptance uniform has 32 bits: the weight is rounded by at most 2^-33 vmax_s).
-    /// Returns the index, its velocity and |v_a|^2.
-    #[inline(always)]
-    fn speed_weighted<const D: usize>(
-        &self,
-        state: &State<D>,
-        s: usize,
-        vmax: f64,
-        rng: &mut ChaCha8Rng,
-    ) -> (usize, [f64; D], f64) {
-        let n = self.counts[s] as u64;
-        let scale = vmax * (1.0 / (1u64 << 32) as f64);
-        loop {
-            let x = rng.next_u64();
-            let Some(a) = lemire(x >> 32, n) else { continue };
-            let v = state.v[s][a];
-            let v2 = norm2(&v);
-            let r = ((x & 0xffff_ffff) as f64 + 0.5) * scale;
-            if r * r < v2 {
-                return (a, v, v2);
-            }
-        }
-    }
-
-    /// Cumulative candidate rates of the four sub-processes for the speed sums `sum`; returns the total.
-    fn rates(&self, sum: [f64; 2], cum: &mut [f64; 4]) -> f64 {
+    /// Cumulative candidate rates of the four sub-processes for the current class sums; returns the total.
+    fn rates(&self, cum: &mut [f64; 4]) -> f64 {
+        let s = [self.classes[0].sum, self.classes[1].sum];
         let mut acc = 0.0;
         for (p, c) in cum.iter_mut().enumerate() {
-            acc += self.coef[p] * sum[p >> 1];
+            acc += self.coef[p] * s[p >> 1];
             *c = acc;
         }
         acc
+    }
+}
+
+/// Number of speed classes per species: class 0 holds |v|^2 >= 3/4 of the reference, class c >= 1 the
+/// half-octave below class c - 1 (edges 3/4, 1/2, 3/8, 1/4, ... of the reference), the last one everything
+/// below its upper edge.
+const CLASSES: usize = 20;
+
+/// Relative margin on the class bounds: the class index is computed from |v|^2 / ref in floating point
+/// (two roundings), so a speed may exceed its class edge by a few ulp.
+const MARGIN: f64 = 1.0 + 1e-12;
+
+/// The class of a particle with |v|^2 = v2 for class edges set by 1/ref = `inv_ref`: from the exponent and
+/// first mantissa bit of x = v2 / ref.
+#[inline(always)]
+fn class_index(v2: f64, inv_ref: f64) -> usize {
+    // For x in [0.75, 2) (bits >> 51) = 2045 (x in [0.75, 1)), 2046 or 2047; each step down is a half
+    // octave. NaN or x >= 2 (a raised maximum) also lands in class 0.
+    let h = ((v2 * inv_ref).to_bits() >> 51) as usize;
+    2045usize.saturating_sub(h).min(CLASSES - 1)
+}
+
+/// The speed classes of one species: every particle belongs to one class c, whose bound B_c is >= its speed.
+/// The particles are kept sorted by class in one array (class c is `order[start[c]..start[c + 1]]`), so a
+/// rebuild is a counting sort and a move to a neighbouring class one swap at the class boundary. Rebuilt from
+/// the velocities at the start of every collision step; kept exact through the step.
+#[derive(Debug, Clone, PartialEq)]
+struct Classes {
+    /// The particles, sorted by class.
+    order: Vec<u32>,
+    /// Class c occupies `order[start[c]..start[c + 1]]`.
+    start: [u32; CLASSES + 1],
+    /// Class of each particle, and its position in `order`.
+    class: Vec<u8>,
+    pos: Vec<u32>,
+    /// B_c, the speed bound of class c (class 0: the largest |v| it has held since the rebuild).
+    bound: [f64; CLASSES],
+    /// Squared bound of class 0.
+    top2: f64,
+    /// 1 / the reference |v|^2 that sets the class edges.
+    inv_ref: f64,
+    /// S = sum_c N_c B_c.
+    sum: f64,
+}
+
+impl Classes {
+    fn new() -> Classes {
+        Classes {
+            order: Vec::new(),
+            start: [0; CLASSES + 1],
+            class: Vec::new(),
+            pos: Vec::new(),
+            bound: [0.0; CLASSES],
+            top2: 0.0,
+            inv_ref: 0.0,
+            sum: 0.0,
+        }
+    }
+
+    /// The class of a particle with |v|^2 = v2: from the exponent and first mantissa bit of v2 / ref.
+    #[inline(always)]
+    fn class_of(&self, v2: f64) -> usize {
+        class_index(v2, self.inv_ref)
+    }
+
+    /// Sort every particle of `v` into its class; `vmax2` (>= every |v|^2) sets the class edges.
+    fn rebuild<const D: usize>(&mut self, v: &[[f64; D]], vmax2: f64) {
+        let reference = if vmax2 > 0.0 { vmax2 } else { 1.0 };
+        self.inv_ref = 1.0 / reference;
+        self.top2 = vmax2;
+        self.bound[0] = vmax2.sqrt() * MARGIN;
+        for c in 1..CLASSES {
+            // Upper edge of class c in units of ref: the float whose top 13 bits are 2046 - c.
+            let edge = f64::from_bits(((2046 - c) as u64) << 51);
+            self.bound[c] = (edge * reference).sqrt() * MARGIN;
+        }
+        let n = v.len();
+        self.class.resize(n, 0);
+        self.pos.resize(n, 0);
+        self.order.resize(n, 0);
+        let mut count = [0u32; CLASSES];
+        for (u, slot) in v.iter().zip(self.class.iter_mut()) {
+            let c = class_index(norm2(u), self.inv_ref);
+            *slot = c as u8;
+            count[c] += 1;
+        }
+        let mut next = [0u32; CLASSES];
+        let mut acc = 0;
+        for c in 0..CLASSES {
+            self.start[c] = acc;
+            next[c] = acc;
+            acc += count[c];
+        }
+        self.start[CLASSES] = acc;
+        for (k, (&c, pos)) in self.class.iter().zip(self.pos.iter_mut()).enumerate() {
+            let p = &mut next[c as usize];
+            self.order[*p as usize] = k as u32;
+            *pos = *p;
+            *p += 1;
+        }
+        self.resum();
+    }
+
+    /// Recompute S = sum_c N_c B_c.
+    #[inline]
+    fn resum(&mut self) {
+        let mut s = 0.0;
+        for c in 0..CLASSES {
+            s += (self.start[c + 1] - self.start[c]) as f64 * self.bound[c];
+        }
+        self.sum = s;
+    }
+
+    /// B of particle k's class.
+    #[inline(always)]
+    fn bound_of(&self, k: usize) -> f64 {
+        self.bound[self.class[k] as usize]
+    }
+
+    /// A particle chosen with probability B_{c(k)} / S from x uniform in [0, S), and the position inside
+    /// its share rescaled to [0, 1) (a fresh uniform).
+    #[inline(always)]
+    fn weighted(&self, x: f64) -> (usize, f64) {
+        let mut x = x;
+        let mut c = 0;
+        loop {
+            let (lo, hi) = (self.start[c] as usize, self.start[c + 1] as usize);
+            let n = hi - lo;
+            let w = n as f64 * self.bound[c];
+            if x < w || c == CLASSES - 1 {
+                if n == 0 {
+                    // Only reachable by rounding at the very end of the scan: take the last particle of the
+                    // last non-empty class.
+                    return (self.order[self.order.len() - 1] as usize, 0.5);
+                }
+                let y = x / self.bound[c];
+                let k = (y as usize).min(n - 1);
+                return (self.order[lo + k] as usize, (y - k as f64).clamp(0.0, 1.0));
+            }
+            x -= w;
+            c += 1;
+        }
+    }
+
+    /// Swap the particles at positions p and q of `order`.
+    #[inline(always)]
+    fn swap(&mut self, p: usize, q: usize) {
+        let (a, b) = (self.order[p], self.order[q]);
+        self.order[p] = b;
+        self.order[q] = a;
+        self.pos[b as usize] = p as u32;
+        self.pos[a as usize] = q as u32;
+    }
+
+    /// Particle k now has |v|^2 = v2: move it to its class (raising B_0 if it is the fastest so far), one
+    /// class boundary at a time. Returns whether S changed (the caller then calls [`Classes::resum`]).
+    #[inline(always)]
+    fn place(&mut self, k: usize, v2: f64) -> bool {
+        let new = self.class_of(v2);
+        let mut changed = false;
+        if new == 0 && v2 > self.top2 {
+            self.top2 = v2;
+            self.bound[0] = v2.sqrt() * MARGIN;
+            changed = true;
+        }
+        let mut c = self.class[k] as usize;
+        if c != new {
+            changed = true;
+            while c < new {
+                // Last slot of class c, then class c + 1 starts one earlier.
+                let last = self.start[c + 1] as usize - 1;
+                self.swap(self.pos[k] as usize, last);
+                self.start[c + 1] -= 1;
+                c += 1;
+            }
+            while c > new {
+                // First slot of class c, then class c starts one later (k is the last of class c - 1).
+                let first = self.start[c] as usize;
+                self.swap(self.pos[k] as usize, first);
+                self.start[c] += 1;
+                c -= 1;
+            }
+            self.class[k] = new as u8;
+        }
+        changed
+    }
+
+    /// Every particle is in its class, inside its bound, and the bookkeeping is consistent.
+    #[cfg(test)]
+    fn check<const D: usize>(&self, v: &[[f64; D]]) {
+        let mut s = 0.0;
+        for c in 0..CLASSES {
+            let (lo, hi) = (self.start[c] as usize, self.start[c + 1] as usize);
+            s += (hi - lo) as f64 * self.bound[c];
+            for p in lo..hi {
+                let k = self.order[p] as usize;
+                assert_eq!(self.pos[k] as usize, p);
+                assert_eq!(self.class[k] as usize, c);
+                assert_eq!(self.class_of(norm2(&v[k])), c);
+                assert!(norm2(&v[k]).sqrt() <= self.bound[c], "particle {k} above its class bound");
+            }
+        }
+        assert_eq!(self.start[CLASSES] as usize, v.len());
+        assert!((s - self.sum).abs() <= 1e-9 * s, "S = {} against {s}", self.sum);
     }
 }
 
@@ -306,24 +501,20 @@ mod tests {
         assert!(seen.iter().all(|&c| c > 800 && c < 1200), "{seen:?}");
     }
 
-    /// After many collisions the running speed sums and bounds that set the candidate rates still match
-    /// the velocities (the rates stay those of the kinetic equation).
+    /// After many collisions every particle is still inside its class bound (the majorant stays rigorous)
+    /// and the class bookkeeping is consistent.
     #[test]
-    fn speed_sums_and_bounds_follow_the_collisions() {
+    fn classes_stay_rigorous_through_a_step() {
         let mut scene = crate::scene::Scene::default_scene();
         scene.dsmc = Some(crate::scene::DsmcRecord { particles: 500, ..Default::default() });
         let spec = scene.dsmc_spec().unwrap();
-        let collider = Collider::new(&spec);
+        let mut collider = Collider::new(&spec);
         let mut rng = ChaCha8Rng::seed_from_u64(5);
         let mut state: State<3> = State::maxwellian(spec.counts, spec.mass, 1.0, &mut rng);
         let tally = collider.advance(&mut state, &mut rng, 5.0);
         assert!(tally.collisions > 2000, "{tally:?}");
-        let carried = (state.speed_sum, state.vmax2);
-        state.refresh_bounds();
         for s in 0..2 {
-            let rel = (carried.0[s] - state.speed_sum[s]).abs() / state.speed_sum[s];
-            assert!(rel < 1e-12, "species {s}: speed sum off by {rel:e}");
-            assert!(carried.1[s] >= state.vmax2[s], "species {s}: bound below the fastest particle");
+            collider.classes[s].check(&state.v[s]);
         }
     }
 

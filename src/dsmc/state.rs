@@ -1,6 +1,6 @@
 //! The simulated particles: velocities of each species in their own array (species-major, one fixed-size
-//! `[f64; D]` per particle, so a random pair touches two cache lines), the running speed bound and speed sum of each
-//! species that set the collision majorant.
+//! `[f64; D]` per particle, so a random pair touches two cache lines), and the running speed bound of each
+//! species that makes the collision majorant rigorous.
 
 use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, StandardNormal};
@@ -12,9 +12,6 @@ pub struct State<const D: usize> {
     pub v: [Vec<[f64; D]>; 2],
     /// Upper bound of |v|^2 over species s (exact after [`State::refresh_bounds`], raised by collisions).
     pub vmax2: [f64; 2],
-    /// Sum of |v| over species s, the collision step's candidate rate (exact after
-    /// [`State::refresh_bounds`] and every pass over all particles, updated by collisions).
-    pub speed_sum: [f64; 2],
 }
 
 impl<const D: usize> State<D> {
@@ -32,16 +29,15 @@ impl<const D: usize> State<D> {
                 v[s].push(u);
             }
         }
-        let mut state = State { v, vmax2: [0.0; 2], speed_sum: [0.0; 2] };
+        let mut state = State { v, vmax2: [0.0; 2] };
         state.refresh_bounds();
         state
     }
 
-    /// Recompute the exact speed bounds and speed sums.
+    /// Recompute the exact speed bounds.
     pub fn refresh_bounds(&mut self) {
         for s in 0..2 {
             self.vmax2[s] = self.v[s].iter().map(norm2).fold(0.0, f64::max);
-            self.speed_sum[s] = self.v[s].iter().map(|u| norm2(u).sqrt()).sum();
         }
     }
 
