@@ -161,8 +161,7 @@ fn report() -> Result<()> {
         collisions += r.collisions;
         let per = th.each_ref().map(|t| quantities(t, &r));
         let mut lines = Vec::new();
-        for k in 0..5 {
-            let (name, _, d) = per[0][k];
+        for (k, &(name, _, d)) in per[0].iter().enumerate() {
             let [m, s, n, s2] = [per[0][k].1, per[1][k].1, per[2][k].1, per[3][k].1];
             let error = s - d.value;
             let resolved = error.abs() >= 2.0 * d.err;
