@@ -37,6 +37,12 @@ enum Command {
     /// the theory.
     #[cfg(feature = "dsmc")]
     Dsmc(cli::dsmc::DsmcArgs),
+    /// Figs. 1-5 of the paper end to end (theory, Maxwellian, DSMC, MD), point by point into --out.
+    #[cfg(all(feature = "md", feature = "dsmc", feature = "ode"))]
+    Reproduce(cli::reproduce::ReproduceArgs),
+    /// Merge the point files of `enskog reproduce` directories: CSV, JSON, tables and figures per figure.
+    #[cfg(all(feature = "md", feature = "dsmc", feature = "ode"))]
+    Merge(cli::reproduce::MergeArgs),
     /// Print the default scene (a starting point for your own scene files).
     Scene,
 }
@@ -55,6 +61,10 @@ fn main() -> ExitCode {
         Some(Command::Md(args)) => cli::md::run(&args),
         #[cfg(feature = "dsmc")]
         Some(Command::Dsmc(args)) => cli::dsmc::run(&args),
+        #[cfg(all(feature = "md", feature = "dsmc", feature = "ode"))]
+        Some(Command::Reproduce(args)) => cli::reproduce::run(&args),
+        #[cfg(all(feature = "md", feature = "dsmc", feature = "ode"))]
+        Some(Command::Merge(args)) => cli::reproduce::merge(&args),
         Some(Command::Scene) => {
             print!("{}", enskog::scene::DEFAULT_SCENE);
             Ok(())

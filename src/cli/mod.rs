@@ -7,6 +7,8 @@ pub mod dsmc;
 #[cfg(feature = "md")]
 pub mod md;
 pub mod moments;
+#[cfg(all(feature = "md", feature = "dsmc", feature = "ode"))]
+pub mod reproduce;
 pub mod steady;
 pub mod sweep;
 #[cfg(feature = "ode")]

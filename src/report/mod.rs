@@ -11,6 +11,8 @@ pub mod csv;
 pub mod moments;
 #[cfg(feature = "plot")]
 pub mod plot;
+#[cfg(all(feature = "md", feature = "dsmc", feature = "ode"))]
+pub mod reproduce;
 pub mod steady;
 pub mod sweep;
 mod table;

@@ -66,7 +66,7 @@ pub struct Chart {
 /// The embedded font (DejaVu Sans 2.37).
 static FONT: &[u8] = include_bytes!("../../assets/fonts/DejaVuSans.ttf");
 /// The family name the embedded font is registered under.
-const FAMILY: &str = "sans-serif";
+pub(crate) const FAMILY: &str = "sans-serif";
 /// Line colours, distinguishable on white (Okabe-Ito, without yellow).
 const PALETTE: [RGBColor; 7] = [
     RGBColor(0, 114, 178),
@@ -80,7 +80,7 @@ const PALETTE: [RGBColor; 7] = [
 /// Size of the figures in pixels.
 const SIZE: (u32, u32) = (960, 640);
 
-fn register_font() {
+pub(crate) fn register_font() {
     static ONCE: Once = Once::new();
     ONCE.call_once(|| {
         for style in [FontStyle::Normal, FontStyle::Bold, FontStyle::Italic, FontStyle::Oblique] {

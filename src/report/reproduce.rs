@@ -1,0 +1,474 @@
+//! The report of a reproduction (`enskog merge`): per figure the CSV and JSON of every row, the figure in
+//! the paper's layout (SVG and PNG), and the Markdown tables of docs/reproduction.md: theory, Maxwellian,
+//! DSMC and MD side by side, and the decomposition Sonine error = theory - DSMC, Enskog error = DSMC - MD
+//! (same kick Delta t), each with one standard error (`Estimate::minus`).
+
+use std::fmt::Write;
+use std::path::{Path, PathBuf};
+
+use serde::Serialize;
+
+use crate::error::{Error, Result};
+use crate::report::Csv;
+use crate::reproduce::store::MergedFigure;
+use crate::reproduce::{Figure, Preset, Row};
+use crate::stats::Estimate;
+
+/// The CSV columns, in order.
+pub const COLUMNS: [&str; 18] = [
+    "figure",
+    "case",
+    "phi",
+    "alpha",
+    "parameter",
+    "x",
+    "method",
+    "temperature_ratio",
+    "temperature_ratio_err",
+    "lambda1",
+    "lambda1_err",
+    "lambda2",
+    "lambda2_err",
+    "temperature",
+    "temperature_err",
+    "replicas",
+    "seed",
+    "cpu_seconds",
+];
+
+fn num(v: f64) -> String {
+    if v.is_finite() { format!("{v:?}") } else { String::new() }
+}
+
+/// The CSV of a figure: one row per point and method (per sample time for Figs. 1-2); an error that is not
+/// estimated (the MD transient series) is an empty field.
+pub fn csv(rows: &[Row]) -> String {
+    let mut c = Csv::new(COLUMNS);
+    for r in rows {
+        c.row([
+            r.figure.clone(),
+            r.case.clone(),
+            num(r.phi),
+            num(r.alpha),
+            r.parameter.clone(),
+            num(r.x),
+            r.method.clone(),
+            num(r.temperature_ratio),
+            num(r.temperature_ratio_err),
+            num(r.lambda1),
+            num(r.lambda1_err),
+            num(r.lambda2),
+            num(r.lambda2_err),
+            num(r.temperature),
+            num(r.temperature_err),
+            r.replicas.to_string(),
+            r.seed.to_string(),
+            num(r.cpu_seconds),
+        ]);
+    }
+    c.render()
+}
+
+/// The JSON of a figure.
+#[derive(Debug, Serialize)]
+pub struct FigureJson<'a> {
+    pub figure: &'static str,
+    pub preset: &'a str,
+    pub fingerprint: String,
+    pub error: &'static str,
+    pub rows: &'a [Row],
+}
+
+/// One quantity of the decomposition at one point.
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct Split {
+    /// theory - DSMC.
+    pub sonine: Estimate,
+    /// DSMC - MD.
+    pub enskog: Estimate,
+}
+
+/// The decomposition at one simulated steady point.
+#[derive(Debug, Clone, Serialize)]
+pub struct Decomposition {
+    pub phi: f64,
+    pub alpha: f64,
+    pub x: f64,
+    pub temperature_ratio: Split,
+    pub lambda1: Split,
+    pub lambda2: Split,
+}
+
+fn find<'a>(rows: &'a [Row], method: &str, phi: f64, alpha: f64, x: f64) -> Option<&'a Row> {
+    rows.iter().find(|r| r.method == method && r.phi == phi && r.alpha == alpha && r.x == x)
+}
+
+/// The decomposition at every steady point that has theory, DSMC and MD rows.
+pub fn decomposition(rows: &[Row]) -> Vec<Decomposition> {
+    let mut out = Vec::new();
+    for d in rows.iter().filter(|r| r.method == "dsmc" && r.case != "-") {
+        let (Some(t), Some(m)) = (find(rows, "theory", d.phi, d.alpha, d.x), find(rows, "md", d.phi, d.alpha, d.x))
+        else {
+            continue;
+        };
+        let split = |f: &dyn Fn(&Row) -> Estimate| Split { sonine: f(t).minus(&f(d)), enskog: f(d).minus(&f(m)) };
+        out.push(Decomposition {
+            phi: d.phi,
+            alpha: d.alpha,
+            x: d.x,
+            temperature_ratio: split(&|r| r.temperature_ratio()),
+            lambda1: split(&|r| r.lambda(0)),
+            lambda2: split(&|r| r.lambda(1)),
+        });
+    }
+    out
+}
+
+fn pm(e: &Estimate) -> String {
+    if e.err > 0.0 { format!("{:+.4} ± {:.4}", e.value, e.err) } else { format!("{:.4}", e.value) }
+}
+
+/// The Markdown tables of one figure: values of every method at the simulated points, then the decomposition.
+pub fn markdown(fig: &MergedFigure) -> String {
+    let mut s = String::new();
+    let rows = &fig.rows;
+    let _ = writeln!(s, "### {} (± one standard error)\n", fig.figure.name());
+    if fig.figure.case().is_none() {
+        let _ = writeln!(s, "Transient: see {}.csv (one row per sample time).\n", fig.figure.name());
+        return s;
+    }
+    let param = rows.first().map_or("x", |r| r.parameter.as_str());
+    let _ = writeln!(
+        s,
+        "| phi | alpha | {param} | T1/T2 theory | Maxw. | DSMC | MD | lambda1 theory | DSMC | MD | lambda2 theory | DSMC | MD |"
+    );
+    let _ = writeln!(s, "|---|---|---|---|---|---|---|---|---|---|---|---|---|");
+    let val = |r: Option<&Row>, f: &dyn Fn(&Row) -> Estimate| r.map_or("-".to_string(), |r| pm(&f(r)));
+    for d in rows.iter().filter(|r| r.method == "dsmc") {
+        let g = |m| find(rows, m, d.phi, d.alpha, d.x);
+        let _ = writeln!(
+            s,
+            "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
+            d.phi,
+            d.alpha,
+            d.x,
+            val(g("theory"), &|r| r.temperature_ratio()),
+            val(g("maxwellian"), &|r| r.temperature_ratio()),
+            val(g("dsmc"), &|r| r.temperature_ratio()),
+            val(g("md"), &|r| r.temperature_ratio()),
+            val(g("theory"), &|r| r.lambda(0)),
+            val(g("dsmc"), &|r| r.lambda(0)),
+            val(g("md"), &|r| r.lambda(0)),
+            val(g("theory"), &|r| r.lambda(1)),
+            val(g("dsmc"), &|r| r.lambda(1)),
+            val(g("md"), &|r| r.lambda(1)),
+        );
+    }
+    if !fig.failures.is_empty() {
+        let _ = writeln!(s, "\nPoints a method could not deliver ({}):\n", fig.failures.len());
+        for (stem, why) in &fig.failures {
+            let _ = writeln!(s, "- {stem}: {why}");
+        }
+    }
+    let dec = decomposition(rows);
+    if !dec.is_empty() {
+        let _ =
+            writeln!(s, "\nDecomposition: Sonine error = theory - DSMC, Enskog error = DSMC - MD (same kick dt).\n");
+        let _ = writeln!(
+            s,
+            "| phi | alpha | {param} | T1/T2 Sonine | T1/T2 Enskog | lambda1 Sonine | lambda1 Enskog | lambda2 Sonine | lambda2 Enskog |"
+        );
+        let _ = writeln!(s, "|---|---|---|---|---|---|---|---|---|");
+        for d in &dec {
+            let _ = writeln!(
+                s,
+                "| {} | {} | {} | {} | {} | {} | {} | {} | {} |",
+                d.phi,
+                d.alpha,
+                d.x,
+                pm(&d.temperature_ratio.sonine),
+                pm(&d.temperature_ratio.enskog),
+                pm(&d.lambda1.sonine),
+                pm(&d.lambda1.enskog),
+                pm(&d.lambda2.sonine),
+                pm(&d.lambda2.enskog),
+            );
+        }
+    }
+    s
+}
+
+/// Write `DIR/FIG.csv`, `DIR/FIG.json`, `DIR/FIG.md`, `DIR/FIG.svg`, `DIR/FIG.png`; returns the paths.
+pub fn write_figure(fig: &MergedFigure, preset: &Preset, dir: &Path) -> Result<Vec<PathBuf>> {
+    let io = |p: &Path, e: std::io::Error| Error::Io { path: p.display().to_string(), source: e };
+    std::fs::create_dir_all(dir).map_err(|e| io(dir, e))?;
+    let name = fig.figure.name();
+    let mut out = Vec::new();
+    let csv_path = dir.join(format!("{name}.csv"));
+    std::fs::write(&csv_path, csv(&fig.rows)).map_err(|e| io(&csv_path, e))?;
+    out.push(csv_path);
+    let json_path = dir.join(format!("{name}.json"));
+    let json = crate::report::json(&FigureJson {
+        figure: name,
+        preset: &preset.name,
+        fingerprint: preset.fingerprint(),
+        error: "one standard error",
+        rows: &fig.rows,
+    })?;
+    std::fs::write(&json_path, json).map_err(|e| io(&json_path, e))?;
+    out.push(json_path);
+    let md_path = dir.join(format!("{name}.md"));
+    std::fs::write(&md_path, markdown(fig)).map_err(|e| io(&md_path, e))?;
+    out.push(md_path);
+    #[cfg(feature = "plot")]
+    out.extend(figure_chart::write(fig, preset, &dir.join(name))?);
+    Ok(out)
+}
+
+#[cfg(feature = "plot")]
+mod figure_chart {
+    //! The paper's layout: Figs. 3-5 three columns (phi) by three rows (T1/T2, lambda1, lambda2), lines for
+    //! the theory (solid alpha = 0.8, dashed alpha = 0.9, as the paper), symbols with 1-s.e. error bars for
+    //! DSMC (circles) and MD (squares); Figs. 1-2 the transient paths (T1/T2, lambda_i against xi*; T/T0
+    //! against t/t0).
+
+    use std::path::{Path, PathBuf};
+
+    use plotters::coord::Shift;
+    use plotters::prelude::*;
+
+    use super::*;
+    use crate::report::plot::{FAMILY, register_font};
+
+    type Panel = (String, String, Vec<Layer>);
+
+    /// One layer of a panel.
+    struct Layer {
+        label: String,
+        kind: Kind,
+        color: RGBColor,
+        /// (x, y, err) with err NaN when not estimated.
+        points: Vec<(f64, f64, f64)>,
+    }
+
+    #[derive(Clone, Copy, PartialEq)]
+    enum Kind {
+        Solid,
+        Dashed,
+        Circle,
+        Square,
+    }
+
+    const BLUE: RGBColor = RGBColor(0, 114, 178);
+    const ORANGE: RGBColor = RGBColor(213, 94, 0);
+    const GREY: RGBColor = RGBColor(120, 120, 120);
+
+    fn quantity(r: &Row, q: usize) -> (f64, f64) {
+        match q {
+            0 => (r.temperature_ratio, r.temperature_ratio_err),
+            1 => (r.lambda1, r.lambda1_err),
+            2 => (r.lambda2, r.lambda2_err),
+            _ => (r.temperature, r.temperature_err),
+        }
+    }
+
+    const NAMES: [&str; 4] = ["T1/T2", "lambda1", "lambda2", "T/T0"];
+
+    fn panels(fig: &MergedFigure, preset: &Preset) -> Result<(usize, usize, Vec<Panel>)> {
+        let rows = &fig.rows;
+        if fig.figure.case().is_none() {
+            let style = |m: &str| match m {
+                "theory" => (Kind::Solid, BLUE),
+                "dsmc" => (Kind::Dashed, ORANGE),
+                _ => (Kind::Square, GREY),
+            };
+            let methods = ["theory", "dsmc", "md"];
+            let layer = |m: &str, q: usize, xi: bool| -> Result<Layer> {
+                let (kind, color) = style(m);
+                let mut points = Vec::new();
+                for r in rows.iter().filter(|r| r.method == m) {
+                    let (y, e) = quantity(r, q);
+                    let x = if xi { crate::reproduce::transient_xi_star(preset, r.temperature)? } else { r.x };
+                    points.push((x, y, e));
+                }
+                Ok(Layer { label: m.to_string(), kind, color, points })
+            };
+            if fig.figure == Figure::Fig1 {
+                let mut out = Vec::new();
+                for q in 0..3 {
+                    let layers = methods.iter().map(|m| layer(m, q, true)).collect::<Result<Vec<_>>>()?;
+                    out.push(("xi*".to_string(), NAMES[q].to_string(), layers));
+                }
+                return Ok((1, 3, out));
+            }
+            let layers = methods.iter().map(|m| layer(m, 3, false)).collect::<Result<Vec<_>>>()?;
+            return Ok((1, 1, vec![("t/t0".to_string(), NAMES[3].to_string(), layers)]));
+        }
+        let param = rows.first().map_or("x".to_string(), |r| r.parameter.clone());
+        let mut out = Vec::new();
+        for q in 0..3 {
+            for &phi in &preset.volume_fractions {
+                let mut layers = Vec::new();
+                for &alpha in &preset.alphas {
+                    let dashed = alpha > 0.85;
+                    let pick = |m: &str| -> Vec<(f64, f64, f64)> {
+                        rows.iter()
+                            .filter(|r| r.method == m && r.phi == phi && r.alpha == alpha)
+                            .map(|r| {
+                                let (y, e) = quantity(r, q);
+                                (r.x, y, e)
+                            })
+                            .collect()
+                    };
+                    let color = if dashed { BLUE } else { ORANGE };
+                    layers.push(Layer {
+                        label: format!("theory a={alpha}"),
+                        kind: if dashed { Kind::Dashed } else { Kind::Solid },
+                        color,
+                        points: pick("theory"),
+                    });
+                    layers.push(Layer {
+                        label: format!("maxw. a={alpha}"),
+                        kind: Kind::Dashed,
+                        color: GREY,
+                        points: if q == 0 { pick("maxwellian") } else { Vec::new() },
+                    });
+                    layers.push(Layer {
+                        label: format!("DSMC a={alpha}"),
+                        kind: Kind::Circle,
+                        color,
+                        points: pick("dsmc"),
+                    });
+                    layers.push(Layer {
+                        label: format!("MD a={alpha}"),
+                        kind: Kind::Square,
+                        color,
+                        points: pick("md"),
+                    });
+                }
+                out.push((format!("{param} (phi = {phi})"), NAMES[q].to_string(), layers));
+            }
+        }
+        Ok((3, preset.volume_fractions.len(), out))
+    }
+
+    pub fn write(fig: &MergedFigure, preset: &Preset, stem: &Path) -> Result<Vec<PathBuf>> {
+        register_font();
+        let (rows, cols, panels) = panels(fig, preset)?;
+        let size = (420 * cols as u32, 330 * rows as u32);
+        let svg = stem.with_extension("svg");
+        let png = stem.with_extension("png");
+        let fail = |p: &Path, e: String| Error::Io { path: p.display().to_string(), source: std::io::Error::other(e) };
+        {
+            let root = SVGBackend::new(&svg, size).into_drawing_area();
+            draw(&root, fig.figure, rows, cols, &panels).map_err(|e| fail(&svg, e))?;
+            root.present().map_err(|e| fail(&svg, e.to_string()))?;
+        }
+        {
+            let root = BitMapBackend::new(&png, size).into_drawing_area();
+            draw(&root, fig.figure, rows, cols, &panels).map_err(|e| fail(&png, e))?;
+            root.present().map_err(|e| fail(&png, e.to_string()))?;
+        }
+        Ok(vec![svg, png])
+    }
+
+    fn draw<DB: DrawingBackend>(
+        root: &DrawingArea<DB, Shift>,
+        figure: Figure,
+        rows: usize,
+        cols: usize,
+        panels: &[Panel],
+    ) -> std::result::Result<(), String> {
+        let fail = |e: DrawingAreaErrorKind<DB::ErrorType>| e.to_string();
+        root.fill(&WHITE).map_err(fail)?;
+        let root = root.titled(figure.name(), (FAMILY, 22)).map_err(fail)?;
+        let areas = root.split_evenly((rows, cols));
+        for (k, (area, (xl, yl, layers))) in areas.iter().zip(panels).enumerate() {
+            let all: Vec<(f64, f64)> = layers
+                .iter()
+                .flat_map(|l| {
+                    l.points.iter().flat_map(|&(x, y, e)| {
+                        let e = if e.is_finite() { e } else { 0.0 };
+                        [(x, y - e), (x, y + e)]
+                    })
+                })
+                .filter(|(x, y)| x.is_finite() && y.is_finite())
+                .collect();
+            if all.is_empty() {
+                continue;
+            }
+            let range = |v: &mut dyn Iterator<Item = f64>| {
+                let (lo, hi) = v.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| (a.min(x), b.max(x)));
+                let pad = if hi > lo { 0.06 * (hi - lo) } else { 0.05 * lo.abs().max(1e-3) };
+                (lo - pad)..(hi + pad)
+            };
+            let xr = range(&mut all.iter().map(|p| p.0));
+            let yr = range(&mut all.iter().map(|p| p.1));
+            let mut ctx = ChartBuilder::on(area)
+                .margin(8)
+                .x_label_area_size(36)
+                .y_label_area_size(56)
+                .build_cartesian_2d(xr, yr)
+                .map_err(fail)?;
+            ctx.configure_mesh()
+                .x_desc(xl.as_str())
+                .y_desc(yl.as_str())
+                .label_style((FAMILY, 12))
+                .axis_desc_style((FAMILY, 14))
+                .light_line_style(RGBColor(235, 235, 235))
+                .draw()
+                .map_err(fail)?;
+            for l in layers {
+                let shape = ShapeStyle { color: l.color.to_rgba(), filled: true, stroke_width: 2 };
+                let pts: Vec<(f64, f64)> = l.points.iter().map(|&(x, y, _)| (x, y)).collect();
+                if pts.is_empty() {
+                    continue;
+                }
+                let anno = match l.kind {
+                    Kind::Solid => ctx.draw_series(LineSeries::new(pts, shape)).map_err(fail)?,
+                    Kind::Dashed => ctx.draw_series(DashedLineSeries::new(pts, 8, 5, shape)).map_err(fail)?,
+                    Kind::Circle | Kind::Square => {
+                        let bar = ShapeStyle { stroke_width: 1, ..shape };
+                        let bars = l
+                            .points
+                            .iter()
+                            .filter(|p| p.2.is_finite() && p.2 > 0.0)
+                            .map(|&(x, y, e)| PathElement::new(vec![(x, y - e), (x, y + e)], bar));
+                        ctx.draw_series(bars).map_err(fail)?;
+                        if l.kind == Kind::Circle {
+                            ctx.draw_series(pts.into_iter().map(|p| Circle::new(p, 4, shape))).map_err(fail)?
+                        } else {
+                            let hollow = ShapeStyle { filled: false, stroke_width: 2, ..shape };
+                            ctx.draw_series(
+                                pts.into_iter()
+                                    .map(|p| EmptyElement::at(p) + Rectangle::new([(-4, -4), (4, 4)], hollow)),
+                            )
+                            .map_err(fail)?
+                        }
+                    }
+                };
+                if k == 0 {
+                    let (kind, color) = (l.kind, l.color.to_rgba());
+                    anno.label(l.label.clone()).legend(move |(x, y)| {
+                        let s = ShapeStyle { color, filled: true, stroke_width: 2 };
+                        match kind {
+                            Kind::Circle => Circle::new((x + 10, y), 4, s).into_dyn(),
+                            Kind::Square => Rectangle::new([(x + 6, y - 4), (x + 14, y + 4)], s).into_dyn(),
+                            _ => PathElement::new(vec![(x, y), (x + 20, y)], s).into_dyn(),
+                        }
+                    });
+                }
+            }
+            if k == 0 {
+                ctx.configure_series_labels()
+                    .background_style(WHITE.mix(0.85))
+                    .border_style(BLACK)
+                    .label_font((FAMILY, 10))
+                    .position(SeriesLabelPosition::UpperRight)
+                    .draw()
+                    .map_err(fail)?;
+            }
+        }
+        Ok(())
+    }
+}

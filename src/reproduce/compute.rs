@@ -1,0 +1,277 @@
+//! One job -> its rows: the method applied to the scene of the point. Steady points give one row; the
+//! transient points of Figs. 1-2 give one row per sample time (x = t/t0).
+
+use serde::{Deserialize, Serialize};
+
+use super::figure::{Job, Method, Preset, RunSize, scene};
+use crate::error::{Error, Result};
+use crate::scene::{BathStepKind, DsmcRecord, KickIntervalRecord, MdRecord, Scene};
+use crate::stats::Estimate;
+use crate::steady::{self, Approximation};
+
+/// One row of a reproduction (the CSV columns; `_err` = one standard error, 0 for theory).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Row {
+    pub figure: String,
+    pub case: String,
+    pub phi: f64,
+    pub alpha: f64,
+    pub parameter: String,
+    pub x: f64,
+    pub method: String,
+    pub temperature_ratio: f64,
+    #[serde(deserialize_with = "nan_or")]
+    pub temperature_ratio_err: f64,
+    pub lambda1: f64,
+    #[serde(deserialize_with = "nan_or")]
+    pub lambda1_err: f64,
+    pub lambda2: f64,
+    #[serde(deserialize_with = "nan_or")]
+    pub lambda2_err: f64,
+    pub temperature: f64,
+    #[serde(deserialize_with = "nan_or")]
+    pub temperature_err: f64,
+    pub replicas: usize,
+    pub seed: u64,
+    /// CPU seconds of the whole job (the same on every row of a transient job).
+    #[serde(deserialize_with = "nan_or")]
+    pub cpu_seconds: f64,
+}
+
+/// `null` (how serde_json writes a NaN) reads back as NaN.
+fn nan_or<'de, D: serde::Deserializer<'de>>(d: D) -> std::result::Result<f64, D::Error> {
+    Ok(Option::<f64>::deserialize(d)?.unwrap_or(f64::NAN))
+}
+
+impl Row {
+    pub fn temperature_ratio(&self) -> Estimate {
+        Estimate::normal(self.temperature_ratio, self.temperature_ratio_err)
+    }
+    pub fn lambda(&self, i: usize) -> Estimate {
+        if i == 0 {
+            Estimate::normal(self.lambda1, self.lambda1_err)
+        } else {
+            Estimate::normal(self.lambda2, self.lambda2_err)
+        }
+    }
+}
+
+/// Values of a row before its bookkeeping columns.
+struct Values {
+    x: f64,
+    ratio: Estimate,
+    lambda: [Estimate; 2],
+    temperature: Estimate,
+}
+
+/// Compute a job. `interrupted` is polled by the simulations; `Ok(None)` when they stopped early (nothing is
+/// written, the job is redone by the next run).
+pub fn compute(job: &Job, preset: &Preset, interrupted: &(dyn Fn() -> bool + Sync)) -> Result<Option<Vec<Row>>> {
+    let p = &job.point;
+    let scene = scene(p, preset)?;
+    let seed = job.seed(preset);
+    let transient = p.case.is_none();
+    let start = cpu_seconds();
+    let (values, replicas): (Vec<Values>, usize) = match (job.method, transient) {
+        (Method::Theory, false) | (Method::Maxwellian, false) => {
+            let approx = if job.method == Method::Theory { Approximation::Sonine } else { Approximation::Maxwellian };
+            let s = steady::solve(&scene.to_model()?, approx)?;
+            let t = s.temperature.ok_or_else(|| Error::Unsupported("driven scene without a steady T".into()))?;
+            (
+                vec![Values {
+                    x: p.x,
+                    ratio: Estimate::exact(s.temperature_ratio),
+                    lambda: [Estimate::exact(s.lambda[0]), Estimate::exact(s.lambda[1])],
+                    temperature: Estimate::exact(t),
+                }],
+                0,
+            )
+        }
+        (Method::Theory, true) => (theory_transient(&scene, preset)?, 0),
+        (Method::Maxwellian, true) => {
+            return Err(Error::Unsupported("the Maxwellian approximation has no transient here".into()));
+        }
+        (Method::Dsmc, _) => {
+            let size = if transient { &preset.transient_dsmc } else { &preset.dsmc };
+            match dsmc(&scene, preset, size, seed, transient, interrupted)? {
+                Some(v) => (v, size.replicas),
+                None => return Ok(None),
+            }
+        }
+        (Method::Md, _) => {
+            let size = if transient { &preset.transient_md } else { &preset.md };
+            match md(&scene, preset, size, seed, transient, interrupted)? {
+                Some(v) => (v, size.replicas),
+                None => return Ok(None),
+            }
+        }
+    };
+    let cpu = cpu_seconds().zip(start).map_or(f64::NAN, |(b, a)| b - a);
+    Ok(Some(
+        values
+            .into_iter()
+            .map(|v| Row {
+                figure: p.figure.name().into(),
+                case: p.case.map_or("-", |c| c.name()).into(),
+                phi: p.phi,
+                alpha: p.alpha,
+                parameter: p.parameter.clone(),
+                x: if transient { v.x } else { p.x },
+                method: job.method.name().into(),
+                temperature_ratio: v.ratio.value,
+                temperature_ratio_err: v.ratio.err,
+                lambda1: v.lambda[0].value,
+                lambda1_err: v.lambda[0].err,
+                lambda2: v.lambda[1].value,
+                lambda2_err: v.lambda[1].err,
+                temperature: v.temperature.value,
+                temperature_err: v.temperature.err,
+                replicas,
+                seed,
+                cpu_seconds: cpu,
+            })
+            .collect(),
+    ))
+}
+
+/// Sample times of a transient, in t0.
+fn times(size: &RunSize) -> Vec<f64> {
+    let n = (size.duration / size.sample_every).round() as usize;
+    (0..=n).map(|k| k as f64 * size.sample_every).collect()
+}
+
+/// The first-Sonine transient (eqs. (21) [eq:21], (28) [eq:28]) from the simulations' start: T = T0,
+/// chi1 = 1, lambda_i = 0 (a Maxwellian at T0; the paper's lambda_i(0) = 0.3 is not a Maxwellian start the
+/// simulations could share).
+fn theory_transient(scene: &Scene, preset: &Preset) -> Result<Vec<Values>> {
+    use crate::transient::{self, Initial, Options};
+    let model = scene.to_model()?;
+    let initial = Initial { temperature: 1.0, chi1: 1.0, lambda: [0.0, 0.0] };
+    let path = transient::run(&model, &initial, &times(&preset.transient_md), &Options::default())?;
+    let x1 = model.mixture.mole_fraction[0];
+    Ok(path
+        .samples
+        .iter()
+        .map(|s| Values {
+            x: s.t,
+            ratio: Estimate::exact(s.chi1 * (1.0 - x1) / (1.0 - x1 * s.chi1)),
+            lambda: [Estimate::exact(s.lambda1), Estimate::exact(s.lambda2)],
+            temperature: Estimate::exact(s.temperature),
+        })
+        .collect())
+}
+
+fn dsmc(
+    scene: &Scene,
+    preset: &Preset,
+    size: &RunSize,
+    seed: u64,
+    transient: bool,
+    interrupted: &(dyn Fn() -> bool + Sync),
+) -> Result<Option<Vec<Values>>> {
+    let mut s = scene.clone();
+    s.dsmc = Some(DsmcRecord {
+        particles: size.particles,
+        dt: preset.kick_dt,
+        bath_step: BathStepKind::Kick,
+        equilibration: size.equilibration,
+        duration: size.duration,
+        sample_every: size.sample_every,
+        replicas: size.replicas,
+        seed,
+        noise: preset.noise,
+        initial_temperature: 1.0,
+    });
+    let spec = s.dsmc_spec()?;
+    let observe = |_: usize, _: &crate::dsmc::AnyEngine| Ok(());
+    let hooks = crate::run::Hooks { progress: &|_| {}, interrupted, observe: &observe };
+    let (r, stopped) = crate::dsmc::run_with(&spec, &hooks)?;
+    if stopped {
+        return Ok(None);
+    }
+    Ok(Some(if transient {
+        let x1 = spec.mole_fraction()[0];
+        r.series
+            .iter()
+            .map(|p| Values {
+                x: p.time,
+                ratio: ratio_of_chi(p.chi1, x1),
+                lambda: p.lambda,
+                temperature: p.temperature,
+            })
+            .collect()
+    } else {
+        // x of a steady row is the point's (set by `compute`).
+        vec![Values { x: 0.0, ratio: r.temperature_ratio, lambda: r.lambda, temperature: r.temperature }]
+    }))
+}
+
+/// T1/T2 = chi1 x2 / (1 - x1 chi1) (x1 chi1 + x2 chi2 = 1), with the delta-method error.
+fn ratio_of_chi(chi1: Estimate, x1: f64) -> Estimate {
+    let f = |c: f64| c * (1.0 - x1) / (1.0 - x1 * c);
+    let d = (1.0 - x1) / (1.0 - x1 * chi1.value).powi(2);
+    Estimate { value: f(chi1.value), err: chi1.err * d.abs(), dof: chi1.dof }
+}
+
+fn md(
+    scene: &Scene,
+    preset: &Preset,
+    size: &RunSize,
+    seed: u64,
+    transient: bool,
+    interrupted: &(dyn Fn() -> bool + Sync),
+) -> Result<Option<Vec<Values>>> {
+    let record = MdRecord {
+        particles: size.particles,
+        dt: KickIntervalRecord::Value(preset.kick_dt),
+        // A transient keeps every sample: a minimal equilibration of one sampling interval.
+        equilibration: size.equilibration,
+        duration: size.duration,
+        sample_every: size.sample_every,
+        replicas: size.replicas,
+        seed,
+        noise: preset.noise,
+        initial_temperature: 1.0,
+        tc: 1e-6,
+    };
+    let spec = record.to_run(&scene.to_model()?)?;
+    let control = crate::edmd::Control { interrupted, ..crate::edmd::Control::silent() };
+    let Some(r) = crate::edmd::run(&spec, None, &control)? else {
+        return Ok(None);
+    };
+    Ok(Some(if transient {
+        let x1 = spec.theory.mixture.mole_fraction[0];
+        r.series
+            .iter()
+            .map(|p| Values {
+                x: p.time,
+                ratio: unestimated(p.chi1 * (1.0 - x1) / (1.0 - x1 * p.chi1)),
+                lambda: [unestimated(p.lambda[0]), unestimated(p.lambda[1])],
+                temperature: unestimated(p.temperature),
+            })
+            .collect()
+    } else {
+        vec![Values {
+            x: 0.0,
+            ratio: r.temperature_ratio,
+            lambda: [r.lambda[0], r.lambda[1]],
+            temperature: r.temperature,
+        }]
+    }))
+}
+
+/// A replica average whose error the MD series does not give (err = NaN, `null` in JSON, empty in CSV).
+fn unestimated(value: f64) -> Estimate {
+    Estimate { value, err: f64::NAN, dof: None }
+}
+
+/// CPU time (user + system) of this process from /proc/self/stat, in seconds (USER_HZ = 100, the Linux ABI
+/// value); `None` elsewhere.
+pub fn cpu_seconds() -> Option<f64> {
+    let stat = std::fs::read_to_string("/proc/self/stat").ok()?;
+    let after = stat.rsplit_once(')')?.1;
+    let fields: Vec<&str> = after.split_whitespace().collect();
+    let utime: f64 = fields.get(11)?.parse().ok()?;
+    let stime: f64 = fields.get(12)?.parse().ok()?;
+    Some((utime + stime) / 100.0)
+}

@@ -1,0 +1,423 @@
+//! The figures of Sec. IV of Khalil & Garzó (2014) as data: which scenes (case, phi, alpha, abscissa) each
+//! figure needs, and every assumption the paper leaves open as a named setting of a [`Preset`].
+//!
+//! Figs. 1-2: the transient of the Fig. 1 mixture (phi = 0.00785, phi1 = phi2, sigma1 = sigma2 = 0.01 sigma0,
+//! m1/m2 = 10, alpha = 0.9, the bath of eq. (35) [eq:35]). Figs. 3-5: the steady state of cases I-III
+//! (Sec. IV.C: m1/m2, sigma1/sigma2, phi1/phi2 swept with the other two ratios 1), at phi in
+//! {0.00785, 0.1, 0.2} (columns) and alpha in {0.8, 0.9}.
+
+use serde::Serialize;
+
+use crate::error::{Error, Result};
+use crate::scene::{NoiseKind, Scene};
+use crate::sweep::Parameter;
+
+/// A figure of the paper.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Figure {
+    Fig1,
+    Fig2,
+    Fig3,
+    Fig4,
+    Fig5,
+}
+
+impl Figure {
+    pub const ALL: [Figure; 5] = [Figure::Fig1, Figure::Fig2, Figure::Fig3, Figure::Fig4, Figure::Fig5];
+
+    pub fn name(&self) -> &'static str {
+        match self {
+            Figure::Fig1 => "fig1",
+            Figure::Fig2 => "fig2",
+            Figure::Fig3 => "fig3",
+            Figure::Fig4 => "fig4",
+            Figure::Fig5 => "fig5",
+        }
+    }
+
+    /// 1..5, the figure's component of every seed path.
+    pub fn number(&self) -> u64 {
+        *self as u64 + 1
+    }
+
+    /// `fig1`..`fig5`, or `all`.
+    pub fn parse_list(s: &str) -> Result<Vec<Figure>> {
+        if s == "all" {
+            return Ok(Figure::ALL.to_vec());
+        }
+        Figure::ALL.iter().copied().find(|f| f.name() == s).map(|f| vec![f]).ok_or_else(|| {
+            Error::field("FIG", format!("unknown figure `{s}` (fig1 | fig2 | fig3 | fig4 | fig5 | all)"))
+        })
+    }
+
+    /// The steady-state case of Figs. 3-5 (`None` for the transient Figs. 1-2).
+    pub fn case(&self) -> Option<Case> {
+        match self {
+            Figure::Fig3 => Some(Case::I),
+            Figure::Fig4 => Some(Case::II),
+            Figure::Fig5 => Some(Case::III),
+            _ => None,
+        }
+    }
+}
+
+/// The three steady-state cases of Sec. IV.C.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, serde::Deserialize)]
+pub enum Case {
+    /// x = m1/m2 at sigma1/sigma2 = phi1/phi2 = 1 (Fig. 3).
+    I,
+    /// x = sigma1/sigma2 at m1/m2 = phi1/phi2 = 1 (Fig. 4).
+    II,
+    /// x = phi1/phi2 at m1/m2 = sigma1/sigma2 = 1 (Fig. 5). With both ratios 1 the two species are
+    /// mechanically identical: T1/T2 = 1 and lambda1 = lambda2 for every composition (a finding, docs/reproduction.md).
+    III,
+}
+
+impl Case {
+    pub fn parameter(&self) -> Parameter {
+        match self {
+            Case::I => Parameter::MassRatio,
+            Case::II => Parameter::SizeRatio,
+            Case::III => Parameter::Composition,
+        }
+    }
+    pub fn name(&self) -> &'static str {
+        match self {
+            Case::I => "I",
+            Case::II => "II",
+            Case::III => "III",
+        }
+    }
+}
+
+/// How a point is computed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Method {
+    /// First Sonine approximation (eqs. (31) [eq:31], (31.1) [eq:31.1]); for Figs. 1-2 the transient eqs. (21)
+    /// [eq:21], (28) [eq:28].
+    Theory,
+    /// lambda_i = 0 (steady state only).
+    Maxwellian,
+    /// DSMC of the Enskog-Fokker-Planck equation with the MD kick (same Delta t as MD).
+    Dsmc,
+    /// Event-driven MD.
+    Md,
+}
+
+impl Method {
+    pub const ALL: [Method; 4] = [Method::Theory, Method::Maxwellian, Method::Dsmc, Method::Md];
+    pub fn name(&self) -> &'static str {
+        match self {
+            Method::Theory => "theory",
+            Method::Maxwellian => "maxwellian",
+            Method::Dsmc => "dsmc",
+            Method::Md => "md",
+        }
+    }
+    pub fn number(&self) -> u64 {
+        *self as u64 + 1
+    }
+    pub fn is_simulation(&self) -> bool {
+        matches!(self, Method::Dsmc | Method::Md)
+    }
+    /// A comma-separated list (`theory,maxwellian,dsmc,md`).
+    pub fn parse_list(s: &str) -> Result<Vec<Method>> {
+        let mut out = Vec::new();
+        for part in s.split(',').map(str::trim) {
+            let m = Method::ALL.iter().copied().find(|m| m.name() == part).ok_or_else(|| {
+                Error::field("--methods", format!("unknown method `{part}` (theory | maxwellian | dsmc | md)"))
+            })?;
+            if !out.contains(&m) {
+                out.push(m);
+            }
+        }
+        out.sort();
+        Ok(out)
+    }
+}
+
+/// Size of the runs of one stochastic method (times in t0).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct RunSize {
+    pub particles: usize,
+    pub replicas: usize,
+    pub equilibration: f64,
+    pub duration: f64,
+    pub sample_every: f64,
+}
+
+/// The abscissa of one case: the theory line and the simulated values.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Abscissa {
+    /// Theory line from..to (both ends included).
+    pub from: f64,
+    pub to: f64,
+    pub line_points: usize,
+    /// Where the simulations (and the theory, for the decomposition) are evaluated.
+    pub simulated: Vec<f64>,
+}
+
+/// Every setting of a reproduction; its fingerprint is stored in every point file.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Preset {
+    pub name: String,
+    /// Base of every seed: point seed = `run::replica_seed(seed, [figure, point, method])`.
+    pub seed: u64,
+    /// sigma_i (in sigma0) at phi = 0.00785: the paper's 0.01 (caption of Fig. 1).
+    pub sigma_dilute: f64,
+    /// sigma_2 (in sigma0) at phi = 0.1, 0.2: not given by the paper; sigma0 = 1 here (scenes/md-dense.toml).
+    /// The reduced bath parameters xi*, gamma* depend on it through n sigma^{d-1}.
+    pub sigma_dense: f64,
+    /// The bath of eq. (35) [eq:35]: gamma_b, xi_b^2, beta, lambda.
+    pub bath: [f64; 4],
+    /// Kick interval Delta t of eq. (5) [eq:5], in t0, for MD and DSMC alike (the paper does not give it).
+    pub kick_dt: f64,
+    pub noise: NoiseKind,
+    pub volume_fractions: Vec<f64>,
+    pub alphas: Vec<f64>,
+    /// Cases I, II, III (the paper's abscissa ranges are read off its figures: not stated in the text).
+    pub abscissae: [Abscissa; 3],
+    pub md: RunSize,
+    pub dsmc: RunSize,
+    /// Figs. 1-2: simulated time from the Maxwellian start at T0 (equilibration = 0), sample interval.
+    pub transient_md: RunSize,
+    pub transient_dsmc: RunSize,
+}
+
+impl Preset {
+    pub fn named(name: &str) -> Result<Preset> {
+        let cases = |sim: [Vec<f64>; 3], line: usize| {
+            let [a, b, c] = sim;
+            [
+                Abscissa { from: 1.0, to: 10.0, line_points: line, simulated: a },
+                Abscissa { from: 1.0, to: 2.5, line_points: line, simulated: b },
+                Abscissa { from: 0.25, to: 4.0, line_points: line, simulated: c },
+            ]
+        };
+        let base = |name: &str, abscissae, md, dsmc, tmd, tdsmc| Preset {
+            name: name.to_string(),
+            seed: 2014,
+            sigma_dilute: 0.01,
+            sigma_dense: 1.0,
+            bath: [0.1, 0.2, 1.0, 2.0],
+            kick_dt: 0.01,
+            noise: NoiseKind::Gaussian,
+            volume_fractions: vec![0.00785, 0.1, 0.2],
+            alphas: vec![0.8, 0.9],
+            abscissae,
+            md,
+            dsmc,
+            transient_md: tmd,
+            transient_dsmc: tdsmc,
+        };
+        let size = |particles, replicas, equilibration, duration, sample_every| RunSize {
+            particles,
+            replicas,
+            equilibration,
+            duration,
+            sample_every,
+        };
+        match name {
+            "quick" => Ok(base(
+                "quick",
+                cases([vec![2.0, 5.0, 10.0], vec![1.25, 1.5, 2.0], vec![0.5, 2.0]], 19),
+                size(500, 2, 100.0, 200.0, 1.0),
+                size(2000, 2, 100.0, 300.0, 1.0),
+                size(500, 4, 0.0, 100.0, 1.0),
+                size(4000, 4, 0.0, 100.0, 1.0),
+            )),
+            "paper" => Ok(base(
+                "paper",
+                cases(
+                    [
+                        vec![1.5, 2.0, 3.0, 4.0, 6.0, 8.0, 10.0],
+                        vec![1.25, 1.5, 1.75, 2.0, 2.25, 2.5],
+                        vec![0.25, 0.5, 1.0, 2.0, 4.0],
+                    ],
+                    46,
+                ),
+                size(8000, 20, 500.0, 3000.0, 1.0),
+                size(10000, 8, 200.0, 3000.0, 1.0),
+                size(8000, 20, 0.0, 300.0, 1.0),
+                size(10000, 20, 0.0, 300.0, 1.0),
+            )),
+            // For the tests: seconds, not minutes; the same code paths.
+            "tiny" => {
+                let mut p = base(
+                    "tiny",
+                    cases([vec![4.0], vec![2.0], vec![2.0]], 3),
+                    size(100, 2, 5.0, 10.0, 1.0),
+                    size(200, 2, 5.0, 10.0, 1.0),
+                    size(100, 2, 0.0, 5.0, 1.0),
+                    size(200, 2, 0.0, 5.0, 1.0),
+                );
+                p.volume_fractions = vec![0.00785, 0.2];
+                p.alphas = vec![0.9];
+                p.kick_dt = 0.05;
+                Ok(p)
+            }
+            other => Err(Error::field("--preset", format!("unknown preset `{other}` (quick | paper | tiny)"))),
+        }
+    }
+
+    /// FNV-1a 64 of the settings' JSON: equal fingerprints = the same reproduction.
+    pub fn fingerprint(&self) -> String {
+        let json = serde_json::to_string(self).unwrap_or_default();
+        let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+        for b in json.bytes().chain(env!("CARGO_PKG_VERSION").bytes()) {
+            h ^= b as u64;
+            h = h.wrapping_mul(0x0100_0000_01b3);
+        }
+        format!("{h:016x}")
+    }
+
+    /// The theory line of a case joined with its simulated values, sorted.
+    pub fn line(&self, case: Case) -> Vec<f64> {
+        let a = &self.abscissae[case as usize];
+        let n = a.line_points.max(2);
+        let mut v: Vec<f64> = (0..n)
+            .map(|k| a.from + (a.to - a.from) * k as f64 / (n - 1) as f64)
+            .chain(a.simulated.iter().copied())
+            .collect();
+        v.sort_by(f64::total_cmp);
+        v.dedup_by(|a, b| (*a - *b).abs() < 1e-12);
+        v
+    }
+}
+
+/// One point of a figure: (figure, case, phi, alpha, parameter, x); `index` is its position in the figure's
+/// list (the seed path component), independent of the methods asked for.
+#[derive(Debug, Clone, PartialEq, Serialize, serde::Deserialize)]
+pub struct Point {
+    pub figure: Figure,
+    pub index: usize,
+    pub case: Option<Case>,
+    pub phi: f64,
+    pub alpha: f64,
+    /// Parameter label (`m1/m2`, `sigma1/sigma2`, `phi1/phi2`, or `t/t0` for Figs. 1-2).
+    pub parameter: String,
+    /// The parameter's value (`NaN`-free; 0 for the transient, whose rows carry t/t0).
+    pub x: f64,
+    /// Simulated (DSMC, MD) as well as theory, or theory line only.
+    pub simulated: bool,
+}
+
+/// One job: a point and a method.
+#[derive(Debug, Clone, PartialEq, Serialize, serde::Deserialize)]
+pub struct Job {
+    pub point: Point,
+    pub method: Method,
+}
+
+impl Job {
+    /// Seed of the job: `run::replica_seed(preset.seed, [figure, point, method])`; replica r of the job uses
+    /// the engine's own derivation from it (DSMC: `replica_seed(seed, [r])`, MD: its replica key).
+    pub fn seed(&self, preset: &Preset) -> u64 {
+        crate::run::replica_seed(
+            preset.seed,
+            &[self.point.figure.number(), self.point.index as u64, self.method.number()],
+        )
+    }
+    /// File stem of the point file.
+    pub fn stem(&self) -> String {
+        format!("{}-{:04}-{}", self.point.figure.name(), self.point.index, self.method.name())
+    }
+}
+
+/// The points of a figure.
+pub fn points(figure: Figure, preset: &Preset) -> Vec<Point> {
+    match figure.case() {
+        None => vec![Point {
+            figure,
+            index: 0,
+            case: None,
+            phi: 0.00785,
+            alpha: 0.9,
+            parameter: "t/t0".into(),
+            x: 0.0,
+            simulated: true,
+        }],
+        Some(case) => {
+            let sim = &preset.abscissae[case as usize].simulated;
+            let mut out = Vec::new();
+            for &phi in &preset.volume_fractions {
+                for &alpha in &preset.alphas {
+                    for x in preset.line(case) {
+                        out.push(Point {
+                            figure,
+                            index: out.len(),
+                            case: Some(case),
+                            phi,
+                            alpha,
+                            parameter: case.parameter().label().to_string(),
+                            x,
+                            simulated: sim.iter().any(|s| (s - x).abs() < 1e-12),
+                        });
+                    }
+                }
+            }
+            out
+        }
+    }
+}
+
+/// The methods that apply to a point (the Maxwellian is a steady-state approximation only; DSMC and MD
+/// only at the simulated abscissae).
+pub fn applies(point: &Point, method: Method) -> bool {
+    match method {
+        Method::Theory => true,
+        Method::Maxwellian => point.case.is_some(),
+        Method::Dsmc | Method::Md => point.simulated,
+    }
+}
+
+/// Every job of `figures` for `methods`, in a fixed order (figure, point, method).
+pub fn jobs(figures: &[Figure], methods: &[Method], preset: &Preset) -> Vec<Job> {
+    let mut out = Vec::new();
+    for &f in figures {
+        for p in points(f, preset) {
+            for &m in methods {
+                if applies(&p, m) {
+                    out.push(Job { point: p.clone(), method: m });
+                }
+            }
+        }
+    }
+    out
+}
+
+/// The scene of a point (without `[md]`/`[dsmc]` tables).
+pub fn scene(point: &Point, preset: &Preset) -> Result<Scene> {
+    let dilute = point.phi < 0.05;
+    let sigma = if dilute { preset.sigma_dilute } else { preset.sigma_dense };
+    let [g, xi, beta, lambda] = preset.bath;
+    let (m1, s1, share1) = match (point.case, point.figure) {
+        (None, _) => (10.0, sigma, 0.5),
+        (Some(Case::I), _) => (point.x, sigma, 0.5),
+        (Some(Case::II), _) => (1.0, point.x * sigma, 0.5),
+        (Some(Case::III), _) => (1.0, sigma, point.x / (1.0 + point.x)),
+    };
+    let text = format!(
+        "dimension = 3\nvolume_fraction = {phi:?}\n\n[[species]]\nmass = {m1:?}\ndiameter = {s1:?}\nvolume_share = {share1:?}\n\n\
+         [[species]]\nmass = 1.0\ndiameter = {sigma:?}\nvolume_share = {share2:?}\n\n[restitution]\nalpha = {alpha:?}\n\n\
+         [bath]\ngamma_b = {g:?}\nxi_b2 = {xi:?}\nbeta = {beta:?}\nlambda = {lambda:?}\n\n[contact]\nmodel = \"bmcsl\"\n",
+        phi = point.phi,
+        share2 = 1.0 - share1,
+        alpha = point.alpha,
+    );
+    Scene::from_toml(&text)
+}
+
+/// `I/N` with 1 <= I <= N.
+pub fn parse_shard(s: &str) -> Result<(usize, usize)> {
+    let bad = || Error::field("--shard", format!("must be I/N with 1 <= I <= N, got `{s}`"));
+    let (i, n) = s.split_once('/').ok_or_else(bad)?;
+    let i: usize = i.trim().parse().map_err(|_| bad())?;
+    let n: usize = n.trim().parse().map_err(|_| bad())?;
+    if n == 0 || i == 0 || i > n {
+        return Err(bad());
+    }
+    Ok((i, n))
+}
