@@ -96,6 +96,7 @@ pub fn run(args: &ReproduceArgs) -> enskog::Result<()> {
                 fingerprint: preset.fingerprint(),
                 preset: preset.name.clone(),
                 job: job.clone(),
+                request: store::Request { figures: figures.clone(), methods: methods.clone() },
                 rows,
                 failure,
             },

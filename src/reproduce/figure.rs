@@ -223,11 +223,12 @@ impl Preset {
             "quick" => Ok(base(
                 "quick",
                 cases([vec![2.0, 5.0, 10.0], vec![1.25, 1.5, 2.0], vec![0.5, 2.0]], 19),
-                size(500, 2, 100.0, 200.0, 1.0),
-                size(2000, 2, 100.0, 300.0, 1.0),
+                size(500, 4, 50.0, 100.0, 1.0),
+                size(2000, 2, 50.0, 300.0, 1.0),
                 size(500, 4, 0.0, 100.0, 1.0),
                 size(4000, 4, 0.0, 100.0, 1.0),
-            )),
+            )
+            .with_kick_dt(0.05)),
             "paper" => Ok(base(
                 "paper",
                 cases(
@@ -260,6 +261,11 @@ impl Preset {
             }
             other => Err(Error::field("--preset", format!("unknown preset `{other}` (quick | paper | tiny)"))),
         }
+    }
+
+    fn with_kick_dt(mut self, dt: f64) -> Preset {
+        self.kick_dt = dt;
+        self
     }
 
     /// FNV-1a 64 of the settings' JSON: equal fingerprints = the same reproduction.

@@ -9,7 +9,7 @@ use std::path::{Path, PathBuf};
 use serde::{Deserialize, Serialize};
 
 use super::compute::Row;
-use super::figure::{Figure, Job, Method, Preset, applies, points};
+use super::figure::{Figure, Job, Method, Preset, applies, jobs, points};
 use crate::error::{Error, Result};
 
 /// The content of one point file.
@@ -19,6 +19,9 @@ pub struct PointFile {
     pub fingerprint: String,
     pub preset: String,
     pub job: Job,
+    /// The request the job belongs to (`enskog reproduce FIG --methods ...`): merge demands every job of
+    /// every request it sees, so a lone shard is incomplete.
+    pub request: Request,
     pub rows: Vec<Row>,
     /// Why the method could not deliver at this point (then `rows` is empty): e.g. the MD lattice start
     /// cannot hold sigma1/sigma2 = 2 at phi = 0.2. Kept, so the point counts as done and the report says so.
@@ -28,6 +31,13 @@ pub struct PointFile {
 
 fn io(path: &Path, e: std::io::Error) -> Error {
     Error::Io { path: path.display().to_string(), source: e }
+}
+
+/// The figures and methods a run was asked for.
+#[derive(Debug, Clone, PartialEq, Eq, PartialOrd, Ord, Serialize, Deserialize)]
+pub struct Request {
+    pub figures: Vec<Figure>,
+    pub methods: Vec<Method>,
 }
 
 /// Path of a job's file in `dir`.
@@ -141,6 +151,31 @@ pub fn merge(dirs: &[PathBuf]) -> Result<Merged> {
             ),
         ));
     }
+    let mut requests: Vec<Request> = files.values().map(|f| f.request.clone()).collect();
+    requests.sort();
+    requests.dedup();
+    let mut missing = Vec::new();
+    for r in &requests {
+        for job in jobs(&r.figures, &r.methods, &preset) {
+            if !files.contains_key(&job.stem()) {
+                missing.push(job.stem());
+            }
+        }
+    }
+    missing.sort();
+    missing.dedup();
+    if !missing.is_empty() {
+        let shown: Vec<&str> = missing.iter().take(5).map(String::as_str).collect();
+        return Err(Error::field(
+            "DIR",
+            format!(
+                "incomplete: {} point file(s) missing ({}{})",
+                missing.len(),
+                shown.join(", "),
+                if missing.len() > 5 { ", ..." } else { "" }
+            ),
+        ));
+    }
     let mut out = Vec::new();
     for figure in Figure::ALL {
         let methods: Vec<Method> = {
@@ -155,36 +190,20 @@ pub fn merge(dirs: &[PathBuf]) -> Result<Merged> {
         }
         let mut rows = Vec::new();
         let mut failures = Vec::new();
-        let mut missing = Vec::new();
         for p in points(figure, &preset) {
             for &m in &methods {
                 if !applies(&p, m) {
                     continue;
                 }
                 let job = Job { point: p.clone(), method: m };
-                match files.get(&job.stem()) {
-                    Some(f) => {
-                        rows.extend(f.rows.iter().cloned());
-                        if let Some(why) = &f.failure {
-                            failures.push((job.stem(), why.clone()));
-                        }
+                // Jobs of no request are absent (a figure asked for with fewer methods).
+                if let Some(f) = files.get(&job.stem()) {
+                    rows.extend(f.rows.iter().cloned());
+                    if let Some(why) = &f.failure {
+                        failures.push((job.stem(), why.clone()));
                     }
-                    None => missing.push(job.stem()),
                 }
             }
-        }
-        if !missing.is_empty() {
-            let shown: Vec<&str> = missing.iter().take(5).map(String::as_str).collect();
-            return Err(Error::field(
-                "DIR",
-                format!(
-                    "{} is incomplete: {} point file(s) missing ({}{})",
-                    figure.name(),
-                    missing.len(),
-                    shown.join(", "),
-                    if missing.len() > 5 { ", ..." } else { "" }
-                ),
-            ));
         }
         out.push(MergedFigure { figure, methods, rows, failures });
     }

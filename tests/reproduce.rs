@@ -1,0 +1,267 @@
+//! `enskog reproduce` / `enskog merge`: scale-out bookkeeping (shards, re-runs, kills, completeness, mixed
+//! settings, bad input) on the `tiny` preset, and the discriminating end-to-end comparison at phi = 0.00785
+//! (DSMC against the Sonine theory with the Maxwellian as the negative control; MD against DSMC with the
+//! same kick interval, alpha = 0.88 as the negative control; the long version is ignored).
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+use enskog::reproduce::compute::compute;
+use enskog::reproduce::figure::{Figure, Job, Method, Point, Preset, RunSize};
+use enskog::stats::{Estimate, detectable_deviation, two_sided_quantile};
+
+fn enskog(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_enskog")).args(args).output().expect("the enskog binary runs")
+}
+
+fn scratch(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("enskog-reproduce-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    d
+}
+
+/// The CSV of a figure without the cpu_seconds column (the only column that is not reproducible).
+fn numbers(dir: &Path, fig: &str) -> String {
+    let text = std::fs::read_to_string(dir.join(format!("{fig}.csv"))).expect("merged CSV");
+    text.lines().map(|l| l.rsplit_once(',').map_or(l, |(a, _)| a).to_string() + "\n").collect()
+}
+
+fn ok(o: &Output) {
+    assert!(o.status.success(), "exit {:?}\nstderr: {}", o.status.code(), String::from_utf8_lossy(&o.stderr));
+}
+
+const FIGS: [&str; 5] = ["fig1", "fig2", "fig3", "fig4", "fig5"];
+
+#[test]
+fn shards_and_reruns_give_the_same_numbers_bit_for_bit() {
+    let whole = scratch("whole");
+    let (s1, s2) = (scratch("s1"), scratch("s2"));
+    let merged = scratch("merged");
+    let w = whole.to_str().unwrap();
+    ok(&enskog(&["reproduce", "all", "--preset", "tiny", "--out", w]));
+    ok(&enskog(&["reproduce", "all", "--preset", "tiny", "--out", s1.to_str().unwrap(), "--shard", "1/2"]));
+    ok(&enskog(&["reproduce", "all", "--preset", "tiny", "--out", s2.to_str().unwrap(), "--shard", "2/2"]));
+    // Each shard alone is incomplete.
+    let o = enskog(&["merge", s1.to_str().unwrap(), "--out", merged.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("incomplete"), "{}", String::from_utf8_lossy(&o.stderr));
+    ok(&enskog(&["merge", s1.to_str().unwrap(), s2.to_str().unwrap(), "--out", merged.to_str().unwrap()]));
+    for fig in FIGS {
+        assert_eq!(numbers(&whole, fig), numbers(&merged, fig), "{fig}: sharded != unsharded");
+        for ext in ["json", "svg", "png", "md"] {
+            assert!(merged.join(format!("{fig}.{ext}")).exists(), "{fig}.{ext}");
+        }
+    }
+    let header = std::fs::read_to_string(whole.join("fig3.csv")).unwrap();
+    assert_eq!(
+        header.lines().next().unwrap(),
+        "figure,case,phi,alpha,parameter,x,method,temperature_ratio,temperature_ratio_err,lambda1,lambda1_err,\
+         lambda2,lambda2_err,temperature,temperature_err,replicas,seed,cpu_seconds"
+    );
+
+    // A re-run skips every finished point (nothing is recomputed: the files are untouched).
+    let some = whole.join("fig3-0001-md.json");
+    let before = std::fs::metadata(&some).unwrap().modified().unwrap();
+    let o = enskog(&["reproduce", "all", "--preset", "tiny", "--out", w]);
+    ok(&o);
+    assert!(String::from_utf8_lossy(&o.stderr).contains("0 to do"), "{}", String::from_utf8_lossy(&o.stderr));
+    assert_eq!(std::fs::metadata(&some).unwrap().modified().unwrap(), before);
+
+    // A killed run: points lost (deleted) and a half-written temporary file left behind; the re-run
+    // recomputes exactly the lost points and the result is the same bit for bit.
+    let reference: Vec<String> = FIGS.iter().map(|f| numbers(&whole, f)).collect();
+    let mut removed = 0;
+    for (k, e) in std::fs::read_dir(&whole).unwrap().enumerate() {
+        let p = e.unwrap().path();
+        let name = p.file_name().unwrap().to_str().unwrap().to_string();
+        if name.starts_with("fig") && name.matches('-').count() == 2 && k % 3 == 0 {
+            std::fs::remove_file(&p).unwrap();
+            removed += 1;
+        }
+    }
+    assert!(removed > 5);
+    std::fs::write(whole.join("fig3-0001-dsmc.json.tmp"), "{\"truncated").unwrap();
+    let o = enskog(&["merge", w]);
+    assert_eq!(o.status.code(), Some(2), "merge must refuse the damaged directory");
+    let o = enskog(&["reproduce", "all", "--preset", "tiny", "--out", w]);
+    ok(&o);
+    assert!(String::from_utf8_lossy(&o.stderr).contains(&format!("{removed} to do")));
+    for (fig, r) in FIGS.iter().zip(&reference) {
+        assert_eq!(&numbers(&whole, fig), r, "{fig}: re-run after a kill differs");
+    }
+
+    // A real kill (SIGKILL part-way), then a re-run: the same numbers.
+    let killed = scratch("killed");
+    let mut child = Command::new(env!("CARGO_BIN_EXE_enskog"))
+        .args(["reproduce", "all", "--preset", "tiny", "--out", killed.to_str().unwrap()])
+        .stderr(std::process::Stdio::null())
+        .stdout(std::process::Stdio::null())
+        .spawn()
+        .unwrap();
+    while std::fs::read_dir(&killed).map_or(0, |d| d.count()) < 10 {
+        if child.try_wait().unwrap().is_some() {
+            break;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(2));
+    }
+    let _ = child.kill();
+    let _ = child.wait();
+    ok(&enskog(&["reproduce", "all", "--preset", "tiny", "--out", killed.to_str().unwrap()]));
+    for (fig, r) in FIGS.iter().zip(&reference) {
+        assert_eq!(&numbers(&killed, fig), r, "{fig}: killed and re-run differs");
+    }
+
+    // Mixed settings: a point file of another fingerprint is refused by merge and by reproduce.
+    let f = std::fs::read_dir(&s2)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .find(|p| p.file_name().unwrap().to_str().unwrap().matches('-').count() == 2)
+        .expect("a point file of shard 2");
+    let text = std::fs::read_to_string(&f).unwrap();
+    let fp = Preset::named("tiny").unwrap().fingerprint();
+    std::fs::write(&f, text.replace(&fp, "0123456789abcdef")).unwrap();
+    let o = enskog(&["merge", s1.to_str().unwrap(), s2.to_str().unwrap(), "--out", merged.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("mixed settings"), "{}", String::from_utf8_lossy(&o.stderr));
+    let o = enskog(&["reproduce", "fig3", "--preset", "tiny", "--out", s2.to_str().unwrap(), "--shard", "2/2"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("--out"));
+    for d in [whole, s1, s2, merged, killed] {
+        let _ = std::fs::remove_dir_all(d);
+    }
+}
+
+#[test]
+fn bad_input_exits_2_naming_the_flag() {
+    for (args, flag) in [
+        (vec!["reproduce", "fig6"], "FIG"),
+        (vec!["reproduce", "fig3", "--shard", "3/2"], "--shard"),
+        (vec!["reproduce", "fig3", "--shard", "0/2"], "--shard"),
+        (vec!["reproduce", "fig3", "--shard", "a/b"], "--shard"),
+        (vec!["reproduce", "fig3", "--methods", "theory,lbm"], "--methods"),
+        (vec!["reproduce", "fig3", "--preset", "huge"], "--preset"),
+    ] {
+        let o = enskog(&args);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+        assert!(err.contains(flag), "{args:?}: {err}");
+    }
+    let empty = scratch("empty");
+    std::fs::create_dir_all(&empty).unwrap();
+    let o = enskog(&["merge", empty.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2));
+    let _ = std::fs::remove_dir_all(empty);
+}
+
+/// The steady Fig. 1 mixture (case I at m1/m2 = 10, phi = 0.00785) as a job of a preset.
+fn fig1_steady(alpha: f64, method: Method) -> Job {
+    Job {
+        point: Point {
+            figure: Figure::Fig3,
+            index: 0,
+            case: Some(enskog::reproduce::Case::I),
+            phi: 0.00785,
+            alpha,
+            parameter: "m1/m2".into(),
+            x: 10.0,
+            simulated: true,
+        },
+        method,
+    }
+}
+
+fn value(job: &Job, preset: &Preset) -> enskog::reproduce::Row {
+    compute(job, preset, &|| false).unwrap().unwrap().remove(0)
+}
+
+/// The allowance for the first-Sonine truncation of T1/T2 that docs/dsmc.md states for this mixture
+/// (0.5 % relative; measured there +0.22 %).
+const SONINE_ALLOWANCE: f64 = 0.005;
+
+/// DSMC of the point with the exact Ornstein-Uhlenbeck bath step (no kick bias): the reference of the
+/// first-Sonine error on T1/T2.
+fn dsmc_exact(alpha: f64, particles: usize, replicas: usize, duration: f64) -> Estimate {
+    let preset = Preset::named("quick").unwrap();
+    let mut scene = enskog::reproduce::figure::scene(&fig1_steady(alpha, Method::Dsmc).point, &preset).unwrap();
+    scene.dsmc = Some(enskog::scene::DsmcRecord {
+        particles,
+        replicas,
+        duration,
+        equilibration: 100.0,
+        seed: fig1_steady(alpha, Method::Dsmc).seed(&preset),
+        ..Default::default()
+    });
+    enskog::dsmc::run(&scene.dsmc_spec().unwrap()).unwrap().temperature_ratio
+}
+
+/// Theory against DSMC (exact bath) on T1/T2 at phi = 0.00785, m1/m2 = 10 (the Fig. 1 mixture): within the
+/// allowance docs/dsmc.md states plus z standard errors; the Maxwellian T1/T2 (1.0 % off) must be rejected,
+/// and the smallest deviation the test can detect must be smaller than that.
+fn sonine_against_dsmc(dsmc: Estimate) {
+    let preset = Preset::named("quick").unwrap();
+    let theory = value(&fig1_steady(0.9, Method::Theory), &preset).temperature_ratio;
+    let maxwellian = value(&fig1_steady(0.9, Method::Maxwellian), &preset).temperature_ratio;
+    let z = two_sided_quantile(0.99, dsmc.dof);
+    let band = SONINE_ALLOWANCE * theory + z * dsmc.err;
+    let detectable = SONINE_ALLOWANCE * theory + detectable_deviation(dsmc.err, z, 0.9);
+    eprintln!(
+        "DSMC T1/T2 = {:.5} ± {:.5}; Sonine {theory:.5} (diff {:+.5}), Maxwellian {maxwellian:.5} (diff {:+.5}); \
+         band ±{band:.5}, smallest detectable deviation {detectable:.5}",
+        dsmc.value,
+        dsmc.err,
+        theory - dsmc.value,
+        maxwellian - dsmc.value
+    );
+    assert!(detectable < (maxwellian - dsmc.value).abs(), "too imprecise to see the Maxwellian effect");
+    assert!((theory - dsmc.value).abs() <= band, "Sonine T1/T2 outside the allowance");
+    assert!((maxwellian - dsmc.value).abs() > band, "the Maxwellian T1/T2 was not rejected");
+}
+
+/// MD against DSMC (same kick Delta t) at phi = 0.00785 on T1/T2, lambda1, lambda2: agreement within
+/// combined error bars (Bonferroni over the three); DSMC at alpha = 0.88 must be rejected on T1/T2.
+fn md_against_dsmc(preset: &Preset) {
+    let md = value(&fig1_steady(0.9, Method::Md), preset);
+    let dsmc = value(&fig1_steady(0.9, Method::Dsmc), preset);
+    let wrong = value(&fig1_steady(0.88, Method::Dsmc), preset);
+    let z = enskog::stats::bonferroni_threshold(0.01, 3);
+    let check = |name: &str, a: Estimate, b: Estimate| {
+        let d = a.minus(&b);
+        eprintln!("{name}: MD {:.5} ± {:.5}, DSMC {:.5} ± {:.5}, z = {:+.2}", a.value, a.err, b.value, b.err, d.z(0.0));
+        assert!(d.z(0.0).abs() <= z, "{name}: MD and DSMC disagree");
+    };
+    check("T1/T2", md.temperature_ratio(), dsmc.temperature_ratio());
+    check("lambda1", md.lambda(0), dsmc.lambda(0));
+    check("lambda2", md.lambda(1), dsmc.lambda(1));
+    let d = md.temperature_ratio().minus(&wrong.temperature_ratio());
+    let effect = (wrong.temperature_ratio - dsmc.temperature_ratio).abs();
+    let detectable = detectable_deviation(d.err, z, 0.9);
+    eprintln!(
+        "alpha = 0.88: DSMC {:.5}, effect {effect:.5}, z = {:+.2}, detectable {detectable:.5}",
+        wrong.temperature_ratio,
+        d.z(0.0)
+    );
+    assert!(detectable < effect, "too imprecise to see alpha 0.9 -> 0.88");
+    assert!(d.z(0.0).abs() > z, "MD at alpha = 0.9 was not told from DSMC at alpha = 0.88");
+}
+
+/// Small runs with the paper-like kick interval 0.01 t0 (the quick preset's 0.05 t0 shifts DSMC's T1/T2 by a
+/// kick bias of the size of the Sonine allowance; docs/reproduction.md).
+fn short_preset() -> Preset {
+    let mut p = Preset::named("quick").unwrap();
+    p.kick_dt = 0.01;
+    p.dsmc = RunSize { particles: 4000, replicas: 2, equilibration: 50.0, duration: 600.0, sample_every: 1.0 };
+    p.md = RunSize { particles: 1000, replicas: 4, equilibration: 50.0, duration: 400.0, sample_every: 1.0 };
+    p
+}
+
+#[test]
+fn sonine_theory_agrees_with_dsmc_on_the_temperature_ratio_and_the_maxwellian_does_not() {
+    sonine_against_dsmc(dsmc_exact(0.9, 5000, 4, 800.0));
+}
+
+/// Long: `cargo test --release --test reproduce -- --ignored md_and_dsmc` (minutes on 2 cores).
+#[test]
+#[ignore]
+fn md_and_dsmc_agree_at_the_dilute_density_and_alpha_088_is_rejected() {
+    md_against_dsmc(&short_preset());
+}
