@@ -250,7 +250,7 @@ fn short_preset() -> Preset {
     let mut p = Preset::named("quick").unwrap();
     p.kick_dt = 0.01;
     p.dsmc = RunSize { particles: 4000, replicas: 2, equilibration: 50.0, duration: 600.0, sample_every: 1.0 };
-    p.md = RunSize { particles: 1000, replicas: 4, equilibration: 50.0, duration: 400.0, sample_every: 1.0 };
+    p.md = RunSize { particles: 1000, replicas: 8, equilibration: 50.0, duration: 200.0, sample_every: 1.0 };
     p
 }
 

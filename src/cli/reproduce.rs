@@ -17,8 +17,9 @@ pub struct ReproduceArgs {
     /// Named settings: quick (all figures in minutes), paper (N = 8000, long runs), tiny (tests).
     #[arg(long, default_value = "quick")]
     pub preset: String,
-    /// Comma-separated: theory,maxwellian,dsmc,md.
-    #[arg(long, default_value = "theory,maxwellian,dsmc,md")]
+    /// Comma-separated: theory,maxwellian,dsmc,dsmc-exact,md (dsmc: the MD kick; dsmc-exact: the exact
+    /// Fokker-Planck step).
+    #[arg(long, default_value = "theory,maxwellian,dsmc,dsmc-exact,md")]
     pub methods: String,
     /// Directory of the point files (and, unsharded, of the merged report). Default: reproduce-PRESET.
     #[arg(long)]

@@ -84,8 +84,10 @@ pub struct FigureJson<'a> {
 pub struct Split {
     /// theory - DSMC.
     pub sonine: Estimate,
-    /// DSMC - MD.
+    /// DSMC - MD (same kick).
     pub enskog: Estimate,
+    /// DSMC(kick) - DSMC(exact) (0 ± 0 without a `dsmc-exact` row).
+    pub kick: Estimate,
 }
 
 /// The decomposition at one simulated steady point.
@@ -111,7 +113,13 @@ pub fn decomposition(rows: &[Row]) -> Vec<Decomposition> {
         else {
             continue;
         };
-        let split = |f: &dyn Fn(&Row) -> Estimate| Split { sonine: f(t).minus(&f(d)), enskog: f(d).minus(&f(m)) };
+        // The Sonine error against the exact-bath DSMC when there is one (no kick bias), else the kick DSMC.
+        let e = find(rows, "dsmc-exact", d.phi, d.alpha, d.x).unwrap_or(d);
+        let split = |f: &dyn Fn(&Row) -> Estimate| Split {
+            sonine: f(t).minus(&f(e)),
+            enskog: f(d).minus(&f(m)),
+            kick: f(d).minus(&f(e)),
+        };
         out.push(Decomposition {
             phi: d.phi,
             alpha: d.alpha,
@@ -140,26 +148,29 @@ pub fn markdown(fig: &MergedFigure) -> String {
     let param = rows.first().map_or("x", |r| r.parameter.as_str());
     let _ = writeln!(
         s,
-        "| phi | alpha | {param} | T1/T2 theory | Maxw. | DSMC | MD | lambda1 theory | DSMC | MD | lambda2 theory | DSMC | MD |"
+        "| phi | alpha | {param} | T1/T2 theory | Maxw. | DSMC exact | DSMC kick | MD | lambda1 theory | DSMC exact | DSMC kick | MD | lambda2 theory | DSMC exact | DSMC kick | MD |"
     );
-    let _ = writeln!(s, "|---|---|---|---|---|---|---|---|---|---|---|---|---|");
+    let _ = writeln!(s, "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|");
     let val = |r: Option<&Row>, f: &dyn Fn(&Row) -> Estimate| r.map_or("-".to_string(), |r| pm(&f(r)));
     for d in rows.iter().filter(|r| r.method == "dsmc") {
         let g = |m| find(rows, m, d.phi, d.alpha, d.x);
         let _ = writeln!(
             s,
-            "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
+            "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
             d.phi,
             d.alpha,
             d.x,
             val(g("theory"), &|r| r.temperature_ratio()),
             val(g("maxwellian"), &|r| r.temperature_ratio()),
+            val(g("dsmc-exact"), &|r| r.temperature_ratio()),
             val(g("dsmc"), &|r| r.temperature_ratio()),
             val(g("md"), &|r| r.temperature_ratio()),
             val(g("theory"), &|r| r.lambda(0)),
+            val(g("dsmc-exact"), &|r| r.lambda(0)),
             val(g("dsmc"), &|r| r.lambda(0)),
             val(g("md"), &|r| r.lambda(0)),
             val(g("theory"), &|r| r.lambda(1)),
+            val(g("dsmc-exact"), &|r| r.lambda(1)),
             val(g("dsmc"), &|r| r.lambda(1)),
             val(g("md"), &|r| r.lambda(1)),
         );
@@ -172,22 +183,25 @@ pub fn markdown(fig: &MergedFigure) -> String {
     }
     let dec = decomposition(rows);
     if !dec.is_empty() {
-        let _ =
-            writeln!(s, "\nDecomposition: Sonine error = theory - DSMC, Enskog error = DSMC - MD (same kick dt).\n");
         let _ = writeln!(
             s,
-            "| phi | alpha | {param} | T1/T2 Sonine | T1/T2 Enskog | lambda1 Sonine | lambda1 Enskog | lambda2 Sonine | lambda2 Enskog |"
+            "\nDecomposition: Sonine error = theory - DSMC(exact bath), Enskog error = DSMC - MD (same kick dt), kick = DSMC(kick) - DSMC(exact).\n"
         );
-        let _ = writeln!(s, "|---|---|---|---|---|---|---|---|---|");
+        let _ = writeln!(
+            s,
+            "| phi | alpha | {param} | T1/T2 Sonine | T1/T2 Enskog | T1/T2 kick | lambda1 Sonine | lambda1 Enskog | lambda2 Sonine | lambda2 Enskog |"
+        );
+        let _ = writeln!(s, "|---|---|---|---|---|---|---|---|---|---|");
         for d in &dec {
             let _ = writeln!(
                 s,
-                "| {} | {} | {} | {} | {} | {} | {} | {} | {} |",
+                "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
                 d.phi,
                 d.alpha,
                 d.x,
                 pm(&d.temperature_ratio.sonine),
                 pm(&d.temperature_ratio.enskog),
+                pm(&d.temperature_ratio.kick),
                 pm(&d.lambda1.sonine),
                 pm(&d.lambda1.enskog),
                 pm(&d.lambda2.sonine),
@@ -280,9 +294,10 @@ mod figure_chart {
             let style = |m: &str| match m {
                 "theory" => (Kind::Solid, BLUE),
                 "dsmc" => (Kind::Dashed, ORANGE),
+                "dsmc-exact" => (Kind::Dashed, GREY),
                 _ => (Kind::Square, GREY),
             };
-            let methods = ["theory", "dsmc", "md"];
+            let methods = ["theory", "dsmc", "dsmc-exact", "md"];
             let layer = |m: &str, q: usize, xi: bool| -> Result<Layer> {
                 let (kind, color) = style(m);
                 let mut points = Vec::new();

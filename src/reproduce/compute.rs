@@ -91,9 +91,10 @@ pub fn compute(job: &Job, preset: &Preset, interrupted: &(dyn Fn() -> bool + Syn
         (Method::Maxwellian, true) => {
             return Err(Error::Unsupported("the Maxwellian approximation has no transient here".into()));
         }
-        (Method::Dsmc, _) => {
+        (Method::Dsmc | Method::DsmcExact, _) => {
             let size = if transient { &preset.transient_dsmc } else { &preset.dsmc };
-            match dsmc(&scene, preset, size, seed, transient, interrupted)? {
+            let step = if job.method == Method::Dsmc { BathStepKind::Kick } else { BathStepKind::Exact };
+            match dsmc(&scene, preset, size, seed, step, transient, interrupted)? {
                 Some(v) => (v, size.replicas),
                 None => return Ok(None),
             }
@@ -166,6 +167,7 @@ fn dsmc(
     preset: &Preset,
     size: &RunSize,
     seed: u64,
+    bath_step: BathStepKind,
     transient: bool,
     interrupted: &(dyn Fn() -> bool + Sync),
 ) -> Result<Option<Vec<Values>>> {
@@ -173,7 +175,7 @@ fn dsmc(
     s.dsmc = Some(DsmcRecord {
         particles: size.particles,
         dt: preset.kick_dt,
-        bath_step: BathStepKind::Kick,
+        bath_step,
         equilibration: size.equilibration,
         duration: size.duration,
         sample_every: size.sample_every,

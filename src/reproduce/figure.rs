@@ -104,30 +104,37 @@ pub enum Method {
     Dsmc,
     /// Event-driven MD.
     Md,
+    /// DSMC with the exact Ornstein-Uhlenbeck step of eq. (10) [eq:10] (no kick bias): the reference of the
+    /// Sonine error. `dsmc` - `dsmc-exact` is the kick-interval effect.
+    DsmcExact,
 }
 
 impl Method {
-    pub const ALL: [Method; 4] = [Method::Theory, Method::Maxwellian, Method::Dsmc, Method::Md];
+    pub const ALL: [Method; 5] = [Method::Theory, Method::Maxwellian, Method::Dsmc, Method::DsmcExact, Method::Md];
     pub fn name(&self) -> &'static str {
         match self {
             Method::Theory => "theory",
             Method::Maxwellian => "maxwellian",
             Method::Dsmc => "dsmc",
             Method::Md => "md",
+            Method::DsmcExact => "dsmc-exact",
         }
     }
     pub fn number(&self) -> u64 {
         *self as u64 + 1
     }
     pub fn is_simulation(&self) -> bool {
-        matches!(self, Method::Dsmc | Method::Md)
+        matches!(self, Method::Dsmc | Method::DsmcExact | Method::Md)
     }
     /// A comma-separated list (`theory,maxwellian,dsmc,md`).
     pub fn parse_list(s: &str) -> Result<Vec<Method>> {
         let mut out = Vec::new();
         for part in s.split(',').map(str::trim) {
             let m = Method::ALL.iter().copied().find(|m| m.name() == part).ok_or_else(|| {
-                Error::field("--methods", format!("unknown method `{part}` (theory | maxwellian | dsmc | md)"))
+                Error::field(
+                    "--methods",
+                    format!("unknown method `{part}` (theory | maxwellian | dsmc | dsmc-exact | md)"),
+                )
             })?;
             if !out.contains(&m) {
                 out.push(m);
@@ -375,7 +382,7 @@ pub fn applies(point: &Point, method: Method) -> bool {
     match method {
         Method::Theory => true,
         Method::Maxwellian => point.case.is_some(),
-        Method::Dsmc | Method::Md => point.simulated,
+        Method::Dsmc | Method::DsmcExact | Method::Md => point.simulated,
     }
 }
 
