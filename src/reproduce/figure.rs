@@ -246,10 +246,12 @@ impl Preset {
                     ],
                     46,
                 ),
-                size(8000, 20, 500.0, 3000.0, 1.0),
-                size(10000, 8, 200.0, 3000.0, 1.0),
-                size(8000, 20, 0.0, 300.0, 1.0),
-                size(10000, 20, 0.0, 300.0, 1.0),
+                // Sized from the quick preset's measured errors (docs/reproduction.md): N R D = 27 x quick's
+                // for a 95 % half-width <= 0.002 on T1/T2 (<= 0.003 on lambda_i needs 18 x).
+                size(8000, 20, 100.0, 100.0, 1.0),
+                size(10000, 8, 100.0, 300.0, 1.0),
+                size(8000, 20, 0.0, 100.0, 1.0),
+                size(10000, 20, 0.0, 100.0, 1.0),
             )),
             // For the tests: seconds, not minutes; the same code paths.
             "tiny" => {
