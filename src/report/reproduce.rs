@@ -310,9 +310,9 @@ mod figure_chart {
             };
             if fig.figure == Figure::Fig1 {
                 let mut out = Vec::new();
-                for q in 0..3 {
+                for (q, name) in NAMES.iter().enumerate().take(3) {
                     let layers = methods.iter().map(|m| layer(m, q, true)).collect::<Result<Vec<_>>>()?;
-                    out.push(("xi*".to_string(), NAMES[q].to_string(), layers));
+                    out.push(("xi*".to_string(), name.to_string(), layers));
                 }
                 return Ok((1, 3, out));
             }
@@ -321,7 +321,7 @@ mod figure_chart {
         }
         let param = rows.first().map_or("x".to_string(), |r| r.parameter.clone());
         let mut out = Vec::new();
-        for q in 0..3 {
+        for (q, name) in NAMES.iter().enumerate().take(3) {
             for &phi in &preset.volume_fractions {
                 let mut layers = Vec::new();
                 for &alpha in &preset.alphas {
@@ -361,7 +361,7 @@ mod figure_chart {
                         points: pick("md"),
                     });
                 }
-                out.push((format!("{param} (phi = {phi})"), NAMES[q].to_string(), layers));
+                out.push((format!("{param} (phi = {phi})"), name.to_string(), layers));
             }
         }
         Ok((3, preset.volume_fractions.len(), out))
