@@ -130,7 +130,7 @@ fn findings_are_stable() {
     ] {
         assert_eq!(verdict(id), Some(Verdict::Corrected), "{id}");
     }
-    for id in ["sec4-noise-distribution", "sec4-initial-state"] {
+    for id in ["sec4-noise-distribution", "sec4-initial-state", "sec4-fig5-case-iii"] {
         assert_eq!(verdict(id), Some(Verdict::Inconsistent), "{id}");
     }
     // Statements the paper gives no means to check (a definition, a value it never states).

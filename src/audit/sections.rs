@@ -322,5 +322,11 @@ pub fn checks() -> Vec<Check> {
             "once the driven parameters are fixed, the parameter space is reduced to five dimensionless quantities {m1/m2, sigma1/sigma2, phi1/phi2, phi, alpha}",
             sim::parameter_space
         ),
+        check!(
+            "sec4-fig5-case-iii",
+            "fig5",
+            "Fig. 5 (case III): T1/T2, lambda_1, lambda_2 as functions of phi1/phi2 for m1/m2 = sigma1/sigma2 = 1; the trends are quite similar to those of Figs. 3 and 4",
+            sim::fig5_case_iii
+        ),
     ]
 }

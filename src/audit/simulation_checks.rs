@@ -185,3 +185,45 @@ pub fn simulation_box() -> Finding {
         ),
     }
 }
+
+/// Fig. 5 caption (case III): T1/T2, lambda_1, lambda_2 "as a function of the composition phi1/phi2 for
+/// m1/m2 = sigma1/sigma2 = 1" with a common alpha, while Sec. IV.C says its trends "are quite similar to those of
+/// Figs. 3 and 4". With equal masses, sizes and restitution the two species are one gas: the kinetic equation is
+/// symmetric under relabelling, so T1/T2 = 1 and lambda_1 = lambda_2 at every composition. The check solves the
+/// steady state at phi1/phi2 = 1/4, 1, 4 (phi = 0.1, alpha = 0.8 and 0.9) and measures how far it is from flat.
+pub fn fig5_case_iii() -> Finding {
+    let mut worst: f64 = 0.0;
+    let mut detail = Vec::new();
+    for alpha in [0.8, 0.9] {
+        for share in [0.2, 0.5, 0.8] {
+            let mixture = Mixture::new(
+                3,
+                [Species { mass: 1.0, diameter: 0.01 }, Species { mass: 1.0, diameter: 0.01 }],
+                Composition::VolumeShare([share, 1.0 - share]),
+                0.1,
+                [[alpha; 2]; 2],
+            );
+            let model = Model::new(mixture, ContactModel::Bmcsl, Some(Bath::PAPER_MD)).unwrap();
+            let Ok(s) = steady::solve(&model, Approximation::Sonine) else {
+                return Finding { verdict: Verdict::Unverifiable, detail: "steady solve failed".into() };
+            };
+            worst = worst.max((s.temperature_ratio - 1.0).abs()).max((s.lambda[0] - s.lambda[1]).abs());
+            if share == 0.2 {
+                detail.push(format!(
+                    "alpha = {alpha}: T1/T2 = {:.15}, lambda = ({:.6}, {:.6})",
+                    s.temperature_ratio, s.lambda[0], s.lambda[1]
+                ));
+            }
+        }
+    }
+    // Flat to rounding: the caption's parameters cannot show any dependence on composition.
+    let flat = worst < 1e-12;
+    Finding {
+        verdict: if flat { Verdict::Inconsistent } else { Verdict::Verified },
+        detail: format!(
+            "m1/m2 = sigma1/sigma2 = 1, common alpha, phi1/phi2 = 1/4, 1, 4 at phi = 0.1: max |T1/T2 - 1|, |lambda_1 - lambda_2| = {worst:.1e} \
+             (identical species); {}; the curves of Fig. 5 as captioned are flat, not 'similar to Figs. 3 and 4'",
+            detail.join("; ")
+        ),
+    }
+}
