@@ -1,26 +1,10 @@
 //! The `enskog dsmc` command: JSON keys (those of `enskog md --json` plus the sixth cumulants and cooling
 //! rates), the table, the speed-distribution files, and exit code 2 naming the key on bad input.
 
-use std::process::Command;
+mod common;
 
-const SCENE: &str = r#"
-dimension = 3
-volume_fraction = 0.00785
-[[species]]
-mass = 4.0
-diameter = 0.01
-volume_share = 0.5
-[[species]]
-mass = 1.0
-diameter = 0.01
-volume_share = 0.5
-[restitution]
-alpha = 0.9
-[bath]
-gamma_b = 0.1
-xi_b2 = 0.2
-beta = 1.0
-lambda = 2.0
+/// The run table; the physics is scenes/md-quick.toml (dilute, m1/m2 = 4, alpha = 0.9, the bath of eq. (35)).
+const TABLE: &str = r#"
 [dsmc]
 particles = 500
 dt = 0.1
@@ -31,22 +15,15 @@ replicas = 2
 seed = 3
 "#;
 
-fn enskog(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_enskog")).args(args).output().unwrap()
-}
-
-fn scene_file(name: &str, text: &str) -> std::path::PathBuf {
-    let dir = std::env::temp_dir().join(format!("enskog-dsmc-cli-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let p = dir.join(name);
-    std::fs::write(&p, text).unwrap();
-    p
+/// The scene: scenes/md-quick.toml physics with [`TABLE`].
+fn scene_text() -> String {
+    format!("{}{TABLE}", common::physics_toml("md-quick"))
 }
 
 #[test]
 fn json_has_the_md_keys_and_the_dsmc_extras() {
-    let p = scene_file("ok.toml", SCENE);
-    let out = enskog(&["dsmc", p.to_str().unwrap(), "--json"]);
+    let p = common::scene_file("dsmc-cli", "ok.toml", &scene_text());
+    let out = common::enskog(&["dsmc", p.to_str().unwrap(), "--json"]);
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     for key in [
@@ -72,15 +49,15 @@ fn json_has_the_md_keys_and_the_dsmc_extras() {
     assert_eq!(v["appendix_zeta_at_measured_state"].as_array().unwrap().len(), 2);
     // Same seed, same numbers.
     let again: serde_json::Value =
-        serde_json::from_slice(&enskog(&["dsmc", p.to_str().unwrap(), "--json"]).stdout).unwrap();
+        serde_json::from_slice(&common::enskog(&["dsmc", p.to_str().unwrap(), "--json"]).stdout).unwrap();
     assert_eq!(v["temperature_ratio"], again["temperature_ratio"]);
 }
 
 #[test]
 fn table_and_plot_files() {
-    let p = scene_file("plot.toml", SCENE);
+    let p = common::scene_file("dsmc-cli", "plot.toml", &scene_text());
     let dir = p.parent().unwrap().join("plots");
-    let out = enskog(&["dsmc", p.to_str().unwrap(), "--plot", dir.to_str().unwrap()]);
+    let out = common::enskog(&["dsmc", p.to_str().unwrap(), "--plot", dir.to_str().unwrap()]);
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let text = String::from_utf8_lossy(&out.stdout);
     assert!(text.contains("T1/T2") && text.contains("Sonine") && text.contains("sixth cumulants"), "{text}");
@@ -96,14 +73,14 @@ fn bad_input_exits_2_naming_the_key() {
     for (replace, key) in
         [("particles = 500", "particles = 1"), ("dt = 0.1", "dt = -0.1"), ("replicas = 2", "replicas = 0")]
     {
-        let p = scene_file("bad.toml", &SCENE.replace(replace, key));
-        let out = enskog(&["dsmc", p.to_str().unwrap()]);
+        let p = common::scene_file("dsmc-cli", "bad.toml", &scene_text().replace(replace, key));
+        let out = common::enskog(&["dsmc", p.to_str().unwrap()]);
         assert_eq!(out.status.code(), Some(2), "{key}");
         let name = key.split(' ').next().unwrap();
         assert!(String::from_utf8_lossy(&out.stderr).contains(&format!("dsmc.{name}")), "{key}");
     }
-    let p = scene_file("unknown.toml", &format!("{SCENE}speed = 1.0\n"));
-    let out = enskog(&["dsmc", p.to_str().unwrap()]);
+    let p = common::scene_file("dsmc-cli", "unknown.toml", &format!("{}speed = 1.0\n", scene_text()));
+    let out = common::enskog(&["dsmc", p.to_str().unwrap()]);
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("speed"));
 }

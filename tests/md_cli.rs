@@ -1,25 +1,9 @@
 //! The `enskog md` command: errors, JSON keys, and checkpoint/resume equal to an uninterrupted run.
 
-use std::process::Command;
+mod common;
 
-const SCENE: &str = r#"
-dimension = 3
-volume_fraction = 0.00785
-[[species]]
-mass = 4.0
-diameter = 0.01
-volume_share = 0.5
-[[species]]
-mass = 1.0
-diameter = 0.01
-volume_share = 0.5
-[restitution]
-alpha = 0.9
-[bath]
-gamma_b = 0.1
-xi_b2 = 0.2
-beta = 1.0
-lambda = 2.0
+/// The run table; the physics is scenes/md-quick.toml (dilute, m1/m2 = 4, alpha = 0.9, the bath of eq. (35)).
+const TABLE: &str = r#"
 [md]
 particles = 300
 dt = 0.05
@@ -32,23 +16,16 @@ noise = "paper-uniform"
 initial_temperature = 1.0
 "#;
 
-fn enskog(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_enskog")).args(args).output().unwrap()
-}
-
-fn scene_file(name: &str, text: &str) -> std::path::PathBuf {
-    let dir = std::env::temp_dir().join(format!("enskog-md-cli-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let p = dir.join(name);
-    std::fs::write(&p, text).unwrap();
-    p
+/// The scene: scenes/md-quick.toml physics with [`TABLE`].
+fn scene_text() -> String {
+    format!("{}{TABLE}", common::physics_toml("md-quick"))
 }
 
 #[test]
 fn missing_md_table_is_named() {
-    let text = SCENE.split("[md]").next().unwrap();
-    let p = scene_file("nomd.toml", text);
-    let out = enskog(&["md", p.to_str().unwrap()]);
+    let text = &common::physics_toml("md-quick");
+    let p = common::scene_file("md-cli", "nomd.toml", text);
+    let out = common::enskog(&["md", p.to_str().unwrap()]);
     assert_eq!(out.status.code(), Some(2));
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(err.contains("[md]"), "{err}");
@@ -56,9 +33,9 @@ fn missing_md_table_is_named() {
 
 #[test]
 fn json_report_and_resume_equal_an_uninterrupted_run() {
-    let p = scene_file("scene.toml", SCENE);
+    let p = common::scene_file("md-cli", "scene.toml", &scene_text());
     let ps = p.to_str().unwrap();
-    let whole = enskog(&["md", ps, "--json"]);
+    let whole = common::enskog(&["md", ps, "--json"]);
     assert!(whole.status.success(), "{}", String::from_utf8_lossy(&whole.stderr));
     let a: serde_json::Value = serde_json::from_slice(&whole.stdout).unwrap();
     for k in [
@@ -81,10 +58,10 @@ fn json_report_and_resume_equal_an_uninterrupted_run() {
     // Interrupt inside the second replica (a replica is 300 windows), then resume.
     let ck = p.with_extension("ckpt");
     let cks = ck.to_str().unwrap();
-    let first = enskog(&["md", ps, "--checkpoint", cks, "--stop-after", "420"]);
+    let first = common::enskog(&["md", ps, "--checkpoint", cks, "--stop-after", "420"]);
     assert!(first.status.success(), "{}", String::from_utf8_lossy(&first.stderr));
     assert!(first.stdout.is_empty());
-    let rest = enskog(&["md", ps, "--json", "--resume", cks]);
+    let rest = common::enskog(&["md", ps, "--json", "--resume", cks]);
     assert!(rest.status.success(), "{}", String::from_utf8_lossy(&rest.stderr));
     let b: serde_json::Value = serde_json::from_slice(&rest.stdout).unwrap();
     for k in ["temperature_ratio", "temperature_ratio_err", "lambda1", "lambda2", "temperature", "collisions", "series"]

@@ -4,24 +4,10 @@
 use std::process::{Command, Stdio};
 use std::time::Duration;
 
-const SCENE: &str = r#"
-dimension = 3
-volume_fraction = 0.00785
-[[species]]
-mass = 4.0
-diameter = 0.01
-volume_share = 0.5
-[[species]]
-mass = 1.0
-diameter = 0.01
-volume_share = 0.5
-[restitution]
-alpha = 0.9
-[bath]
-gamma_b = 0.1
-xi_b2 = 0.2
-beta = 1.0
-lambda = 2.0
+mod common;
+
+/// The run table; the physics is scenes/md-quick.toml (dilute, m1/m2 = 4, alpha = 0.9, the bath of eq. (35)).
+const TABLE: &str = r#"
 [md]
 particles = 400
 dt = 0.05
@@ -39,7 +25,7 @@ fn sigint_saves_the_run_and_resume_matches_an_uninterrupted_run() {
     let dir = std::env::temp_dir().join(format!("enskog-md-int-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let scene = dir.join("run.toml");
-    std::fs::write(&scene, SCENE).unwrap();
+    std::fs::write(&scene, format!("{}{TABLE}", common::physics_toml("md-quick"))).unwrap();
     let exe = env!("CARGO_BIN_EXE_enskog");
     let scene_arg = scene.to_str().unwrap();
 

@@ -11,6 +11,29 @@ pub fn scene(name: &str) -> Scene {
     Scene::from_path(&path).unwrap_or_else(|e| panic!("scenes/{name}.toml: {e}"))
 }
 
+/// The physics of `scenes/<name>.toml` as TOML text: everything before its first method table (`[md]`, `[dsmc]`),
+/// so a test can append a run table of its own and keep the mixture, bath and contact closure of the file.
+pub fn physics_toml(name: &str) -> String {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes").join(format!("{name}.toml"));
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("scenes/{name}.toml: {e}"));
+    let end = ["\n[md]", "\n[dsmc]"].iter().filter_map(|t| text.find(t)).min().unwrap_or(text.len());
+    format!("{}\n", text[..end].trim_end())
+}
+
+/// Run the `enskog` binary of this build.
+pub fn enskog(args: &[&str]) -> std::process::Output {
+    std::process::Command::new(env!("CARGO_BIN_EXE_enskog")).args(args).output().expect("the enskog binary runs")
+}
+
+/// Write `text` to `<tmp>/enskog-<tag>-<pid>/<name>` and return the path.
+pub fn scene_file(tag: &str, name: &str, text: &str) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("enskog-{tag}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let p = dir.join(name);
+    std::fs::write(&p, text).unwrap();
+    p
+}
+
 /// The model of `scenes/<name>.toml`.
 pub fn model(name: &str) -> Model {
     scene(name).to_model().unwrap_or_else(|e| panic!("scenes/{name}.toml: {e}"))
