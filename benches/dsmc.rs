@@ -2,7 +2,7 @@
 //! whole sampling intervals at the default dt, and the two-core speed-up of two replicas. CPU time is process
 //! CPU time (`clock_gettime(CLOCK_PROCESS_CPUTIME_ID)`, all threads): the machine is shared.
 
-use std::time::{Duration, Instant};
+use std::time::Instant;
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use enskog::dsmc::collide::Collider;
@@ -13,12 +13,9 @@ use enskog::scene::{DsmcRecord, Scene};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
-fn cpu_now() -> Duration {
-    let mut ts = libc::timespec { tv_sec: 0, tv_nsec: 0 };
-    // SAFETY: clock_gettime writes into the timespec we own.
-    unsafe { libc::clock_gettime(libc::CLOCK_PROCESS_CPUTIME_ID, &mut ts) };
-    Duration::new(ts.tv_sec as u64, ts.tv_nsec as u32)
-}
+#[path = "common/cpu_time.rs"]
+mod cpu_time;
+use cpu_time::process_cpu as cpu_now;
 
 /// The Fig. 1 scene with a `[dsmc]` table of N particles at step dt (t0).
 fn fig1(particles: usize, dt: f64, replicas: usize, duration: f64) -> Spec {

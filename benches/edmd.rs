@@ -8,48 +8,17 @@
 //! * `kick_pass`: the kick of eqs. (v1)-(v2) alone; throughput = particles.
 //! * `rebuild`: the bulk re-prediction of all particles and the heapify; throughput = particles.
 
-use criterion::measurement::{Measurement, ValueFormatter, WallTime};
+use criterion::measurement::Measurement;
 use criterion::{BatchSize, Criterion, Throughput, criterion_group, criterion_main};
+#[path = "common/cpu_time.rs"]
+mod cpu_time;
+use cpu_time::CpuTime;
 use enskog::bath::{Bath, NoiseKind};
 use enskog::edmd::kick::{CHUNK, kick};
 use enskog::edmd::{Config, Simulation};
 use enskog::mixture::Species;
 
 const N: usize = 8000;
-
-/// CPU time of the whole process (all threads), in nanoseconds: the machine is shared, so wall time of a
-/// single-threaded run overstates its cost whenever another process competes for the core.
-pub struct ProcessCpu(WallTime);
-
-fn cpu_now() -> f64 {
-    let mut ts = libc::timespec { tv_sec: 0, tv_nsec: 0 };
-    // SAFETY: clock_gettime writes into the timespec we own.
-    unsafe { libc::clock_gettime(libc::CLOCK_PROCESS_CPUTIME_ID, &mut ts) };
-    ts.tv_sec as f64 * 1e9 + ts.tv_nsec as f64
-}
-
-impl Measurement for ProcessCpu {
-    type Intermediate = f64;
-    type Value = f64;
-    fn start(&self) -> f64 {
-        cpu_now()
-    }
-    fn end(&self, i: f64) -> f64 {
-        cpu_now() - i
-    }
-    fn add(&self, a: &f64, b: &f64) -> f64 {
-        a + b
-    }
-    fn zero(&self) -> f64 {
-        0.0
-    }
-    fn to_f64(&self, v: &f64) -> f64 {
-        *v
-    }
-    fn formatter(&self) -> &dyn ValueFormatter {
-        self.0.formatter()
-    }
-}
 
 fn mono(phi: f64, alpha: f64, window: f64) -> Config {
     Config::new(3, vec![Species { mass: 1.0, diameter: 1.0 }], vec![N], vec![alpha], phi, window).unwrap()
@@ -59,7 +28,7 @@ fn pool(threads: usize) -> rayon::ThreadPool {
     rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap()
 }
 
-fn elastic(c: &mut Criterion<ProcessCpu>) {
+fn elastic(c: &mut Criterion<CpuTime>) {
     let one = pool(1);
     let mut g = c.benchmark_group("elastic");
     g.sample_size(10);
@@ -169,7 +138,7 @@ fn kick_pass<M: Measurement>(c: &mut Criterion<M>, name: &str, threads: &[usize]
 /// by the replica driver's [`MdReplica`] (samples read between events, windows chosen by the spec); throughput
 /// = collisions of the measured segments. `cli_path/elastic` is `scenes/md-elastic.toml` (N = 8788, phi = 0.2,
 /// elastic, no bath), `cli_path/kicked` is `scenes/md-kicked.toml` (one segment = 10 kicks = 0.1 time units).
-fn cli_path(c: &mut Criterion<ProcessCpu>) {
+fn cli_path(c: &mut Criterion<CpuTime>) {
     use enskog::edmd::MdReplica;
     use enskog::run::Replica;
     let one = pool(1);
@@ -213,7 +182,7 @@ fn cli_path(c: &mut Criterion<ProcessCpu>) {
     g.finish();
 }
 
-fn cpu_single(c: &mut Criterion<ProcessCpu>) {
+fn cpu_single(c: &mut Criterion<CpuTime>) {
     cli_path(c);
     elastic(c);
     kicked(c, "kicked_cpu", &[1]);
@@ -226,6 +195,6 @@ fn wall_threads(c: &mut Criterion) {
     kick_pass(c, "wall_", &[1, 2]);
 }
 
-criterion_group! { name = cpu; config = Criterion::default().with_measurement(ProcessCpu(WallTime)); targets = cpu_single }
+criterion_group! { name = cpu; config = Criterion::default().with_measurement(CpuTime); targets = cpu_single }
 criterion_group!(wall, wall_threads);
 criterion_main!(cpu, wall);

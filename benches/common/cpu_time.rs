@@ -2,6 +2,7 @@
 //! instead of wall time: on the shared two-core machine the wall time of a one-thread benchmark includes the
 //! time spent waiting for a core, the CPU time does not. On an idle machine the two agree for single-threaded
 //! work. Values are nanoseconds; throughput is reported per CPU second.
+#![allow(dead_code)] // each bench uses the part it needs
 
 use criterion::Throughput;
 use criterion::measurement::{Measurement, ValueFormatter};
@@ -9,12 +10,17 @@ use criterion::measurement::{Measurement, ValueFormatter};
 /// Process CPU time.
 pub struct CpuTime;
 
-fn now_ns() -> f64 {
+/// Process CPU time since an arbitrary origin (for `iter_custom` benches that time a run themselves).
+pub fn process_cpu() -> std::time::Duration {
     let mut ts = libc::timespec { tv_sec: 0, tv_nsec: 0 };
     // SAFETY: `ts` is a valid, writable timespec; the clock id is a constant the kernel knows.
     let rc = unsafe { libc::clock_gettime(libc::CLOCK_PROCESS_CPUTIME_ID, &mut ts) };
     assert_eq!(rc, 0, "clock_gettime(CLOCK_PROCESS_CPUTIME_ID) failed");
-    ts.tv_sec as f64 * 1e9 + ts.tv_nsec as f64
+    std::time::Duration::new(ts.tv_sec as u64, ts.tv_nsec as u32)
+}
+
+fn now_ns() -> f64 {
+    process_cpu().as_nanos() as f64
 }
 
 impl Measurement for CpuTime {
