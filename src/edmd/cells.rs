@@ -226,5 +226,15 @@ pub fn wrap_image(q: i64, n: i64, l: f64) -> (usize, f64) {
     } else {
         0.0
     };
-    (q.rem_euclid(n) as usize, shift)
+    // q lies within one grid length of [0, n) (an offset of at most ±1 cell): wrap by one compare and select
+    // instead of an integer division.
+    let wrapped = if q >= n {
+        q - n
+    } else if q < 0 {
+        q + n
+    } else {
+        q
+    };
+    debug_assert!((0..n).contains(&wrapped), "cell coordinate {q} more than one grid from [0, {n})");
+    (wrapped as usize, shift)
 }

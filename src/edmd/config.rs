@@ -353,13 +353,14 @@ pub fn auto_kick_interval(config: &Config, bath: &Bath, replicas: usize, duratio
 }
 
 /// The window without a bath: the whole number of sampling intervals `sample_every` (code units) closest to
-/// the time 2 σ_max / v_rms in which a particle at the initial rms speed v_rms = (d T_0 / m_min)^{1/2} crosses
-/// about two cells (several collisions per particle at liquid densities). Longer windows cost little: the
-/// prediction horizon only has to cover the window, and a window end (synchronisation, renumbering, bulk
-/// re-prediction) costs about one re-prediction per particle.
+/// the time 6 σ_max / v_rms in which a particle at the initial rms speed v_rms = (d T_0 / m_min)^{1/2} crosses
+/// about six cells (ten or more collisions per particle at liquid densities). A window end (synchronisation,
+/// renumbering, bulk re-prediction) costs about one re-prediction per particle, so short windows pay it often:
+/// md-elastic (φ = 0.2) ran 7-10 % faster with 6 σ_max / v_rms than with 2 σ_max / v_rms, and no faster with
+/// 16 σ_max / v_rms (a longer horizon admits more candidates and queue entries).
 pub fn free_window(config: &Config, sample_every: f64) -> f64 {
     let m_min = config.species.iter().map(|s| s.mass).fold(f64::INFINITY, f64::min);
     let v_rms = (config.dimension as f64 * config.initial_temperature / m_min).sqrt();
-    let target = 2.0 * config.max_sigma() / v_rms;
+    let target = 6.0 * config.max_sigma() / v_rms;
     (target / sample_every).round().max(1.0) * sample_every
 }

@@ -19,6 +19,13 @@ use super::verlet::{self, Verlet};
 
 const NONE: u32 = u32::MAX;
 
+/// With a bath the particles are renumbered in cell order at every this many window ends (at the window count,
+/// which a checkpoint carries, so a resumed run renumbers where the uninterrupted one does). In one kick window
+/// particles move a small fraction of a cell, so the order decays slowly, and renumbering at every kick cost
+/// about a tenth of a dense kicked run. Without a bath windows last several collision times and the particles
+/// are renumbered at every window end.
+pub const RENUMBER_EVERY: u64 = 8;
+
 /// A particle's next collision and next cell crossing inside the current window (∞ when none).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Prediction {
@@ -311,7 +318,9 @@ impl Simulation {
         if self.thermostat.apply(&mut self.state) {
             self.counters.kicks += 1;
         }
-        self.sort_by_cell();
+        if self.config.bath.is_none() || self.windows % RENUMBER_EVERY == 0 {
+            self.sort_by_cell();
+        }
         self.rebuild();
     }
 
@@ -505,7 +514,13 @@ impl Simulation {
         } else if k < 0 {
             self.state.x[a][i] += self.config.box_length;
         }
-        c[a] = k.rem_euclid(n) as u32;
+        c[a] = (if k >= n {
+            k - n
+        } else if k < 0 {
+            k + n
+        } else {
+            k
+        }) as u32;
         self.cells.remove(i);
         self.cells.insert(i, c);
         let keep = p.partner != NONE && self.state.collisions[p.partner as usize] == p.partner_collisions;
