@@ -318,7 +318,7 @@ impl Simulation {
         if self.thermostat.apply(&mut self.state) {
             self.counters.kicks += 1;
         }
-        if self.config.bath.is_none() || self.windows % RENUMBER_EVERY == 0 {
+        if self.config.bath.is_none() || self.windows.is_multiple_of(RENUMBER_EVERY) {
             self.sort_by_cell();
         }
         self.rebuild();
