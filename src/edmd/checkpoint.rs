@@ -20,7 +20,9 @@ use super::observables::{ReplicaSeries, Sample};
 use super::replica::MdReplica;
 use super::state::State;
 
-const MAGIC: &[u8; 8] = b"ENSKGMD2";
+/// Format 3: the cell grid (`engine::cell_occupancy`), the free window and the renumbering schedule changed, so a
+/// format-2 checkpoint would not resume exactly and is refused.
+const MAGIC: &[u8; 8] = b"ENSKGMD3";
 
 /// One replica in a checkpoint.
 #[derive(Debug, Clone)]

@@ -98,6 +98,17 @@ pub struct Simulation {
     pub(crate) verlet: Verlet,
 }
 
+/// Mean particles per cell when the cells may be wider than σ_max (dilute gases). Smaller cells mean fewer
+/// candidates per scan and more crossings per window; which wins depends on how far a particle flies in one
+/// window. With a bath the window is one kick (short); without, several collision times. Measured at
+/// φ = 0.00785 (one run each, ns per particle per window, N = 1000): kick windows (v_rms Δt ≈ 0.3 n^{-1/3})
+/// 570 at 0.5 particles per cell, 456 at 0.25, 410-420 at 0.15; windows of 2 τ without bath, 0.25 best
+/// (-10 % against 0.5), 0.15 no better than 0.5. At φ = 0.2 both give cells σ_max wide, 8-11 % faster
+/// (md-elastic) than the 1.09 σ of the former rule of 0.5 particles per cell.
+pub fn cell_occupancy(config: &Config) -> f64 {
+    if config.bath.is_some() { 0.15 } else { 0.25 }
+}
+
 /// The ChaCha8 generator of (seed, replica, stream): key from `seed + replica` (expanded by `seed_from_u64`),
 /// stream 0 for the initial condition, stream k + 1 for kick chunk k.
 pub fn replica_rng(seed: u64, replica: u64, stream: u64) -> ChaCha8Rng {
@@ -170,10 +181,18 @@ impl Simulation {
             }
         }
         let mass = config.species.iter().map(|s| s.mass).collect::<Vec<_>>();
-        // Cells at least sigma_max wide and holding about half a particle on average (wider cells in dilute
-        // systems mean fewer crossings per collision).
-        let width = config.max_sigma().max((0.5 / config.number_density()).powf(1.0 / config.dimension as f64));
+        let width = config
+            .max_sigma()
+            .max((cell_occupancy(&config) / config.number_density()).powf(1.0 / config.dimension as f64));
         let mut cells = Cells::new(config.dimension, config.box_length, width, n);
+        if let Some(c) = &coord
+            && c.iter().any(|c| (0..3).any(|a| c[a] as usize >= cells.n[a]))
+        {
+            return Err(Error::Numerical {
+                method: "checkpoint",
+                reason: format!("a cell coordinate lies outside the {:?} grid of this scene", cells.n),
+            });
+        }
         for i in 0..n {
             let c = match &coord {
                 Some(c) => c[i],
@@ -705,7 +724,7 @@ impl Snapshot {
     /// arithmetic and the same order-independent (time, index) minimum, so it predicts the same event.
     #[inline]
     fn scan(&self, st: &State, cells: &Cells, sigma: &[f64], i: usize, window: f64, p: &mut Prediction) {
-        let ns = (sigma.len() as f64).sqrt().round() as usize;
+        let ns = sigma.len().isqrt();
         let pi = [st.x[0][i], st.x[1][i], st.x[2][i]];
         let vi = st.velocity(i);
         let si = st.species[i] as usize * ns;
@@ -841,7 +860,7 @@ fn scan_offsets(
     off: [Offsets; 3],
     p: &mut Prediction,
 ) {
-    let ns = (sigma.len() as f64).sqrt().round() as usize;
+    let ns = sigma.len().isqrt();
     let pi = st.position_at(i, now);
     let vi = st.velocity(i);
     let si = st.species[i] as usize * ns;

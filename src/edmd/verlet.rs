@@ -132,7 +132,7 @@ impl Verlet {
         let coords: Vec<[usize; 3]> = (0..n).map(cell_of).collect();
         let (cstart, order) = super::cells::counting_sort(coords.iter().map(|c| index(*c)), ncell);
         let rec: Vec<[f64; 4]> = order.iter().map(|&i| [st.x[0][i], st.x[1][i], st.x[2][i], i as f64]).collect();
-        let ns = (sigma.len() as f64).sqrt().round() as usize;
+        let ns = sigma.len().isqrt();
         // Squared cut-off (σ_ij + s)² per species pair.
         let cut: Vec<f64> = sigma.iter().map(|sg| (sg + s) * (sg + s)).collect();
         let zr = if d == 2 { 1 } else { 3 };
