@@ -362,6 +362,12 @@ fn interrupted_multi_replica_run_resumes_bit_for_bit() {
     let other = other.md.as_ref().unwrap().to_run(&other.to_model().unwrap()).unwrap();
     let bytes = Checkpoint { fingerprint: enskog::edmd::checkpoint::fingerprint(&spec), replicas: vec![] }.to_bytes();
     assert!(Checkpoint::from_bytes(&bytes, &other, "memory").is_err());
+    // A file of format 2 (another cell grid and renumbering schedule) is refused with a clear error.
+    let mut old = bytes.clone();
+    old[..8].copy_from_slice(b"ENSKGMD2");
+    let err = Checkpoint::from_bytes(&old, &spec, "memory").unwrap_err().to_string();
+    assert!(err.contains("older version"), "{err}");
+    assert!(Checkpoint::from_bytes(&bytes, &spec, "memory").is_ok());
 }
 
 /// The TC guard: a strongly inelastic dense gas without bath. With the guard the run proceeds and the guard

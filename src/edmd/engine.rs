@@ -954,3 +954,42 @@ fn crossing(st: &State, cells: &Cells, i: usize, now: f64, window: f64, p: &mut 
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::mixture::Species;
+
+    /// Restoring cell coordinates outside the scene's grid (a checkpoint of another grid) is an error, not a
+    /// panic or a silently wrong cell list.
+    #[test]
+    fn cell_coordinates_outside_the_grid_are_refused() {
+        let cfg = Config::new(3, vec![Species { mass: 1.0, diameter: 1.0 }], vec![200], vec![0.9], 0.1, 0.05).unwrap();
+        let sim = Simulation::new(cfg.clone(), 0).unwrap();
+        let n = sim.cells.n;
+        let mut coord = sim.cells.coord.clone();
+        let again = Simulation::assemble(
+            cfg.clone(),
+            sim.state.clone(),
+            sim.thermostat.clone(),
+            0,
+            0,
+            Counters::default(),
+            Some(coord.clone()),
+        );
+        assert!(again.is_ok());
+        coord[7][1] = n[1] as u32;
+        let err = Simulation::assemble(
+            cfg,
+            sim.state.clone(),
+            sim.thermostat.clone(),
+            0,
+            0,
+            Counters::default(),
+            Some(coord),
+        )
+        .unwrap_err()
+        .to_string();
+        assert!(err.contains("outside"), "{err}");
+    }
+}
