@@ -179,7 +179,9 @@ impl Method {
 
 /// Changes whenever a method computes something else from the same settings, so that `merge` refuses point
 /// files of an older computation (part of [`Preset::fingerprint`]).
-/// 2: MD in the bath's rest frame, DSMC with the kick at MD's particle number.
+/// 2: MD in the bath's rest frame, DSMC with the kick at MD's particle number. Engine changes that keep the
+/// sampled law (the MD cell size and renumbering schedule of 2026-12-15) change trajectories in rounding only;
+/// their points are samples of the same quantity and still merge.
 pub const METHODS_REVISION: &str = "2";
 
 /// Size of the runs of one stochastic method (times in t0).
