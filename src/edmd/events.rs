@@ -31,7 +31,10 @@ impl Eq for Event {}
 impl Ord for Event {
     /// Reversed (earliest first); ties broken by particle index, so the order never depends on insertion order.
     fn cmp(&self, other: &Self) -> Ordering {
-        other.t.total_cmp(&self.t).then_with(|| other.particle.cmp(&self.particle))
+        // Event times are never negative (nor -0.0), and for non-negative floats the bit patterns order as the
+        // values do (a NaN last, as in `total_cmp`): one integer comparison of (time bits, particle).
+        let key = |e: &Event| ((e.t.to_bits() as u128) << 32) | e.particle as u128;
+        key(other).cmp(&key(self))
     }
 }
 
