@@ -527,19 +527,12 @@ impl Simulation {
         let dir = p.direction as i64;
         let n = self.cells.n[a] as i64;
         let mut c = self.cells.coord[i];
-        let k = c[a] as i64 + dir;
-        if k >= n {
-            self.state.x[a][i] -= self.config.box_length;
-        } else if k < 0 {
-            self.state.x[a][i] += self.config.box_length;
+        // Across the periodic boundary the cell wraps and the position moves by the image shift (±L).
+        let (k, shift) = super::cells::wrap_image(c[a] as i64 + dir, n, self.config.box_length);
+        if shift != 0.0 {
+            self.state.x[a][i] -= shift;
         }
-        c[a] = (if k >= n {
-            k - n
-        } else if k < 0 {
-            k + n
-        } else {
-            k
-        }) as u32;
+        c[a] = k as u32;
         self.cells.remove(i);
         self.cells.insert(i, c);
         let keep = p.partner != NONE && self.state.collisions[p.partner as usize] == p.partner_collisions;
