@@ -422,26 +422,11 @@ fn point_files_without_a3_fields_still_merge() {
 fn beyond_sonine_table_in_the_merged_markdown() {
     let with = scratch("beyond-md");
     let without = scratch("beyond-md-none");
-    ok(&enskog(&[
-        "reproduce",
-        "fig3",
-        "--preset",
-        "tiny",
-        "--methods",
-        "theory,sonine2,dsmc-exact",
-        "--out",
-        with.to_str().unwrap(),
-    ]));
-    ok(&enskog(&[
-        "reproduce",
-        "fig3",
-        "--preset",
-        "tiny",
-        "--methods",
-        "theory,dsmc-exact",
-        "--out",
-        without.to_str().unwrap(),
-    ]));
+    let tiny_fig3 = |methods: &str, out: &std::path::Path| {
+        ok(&enskog(&["reproduce", "fig3", "--preset", "tiny", "--methods", methods, "--out", out.to_str().unwrap()]))
+    };
+    tiny_fig3("theory,sonine2,dsmc-exact", &with);
+    tiny_fig3("theory,dsmc-exact", &without);
     let md = std::fs::read_to_string(with.join("fig3.md")).unwrap();
     let simulated = enskog::reproduce::figure::points(Figure::Fig3, &Preset::named("tiny").unwrap())
         .iter()
