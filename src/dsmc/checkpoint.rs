@@ -27,15 +27,10 @@ pub struct Running {
     pub rng: ChaCha8Rng,
 }
 
-/// One replica in a checkpoint.
+/// One replica in a checkpoint: what it has produced so far, and the state to continue from.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ReplicaSnapshot {
-    pub records: Vec<SampleRecord>,
-    pub histogram: Histogram,
-    pub collisions: u64,
-    pub candidates: u64,
-    /// Change of sum |v|^2 per species in the collisions so far (the running tally).
-    pub energy: [f64; 2],
+    pub output: ReplicaOutput,
     /// `None`: the replica is complete.
     pub running: Option<Running>,
 }
@@ -59,14 +54,7 @@ impl Checkpoint {
         let replicas = slots
             .iter()
             .map(|slot| match slot {
-                Slot::Done(o) => ReplicaSnapshot {
-                    records: o.records.clone(),
-                    histogram: o.histogram.clone(),
-                    collisions: o.collisions,
-                    candidates: o.candidates,
-                    energy: o.energy,
-                    running: None,
-                },
+                Slot::Done(o) => ReplicaSnapshot { output: o.clone(), running: None },
                 Slot::Stopped(engine) => engine.snapshot(),
             })
             .collect();
@@ -84,17 +72,8 @@ impl Checkpoint {
             .into_iter()
             .enumerate()
             .map(|(index, r)| match r.running {
-                None => Ok(Slot::Done(ReplicaOutput {
-                    records: r.records,
-                    histogram: r.histogram,
-                    collisions: r.collisions,
-                    candidates: r.candidates,
-                    energy: r.energy,
-                })),
-                Some(running) => {
-                    let snapshot = ReplicaSnapshot { running: Some(running), ..r };
-                    AnyEngine::restore(spec, index as u64, snapshot).map(Slot::Stopped)
-                }
+                None => Ok(Slot::Done(r.output)),
+                Some(_) => AnyEngine::restore(spec, index as u64, r).map(Slot::Stopped),
             })
             .collect()
     }
@@ -107,20 +86,21 @@ impl Checkpoint {
         w.u64(self.fingerprint);
         w.u64(self.replicas.len() as u64);
         for r in &self.replicas {
-            w.u64(r.records.len() as u64);
-            for s in &r.records {
+            let o = &r.output;
+            w.u64(o.records.len() as u64);
+            for s in &o.records {
                 w.f64(s.time);
                 s.sums.iter().flatten().for_each(|x| w.f64(*x));
                 s.energy.iter().chain(&s.zeta_steps).for_each(|x| w.f64(*x));
                 w.u64(s.collisions);
             }
             for sp in 0..2 {
-                r.histogram.counts[sp].iter().for_each(|c| w.u64(*c));
-                w.u64(r.histogram.overflow[sp]);
+                o.histogram.counts[sp].iter().for_each(|c| w.u64(*c));
+                w.u64(o.histogram.overflow[sp]);
             }
-            w.u64(r.collisions);
-            w.u64(r.candidates);
-            r.energy.iter().for_each(|x| w.f64(*x));
+            w.u64(o.collisions);
+            w.u64(o.candidates);
+            o.energy.iter().for_each(|x| w.f64(*x));
             match &r.running {
                 None => w.u64(0),
                 Some(run) => {
@@ -191,7 +171,8 @@ impl Checkpoint {
                 }
                 _ => return Err(r.bad("replica flag")),
             };
-            replicas.push(ReplicaSnapshot { records, histogram, collisions, candidates, energy, running });
+            let output = ReplicaOutput { records, histogram, collisions, candidates, energy };
+            replicas.push(ReplicaSnapshot { output, running });
         }
         if r.at != bytes.len() {
             return Err(r.bad("trailing bytes"));

@@ -85,15 +85,22 @@ impl<const D: usize> Engine<D> {
         &self.state
     }
 
-    /// Everything a checkpoint needs to continue this replica bit for bit (at a sample boundary the speed
-    /// classes are rebuilt by the next collision step, so they are not part of it).
-    pub fn snapshot(&self) -> ReplicaSnapshot {
-        ReplicaSnapshot {
+    /// What the replica has produced so far (its samples, histograms and collision tally).
+    fn output(&self) -> ReplicaOutput {
+        ReplicaOutput {
             records: self.records.clone(),
             histogram: self.histogram.clone(),
             collisions: self.tally.collisions,
             candidates: self.tally.candidates,
             energy: self.tally.energy,
+        }
+    }
+
+    /// Everything a checkpoint needs to continue this replica bit for bit (at a sample boundary the speed
+    /// classes are rebuilt by the next collision step, so they are not part of it).
+    pub fn snapshot(&self) -> ReplicaSnapshot {
+        ReplicaSnapshot {
+            output: self.output(),
             running: Some(Running {
                 velocities: self.state.v.iter().flatten().flatten().copied().collect(),
                 vmax2: self.state.vmax2,
@@ -106,7 +113,8 @@ impl<const D: usize> Engine<D> {
     pub fn restore(spec: &Spec, index: u64, snapshot: ReplicaSnapshot) -> Result<Engine<D>> {
         let running = snapshot.running.ok_or_else(|| Error::Unsupported("a finished replica has no state".into()))?;
         let n = spec.particles();
-        if running.velocities.len() != n * D || snapshot.records.len() as u64 > spec.total_samples() {
+        let out = snapshot.output;
+        if running.velocities.len() != n * D || out.records.len() as u64 > spec.total_samples() {
             return Err(Error::Unsupported(format!("the checkpoint of replica {index} does not fit the run")));
         }
         let mut e = Engine::new(spec, index);
@@ -114,9 +122,9 @@ impl<const D: usize> Engine<D> {
         let unpack = |flat: &[f64]| flat.chunks_exact(D).map(|c| c.try_into().expect("D components")).collect();
         e.state = State { v: [unpack(first), unpack(second)], vmax2: running.vmax2 };
         e.rng = running.rng;
-        e.records = snapshot.records;
-        e.histogram = snapshot.histogram;
-        e.tally = Tally { collisions: snapshot.collisions, candidates: snapshot.candidates, energy: snapshot.energy };
+        e.tally = Tally { collisions: out.collisions, candidates: out.candidates, energy: out.energy };
+        e.records = out.records;
+        e.histogram = out.histogram;
         Ok(e)
     }
 
@@ -235,13 +243,7 @@ impl<const D: usize> Replica for Engine<D> {
     }
 
     fn finish(self) -> Result<ReplicaOutput> {
-        Ok(ReplicaOutput {
-            records: self.records,
-            histogram: self.histogram,
-            collisions: self.tally.collisions,
-            candidates: self.tally.candidates,
-            energy: self.tally.energy,
-        })
+        Ok(self.output())
     }
 }
 
