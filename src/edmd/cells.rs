@@ -198,7 +198,7 @@ fn wrap(k: i64, n: usize) -> u32 {
 /// Along each axis, the neighbouring cell coordinates of cell `c` in a periodic grid of `n` cells per axis (three
 /// per axis; one along z when `z_range` = 1, i.e. d = 2), with the periodic image shift (0, +L or -L) that places a
 /// particle of that cell next to cell `c`. Shared by the event scan and the neighbour-list build.
-#[inline]
+#[inline(always)]
 pub fn neighbour_axes(c: [usize; 3], n: [usize; 3], l: f64, z_range: usize) -> ([[usize; 3]; 3], [[f64; 3]; 3]) {
     let mut coord = [[0usize; 3]; 3];
     let mut shift = [[0.0f64; 3]; 3];

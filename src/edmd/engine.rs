@@ -13,6 +13,7 @@ use super::collision::{pair_time, resolve};
 use super::config::Config;
 use super::events::{Event, Queue};
 use super::kick::{self, Thermostat};
+use super::snapshot::{Snapshot, better};
 use super::start;
 use super::state::State;
 use super::verlet::{self, Verlet};
@@ -96,6 +97,8 @@ pub struct Simulation {
     window_events: u64,
     /// Neighbour list for the bulk re-prediction (a cache: not part of the trajectory or of a checkpoint).
     pub(crate) verlet: Verlet,
+    /// The packed window-start state of the bulk re-prediction without a list (a cache, like `verlet`).
+    snapshot: Snapshot,
 }
 
 /// Mean particles per cell when the cells may be wider than σ_max (dilute gases). Smaller cells mean fewer
@@ -217,6 +220,7 @@ impl Simulation {
             event_cap: 0,
             window_events: 0,
             verlet: Verlet::new(verlet::SKIN * max_sigma, n),
+            snapshot: Snapshot::default(),
         };
         sim.rebuild();
         Ok(sim)
@@ -392,21 +396,26 @@ impl Simulation {
         if self.verlet.prepare(&self.state, &self.sigma, self.config.max_sigma(), window) {
             self.predict_from_list();
         } else {
-            let snap = Snapshot::new(&self.state, &self.cells);
-            let (st, cells, sigma) = (&self.state, &self.cells, &self.sigma);
+            let ns = self.config.species.len();
+            self.snapshot.fill(&self.state, &self.cells);
+            self.snapshot.pairs(&self.cells, self.state.box_length, &self.sigma, ns, window);
+            self.predictions.iter_mut().for_each(|p| *p = Prediction::EMPTY);
+            for (i, t, j) in self.snapshot.candidates() {
+                let p = &mut self.predictions[i];
+                p.t_collision = t;
+                p.partner = j;
+                p.partner_collisions = self.state.collisions[j as usize];
+            }
+            let (st, cells) = (&self.state, &self.cells);
             self.predictions.par_iter_mut().enumerate().with_min_len(512).for_each(|(i, p)| {
-                *p = Prediction::EMPTY;
-                snap.scan(st, cells, sigma, i, window, p);
                 crossing(st, cells, i, 0.0, window, p);
             });
         }
         #[cfg(debug_assertions)]
         {
-            let snap = Snapshot::new(&self.state, &self.cells);
+            let ns = self.config.species.len();
             for i in 0..self.len() {
-                let mut p = Prediction::EMPTY;
-                snap.scan(&self.state, &self.cells, &self.sigma, i, window, &mut p);
-                crossing(&self.state, &self.cells, i, 0.0, window, &mut p);
+                let p = predict(&self.state, &self.cells, &self.sigma, ns, i, 0.0, window);
                 let q = self.predictions[i];
                 assert_eq!(
                     (p.t_collision, p.partner, p.partner_collisions),
@@ -450,7 +459,7 @@ impl Simulation {
     /// The bulk re-prediction from the Verlet list: a cold particle against its listed neighbours that sit in
     /// adjacent cells, a hot one against all neighbouring cells; then every hot particle's pairs are offered to
     /// its cold neighbours. Every pair that can collide in the window is evaluated from both sides with the
-    /// arithmetic of [`Snapshot::scan`], so the predictions equal those of the full cell scan.
+    /// arithmetic of [`scan_offsets`], so the predictions equal those of the full cell scan.
     fn predict_from_list(&mut self) {
         let window = self.config.window;
         let ns = self.config.species.len();
@@ -459,7 +468,7 @@ impl Simulation {
         self.predictions.par_iter_mut().enumerate().with_min_len(512).for_each(|(i, p)| {
             *p = Prediction::EMPTY;
             if vl.is_hot[i] {
-                scan_offsets(st, cells, sigma, i, 0.0, window, [Offsets::ALL, Offsets::ALL, z], p);
+                scan_offsets(st, cells, sigma, ns, i, 0.0, window, [Offsets::ALL, Offsets::ALL, z], p);
             } else {
                 let pi = [st.x[0][i], st.x[1][i], st.x[2][i]];
                 let vi = st.velocity(i);
@@ -505,7 +514,7 @@ impl Simulation {
     fn repredict(&mut self, i: usize, now: f64) {
         let window = self.config.window;
         self.state.advance(i, now);
-        let p = predict(&self.state, &self.cells, &self.sigma, i, now, window);
+        let p = predict(&self.state, &self.cells, &self.sigma, self.config.species.len(), i, now, window);
         self.schedule(i, p);
     }
 
@@ -522,6 +531,7 @@ impl Simulation {
     fn cross(&mut self, i: usize, now: f64, p: Prediction) {
         self.counters.crossings += 1;
         let window = self.config.window;
+        let ns = self.config.species.len();
         self.state.advance(i, now);
         let a = p.axis as usize;
         let dir = p.direction as i64;
@@ -541,10 +551,10 @@ impl Simulation {
             let mut off =
                 [Offsets::ALL, Offsets::ALL, if self.config.dimension == 2 { Offsets::ZERO } else { Offsets::ALL }];
             off[a] = Offsets::one(dir);
-            scan_offsets(&self.state, &self.cells, &self.sigma, i, now, window, off, &mut q);
+            scan_offsets(&self.state, &self.cells, &self.sigma, ns, i, now, window, off, &mut q);
             q
         } else {
-            predict(&self.state, &self.cells, &self.sigma, i, now, window)
+            predict(&self.state, &self.cells, &self.sigma, ns, i, now, window)
         };
         crossing(&self.state, &self.cells, i, now, window, &mut q);
         self.schedule(i, q);
@@ -685,84 +695,17 @@ fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
 
 /// Full prediction for particle i at window time `now`: earliest collision with any particle of the adjacent
 /// cells (ties to the lower index) and earliest cell crossing; events at or after `window` are dropped.
-fn predict(st: &State, cells: &Cells, sigma: &[f64], i: usize, now: f64, window: f64) -> Prediction {
+#[allow(clippy::too_many_arguments)]
+fn predict(st: &State, cells: &Cells, sigma: &[f64], ns: usize, i: usize, now: f64, window: f64) -> Prediction {
     let mut p = Prediction::EMPTY;
     let z = if st.dimension == 2 { Offsets::ZERO } else { Offsets::ALL };
-    scan_offsets(st, cells, sigma, i, now, window, [Offsets::ALL, Offsets::ALL, z], &mut p);
+    scan_offsets(st, cells, sigma, ns, i, now, window, [Offsets::ALL, Offsets::ALL, z], &mut p);
     crossing(st, cells, i, now, window, &mut p);
     p
 }
 
-/// The window-start state packed for the bulk re-prediction: particles grouped by cell (compressed rows,
-/// `start[k]..start[k+1]`), each as one 64-byte record (x, y, z, vx, vy, vz, species, index), so scanning a cell
-/// reads contiguous memory. Valid only at the window start, where every particle is synchronised (t_i = 0).
-struct Snapshot {
-    start: Vec<u32>,
-    rec: Vec<[f64; 8]>,
-}
-
-impl Snapshot {
-    fn new(st: &State, cells: &Cells) -> Snapshot {
-        let (start, order) = counting_sort(cells.coord.iter().map(|c| cells.index(*c)), cells.head.len());
-        let rec = order
-            .iter()
-            .map(|&i| {
-                [st.x[0][i], st.x[1][i], st.x[2][i], st.v[0][i], st.v[1][i], st.v[2][i], st.species[i] as f64, i as f64]
-            })
-            .collect();
-        Snapshot { start, rec }
-    }
-
-    /// The bulk counterpart of [`scan_offsets`] at window time 0 over all neighbouring cells; the same
-    /// arithmetic and the same order-independent (time, index) minimum, so it predicts the same event.
-    #[inline]
-    fn scan(&self, st: &State, cells: &Cells, sigma: &[f64], i: usize, window: f64, p: &mut Prediction) {
-        let ns = sigma.len().isqrt();
-        let pi = [st.x[0][i], st.x[1][i], st.x[2][i]];
-        let vi = st.velocity(i);
-        let si = st.species[i] as usize * ns;
-        let c = cells.coord[i];
-        let l = st.box_length;
-        let (mut best_t, mut best_j) = (window, NONE);
-        let zr = if st.dimension == 2 { 1 } else { 3 };
-        let (coord, shift) =
-            super::cells::neighbour_axes([c[0] as usize, c[1] as usize, c[2] as usize], cells.n, l, zr);
-        // The non-empty cells first, compacted without branches (as in `scan_offsets`), then their members.
-        let mut ranges = [(0usize, 0usize); 27];
-        let mut bases = [[0.0f64; 3]; 27];
-        let mut m = 0;
-        for kz in 0..zr {
-            for ky in 0..3 {
-                for kx in 0..3 {
-                    let cell = cells.index([coord[0][kx] as u32, coord[1][ky] as u32, coord[2][kz] as u32]);
-                    let (a, b) = (self.start[cell] as usize, self.start[cell + 1] as usize);
-                    ranges[m] = (a, b);
-                    bases[m] = [shift[0][kx] - pi[0], shift[1][ky] - pi[1], shift[2][kz] - pi[2]];
-                    m += (b > a) as usize;
-                }
-            }
-        }
-        for (&(a, b), base) in ranges[..m].iter().zip(&bases[..m]) {
-            for q in &self.rec[a..b] {
-                let j = q[7] as usize;
-                if j == i {
-                    continue;
-                }
-                let w = [q[3] - vi[0], q[4] - vi[1], q[5] - vi[2]];
-                let r = [q[0] + base[0], q[1] + base[1], q[2] + base[2]];
-                offer(r, w, sigma[si + q[6] as usize], j, 0.0, window, &mut best_t, &mut best_j);
-            }
-        }
-        if best_j != NONE {
-            p.t_collision = best_t;
-            p.partner = best_j;
-            p.partner_collisions = st.collisions[best_j as usize];
-        }
-    }
-}
-
 /// Image shift of particle j as seen from particle i when their cells are adjacent (None otherwise): the shift
-/// [`Snapshot::scan`] applies to j's cell (offset -1, 0 or +1 per axis from i's cell, ±L across the boundary).
+/// [`scan_offsets`] applies to j's cell (offset -1, 0 or +1 per axis from i's cell, ±L across the boundary).
 #[inline(always)]
 fn cell_shift(st: &State, cells: &Cells, i: usize, j: usize) -> Option<[f64; 3]> {
     let (ci, cj) = (cells.coord[i], cells.coord[j]);
@@ -785,7 +728,7 @@ fn cell_shift(st: &State, cells: &Cells, i: usize, j: usize) -> Option<[f64; 3]>
 }
 
 /// One pair of the bulk re-prediction at window time 0 (i at `pi` with velocity `vi`, species row `si`; j
-/// shifted by `shift`): the arithmetic and the (time, index) minimum of [`Snapshot::scan`].
+/// shifted by `shift`): the arithmetic and the (time, index) minimum of [`scan_offsets`].
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
 fn consider(
@@ -800,9 +743,8 @@ fn consider(
     best_t: &mut f64,
     best_j: &mut u32,
 ) {
-    let base = [shift[0] - pi[0], shift[1] - pi[1], shift[2] - pi[2]];
     let w = [st.v[0][j] - vi[0], st.v[1][j] - vi[1], st.v[2][j] - vi[2]];
-    let r = [st.x[0][j] + base[0], st.x[1][j] + base[1], st.x[2][j] + base[2]];
+    let r = [(st.x[0][j] - pi[0]) + shift[0], (st.x[1][j] - pi[1]) + shift[1], (st.x[2][j] - pi[2]) + shift[2]];
     offer(r, w, sigma[si + st.species[j] as usize], j, 0.0, window, best_t, best_j);
 }
 
@@ -815,7 +757,7 @@ fn consider(
 fn offer(r: [f64; 3], w: [f64; 3], sg: f64, j: usize, now: f64, window: f64, best_t: &mut f64, best_j: &mut u32) {
     if let Some(dt) = pair_time(r, w, sg, *best_t - now) {
         let t = now + dt;
-        if t < *best_t || (t == *best_t && (j as u32) < *best_j && t < window) {
+        if better(t, j as u32, *best_t, *best_j, window) {
             *best_t = t;
             *best_j = j as u32;
         }
@@ -847,13 +789,13 @@ fn scan_offsets(
     st: &State,
     cells: &Cells,
     sigma: &[f64],
+    ns: usize,
     i: usize,
     now: f64,
     window: f64,
     off: [Offsets; 3],
     p: &mut Prediction,
 ) {
-    let ns = sigma.len().isqrt();
     let pi = st.position_at(i, now);
     let vi = st.velocity(i);
     let si = st.species[i] as usize * ns;
@@ -883,7 +825,7 @@ fn scan_offsets(
             for kx in 0..off[0].len {
                 let h = cells.head[cells.index([coord[0][kx], coord[1][ky], coord[2][kz]])];
                 heads[m] = h;
-                bases[m] = [shift[0][kx] - pi[0], shift[1][ky] - pi[1], shift[2][kz] - pi[2]];
+                bases[m] = [shift[0][kx], shift[1][ky], shift[2][kz]];
                 m += (h != NONE) as usize;
             }
         }
@@ -903,7 +845,12 @@ fn scan_offsets(
             }
             let dt = now - t[j];
             let w = [v0[j] - vi[0], v1[j] - vi[1], v2[j] - vi[2]];
-            let r = [x0[j] + v0[j] * dt + base[0], x1[j] + v1[j] * dt + base[1], x2[j] + v2[j] * dt + base[2]];
+            // (x_j - x_i) + shift: antisymmetric in i and j, as in the bulk search (snapshot.rs).
+            let r = [
+                (x0[j] + v0[j] * dt - pi[0]) + base[0],
+                (x1[j] + v1[j] * dt - pi[1]) + base[1],
+                (x2[j] + v2[j] * dt - pi[2]) + base[2],
+            ];
             offer(r, w, sigma[si + species[j] as usize], j, now, window, &mut best_t, &mut best_j);
         }
     }

@@ -39,6 +39,7 @@ pub mod kick;
 pub mod observables;
 pub mod replica;
 pub mod report;
+pub mod snapshot;
 pub mod start;
 pub mod state;
 pub mod verlet;

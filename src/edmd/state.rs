@@ -38,7 +38,7 @@ impl State {
     }
 
     /// Position of particle i at window time `now`.
-    #[inline]
+    #[inline(always)]
     pub fn position_at(&self, i: usize, now: f64) -> [f64; 3] {
         let dt = now - self.t[i];
         [self.x[0][i] + self.v[0][i] * dt, self.x[1][i] + self.v[1][i] * dt, self.x[2][i] + self.v[2][i] * dt]

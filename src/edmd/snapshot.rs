@@ -1,0 +1,175 @@
+//! The bulk re-prediction of the collision candidates at a window start, when no neighbour list covers the
+//! window: the synchronised state packed by cell, and a half-shell pair search over it. Every pair of particles
+//! in the same or adjacent cells is solved once (the own cell and 13 of the 26 neighbouring cells in d = 3, 4 of
+//! 8 in d = 2) and offered to both partners.
+//!
+//! The pair separation is formed as (x_j − x_i) + shift, which is exactly antisymmetric in i and j, and the
+//! relative velocity as v_j − v_i; the contact time of [`pair_time`] is then the same bit for bit from either
+//! side. With the order-independent (time, index) minimum of [`better`], each particle gets the prediction a
+//! full 27-cell scan from its side gives (checked against it in debug builds).
+
+use super::cells::{Cells, neighbour_axes};
+use super::collision::pair_time;
+use super::state::State;
+
+const NONE: u32 = u32::MAX;
+
+/// Cell offsets of the forward half shell in d = 3: one of each pair ±o of the 26 neighbours.
+const FORWARD_3D: [[i64; 3]; 13] = [
+    [1, 0, 0],
+    [-1, 1, 0],
+    [0, 1, 0],
+    [1, 1, 0],
+    [-1, -1, 1],
+    [0, -1, 1],
+    [1, -1, 1],
+    [-1, 0, 1],
+    [0, 0, 1],
+    [1, 0, 1],
+    [-1, 1, 1],
+    [0, 1, 1],
+    [1, 1, 1],
+];
+
+/// The forward half shell in d = 2 (4 of the 8 neighbours).
+const FORWARD_2D: [[i64; 3]; 4] = [[1, 0, 0], [-1, 1, 0], [0, 1, 0], [1, 1, 0]];
+
+/// Whether candidate (t, j) beats the running best (`best_t`, `best_j`): earlier, or as early with the lower
+/// index, and inside the window. The one minimum every scan uses, so the prediction never depends on the order in
+/// which the candidates are met.
+#[inline(always)]
+pub fn better(t: f64, j: u32, best_t: f64, best_j: u32, window: f64) -> bool {
+    t < best_t || (t == best_t && j < best_j && t < window)
+}
+
+/// The window-start state packed by cell (buffers kept across windows; a cache, never part of the trajectory or
+/// of a checkpoint).
+#[derive(Debug, Clone, Default)]
+pub struct Snapshot {
+    /// Records of cell k are `rec[start[k]..start[k + 1]]`.
+    start: Vec<u32>,
+    /// The non-empty cells, ascending (the first `occupied_len`).
+    occupied: Vec<u32>,
+    occupied_len: usize,
+    /// x, y, z, vx, vy, vz, species, particle index: one 64-byte record per particle, ascending index within a cell.
+    rec: Vec<[f64; 8]>,
+    /// The best candidate (window time, partner index) of each record.
+    best: Vec<(f64, u32)>,
+}
+
+impl Snapshot {
+    /// Pack the synchronised state (every t_i = 0) by the particles' cells.
+    pub fn fill(&mut self, st: &State, cells: &Cells) {
+        let (n, nc) = (st.len(), cells.head.len());
+        self.start.clear();
+        self.start.resize(nc + 1, 0);
+        for c in &cells.coord {
+            self.start[cells.index(*c)] += 1;
+        }
+        // Inclusive prefix sums (the end of each cell), then filled from the back, so each cell ends at its start
+        // and keeps its particles in ascending order.
+        let mut acc = 0u32;
+        // Sized once (the grid is fixed); `m` counts the non-empty cells written.
+        self.occupied.resize(nc, 0);
+        let mut m = 0;
+        for (k, s) in self.start[..nc].iter_mut().enumerate() {
+            self.occupied[m] = k as u32;
+            m += (*s > 0) as usize;
+            acc += *s;
+            *s = acc;
+        }
+        self.occupied_len = m;
+        self.start[nc] = acc;
+        self.rec.resize(n, [0.0; 8]);
+        for i in (0..n).rev() {
+            let k = cells.index(cells.coord[i]);
+            self.start[k] -= 1;
+            self.rec[self.start[k] as usize] = [
+                st.x[0][i],
+                st.x[1][i],
+                st.x[2][i],
+                st.v[0][i],
+                st.v[1][i],
+                st.v[2][i],
+                st.species[i] as f64,
+                i as f64,
+            ];
+        }
+    }
+
+    /// Solve every pair of the same or adjacent cells once for its contact time in [0, `window`) and keep, per
+    /// particle, the earliest (ties to the lower partner index). `sigma` is the contact table (`ns` species).
+    pub fn pairs(&mut self, cells: &Cells, l: f64, sigma: &[f64], ns: usize, window: f64) {
+        let n = self.rec.len();
+        self.best.clear();
+        self.best.resize(n, (window, NONE));
+        let two = cells.n[2] == 1;
+        let forward: &[[i64; 3]] = if two { &FORWARD_2D } else { &FORWARD_3D };
+        let (n0, n1) = (cells.n[0], cells.n[1]);
+        let (rec, best, start) = (&self.rec, &mut self.best[..], &self.start);
+        for &k in &self.occupied[..self.occupied_len] {
+            let k = k as usize;
+            let (a, b) = (start[k] as usize, start[k + 1] as usize);
+            for p in a..b {
+                for q in p + 1..b {
+                    solve(rec, best, p, q, [0.0; 3], sigma, ns, window);
+                }
+            }
+            let c = [k % n0, (k / n0) % n1, k / (n0 * n1)];
+            let (coord, shift) = neighbour_axes(c, cells.n, l, if two { 1 } else { 3 });
+            // The non-empty forward cells first, compacted without branches (most cells are empty, and an
+            // unpredictable branch per empty cell costs more than the pairs), then their members.
+            let mut ranges = [(0usize, 0usize); 13];
+            let mut shifts = [[0.0f64; 3]; 13];
+            let mut m = 0;
+            for o in forward {
+                let (x, y, z) = ((o[0] + 1) as usize, (o[1] + 1) as usize, if two { 0 } else { (o[2] + 1) as usize });
+                let kk = (coord[2][z] * n1 + coord[1][y]) * n0 + coord[0][x];
+                let (a2, b2) = (start[kk] as usize, start[kk + 1] as usize);
+                ranges[m] = (a2, b2);
+                shifts[m] = [shift[0][x], shift[1][y], shift[2][z]];
+                m += (b2 > a2) as usize;
+            }
+            for (&(a2, b2), &sh) in ranges[..m].iter().zip(&shifts[..m]) {
+                for p in a..b {
+                    for q in a2..b2 {
+                        solve(rec, best, p, q, sh, sigma, ns, window);
+                    }
+                }
+            }
+        }
+    }
+
+    /// (particle, window time, partner) of every particle with a candidate inside the window.
+    pub fn candidates(&self) -> impl Iterator<Item = (usize, f64, u32)> + '_ {
+        self.rec.iter().zip(&self.best).filter(|(_, b)| b.1 != NONE).map(|(r, b)| (r[7] as usize, b.0, b.1))
+    }
+}
+
+/// Records p and q (q's cell shifted by `shift` from p's): the contact time, offered to both.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn solve(
+    rec: &[[f64; 8]],
+    best: &mut [(f64, u32)],
+    p: usize,
+    q: usize,
+    shift: [f64; 3],
+    sigma: &[f64],
+    ns: usize,
+    window: f64,
+) {
+    let (a, b) = (&rec[p], &rec[q]);
+    let r = [(b[0] - a[0]) + shift[0], (b[1] - a[1]) + shift[1], (b[2] - a[2]) + shift[2]];
+    let w = [b[3] - a[3], b[4] - a[4], b[5] - a[5]];
+    let horizon = best[p].0.max(best[q].0);
+    if let Some(t) = pair_time(r, w, sigma[a[6] as usize * ns + b[6] as usize], horizon) {
+        let (ip, iq) = (a[7] as u32, b[7] as u32);
+        if better(t, iq, best[p].0, best[p].1, window) {
+            best[p] = (t, iq);
+        }
+        if better(t, ip, best[q].0, best[q].1, window) {
+            best[q] = (t, ip);
+        }
+    }
+}
