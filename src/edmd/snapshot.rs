@@ -48,9 +48,6 @@ pub fn better(t: f64, j: u32, best_t: f64, best_j: u32, window: f64) -> bool {
 pub struct Snapshot {
     /// Records of cell k are `rec[start[k]..start[k + 1]]`.
     start: Vec<u32>,
-    /// The non-empty cells, ascending (the first `occupied_len`).
-    occupied: Vec<u32>,
-    occupied_len: usize,
     /// x, y, z, vx, vy, vz, species, particle index: one 64-byte record per particle, ascending index within a cell.
     rec: Vec<[f64; 8]>,
     /// The best candidate (window time, partner index) of each record.
@@ -69,16 +66,10 @@ impl Snapshot {
         // Inclusive prefix sums (the end of each cell), then filled from the back, so each cell ends at its start
         // and keeps its particles in ascending order.
         let mut acc = 0u32;
-        // Sized once (the grid is fixed); `m` counts the non-empty cells written.
-        self.occupied.resize(nc, 0);
-        let mut m = 0;
-        for (k, s) in self.start[..nc].iter_mut().enumerate() {
-            self.occupied[m] = k as u32;
-            m += (*s > 0) as usize;
+        for s in &mut self.start[..nc] {
             acc += *s;
             *s = acc;
         }
-        self.occupied_len = m;
         self.start[nc] = acc;
         self.rec.resize(n, [0.0; 8]);
         for i in (0..n).rev() {
@@ -105,30 +96,51 @@ impl Snapshot {
         self.best.resize(n, (window, NONE));
         let two = cells.n[2] == 1;
         let forward: &[[i64; 3]] = if two { &FORWARD_2D } else { &FORWARD_3D };
-        let (n0, n1) = (cells.n[0], cells.n[1]);
+        let [n0, n1, _] = cells.n;
         let (rec, best, start) = (&self.rec, &mut self.best[..], &self.start);
-        for &k in &self.occupied[..self.occupied_len] {
-            let k = k as usize;
-            let (a, b) = (start[k] as usize, start[k + 1] as usize);
+        // Each non-empty cell once, at its first record.
+        for p0 in 0..n {
+            let c = cells.coord[rec[p0][7] as usize];
+            let k = cells.index(c);
+            if start[k] as usize != p0 {
+                continue;
+            }
+            let (a, b) = (p0, start[k + 1] as usize);
             for p in a..b {
                 for q in p + 1..b {
                     solve(rec, best, p, q, [0.0; 3], sigma, ns, window);
                 }
             }
-            let c = [k % n0, (k / n0) % n1, k / (n0 * n1)];
+            let c = [c[0] as usize, c[1] as usize, c[2] as usize];
             let (coord, shift) = neighbour_axes(c, cells.n, l, if two { 1 } else { 3 });
-            // The non-empty forward cells first, compacted without branches (most cells are empty, and an
-            // unpredictable branch per empty cell costs more than the pairs), then their members.
+            // The forward cells as record ranges with their image shift: away from the x walls a row of three
+            // cells (x - 1 to x + 1) is one range; next to them cell by cell. The non-empty ranges are compacted
+            // without branches first (most are empty, and an unpredictable branch per empty range costs more than
+            // the pairs), then their members are walked.
             let mut ranges = [(0usize, 0usize); 13];
             let mut shifts = [[0.0f64; 3]; 13];
             let mut m = 0;
-            for o in forward {
-                let (x, y, z) = ((o[0] + 1) as usize, (o[1] + 1) as usize, if two { 0 } else { (o[2] + 1) as usize });
-                let kk = (coord[2][z] * n1 + coord[1][y]) * n0 + coord[0][x];
-                let (a2, b2) = (start[kk] as usize, start[kk + 1] as usize);
+            let mut put = |kk: usize, width: usize, sh: [f64; 3]| {
+                let (a2, b2) = (start[kk] as usize, start[kk + width] as usize);
                 ranges[m] = (a2, b2);
-                shifts[m] = [shift[0][x], shift[1][y], shift[2][z]];
+                shifts[m] = sh;
                 m += (b2 > a2) as usize;
+            };
+            let row = |y: usize, z: usize| (coord[2][z] * n1 + coord[1][y]) * n0;
+            if c[0] >= 1 && c[0] + 2 <= n0 {
+                put(k + 1, 1, [0.0; 3]);
+                put(row(2, if two { 0 } else { 1 }) + c[0] - 1, 3, [0.0, shift[1][2], 0.0]);
+                if !two {
+                    for y in 0..3 {
+                        put(row(y, 2) + c[0] - 1, 3, [0.0, shift[1][y], shift[2][2]]);
+                    }
+                }
+            } else {
+                for o in forward {
+                    let (x, y, z) =
+                        ((o[0] + 1) as usize, (o[1] + 1) as usize, if two { 0 } else { (o[2] + 1) as usize });
+                    put(row(y, z) + coord[0][x], 1, [shift[0][x], shift[1][y], shift[2][z]]);
+                }
             }
             for (&(a2, b2), &sh) in ranges[..m].iter().zip(&shifts[..m]) {
                 for p in a..b {
