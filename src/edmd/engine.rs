@@ -545,7 +545,9 @@ impl Simulation {
         c[a] = k as u32;
         self.cells.remove(i);
         self.cells.insert(i, c);
-        let keep = p.partner != NONE && self.state.collisions[p.partner as usize] == p.partner_collisions;
+        // Without a candidate (the common case in a dilute gas) nothing can have gone stale: every old neighbour
+        // that changed course since re-predicted itself against i, so only the newly adjacent slab is new.
+        let keep = p.partner == NONE || self.state.collisions[p.partner as usize] == p.partner_collisions;
         let mut q = if keep {
             let mut q = p;
             let mut off =
