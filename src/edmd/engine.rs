@@ -873,28 +873,27 @@ fn scan_offsets(
 fn crossing(st: &State, cells: &Cells, i: usize, now: f64, window: f64, p: &mut Prediction) {
     let pi = st.position_at(i, now);
     let c = cells.coord[i];
-    p.t_crossing = f64::INFINITY;
     let reach = (window - now) * (1.0 + 1e-9);
+    let (mut best, mut axis, mut direction) = (f64::INFINITY, p.axis, p.direction);
+    // Every axis is solved and the earliest kept by selects: the signs of the velocity components are
+    // unpredictable, and a branch per axis cost more than the division.
     for a in 0..st.dimension {
         let v = st.v[a][i];
         let lo = c[a] as f64 * cells.width[a];
-        let (gap, dir) = if v > 0.0 {
-            (lo + cells.width[a] - pi[a], 1)
-        } else if v < 0.0 {
-            (lo - pi[a], -1)
-        } else {
-            continue;
-        };
-        if gap.abs() > v.abs() * reach && gap * v > 0.0 {
-            continue;
-        }
+        let up = v > 0.0;
+        let gap = if up { lo + cells.width[a] - pi[a] } else { lo - pi[a] };
+        // A wall beyond reach is not a crossing of this window; a particle already past its wall (rounding)
+        // and moving on crosses at once; a component at rest never crosses.
+        let within = v != 0.0 && !(gap.abs() > v.abs() * reach && gap * v > 0.0);
         let t = now + (gap / v).max(0.0);
-        if t < p.t_crossing {
-            p.t_crossing = t;
-            p.axis = a as u8;
-            p.direction = dir;
-        }
+        let take = within & (t < best);
+        best = if take { t } else { best };
+        axis = if take { a as u8 } else { axis };
+        direction = if take { if up { 1 } else { -1 } } else { direction };
     }
+    p.t_crossing = best;
+    p.axis = axis;
+    p.direction = direction;
 }
 
 #[cfg(test)]
