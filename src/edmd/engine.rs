@@ -99,6 +99,8 @@ pub struct Simulation {
     pub(crate) verlet: Verlet,
     /// The packed window-start state of the bulk re-prediction without a list (a cache, like `verlet`).
     snapshot: Snapshot,
+    /// The queue entries of the bulk rebuild (a buffer kept across windows).
+    events: Vec<Event>,
 }
 
 /// Mean particles per cell when the cells may be wider than σ_max (dilute gases). Smaller cells mean fewer
@@ -221,6 +223,7 @@ impl Simulation {
             window_events: 0,
             verlet: Verlet::new(verlet::SKIN * max_sigma, n),
             snapshot: Snapshot::default(),
+            events: Vec::new(),
         };
         sim.rebuild();
         Ok(sim)
@@ -393,7 +396,8 @@ impl Simulation {
     /// when it covers the window (see [`verlet`]), else against all neighbouring cells.
     fn rebuild(&mut self) {
         let window = self.config.window;
-        if self.verlet.prepare(&self.state, &self.sigma, self.config.max_sigma(), window) {
+        let from_list = self.verlet.prepare(&self.state, &self.sigma, self.config.max_sigma(), window);
+        if from_list {
             self.predict_from_list();
         } else {
             let ns = self.config.species.len();
@@ -406,11 +410,28 @@ impl Simulation {
                 p.partner = j;
                 p.partner_collisions = self.state.collisions[j as usize];
             }
-            let (st, cells) = (&self.state, &self.cells);
-            self.predictions.par_iter_mut().enumerate().with_min_len(512).for_each(|(i, p)| {
-                crossing(st, cells, i, 0.0, window, p);
-            });
         }
+        // One pass over the particles: the crossings (the list pass has solved them already), the queue entries
+        // and the rms speed of each species (sums in ascending particle order) for the event cap.
+        let ns = self.config.species.len();
+        let (mut s2, mut count) = (vec![0.0f64; ns], vec![0usize; ns]);
+        let mut events = std::mem::take(&mut self.events);
+        events.clear();
+        let (st, cells) = (&self.state, &self.cells);
+        for (i, p) in self.predictions.iter_mut().enumerate() {
+            if !from_list {
+                crossing(st, cells, i, 0.0, window, p);
+            }
+            self.generation[i] = self.generation[i].wrapping_add(1);
+            if p.time() < window {
+                events.push(Event { t: p.time(), particle: i as u32, generation: self.generation[i] });
+            }
+            let s = st.species[i] as usize;
+            s2[s] += dot(st.velocity(i), st.velocity(i));
+            count[s] += 1;
+        }
+        self.queue.rebuild(&events, window);
+        self.events = events;
         #[cfg(debug_assertions)]
         {
             let ns = self.config.species.len();
@@ -432,25 +453,9 @@ impl Simulation {
                 }
             }
         }
-        let mut events = Vec::with_capacity(self.len());
-        for (i, p) in self.predictions.iter().enumerate() {
-            self.generation[i] = self.generation[i].wrapping_add(1);
-            if p.time() < window {
-                events.push(Event { t: p.time(), particle: i as u32, generation: self.generation[i] });
-            }
-        }
-        self.queue.rebuild(events, window);
         // Cap on the events of one window: 100x a generous free-flight estimate (every particle crossing a
         // cell of width sigma_min at the largest rms speed), so a run in trouble stops instead of hanging.
         let n = self.len() as f64;
-        // The rms speed of each species, in one pass (per-species sums in ascending particle order).
-        let ns = self.config.species.len();
-        let (mut s2, mut count) = (vec![0.0f64; ns], vec![0usize; ns]);
-        for i in 0..self.len() {
-            let s = self.state.species[i] as usize;
-            s2[s] += dot(self.state.velocity(i), self.state.velocity(i));
-            count[s] += 1;
-        }
         let vmax = s2.iter().zip(&count).map(|(&s2, &c)| (s2 / c.max(1) as f64).sqrt()).fold(0.0, f64::max);
         let smin = self.config.species.iter().map(|s| s.diameter).fold(f64::INFINITY, f64::min);
         self.event_cap = (10_000.0 + 100.0 * n * (1.0 + 4.0 * window * vmax / smin)).min(9e18) as u64;

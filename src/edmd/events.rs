@@ -62,7 +62,7 @@ pub struct Queue {
 
 impl Queue {
     /// Replace the content by `events`, all inside the window [0, `window`).
-    pub fn rebuild(&mut self, events: Vec<Event>, window: f64) {
+    pub fn rebuild(&mut self, events: &[Event], window: f64) {
         let nb = (events.len() / PER_BLOCK).next_power_of_two().max(1);
         // The block vectors (and their capacity) are kept across windows; only the first `blocks` are in use.
         if self.later.len() < nb {
@@ -77,7 +77,7 @@ impl Queue {
         self.len = events.len();
         let mut first = std::mem::take(&mut self.heap).into_vec();
         first.clear();
-        for e in events {
+        for &e in events {
             let b = self.block(e.t);
             if b == 0 { first.push(e) } else { self.later[b].push(e) }
         }
@@ -164,7 +164,7 @@ mod tests {
             .map(|i| Event { t: (rng.random::<f64>() * window * 10.0).floor() / 10.0, particle: i, generation: 0 })
             .collect();
         let mut q = Queue::default();
-        q.rebuild(initial.clone(), window);
+        q.rebuild(&initial, window);
         let mut reference = initial;
         let mut now = 0.0;
         let mut popped = 0;
