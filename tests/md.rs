@@ -105,6 +105,52 @@ fn inelastic_energy_budget_closes() {
     sim.check_cells().unwrap();
 }
 
+/// Cells with a margin (a dilute kicked mixture, m1/m2 = 4, equal diameters, cells about 2 σ wide): particles
+/// stray up to δ = (w − σ)/2 beyond their cell during a window and are filed afresh at each window start; the
+/// windows are long enough (the light particles fly ≈ σ per window) that they often reach the margin. A missed
+/// collision shows as a pair overlapping at a collision or at a window end, where all pairs are checked by brute
+/// force (not through the cells, which share the assumption under test); every particle must lie within δ of its
+/// cell. Checked once by hand: with δ a fortieth of σ too wide, (w − 0.95 σ)/2, the run stops on an overlap
+/// after about 460 windows, with (w − 0.8 σ)/2 in the first window.
+#[test]
+fn dilute_cells_with_a_margin_miss_no_collision() {
+    let mut cfg = Config::new(
+        3,
+        vec![Species { mass: 4.0, diameter: 1.0 }, Species { mass: 1.0, diameter: 1.0 }],
+        vec![300, 300],
+        vec![0.9, 0.9, 0.9, 0.9],
+        0.01,
+        1.0,
+    )
+    .unwrap();
+    cfg.bath = Some(Bath { gamma_b: 0.5, xi_b2: 1.0, beta: 1.0, lambda: 2.0 });
+    let mut sim = Simulation::new(cfg, 1).unwrap();
+    assert!(sim.cells.margin > 0.3, "margin {} of cells {:?}", sim.cells.margin, sim.cells.width);
+    let worst_overlap = |sim: &Simulation| {
+        let n = sim.len();
+        let mut worst = 0.0f64;
+        for i in 0..n {
+            let pi = sim.state.position_at(i, 0.0);
+            for j in i + 1..n {
+                let r = sim.state.minimum_image(pi, sim.state.position_at(j, 0.0));
+                worst = worst.max(1.0 - (r[0] * r[0] + r[1] * r[1] + r[2] * r[2]).sqrt());
+            }
+        }
+        worst
+    };
+    for w in 0..3000 {
+        sim.step().unwrap();
+        let ov = worst_overlap(&sim);
+        assert!(ov < 1e-9, "window {w}: a pair overlaps by {ov:.3e} sigma");
+        sim.check_cells().unwrap();
+    }
+    eprintln!(
+        "{} collisions, {} crossings in 3000 windows of 600 particles (margin {:.3})",
+        sim.counters.collisions, sim.counters.crossings, sim.cells.margin
+    );
+    assert!(sim.counters.collisions > 5_000, "{} collisions", sim.counters.collisions);
+}
+
 #[test]
 fn same_seed_same_trajectory_bit_for_bit() {
     let mut cfg = mono(3, 600, 0.2, 0.85, 0.02);

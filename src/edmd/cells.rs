@@ -1,7 +1,13 @@
 //! Cell lists: a regular grid of cells at least as wide as the largest σ_ij, so that two particles in contact
 //! are always in the same or adjacent cells. Cell membership is tracked by integer cell coordinates updated at
-//! cell-crossing events (never recomputed from floating positions inside a run), with intrusive doubly linked
+//! cell-crossing events (never recomputed from floating positions inside a window), with intrusive doubly linked
 //! lists per cell.
+//!
+//! Where the cells are wider than σ_max (dilute gases) a particle may stray a margin δ = (w − σ_max)/2 beyond
+//! the walls of the cell it is filed under: two particles filed in non-adjacent cells are then still at least
+//! w − 2δ = σ_max apart. Its crossing events are at the walls moved out by δ, and at every window start (all
+//! particles synchronised) every particle is filed afresh under the cell that holds it. In a kick window a
+//! particle moves less than δ, so almost no crossing is left inside the windows.
 
 const NONE: u32 = u32::MAX;
 
@@ -21,11 +27,14 @@ pub struct Cells {
     /// Neighbouring cells (itself included) of every cell, `stride` per cell: 27 in d = 3, 9 in d = 2.
     pub neighbours: Vec<u32>,
     pub stride: usize,
+    /// How far a particle may stray beyond the walls of its cell (δ, 0 when the cells are σ_max wide).
+    pub margin: f64,
 }
 
 impl Cells {
-    /// A grid for box edge `l` with cells at least `min_width` wide (>= 3 per axis, checked by the config).
-    pub fn new(dimension: usize, l: f64, min_width: f64, particles: usize) -> Cells {
+    /// A grid for box edge `l` with cells at least `min_width` wide (>= 3 per axis, checked by the config), for
+    /// contact distances up to `sigma_max`.
+    pub fn new(dimension: usize, l: f64, min_width: f64, sigma_max: f64, particles: usize) -> Cells {
         let per = ((l / min_width).floor() as usize).max(3);
         let n = if dimension == 2 { [per, per, 1] } else { [per, per, per] };
         let width = [l / n[0] as f64, l / n[1] as f64, if dimension == 2 { l } else { l / n[2] as f64 }];
@@ -51,7 +60,11 @@ impl Cells {
                 }
             }
         }
+        // Half the slack of the cell over σ_max, less a rounding guard of 1e-9 L (positions and walls are exact to
+        // far better than that).
+        let margin = (0.5 * (width[0] - sigma_max) - 1e-9 * l).max(0.0);
         Cells {
+            margin,
             n,
             width,
             head: vec![NONE; total],

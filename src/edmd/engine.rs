@@ -27,6 +27,10 @@ const NONE: u32 = u32::MAX;
 /// are renumbered at every window end.
 pub const RENUMBER_EVERY: u64 = 8;
 
+/// Particles are filed afresh under their cells at every window start where the cell margin exceeds this
+/// fraction of σ_max (see [`Simulation::finish`]).
+pub const REFILE_MARGIN: f64 = 0.1;
+
 /// A particle's next collision and next cell crossing inside the current window (∞ when none).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Prediction {
@@ -189,7 +193,7 @@ impl Simulation {
         let width = config
             .max_sigma()
             .max((cell_occupancy(&config) / config.number_density()).powf(1.0 / config.dimension as f64));
-        let mut cells = Cells::new(config.dimension, config.box_length, width, n);
+        let mut cells = Cells::new(config.dimension, config.box_length, width, config.max_sigma(), n);
         if let Some(c) = &coord
             && c.iter().any(|c| (0..3).any(|a| c[a] as usize >= cells.n[a]))
         {
@@ -344,10 +348,39 @@ impl Simulation {
         if self.thermostat.apply(&mut self.state) {
             self.counters.kicks += 1;
         }
+        // Filing afresh is an O(N) pass; it pays where the margin is a fair share of σ (dilute cells), not where
+        // it is only the rounding slack of cells σ_max wide (there the margin still spares the back-and-forth
+        // crossings of a particle at a wall).
+        if self.cells.margin > REFILE_MARGIN * self.config.max_sigma() {
+            self.refile();
+        }
         if self.config.bath.is_none() || self.windows.is_multiple_of(RENUMBER_EVERY) {
             self.sort_by_cell();
         }
         self.rebuild();
+    }
+
+    /// File every particle afresh under the cell that holds it (positions synchronised, wrapped into the box):
+    /// where cells have a margin (see `cells.rs`) the particles strayed into it during the window.
+    fn refile(&mut self) {
+        let l = self.config.box_length;
+        for i in 0..self.len() {
+            let mut p = [0.0; 3];
+            for (pa, xa) in p.iter_mut().zip(&mut self.state.x).take(self.config.dimension) {
+                let x = &mut xa[i];
+                if *x < 0.0 {
+                    *x += l;
+                } else if *x >= l {
+                    *x -= l;
+                }
+                *pa = *x;
+            }
+            let c = self.cells.locate(p);
+            if c != self.cells.coord[i] {
+                self.cells.remove(i);
+                self.cells.insert(i, c);
+            }
+        }
     }
 
     /// Renumber the particles in cell order (a stable counting sort), so that the particles of neighbouring
@@ -664,8 +697,8 @@ impl Simulation {
             let p = self.state.position_at(i, 0.0);
             let c = self.cells.coord[i];
             for a in 0..self.config.dimension {
-                let lo = c[a] as f64 * self.cells.width[a];
-                let hi = lo + self.cells.width[a];
+                let lo = c[a] as f64 * self.cells.width[a] - self.cells.margin;
+                let hi = lo + self.cells.width[a] + 2.0 * self.cells.margin;
                 let eps = 1e-9 * self.config.box_length;
                 if p[a] < lo - eps || p[a] > hi + eps {
                     return Err(Error::Numerical {
@@ -884,9 +917,9 @@ fn crossing(st: &State, cells: &Cells, i: usize, now: f64, window: f64, p: &mut 
     // unpredictable, and a branch per axis cost more than the division.
     for a in 0..st.dimension {
         let v = st.v[a][i];
-        let lo = c[a] as f64 * cells.width[a];
+        let lo = c[a] as f64 * cells.width[a] - cells.margin;
         let up = v > 0.0;
-        let gap = if up { lo + cells.width[a] - pi[a] } else { lo - pi[a] };
+        let gap = if up { lo + cells.width[a] + 2.0 * cells.margin - pi[a] } else { lo - pi[a] };
         // A wall beyond reach is not a crossing of this window; a particle already past its wall (rounding)
         // and moving on crosses at once; a component at rest never crosses.
         let within = v != 0.0 && !(gap.abs() > v.abs() * reach && gap * v > 0.0);
