@@ -91,7 +91,10 @@ impl Cells {
     pub fn locate(&self, p: [f64; 3]) -> [u32; 3] {
         let mut c = [0u32; 3];
         for a in 0..3 {
-            let k = (p[a] / self.width[a]).floor() as i64;
+            // floor by truncation and a correction below zero (`f64::floor` is a libm call on baseline x86-64).
+            let q = p[a] / self.width[a];
+            let t = q as i64;
+            let k = t - (q < t as f64) as i64;
             c[a] = k.clamp(0, self.n[a] as i64 - 1) as u32;
         }
         c

@@ -98,6 +98,9 @@ impl Snapshot {
         let forward: &[[i64; 3]] = if two { &FORWARD_2D } else { &FORWARD_3D };
         let [n0, n1, _] = cells.n;
         let (rec, best, start) = (&self.rec, &mut self.best[..], &self.start);
+        // Scratch for the forward ranges of one cell (only the first `m` entries written are read).
+        let mut ranges = [(0usize, 0usize); 13];
+        let mut shifts = [[0.0f64; 3]; 13];
         // Each non-empty cell once, at its first record.
         for p0 in 0..n {
             let c = cells.coord[rec[p0][7] as usize];
@@ -117,8 +120,6 @@ impl Snapshot {
             // cells (x - 1 to x + 1) is one range; next to them cell by cell. The non-empty ranges are compacted
             // without branches first (most are empty, and an unpredictable branch per empty range costs more than
             // the pairs), then their members are walked.
-            let mut ranges = [(0usize, 0usize); 13];
-            let mut shifts = [[0.0f64; 3]; 13];
             let mut m = 0;
             let mut put = |kk: usize, width: usize, sh: [f64; 3]| {
                 let (a2, b2) = (start[kk] as usize, start[kk + width] as usize);

@@ -63,12 +63,12 @@ impl Verlet {
     pub fn prepare(&mut self, st: &State, sigma: &[f64], sigma_max: f64, window: f64) -> bool {
         let n = st.len();
         let limit = n / HOT_SHARE;
-        if self.valid && self.mark(st, window, true) > limit {
+        if self.valid && self.mark(st, window, true, limit) > limit {
             self.valid = false;
         }
         if !self.valid {
             // Would a fresh list be of use? (D = 0: only the speeds count.)
-            if self.mark(st, window, false) > limit {
+            if self.mark(st, window, false, limit) > limit {
                 return false;
             }
             if !self.build(st, sigma, sigma_max) {
@@ -79,8 +79,9 @@ impl Verlet {
     }
 
     /// Fill the hot set with the particles whose e_k reaches the threshold (with D_k when `displaced`, else
-    /// D_k = 0); returns its size.
-    fn mark(&mut self, st: &State, window: f64, displaced: bool) -> usize {
+    /// D_k = 0); returns its size. Stops once more than `limit` are hot (the set is then incomplete, and the
+    /// caller does not use it).
+    fn mark(&mut self, st: &State, window: f64, displaced: bool, limit: usize) -> usize {
         let th = self.threshold();
         let l = st.box_length;
         let d = st.dimension;
@@ -101,6 +102,9 @@ impl Verlet {
             self.is_hot[i] = hot;
             if hot {
                 self.hot.push(i as u32);
+                if self.hot.len() > limit {
+                    break;
+                }
             }
         }
         self.hot.len()
