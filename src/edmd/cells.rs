@@ -18,6 +18,8 @@ pub struct Cells {
     pub n: [usize; 3],
     /// Cell width per axis.
     pub width: [f64; 3],
+    /// Cells per unit length per axis (1 / width).
+    pub per_length: [f64; 3],
     /// First particle of each cell, `u32::MAX` when empty.
     pub head: Vec<u32>,
     pub next: Vec<u32>,
@@ -67,6 +69,7 @@ impl Cells {
             margin,
             n,
             width,
+            per_length: [1.0 / width[0], 1.0 / width[1], 1.0 / width[2]],
             head: vec![NONE; total],
             next: vec![NONE; particles],
             prev: vec![NONE; particles],
@@ -88,11 +91,12 @@ impl Cells {
     }
 
     /// Cell coordinates of a position (used only when (re)binning synchronised positions in [0, L)).
+    #[inline(always)]
     pub fn locate(&self, p: [f64; 3]) -> [u32; 3] {
         let mut c = [0u32; 3];
         for a in 0..3 {
             // floor by truncation and a correction below zero (`f64::floor` is a libm call on baseline x86-64).
-            let q = p[a] / self.width[a];
+            let q = p[a] * self.per_length[a];
             let t = q as i64;
             let k = t - (q < t as f64) as i64;
             c[a] = k.clamp(0, self.n[a] as i64 - 1) as u32;
