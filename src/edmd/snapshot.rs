@@ -175,8 +175,8 @@ fn solve(
     let (a, b) = (&rec[p], &rec[q]);
     let r = [(b[0] - a[0]) + shift[0], (b[1] - a[1]) + shift[1], (b[2] - a[2]) + shift[2]];
     let w = [b[3] - a[3], b[4] - a[4], b[5] - a[5]];
-    let horizon = best[p].0.max(best[q].0);
-    if let Some(t) = pair_time(r, w, sigma[a[6] as usize * ns + b[6] as usize], horizon) {
+    // The window as horizon: few pairs pass the filter in a window, and reading both bests first cost more.
+    if let Some(t) = pair_time(r, w, sigma[a[6] as usize * ns + b[6] as usize], window) {
         let (ip, iq) = (a[7] as u32, b[7] as u32);
         if better(t, iq, best[p].0, best[p].1, window) {
             best[p] = (t, iq);
