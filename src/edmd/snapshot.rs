@@ -101,14 +101,12 @@ impl Snapshot {
         // Scratch for the forward ranges of one cell (only the first `m` entries written are read).
         let mut ranges = [(0usize, 0usize); 13];
         let mut shifts = [[0.0f64; 3]; 13];
-        // Each non-empty cell once, at its first record.
-        for p0 in 0..n {
-            let c = cells.coord[rec[p0][7] as usize];
+        // Each non-empty cell once: from its first record to the next cell's.
+        let mut a = 0;
+        while a < n {
+            let c = cells.coord[rec[a][7] as usize];
             let k = cells.index(c);
-            if start[k] as usize != p0 {
-                continue;
-            }
-            let (a, b) = (p0, start[k + 1] as usize);
+            let b = start[k + 1] as usize;
             for p in a..b {
                 for q in p + 1..b {
                     solve(rec, best, p, q, [0.0; 3], sigma, ns, window);
@@ -150,6 +148,7 @@ impl Snapshot {
                     }
                 }
             }
+            a = b;
         }
     }
 
