@@ -126,21 +126,10 @@ fn dilute_cells_with_a_margin_miss_no_collision() {
     cfg.bath = Some(Bath { gamma_b: 0.5, xi_b2: 1.0, beta: 1.0, lambda: 2.0 });
     let mut sim = Simulation::new(cfg, 1).unwrap();
     assert!(sim.cells.margin > 0.3, "margin {} of cells {:?}", sim.cells.margin, sim.cells.width);
-    let worst_overlap = |sim: &Simulation| {
-        let n = sim.len();
-        let mut worst = 0.0f64;
-        for i in 0..n {
-            let pi = sim.state.position_at(i, 0.0);
-            for j in i + 1..n {
-                let r = sim.state.minimum_image(pi, sim.state.position_at(j, 0.0));
-                worst = worst.max(1.0 - (r[0] * r[0] + r[1] * r[1] + r[2] * r[2]).sqrt());
-            }
-        }
-        worst
-    };
     for w in 0..3000 {
         sim.step().unwrap();
-        let ov = worst_overlap(&sim);
+        // Window end: every particle synchronised, so the stored positions are the current ones.
+        let ov = 1.0 - smallest_clearance(&sim.config, &sim.state.x, &sim.state.species);
         assert!(ov < 1e-9, "window {w}: a pair overlaps by {ov:.3e} sigma");
         sim.check_cells().unwrap();
     }
@@ -408,9 +397,9 @@ fn interrupted_multi_replica_run_resumes_bit_for_bit() {
     let other = other.md.as_ref().unwrap().to_run(&other.to_model().unwrap()).unwrap();
     let bytes = Checkpoint { fingerprint: enskog::edmd::checkpoint::fingerprint(&spec), replicas: vec![] }.to_bytes();
     assert!(Checkpoint::from_bytes(&bytes, &other, "memory").is_err());
-    // A file of format 2 (another cell grid and renumbering schedule) is refused with a clear error.
+    // A file of format 3 (cells without margins) is refused with a clear error.
     let mut old = bytes.clone();
-    old[..8].copy_from_slice(b"ENSKGMD2");
+    old[..8].copy_from_slice(b"ENSKGMD3");
     let err = Checkpoint::from_bytes(&old, &spec, "memory").unwrap_err().to_string();
     assert!(err.contains("older version"), "{err}");
     assert!(Checkpoint::from_bytes(&bytes, &spec, "memory").is_ok());

@@ -20,9 +20,10 @@ use super::observables::{ReplicaSeries, Sample};
 use super::replica::MdReplica;
 use super::state::State;
 
-/// Format 3: the cell grid (`engine::cell_occupancy`), the free window and the renumbering schedule changed, so a
-/// format-2 checkpoint would not resume exactly and is refused.
-const MAGIC: &[u8; 8] = b"ENSKGMD3";
+/// Format 4: dilute cells have a margin (`cells.rs`), so a particle may lie past its cell's walls. The layout is
+/// that of format 3, but an older binary would take such a state for a broken one (or miss collisions), and a
+/// format-3 state would not continue as its own version did: files of older formats are refused.
+const MAGIC: &[u8; 8] = b"ENSKGMD4";
 
 /// One replica in a checkpoint.
 #[derive(Debug, Clone)]
