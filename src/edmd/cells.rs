@@ -6,8 +6,8 @@
 //! Where the cells are wider than σ_max (dilute gases) a particle may stray a margin δ = (w − σ_max)/2 beyond
 //! the walls of the cell it is filed under: two particles filed in non-adjacent cells are then still at least
 //! w − 2δ = σ_max apart. Its crossing events are at the walls moved out by δ, and at every window start (all
-//! particles synchronised) every particle is filed afresh under the cell that holds it. In a kick window a
-//! particle moves less than δ, so almost no crossing is left inside the windows.
+//! particles synchronised) every particle is filed afresh under the cell that holds it. In most kick windows of
+//! a dilute gas a particle moves less than δ, so few crossings are left inside the windows.
 
 const NONE: u32 = u32::MAX;
 
@@ -188,9 +188,9 @@ impl Iterator for Members<'_> {
     }
 }
 
-/// The binning helper shared by the renumbering in cell order, the packed snapshot of the bulk re-prediction
-/// and the neighbour-list build: a stable counting sort of items by bin. Returns `start` (items of bin k are
-/// `order[start[k]..start[k + 1]]`) and `order` (item indices, ascending within each bin).
+/// The binning helper shared by the renumbering in cell order and the neighbour-list build: a stable counting
+/// sort of items by bin. Returns `start` (items of bin k are `order[start[k]..start[k + 1]]`) and `order` (item
+/// indices, ascending within each bin).
 pub fn counting_sort(bins: impl Iterator<Item = usize> + Clone, nbins: usize) -> (Vec<u32>, Vec<usize>) {
     let mut start = vec![0u32; nbins + 1];
     let mut count = 0usize;

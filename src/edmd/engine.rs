@@ -425,8 +425,10 @@ impl Simulation {
         self.rebuild();
     }
 
-    /// Bulk re-prediction of every particle (parallel) and an O(N) rebuild of the calendar queue: from the Verlet list
-    /// when it covers the window (see [`verlet`]), else against all neighbouring cells.
+    /// Bulk re-prediction of every particle and an O(N) rebuild of the calendar queue: from the Verlet list when it
+    /// covers the window (see [`verlet`]; parallel over particles), else by the half-shell search of [`Snapshot`]
+    /// over all neighbouring cells (serial: it solves each pair once, half the work of the parallel per-particle
+    /// scan it replaced; replicas supply the parallelism).
     fn rebuild(&mut self) {
         let window = self.config.window;
         let from_list = self.verlet.prepare(&self.state, &self.sigma, self.config.max_sigma(), window);
