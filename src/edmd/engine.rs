@@ -27,6 +27,10 @@ const NONE: u32 = u32::MAX;
 /// are renumbered at every window end.
 pub const RENUMBER_EVERY: u64 = 8;
 
+/// Row blocks of the list pass for N >= 4096 on more than one thread (see `predict_from_list`): enough for two
+/// cores, few enough that the per-block running bests (N entries each) stay cheap to merge.
+const PAIR_BLOCKS: usize = 2;
+
 /// Particles are filed afresh under their cells at every window start where the cell margin exceeds this
 /// fraction of σ_max (see [`Simulation::finish`]).
 pub const REFILE_MARGIN: f64 = 0.1;
@@ -105,6 +109,8 @@ pub struct Simulation {
     snapshot: Snapshot,
     /// The queue entries of the bulk rebuild (a buffer kept across windows).
     events: Vec<Event>,
+    /// The running best (time, partner) per particle of the list pass (a buffer kept across windows).
+    pair_best: Vec<(f64, u32)>,
 }
 
 /// Mean particles per cell when the cells may be wider than σ_max (dilute gases). Smaller cells mean fewer
@@ -228,6 +234,7 @@ impl Simulation {
             verlet: Verlet::new(verlet::SKIN * max_sigma, n),
             snapshot: Snapshot::default(),
             events: Vec::new(),
+            pair_best: Vec::new(),
         };
         sim.rebuild();
         Ok(sim)
@@ -498,8 +505,8 @@ impl Simulation {
 
     /// The bulk re-prediction from the Verlet list: a cold particle against its listed neighbours that sit in
     /// adjacent cells, a hot one against all neighbouring cells; then every hot particle's pairs are offered to
-    /// its cold neighbours. Every pair that can collide in the window is evaluated from both sides with the
-    /// arithmetic of [`scan_offsets`], so the predictions equal those of the full cell scan.
+    /// its cold neighbours. Every pair that can collide in the window is solved with the arithmetic of
+    /// [`scan_offsets`] (once for a pair of cold particles), so the predictions equal those of the full cell scan.
     fn predict_from_list(&mut self) {
         let window = self.config.window;
         let ns = self.config.species.len();
@@ -509,24 +516,79 @@ impl Simulation {
             *p = Prediction::EMPTY;
             if vl.is_hot[i] {
                 scan_offsets(st, cells, sigma, ns, i, 0.0, window, [Offsets::ALL, Offsets::ALL, z], p);
-            } else {
-                let pi = [st.x[0][i], st.x[1][i], st.x[2][i]];
-                let vi = st.velocity(i);
-                let si = st.species[i] as usize * ns;
-                let (mut best_t, mut best_j) = (window, NONE);
-                for &j in vl.neighbours(i) {
-                    if let Some(shift) = cell_shift(st, cells, i, j as usize) {
-                        consider(st, sigma, si, pi, vi, j as usize, shift, window, &mut best_t, &mut best_j);
-                    }
-                }
-                if best_j != NONE {
-                    p.t_collision = best_t;
-                    p.partner = best_j;
-                    p.partner_collisions = st.collisions[best_j as usize];
-                }
             }
             crossing(st, cells, i, 0.0, window, p);
         });
+        // Each listed pair of cold particles once (the list holds it in both rows; the row of the lower index
+        // solves it), offered to both: the separation (x_j − x_i) + shift is antisymmetric, so both get the
+        // contact time their own scan would give. With more than one thread the rows go in PAIR_BLOCKS blocks,
+        // each with its own running bests, merged after: every pair's time is computed the same way in any
+        // block, and the (time, index) minimum does not depend on the order of the offers, so neither the
+        // blocks nor the thread count change the result.
+        let n = st.len();
+        let blocks = if n >= 4096 && rayon::current_num_threads() > 1 { PAIR_BLOCKS } else { 1 };
+        let solve_rows = |rows: std::ops::Range<usize>, best: &mut [(f64, u32)]| {
+            for i in rows {
+                if vl.is_hot[i] {
+                    continue;
+                }
+                let pi = [st.x[0][i], st.x[1][i], st.x[2][i]];
+                let vi = st.velocity(i);
+                let si = st.species[i] as usize * ns;
+                for &j in vl.neighbours(i) {
+                    let j = j as usize;
+                    if j < i || vl.is_hot[j] {
+                        continue;
+                    }
+                    if let Some(shift) = cell_shift(st, cells, i, j) {
+                        let w = [st.v[0][j] - vi[0], st.v[1][j] - vi[1], st.v[2][j] - vi[2]];
+                        let r = [
+                            (st.x[0][j] - pi[0]) + shift[0],
+                            (st.x[1][j] - pi[1]) + shift[1],
+                            (st.x[2][j] - pi[2]) + shift[2],
+                        ];
+                        if let Some(t) = pair_time(r, w, sigma[si + st.species[j] as usize], window) {
+                            if better(t, j as u32, best[i].0, best[i].1, window) {
+                                best[i] = (t, j as u32);
+                            }
+                            if better(t, i as u32, best[j].0, best[j].1, window) {
+                                best[j] = (t, i as u32);
+                            }
+                        }
+                    }
+                }
+            }
+        };
+        let best = &mut self.pair_best;
+        best.clear();
+        best.resize(n, (window, NONE));
+        if blocks == 1 {
+            solve_rows(0..n, best);
+        } else {
+            let per = n.div_ceil(blocks);
+            let parts: Vec<Vec<(f64, u32)>> = (0..blocks)
+                .into_par_iter()
+                .map(|b| {
+                    let mut local = vec![(window, NONE); n];
+                    solve_rows(b * per..((b + 1) * per).min(n), &mut local);
+                    local
+                })
+                .collect();
+            for part in &parts {
+                for (b, &(t, j)) in best.iter_mut().zip(part) {
+                    if better(t, j, b.0, b.1, window) {
+                        *b = (t, j);
+                    }
+                }
+            }
+        }
+        for (p, &(t, j)) in self.predictions.iter_mut().zip(best.iter()) {
+            if j != NONE {
+                p.t_collision = t;
+                p.partner = j;
+                p.partner_collisions = st.collisions[j as usize];
+            }
+        }
         for &h in &vl.hot {
             let h = h as usize;
             for &k in cells.neighbours_of(cells.coord[h]) {
