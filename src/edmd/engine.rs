@@ -540,20 +540,14 @@ impl Simulation {
                     if j < i || vl.is_hot[j] {
                         continue;
                     }
-                    if let Some(shift) = cell_shift(st, cells, i, j) {
-                        let w = [st.v[0][j] - vi[0], st.v[1][j] - vi[1], st.v[2][j] - vi[2]];
-                        let r = [
-                            (st.x[0][j] - pi[0]) + shift[0],
-                            (st.x[1][j] - pi[1]) + shift[1],
-                            (st.x[2][j] - pi[2]) + shift[2],
-                        ];
-                        if let Some(t) = pair_time(r, w, sigma[si + st.species[j] as usize], window) {
-                            if better(t, j as u32, best[i].0, best[i].1, window) {
-                                best[i] = (t, j as u32);
-                            }
-                            if better(t, i as u32, best[j].0, best[j].1, window) {
-                                best[j] = (t, i as u32);
-                            }
+                    if let Some(shift) = cell_shift(st, cells, i, j)
+                        && let Some(t) = listed_pair_time(st, sigma, si, pi, vi, j, shift, window)
+                    {
+                        if better(t, j as u32, best[i].0, best[i].1, window) {
+                            best[i] = (t, j as u32);
+                        }
+                        if better(t, i as u32, best[j].0, best[j].1, window) {
+                            best[j] = (t, i as u32);
                         }
                     }
                 }
@@ -847,9 +841,31 @@ fn consider(
     best_t: &mut f64,
     best_j: &mut u32,
 ) {
+    if let Some(t) = listed_pair_time(st, sigma, si, pi, vi, j, shift, *best_t)
+        && better(t, j as u32, *best_t, *best_j, window)
+    {
+        *best_t = t;
+        *best_j = j as u32;
+    }
+}
+
+/// The contact time of i (at `pi`, velocity `vi`, species row `si`) and j (shifted by `shift`) at window time 0,
+/// if within `horizon`: the separation (x_j − x_i) + shift and [`pair_time`], as in every scan.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn listed_pair_time(
+    st: &State,
+    sigma: &[f64],
+    si: usize,
+    pi: [f64; 3],
+    vi: [f64; 3],
+    j: usize,
+    shift: [f64; 3],
+    horizon: f64,
+) -> Option<f64> {
     let w = [st.v[0][j] - vi[0], st.v[1][j] - vi[1], st.v[2][j] - vi[2]];
     let r = [(st.x[0][j] - pi[0]) + shift[0], (st.x[1][j] - pi[1]) + shift[1], (st.x[2][j] - pi[2]) + shift[2]];
-    offer(r, w, sigma[si + st.species[j] as usize], j, 0.0, window, best_t, best_j);
+    pair_time(r, w, sigma[si + st.species[j] as usize], horizon)
 }
 
 /// Offer partner j (separation `r`, relative velocity `w`, contact distance `sg`) at window time `now` to the
