@@ -591,15 +591,16 @@ impl Simulation {
                         continue;
                     }
                     let p = &mut self.predictions[j];
-                    let (mut best_t, mut best_j) = (p.t_collision.min(window), p.partner);
+                    let best_t = p.t_collision.min(window);
                     let shift = cell_shift(st, cells, j, h).expect("adjacent cells");
                     let pj = [st.x[0][j], st.x[1][j], st.x[2][j]];
                     let sj = st.species[j] as usize * ns;
-                    consider(st, sigma, sj, pj, st.velocity(j), h, shift, window, &mut best_t, &mut best_j);
-                    if best_j != p.partner {
-                        p.t_collision = best_t;
-                        p.partner = best_j;
-                        p.partner_collisions = st.collisions[best_j as usize];
+                    if let Some(t) = listed_pair_time(st, sigma, sj, pj, st.velocity(j), h, shift, best_t)
+                        && better(t, h as u32, best_t, p.partner, window)
+                    {
+                        p.t_collision = t;
+                        p.partner = h as u32;
+                        p.partner_collisions = st.collisions[h];
                     }
                 }
             }
@@ -823,30 +824,6 @@ fn cell_shift(st: &State, cells: &Cells, i: usize, j: usize) -> Option<[f64; 3]>
         shift[a] = if n == 1 { 0.0 } else { up - down };
     }
     if adjacent { Some(shift) } else { None }
-}
-
-/// One pair of the bulk re-prediction at window time 0 (i at `pi` with velocity `vi`, species row `si`; j
-/// shifted by `shift`): the arithmetic and the (time, index) minimum of [`scan_offsets`].
-#[allow(clippy::too_many_arguments)]
-#[inline(always)]
-fn consider(
-    st: &State,
-    sigma: &[f64],
-    si: usize,
-    pi: [f64; 3],
-    vi: [f64; 3],
-    j: usize,
-    shift: [f64; 3],
-    window: f64,
-    best_t: &mut f64,
-    best_j: &mut u32,
-) {
-    if let Some(t) = listed_pair_time(st, sigma, si, pi, vi, j, shift, *best_t)
-        && better(t, j as u32, *best_t, *best_j, window)
-    {
-        *best_t = t;
-        *best_j = j as u32;
-    }
 }
 
 /// The contact time of i (at `pi`, velocity `vi`, species row `si`) and j (shifted by `shift`) at window time 0,
