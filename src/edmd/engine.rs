@@ -422,6 +422,13 @@ impl Simulation {
         }
     }
 
+    /// Switch the neighbour list for the window-start re-prediction on or off. It is a cache: the trajectory is
+    /// the same either way (tested), only the cost differs.
+    pub fn use_neighbour_list(&mut self, on: bool) {
+        self.verlet.disabled = !on;
+        self.verlet.valid &= on;
+    }
+
     /// Verlet-list builds so far and the hot particles of the current window (diagnostics).
     pub fn list_stats(&self) -> (u64, usize) {
         (self.verlet.builds, self.verlet.hot.len())
@@ -453,7 +460,7 @@ impl Simulation {
                 p.partner_collisions = self.state.collisions[j as usize];
             }
         }
-        // One pass over the particles: the crossings (the list pass has solved them already), the queue entries
+        // One pass over the particles: the crossings, the queue entries
         // and the rms speed of each species (sums in ascending particle order) for the event cap.
         let ns = self.config.species.len();
         let (mut s2, mut count) = (vec![0.0f64; ns], vec![0usize; ns]);
@@ -461,9 +468,7 @@ impl Simulation {
         events.clear();
         let (st, cells) = (&self.state, &self.cells);
         for (i, p) in self.predictions.iter_mut().enumerate() {
-            if !from_list {
-                crossing(st, cells, i, 0.0, window, p);
-            }
+            crossing(st, cells, i, 0.0, window, p);
             self.generation[i] = self.generation[i].wrapping_add(1);
             if p.time() < window {
                 events.push(Event { t: p.time(), particle: i as u32, generation: self.generation[i] });
@@ -512,36 +517,42 @@ impl Simulation {
         let ns = self.config.species.len();
         let (st, cells, sigma, vl) = (&self.state, &self.cells, &self.sigma, &self.verlet);
         let z = if st.dimension == 2 { Offsets::ZERO } else { Offsets::ALL };
-        self.predictions.par_iter_mut().enumerate().with_min_len(512).for_each(|(i, p)| {
-            *p = Prediction::EMPTY;
-            if vl.is_hot[i] {
-                scan_offsets(st, cells, sigma, ns, i, 0.0, window, [Offsets::ALL, Offsets::ALL, z], p);
-            }
-            crossing(st, cells, i, 0.0, window, p);
-        });
-        // Each listed pair of cold particles once (the list holds it in both rows; the row of the lower index
-        // solves it), offered to both: the separation (x_j − x_i) + shift is antisymmetric, so both get the
-        // contact time their own scan would give. With more than one thread the rows go in PAIR_BLOCKS blocks,
-        // each with its own running bests, merged after: every pair's time is computed the same way in any
-        // block, and the (time, index) minimum does not depend on the order of the offers, so neither the
-        // blocks nor the thread count change the result.
-        let n = st.len();
-        let blocks = if n >= 4096 && rayon::current_num_threads() > 1 { PAIR_BLOCKS } else { 1 };
+        self.predictions.iter_mut().for_each(|p| *p = Prediction::EMPTY);
+        let hot: Vec<Prediction> = vl
+            .hot
+            .par_iter()
+            .with_min_len(64)
+            .map(|&h| {
+                let mut p = Prediction::EMPTY;
+                scan_offsets(st, cells, sigma, ns, h as usize, 0.0, window, [Offsets::ALL, Offsets::ALL, z], &mut p);
+                p
+            })
+            .collect();
+        for (&h, p) in vl.hot.iter().zip(hot) {
+            self.predictions[h as usize] = p;
+        }
+        // Each listed pair of cold particles that may meet in the window, once (the list holds each pair once),
+        // offered to both: the separation (x_j − x_i) + shift is antisymmetric, so both get the contact time their
+        // own scan would give. With more than one thread the rows go in PAIR_BLOCKS blocks, each with its own
+        // running bests, merged after: every pair's time is computed the same way in any block, and the (time,
+        // index) minimum does not depend on the order of the offers, so neither the blocks nor the thread count
+        // change the result.
+        let rows = vl.rows();
+        let blocks = if rows >= 4096 && rayon::current_num_threads() > 1 { PAIR_BLOCKS } else { 1 };
         let solve_rows = |rows: std::ops::Range<usize>, best: &mut [(f64, u32)]| {
-            for i in rows {
-                if vl.is_hot[i] {
-                    continue;
-                }
-                let pi = [st.x[0][i], st.x[1][i], st.x[2][i]];
-                let vi = st.velocity(i);
-                let si = st.species[i] as usize * ns;
-                for &j in vl.neighbours(i) {
+            for r in rows {
+                let (i, partners, gaps) = vl.row(r);
+                let ei = vl.reach[i];
+                for (&j, &gap) in partners.iter().zip(gaps) {
                     let j = j as usize;
-                    if j < i || vl.is_hot[j] {
+                    // Too far apart to meet in this window, or one of the two is hot.
+                    if !vl.may_meet(gap, ei, vl.reach[j]) {
                         continue;
                     }
+                    let pi = [st.x[0][i], st.x[1][i], st.x[2][i]];
+                    let si = st.species[i] as usize * ns;
                     if let Some(shift) = cell_shift(st, cells, i, j)
-                        && let Some(t) = listed_pair_time(st, sigma, si, pi, vi, j, shift, window)
+                        && let Some(t) = listed_pair_time(st, sigma, si, pi, st.velocity(i), j, shift, window)
                     {
                         if better(t, j as u32, best[i].0, best[i].1, window) {
                             best[i] = (t, j as u32);
@@ -553,18 +564,19 @@ impl Simulation {
                 }
             }
         };
+        let n = st.len();
         let best = &mut self.pair_best;
         best.clear();
         best.resize(n, (window, NONE));
         if blocks == 1 {
-            solve_rows(0..n, best);
+            solve_rows(0..rows, best);
         } else {
-            let per = n.div_ceil(blocks);
+            let per = rows.div_ceil(blocks);
             let parts: Vec<Vec<(f64, u32)>> = (0..blocks)
                 .into_par_iter()
                 .map(|b| {
                     let mut local = vec![(window, NONE); n];
-                    solve_rows(b * per..((b + 1) * per).min(n), &mut local);
+                    solve_rows(b * per..((b + 1) * per).min(rows), &mut local);
                     local
                 })
                 .collect();
@@ -969,22 +981,32 @@ fn crossing(st: &State, cells: &Cells, i: usize, now: f64, window: f64, p: &mut 
     let pi = st.position_at(i, now);
     let c = cells.coord[i];
     let reach = (window - now) * (1.0 + 1e-9);
-    let (mut best, mut axis, mut direction) = (f64::INFINITY, p.axis, p.direction);
-    // Every axis is solved and the earliest kept by selects: the signs of the velocity components are
-    // unpredictable, and a branch per axis cost more than the division.
+    // Per axis the wall ahead (gap along v) and whether it is within reach: a wall beyond reach is not a
+    // crossing of this window; a particle already past its wall (rounding) and moving on crosses at once; a
+    // component at rest never crosses.
+    let mut gaps = [0.0f64; 3];
+    let mut within = [false; 3];
     for a in 0..st.dimension {
         let v = st.v[a][i];
         let lo = c[a] as f64 * cells.width[a] - cells.margin;
-        let up = v > 0.0;
-        let gap = if up { lo + cells.width[a] + 2.0 * cells.margin - pi[a] } else { lo - pi[a] };
-        // A wall beyond reach is not a crossing of this window; a particle already past its wall (rounding)
-        // and moving on crosses at once; a component at rest never crosses.
-        let within = v != 0.0 && !(gap.abs() > v.abs() * reach && gap * v > 0.0);
-        let t = now + (gap / v).max(0.0);
-        let take = within & (t < best);
+        gaps[a] = if v > 0.0 { lo + cells.width[a] + 2.0 * cells.margin - pi[a] } else { lo - pi[a] };
+        within[a] = v != 0.0 && !(gaps[a].abs() > v.abs() * reach && gaps[a] * v > 0.0);
+    }
+    // In a short window most particles reach no wall: one predictable branch spares the divisions.
+    if !(within[0] | within[1] | within[2]) {
+        p.t_crossing = f64::INFINITY;
+        return;
+    }
+    let (mut best, mut axis, mut direction) = (f64::INFINITY, p.axis, p.direction);
+    // The axes within reach are solved and the earliest kept by selects: the signs of the velocity components
+    // are unpredictable, and a branch per axis cost more than the division.
+    for a in 0..st.dimension {
+        let v = st.v[a][i];
+        let t = now + (gaps[a] / v).max(0.0);
+        let take = within[a] & (t < best);
         best = if take { t } else { best };
         axis = if take { a as u8 } else { axis };
-        direction = if take { if up { 1 } else { -1 } } else { direction };
+        direction = if take { if v > 0.0 { 1 } else { -1 } } else { direction };
     }
     p.t_crossing = best;
     p.axis = axis;

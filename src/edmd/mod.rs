@@ -22,12 +22,13 @@
 //! converts them once when it builds the [`RunSpec`]. The bath constants γ_b, ξ_b² of eq. (35) are the same
 //! numbers in both systems of units built on m0, σ0, T0 (their unit is written with (T0/m0)^{1/2}, not t0).
 //!
-//! Modules: [`config`] (the typed run specification), [`state`] (positions, velocities, counters), [`start`] (the initial
-//! configuration: lattice, random insertion, growth), [`cells`]
-//! (cell lists and the binning helper), [`events`] (queue), [`collision`] (pair kernel and the collision rule),
-//! [`kick`] (thermostats), [`engine`] (setup, propagation, finish), [`verlet`] (neighbour list for the bulk
-//! re-prediction), [`observables`] (samples, observers, statistics), [`replica`] (the run driver on
-//! `run::drive`), [`checkpoint`] (bit-exact serialisation), [`report`] (the JSON and table of `enskog md`).
+//! Modules: [`config`] (the typed run specification), [`state`] (positions, velocities, counters), [`start`] (the
+//! initial configuration: lattice, random insertion, growth), [`cells`] (cell lists and the binning helper),
+//! [`events`] (queue), [`half_shell`] (the forward half shell of a packed grid), [`collision`] (pair kernel and
+//! the collision rule), [`kick`] (thermostats), [`engine`] (setup, propagation, finish), [`verlet`] (neighbour
+//! list for the bulk re-prediction), [`observables`] (samples, observers, statistics), [`replica`] (the run
+//! driver on `run::drive`), [`checkpoint`] (bit-exact serialisation), [`report`] (the JSON and table of
+//! `enskog md`).
 
 pub mod cells;
 pub mod checkpoint;
@@ -35,6 +36,7 @@ pub mod collision;
 pub mod config;
 pub mod engine;
 pub mod events;
+pub mod half_shell;
 pub mod kick;
 pub mod observables;
 pub mod replica;

@@ -8,31 +8,12 @@
 //! side. With the order-independent (time, index) minimum of [`better`], each particle gets the prediction a
 //! full 27-cell scan from its side gives (checked against it in debug builds).
 
-use super::cells::{Cells, neighbour_axes};
+use super::cells::Cells;
 use super::collision::pair_time;
+use super::half_shell::PackedGrid;
 use super::state::State;
 
 const NONE: u32 = u32::MAX;
-
-/// Cell offsets of the forward half shell in d = 3: one of each pair ±o of the 26 neighbours.
-const FORWARD_3D: [[i64; 3]; 13] = [
-    [1, 0, 0],
-    [-1, 1, 0],
-    [0, 1, 0],
-    [1, 1, 0],
-    [-1, -1, 1],
-    [0, -1, 1],
-    [1, -1, 1],
-    [-1, 0, 1],
-    [0, 0, 1],
-    [1, 0, 1],
-    [-1, 1, 1],
-    [0, 1, 1],
-    [1, 1, 1],
-];
-
-/// The forward half shell in d = 2 (4 of the 8 neighbours).
-const FORWARD_2D: [[i64; 3]; 4] = [[1, 0, 0], [-1, 1, 0], [0, 1, 0], [1, 1, 0]];
 
 /// Whether candidate (t, j) beats the running best (`best_t`, `best_j`): earlier, or as early with the lower
 /// index, and inside the window. The one minimum every scan uses, so the prediction never depends on the order in
@@ -94,13 +75,8 @@ impl Snapshot {
         let n = self.rec.len();
         self.best.clear();
         self.best.resize(n, (window, NONE));
-        let two = cells.n[2] == 1;
-        let forward: &[[i64; 3]] = if two { &FORWARD_2D } else { &FORWARD_3D };
-        let [n0, n1, _] = cells.n;
         let (rec, best, start) = (&self.rec, &mut self.best[..], &self.start);
-        // Scratch for the forward ranges of one cell (only the first `m` entries written are read).
-        let mut ranges = [(0usize, 0usize); 13];
-        let mut shifts = [[0.0f64; 3]; 13];
+        let grid = PackedGrid { n: cells.n, l, start };
         // Each non-empty cell once: from its first record to the next cell's.
         let mut a = 0;
         while a < n {
@@ -112,36 +88,8 @@ impl Snapshot {
                     solve(rec, best, p, q, [0.0; 3], sigma, ns, window);
                 }
             }
-            let c = [c[0] as usize, c[1] as usize, c[2] as usize];
-            let (coord, shift) = neighbour_axes(c, cells.n, l, if two { 1 } else { 3 });
-            // The forward cells as record ranges with their image shift: away from the x walls a row of three
-            // cells (x - 1 to x + 1) is one range; next to them cell by cell. The non-empty ranges are compacted
-            // without branches first (most are empty, and an unpredictable branch per empty range costs more than
-            // the pairs), then their members are walked.
-            let mut m = 0;
-            let mut put = |kk: usize, width: usize, sh: [f64; 3]| {
-                let (a2, b2) = (start[kk] as usize, start[kk + width] as usize);
-                ranges[m] = (a2, b2);
-                shifts[m] = sh;
-                m += (b2 > a2) as usize;
-            };
-            let row = |y: usize, z: usize| (coord[2][z] * n1 + coord[1][y]) * n0;
-            if c[0] >= 1 && c[0] + 2 <= n0 {
-                put(k + 1, 1, [0.0; 3]);
-                put(row(2, if two { 0 } else { 1 }) + c[0] - 1, 3, [0.0, shift[1][2], 0.0]);
-                if !two {
-                    for y in 0..3 {
-                        put(row(y, 2) + c[0] - 1, 3, [0.0, shift[1][y], shift[2][2]]);
-                    }
-                }
-            } else {
-                for o in forward {
-                    let (x, y, z) =
-                        ((o[0] + 1) as usize, (o[1] + 1) as usize, if two { 0 } else { (o[2] + 1) as usize });
-                    put(row(y, z) + coord[0][x], 1, [shift[0][x], shift[1][y], shift[2][z]]);
-                }
-            }
-            for (&(a2, b2), &sh) in ranges[..m].iter().zip(&shifts[..m]) {
+            let f = grid.forward([c[0] as usize, c[1] as usize, c[2] as usize], k);
+            for (&(a2, b2), &sh) in f.ranges[..f.len].iter().zip(&f.shifts[..f.len]) {
                 for p in a..b {
                     for q in a2..b2 {
                         solve(rec, best, p, q, sh, sigma, ns, window);

@@ -1,7 +1,7 @@
 //! Verlet neighbour list with a skin, kept over many windows, for the bulk re-prediction at each window start.
 //!
 //! In one kick window a particle moves only |v| Δt (≈ 0.01–0.04 σ in the kicked scenes), so only pairs whose
-//! gap is a few |v| Δt wide can collide inside it. The list holds every pair (i, j) with
+//! gap is a few |v| Δt wide can collide inside it. The list holds, once each, every pair (i, j) with
 //! |r_ij| < σ_ij + s at the time it was built (reference positions X). At a later window start let
 //! D_k = |x_k − X_k| (minimum image) and e_k = D_k + |v_k| Δt (velocities after the kick). A pair missing
 //! from the list has |r_ij| ≥ σ_ij + s − D_i − D_j now, and free flight inside the window closes the gap by at
@@ -10,15 +10,22 @@
 //! predicted against all neighbouring cells, and their candidates are also offered to their cold neighbours.
 //! When more than N/[`HOT_SHARE`] particles are hot the list is rebuilt (D = 0); when even a fresh list would
 //! leave that many particles hot (long windows, dilute gases) it is not used and the caller falls back to the
-//! full cell scan. The list is a cache: the predictions are the same with or without it (the same candidate
-//! set and the same arithmetic, see `engine.rs`), so it is not part of a checkpoint.
+//! full cell scan.
+//!
+//! Most listed pairs cannot meet in a given window either: their gap at the build, g_ij = |r_ij| − σ_ij,
+//! shrinks by at most D_i + D_j since, and the window closes at most (|v_i| + |v_j|) Δt more, so a pair with
+//! g_ij > e_i + e_j is skipped without being solved ([`Verlet::may_meet`]; any other periodic image is farther
+//! than L − σ_max − 2 s ≥ 2 σ_max + s, beyond reach). The list is a cache: the predictions are the same with or
+//! without it (the same candidate set and the same arithmetic, see `engine.rs`; tested by
+//! `neighbour_list_changes_no_trajectory`), so it is not part of a checkpoint.
 
 use rayon::prelude::*;
 
+use super::half_shell::PackedGrid;
 use super::state::State;
 
-/// Neighbour counts and neighbours of one block of particles during a build.
-type Block = (Vec<u32>, Vec<u32>);
+/// Row lengths, partners and gaps of one block of cells during a build.
+type Block = (Vec<u32>, Vec<u32>, Vec<f64>);
 
 /// The list is rebuilt (or not used) when more than N / HOT_SHARE particles are hot.
 pub const HOT_SHARE: usize = 16;
@@ -29,22 +36,30 @@ pub const SKIN: f64 = 0.3;
 /// Relative safety margin on the hot threshold against rounding in D_k and |v_k|.
 const MARGIN: f64 = 1e-6;
 
-/// The list (compressed rows: the neighbours of particle i are `nb[start[i]..start[i + 1]]`) and the
-/// reference positions it was built at.
+/// The list and the reference positions it was built at. Each listed pair appears once: row r (compressed,
+/// `nb[start[r]..start[r + 1]]`) holds the partners of particle `owner[r]` met through its half shell; the rows
+/// follow the build grid's cell order.
 #[derive(Debug, Clone, Default)]
 pub struct Verlet {
     /// Skin width s (absolute).
     pub skin: f64,
     /// Whether the list is current (built and not yet invalidated).
     pub valid: bool,
+    pub owner: Vec<u32>,
     pub start: Vec<u32>,
     pub nb: Vec<u32>,
+    /// Gap |r_ij| − σ_ij of each listed pair at the build.
+    pub gap: Vec<f64>,
+    /// e_k of this window for a cold particle, −∞ for a hot one (its pairs are then never taken from the list).
+    pub reach: Vec<f64>,
     pub xref: [Vec<f64>; 3],
     /// Hot particles of the current window (ascending) and the per-particle flag.
     pub hot: Vec<u32>,
     pub is_hot: Vec<bool>,
     /// Number of list builds (diagnostics).
     pub builds: u64,
+    /// Never use the list (every window takes the full cell scan; the trajectory is the same).
+    pub disabled: bool,
 }
 
 impl Verlet {
@@ -58,9 +73,19 @@ impl Verlet {
         0.5 * self.skin * (1.0 - MARGIN)
     }
 
+    /// Whether a listed pair of build gap `gap` and reaches `ei`, `ej` (see [`Verlet::reach`]) may meet inside
+    /// this window (with a safety margin against rounding); false whenever either particle is hot.
+    #[inline(always)]
+    pub fn may_meet(&self, gap: f64, ei: f64, ej: f64) -> bool {
+        gap <= (ei + ej) * (1.0 + MARGIN) + MARGIN * self.skin
+    }
+
     /// Decide the hot set of this window (velocities after the kick, positions synchronised at the window
     /// start); rebuild the list when needed. Returns whether the list can be used for this window.
     pub fn prepare(&mut self, st: &State, sigma: &[f64], sigma_max: f64, window: f64) -> bool {
+        if self.disabled {
+            return false;
+        }
         let n = st.len();
         let limit = n / HOT_SHARE;
         if self.valid && self.mark(st, window, true, limit) > limit {
@@ -87,6 +112,7 @@ impl Verlet {
         let d = st.dimension;
         self.hot.clear();
         self.is_hot.resize(st.len(), false);
+        self.reach.resize(st.len(), f64::NEG_INFINITY);
         for i in 0..st.len() {
             let v2 = st.v[0][i] * st.v[0][i] + st.v[1][i] * st.v[1][i] + st.v[2][i] * st.v[2][i];
             let mut e = v2.sqrt() * window;
@@ -100,6 +126,7 @@ impl Verlet {
             }
             let hot = e.is_nan() || e >= th;
             self.is_hot[i] = hot;
+            self.reach[i] = if hot { f64::NEG_INFINITY } else { e };
             if hot {
                 self.hot.push(i as u32);
                 if self.hot.len() > limit {
@@ -111,7 +138,8 @@ impl Verlet {
     }
 
     /// Build the list at the current (synchronised) positions on a temporary grid of cells at least
-    /// σ_max + s wide, so that every pair closer than σ_ij + s lies in adjacent cells. Returns false (list
+    /// σ_max + s wide, so that every pair closer than σ_ij + s lies in the same or adjacent cells; each pair is
+    /// met once, through the forward half shell ([`PackedGrid::forward`]), and listed once. Returns false (list
     /// unusable) when the box holds fewer than 3 such cells per axis.
     fn build(&mut self, st: &State, sigma: &[f64], sigma_max: f64) -> bool {
         let n = st.len();
@@ -123,76 +151,83 @@ impl Verlet {
             return false;
         }
         let nc = [per, per, if d == 2 { 1 } else { per }];
-        let w = [l / nc[0] as f64, l / nc[1] as f64, l / nc[2] as f64];
+        let inv_w = per as f64 / l;
         let ncell = nc[0] * nc[1] * nc[2];
-        let cell_of = |i: usize| -> [usize; 3] {
-            let mut c = [0usize; 3];
-            for a in 0..d {
-                c[a] = ((st.x[a][i] / w[a]).floor() as i64).clamp(0, nc[a] as i64 - 1) as usize;
+        let index = |i: usize| {
+            let mut k = 0;
+            for a in (0..d).rev() {
+                let c = ((st.x[a][i] * inv_w).floor() as i64).clamp(0, nc[a] as i64 - 1) as usize;
+                k = k * nc[a] + c;
             }
-            c
+            k
         };
-        let index = |c: [usize; 3]| (c[2] * nc[1] + c[1]) * nc[0] + c[0];
-        let coords: Vec<[usize; 3]> = (0..n).map(cell_of).collect();
-        let (cstart, order) = super::cells::counting_sort(coords.iter().map(|c| index(*c)), ncell);
-        let rec: Vec<[f64; 4]> = order.iter().map(|&i| [st.x[0][i], st.x[1][i], st.x[2][i], i as f64]).collect();
+        let (cstart, order) = super::cells::counting_sort((0..n).map(index), ncell);
         let ns = sigma.len().isqrt();
+        // x, y, z and species per record, in cell order.
+        let rec: Vec<[f64; 4]> =
+            order.iter().map(|&i| [st.x[0][i], st.x[1][i], st.x[2][i], st.species[i] as f64]).collect();
         // Squared cut-off (σ_ij + s)² per species pair.
         let cut: Vec<f64> = sigma.iter().map(|sg| (sg + s) * (sg + s)).collect();
-        let zr = if d == 2 { 1 } else { 3 };
-        const BLOCK: usize = 512;
-        let parts: Vec<Block> = (0..n.div_ceil(BLOCK))
+        let grid = PackedGrid { n: nc, l, start: &cstart };
+        const CELLS: usize = 256;
+        let parts: Vec<Block> = (0..ncell.div_ceil(CELLS))
             .into_par_iter()
             .map(|b| {
-                let mut counts = Vec::with_capacity(BLOCK);
-                let mut nb = Vec::with_capacity(BLOCK * 8);
-                // The neighbour-cell scan of the binning helper (cells.rs), on this coarser grid.
-                for (i, &c) in coords.iter().enumerate().take(((b + 1) * BLOCK).min(n)).skip(b * BLOCK) {
-                    let before = nb.len();
-                    let pi = [st.x[0][i], st.x[1][i], st.x[2][i]];
-                    let si = st.species[i] as usize * ns;
-                    let (cc, shift) = super::cells::neighbour_axes(c, nc, l, zr);
-                    // Non-empty cells first, compacted without branches (as in the event scans).
-                    let mut ranges = [(0usize, 0usize); 27];
-                    let mut bases = [[0.0f64; 3]; 27];
-                    let mut m = 0;
-                    for kz in 0..zr {
-                        for ky in 0..3 {
-                            for kx in 0..3 {
-                                let cell = index([cc[0][kx], cc[1][ky], cc[2][kz]]);
-                                let (a, e) = (cstart[cell] as usize, cstart[cell + 1] as usize);
-                                ranges[m] = (a, e);
-                                bases[m] = [shift[0][kx] - pi[0], shift[1][ky] - pi[1], shift[2][kz] - pi[2]];
-                                m += (e > a) as usize;
-                            }
-                        }
+                let (k0, k1) = (b * CELLS, ((b + 1) * CELLS).min(ncell));
+                let rows = cstart[k1] as usize - cstart[k0] as usize;
+                let mut counts = Vec::with_capacity(rows);
+                let mut nb = Vec::with_capacity(rows * 2);
+                let mut gap = Vec::with_capacity(rows * 2);
+                for k in k0..k1 {
+                    let (a, e) = (cstart[k] as usize, cstart[k + 1] as usize);
+                    if a == e {
+                        continue;
                     }
-                    for (&(a, e), base) in ranges[..m].iter().zip(&bases[..m]) {
-                        for q in &rec[a..e] {
-                            let j = q[3] as usize;
-                            let r = [q[0] + base[0], q[1] + base[1], q[2] + base[2]];
+                    let c = [k % nc[0], (k / nc[0]) % nc[1], k / (nc[0] * nc[1])];
+                    let f = grid.forward(c, k);
+                    for p in a..e {
+                        let before = nb.len();
+                        let rp = rec[p];
+                        let si = rp[3] as usize * ns;
+                        let mut test = |q: usize, sh: [f64; 3]| {
+                            let rq = &rec[q];
+                            let r = [(rq[0] - rp[0]) + sh[0], (rq[1] - rp[1]) + sh[1], (rq[2] - rp[2]) + sh[2]];
                             let r2 = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
-                            if r2 < cut[si + st.species[j] as usize] && j != i {
-                                nb.push(j as u32);
+                            let sij = si + rq[3] as usize;
+                            if r2 < cut[sij] {
+                                nb.push(order[q] as u32);
+                                gap.push(r2.sqrt() - sigma[sij]);
+                            }
+                        };
+                        for q in p + 1..e {
+                            test(q, [0.0; 3]);
+                        }
+                        for (&(a2, e2), &sh) in f.ranges[..f.len].iter().zip(&f.shifts[..f.len]) {
+                            for q in a2..e2 {
+                                test(q, sh);
                             }
                         }
+                        counts.push((nb.len() - before) as u32);
                     }
-                    counts.push((nb.len() - before) as u32);
                 }
-                (counts, nb)
+                (counts, nb, gap)
             })
             .collect();
+        self.owner.clear();
+        self.owner.extend(order.iter().map(|&i| i as u32));
         self.start.clear();
         self.start.reserve(n + 1);
         self.start.push(0);
         self.nb.clear();
+        self.gap.clear();
         let mut total = 0u32;
-        for (counts, nb) in &parts {
+        for (counts, nb, gap) in &parts {
             for &c in counts {
                 total += c;
                 self.start.push(total);
             }
             self.nb.extend_from_slice(nb);
+            self.gap.extend_from_slice(gap);
         }
         for a in 0..3 {
             self.xref[a].clear();
@@ -214,26 +249,24 @@ impl Verlet {
         for (a, &o) in order.iter().enumerate() {
             inv[o] = a as u32;
         }
-        let mut start = Vec::with_capacity(n + 1);
-        let mut nb = Vec::with_capacity(self.nb.len());
-        start.push(0u32);
-        for &o in order {
-            for &j in &self.nb[self.start[o] as usize..self.start[o + 1] as usize] {
-                nb.push(inv[j as usize]);
-            }
-            start.push(nb.len() as u32);
+        for o in self.owner.iter_mut().chain(self.nb.iter_mut()) {
+            *o = inv[*o as usize];
         }
-        self.start = start;
-        self.nb = nb;
         for a in 0..3 {
             let p: Vec<f64> = order.iter().map(|&i| self.xref[a][i]).collect();
             self.xref[a] = p;
         }
     }
 
-    /// Neighbours of particle i.
+    /// Row r of the list: its owner, the owner's listed partners and their gaps.
     #[inline]
-    pub fn neighbours(&self, i: usize) -> &[u32] {
-        &self.nb[self.start[i] as usize..self.start[i + 1] as usize]
+    pub fn row(&self, r: usize) -> (usize, &[u32], &[f64]) {
+        let (a, b) = (self.start[r] as usize, self.start[r + 1] as usize);
+        (self.owner[r] as usize, &self.nb[a..b], &self.gap[a..b])
+    }
+
+    /// Number of rows (one per particle).
+    pub fn rows(&self) -> usize {
+        self.owner.len()
     }
 }
