@@ -820,6 +820,11 @@ fn predict(st: &State, cells: &Cells, sigma: &[f64], ns: usize, i: usize, now: f
 #[inline(always)]
 fn cell_shift(st: &State, cells: &Cells, i: usize, j: usize) -> Option<[f64; 3]> {
     let (ci, cj) = (cells.coord[i], cells.coord[j]);
+    // Most pairs are one cell apart at most without wrapping: then j's cell is i's offset cell itself, no shift.
+    let near = |a: usize| (cj[a] as i64 - ci[a] as i64).abs() <= 1;
+    if near(0) & near(1) & near(2) {
+        return Some([0.0; 3]);
+    }
     let l = st.box_length;
     let mut shift = [0.0f64; 3];
     let mut adjacent = true;

@@ -30,8 +30,8 @@ type Block = (Vec<u32>, Vec<u32>, Vec<f64>);
 /// The list is rebuilt (or not used) when more than N / HOT_SHARE particles are hot.
 pub const HOT_SHARE: usize = 16;
 
-/// Skin width in units of σ_max.
-pub const SKIN: f64 = 0.3;
+/// Skin width in units of σ_max (0.3, 0.4, 0.5 measured on the dense kicked scene: 0.4 was fastest).
+pub const SKIN: f64 = 0.4;
 
 /// Relative safety margin on the hot threshold against rounding in D_k and |v_k|.
 const MARGIN: f64 = 1e-6;
@@ -156,7 +156,10 @@ impl Verlet {
         let index = |i: usize| {
             let mut k = 0;
             for a in (0..d).rev() {
-                let c = ((st.x[a][i] * inv_w).floor() as i64).clamp(0, nc[a] as i64 - 1) as usize;
+                // floor by truncation and a correction below zero (`f64::floor` is a libm call on baseline x86-64).
+                let q = st.x[a][i] * inv_w;
+                let t = q as i64;
+                let c = (t - (q < t as f64) as i64).clamp(0, nc[a] as i64 - 1) as usize;
                 k = k * nc[a] + c;
             }
             k
