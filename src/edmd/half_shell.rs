@@ -36,11 +36,24 @@ pub struct PackedGrid<'a> {
     pub start: &'a [u32],
 }
 
-/// The non-empty forward ranges of one cell (at most 13) and their image shifts: `ranges[..len]`.
+/// The non-empty forward ranges of one cell (at most 13) and their image shifts: `ranges[..len]` (scratch kept by
+/// the caller: entries from `len` on are left over from earlier cells and never read).
 pub struct Forward {
     pub ranges: [(usize, usize); 13],
     pub shifts: [[f64; 3]; 13],
     pub len: usize,
+}
+
+impl Forward {
+    pub fn new() -> Forward {
+        Forward { ranges: [(0, 0); 13], shifts: [[0.0; 3]; 13], len: 0 }
+    }
+}
+
+impl Default for Forward {
+    fn default() -> Self {
+        Forward::new()
+    }
 }
 
 impl PackedGrid<'_> {
@@ -49,12 +62,12 @@ impl PackedGrid<'_> {
     /// by cell. The non-empty ranges are compacted without branches (most are empty, and an unpredictable branch
     /// per empty range costs more than the pairs).
     #[inline(always)]
-    pub fn forward(&self, c: [usize; 3], k: usize) -> Forward {
+    pub fn forward(&self, c: [usize; 3], k: usize, f: &mut Forward) {
         let two = self.n[2] == 1;
         let [n0, n1, _] = self.n;
         let start = self.start;
         let (coord, shift) = neighbour_axes(c, self.n, self.l, if two { 1 } else { 3 });
-        let mut f = Forward { ranges: [(0, 0); 13], shifts: [[0.0; 3]; 13], len: 0 };
+        f.len = 0;
         let mut put = |kk: usize, width: usize, sh: [f64; 3]| {
             let (a, b) = (start[kk] as usize, start[kk + width] as usize);
             f.ranges[f.len] = (a, b);
@@ -77,7 +90,6 @@ impl PackedGrid<'_> {
                 put(row(y, z) + coord[0][x], 1, [shift[0][x], shift[1][y], shift[2][z]]);
             }
         }
-        f
     }
 }
 
@@ -95,9 +107,10 @@ mod tests {
             let start: Vec<u32> = (0..=total as u32).collect();
             let grid = PackedGrid { n, l: 1.0, start: &start };
             let mut met = vec![0u32; total * total];
+            let mut f = Forward::new();
             for k in 0..total {
                 let c = [k % n[0], (k / n[0]) % n[1], k / (n[0] * n[1])];
-                let f = grid.forward(c, k);
+                grid.forward(c, k, &mut f);
                 for &(a, b) in &f.ranges[..f.len] {
                     for q in a..b {
                         let (lo, hi) = (k.min(q), k.max(q));

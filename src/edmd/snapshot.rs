@@ -10,7 +10,7 @@
 
 use super::cells::Cells;
 use super::collision::pair_time;
-use super::half_shell::PackedGrid;
+use super::half_shell::{Forward, PackedGrid};
 use super::state::State;
 
 const NONE: u32 = u32::MAX;
@@ -77,6 +77,7 @@ impl Snapshot {
         self.best.resize(n, (window, NONE));
         let (rec, best, start) = (&self.rec, &mut self.best[..], &self.start);
         let grid = PackedGrid { n: cells.n, l, start };
+        let mut f = Forward::new();
         // Each non-empty cell once: from its first record to the next cell's.
         let mut a = 0;
         while a < n {
@@ -88,7 +89,7 @@ impl Snapshot {
                     solve(rec, best, p, q, [0.0; 3], sigma, ns, window);
                 }
             }
-            let f = grid.forward([c[0] as usize, c[1] as usize, c[2] as usize], k);
+            grid.forward([c[0] as usize, c[1] as usize, c[2] as usize], k, &mut f);
             for (&(a2, b2), &sh) in f.ranges[..f.len].iter().zip(&f.shifts[..f.len]) {
                 for p in a..b {
                     for q in a2..b2 {

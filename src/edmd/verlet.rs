@@ -21,7 +21,7 @@
 
 use rayon::prelude::*;
 
-use super::half_shell::PackedGrid;
+use super::half_shell::{Forward, PackedGrid};
 use super::state::State;
 
 /// Row lengths, partners and gaps of one block of cells during a build.
@@ -181,13 +181,14 @@ impl Verlet {
                 let mut counts = Vec::with_capacity(rows);
                 let mut nb = Vec::with_capacity(rows * 2);
                 let mut gap = Vec::with_capacity(rows * 2);
+                let mut f = Forward::new();
                 for k in k0..k1 {
                     let (a, e) = (cstart[k] as usize, cstart[k + 1] as usize);
                     if a == e {
                         continue;
                     }
                     let c = [k % nc[0], (k / nc[0]) % nc[1], k / (nc[0] * nc[1])];
-                    let f = grid.forward(c, k);
+                    grid.forward(c, k, &mut f);
                     for p in a..e {
                         let before = nb.len();
                         let rp = rec[p];
