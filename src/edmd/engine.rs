@@ -27,7 +27,7 @@ const NONE: u32 = u32::MAX;
 /// are renumbered at every window end.
 pub const RENUMBER_EVERY: u64 = 8;
 
-/// Row blocks of the list pass for N >= 4096 on more than one thread (see `predict_from_list`): enough for two
+/// Blocks of the list pass for 8192 or more pairs on more than one thread (see `predict_from_list`): enough for two
 /// cores, few enough that the per-block running bests (N entries each) stay cheap to merge.
 const PAIR_BLOCKS: usize = 2;
 
@@ -533,33 +533,29 @@ impl Simulation {
         }
         // Each listed pair of cold particles that may meet in the window, once (the list holds each pair once),
         // offered to both: the separation (x_j − x_i) + shift is antisymmetric, so both get the contact time their
-        // own scan would give. With more than one thread the rows go in PAIR_BLOCKS blocks, each with its own
+        // own scan would give. With more than one thread the pairs go in PAIR_BLOCKS blocks, each with its own
         // running bests, merged after: every pair's time is computed the same way in any block, and the (time,
         // index) minimum does not depend on the order of the offers, so neither the blocks nor the thread count
         // change the result.
-        let rows = vl.rows();
-        let blocks = if rows >= 4096 && rayon::current_num_threads() > 1 { PAIR_BLOCKS } else { 1 };
-        let solve_rows = |rows: std::ops::Range<usize>, best: &mut [(f64, u32)]| {
-            for r in rows {
-                let (i, partners, gaps) = vl.row(r);
-                let ei = vl.reach[i];
-                for (&j, &gap) in partners.iter().zip(gaps) {
-                    let j = j as usize;
-                    // Too far apart to meet in this window, or one of the two is hot.
-                    if !vl.may_meet(gap, ei, vl.reach[j]) {
-                        continue;
+        let pairs = vl.pairs.len();
+        let blocks = if pairs >= 8192 && rayon::current_num_threads() > 1 { PAIR_BLOCKS } else { 1 };
+        let solve_pairs = |range: std::ops::Range<usize>, best: &mut [(f64, u32)]| {
+            for (&[i, j], &gap) in vl.pairs[range.clone()].iter().zip(&vl.gap[range]) {
+                let (i, j) = (i as usize, j as usize);
+                // Too far apart to meet in this window, or one of the two is hot.
+                if !vl.may_meet(gap, vl.reach[i], vl.reach[j]) {
+                    continue;
+                }
+                let pi = [st.x[0][i], st.x[1][i], st.x[2][i]];
+                let si = st.species[i] as usize * ns;
+                if let Some(shift) = cell_shift(st, cells, i, j)
+                    && let Some(t) = listed_pair_time(st, sigma, si, pi, st.velocity(i), j, shift, window)
+                {
+                    if better(t, j as u32, best[i].0, best[i].1, window) {
+                        best[i] = (t, j as u32);
                     }
-                    let pi = [st.x[0][i], st.x[1][i], st.x[2][i]];
-                    let si = st.species[i] as usize * ns;
-                    if let Some(shift) = cell_shift(st, cells, i, j)
-                        && let Some(t) = listed_pair_time(st, sigma, si, pi, st.velocity(i), j, shift, window)
-                    {
-                        if better(t, j as u32, best[i].0, best[i].1, window) {
-                            best[i] = (t, j as u32);
-                        }
-                        if better(t, i as u32, best[j].0, best[j].1, window) {
-                            best[j] = (t, i as u32);
-                        }
+                    if better(t, i as u32, best[j].0, best[j].1, window) {
+                        best[j] = (t, i as u32);
                     }
                 }
             }
@@ -569,14 +565,14 @@ impl Simulation {
         best.clear();
         best.resize(n, (window, NONE));
         if blocks == 1 {
-            solve_rows(0..rows, best);
+            solve_pairs(0..pairs, best);
         } else {
-            let per = rows.div_ceil(blocks);
+            let per = pairs.div_ceil(blocks);
             let parts: Vec<Vec<(f64, u32)>> = (0..blocks)
                 .into_par_iter()
                 .map(|b| {
                     let mut local = vec![(window, NONE); n];
-                    solve_rows(b * per..((b + 1) * per).min(rows), &mut local);
+                    solve_pairs(b * per..((b + 1) * per).min(pairs), &mut local);
                     local
                 })
                 .collect();

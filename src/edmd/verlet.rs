@@ -24,8 +24,8 @@ use rayon::prelude::*;
 use super::half_shell::{Forward, PackedGrid};
 use super::state::State;
 
-/// Row lengths, partners and gaps of one block of cells during a build.
-type Block = (Vec<u32>, Vec<u32>, Vec<f64>);
+/// Pairs and gaps of one block of cells during a build.
+type Block = (Vec<[u32; 2]>, Vec<f64>);
 
 /// The list is rebuilt (or not used) when more than N / HOT_SHARE particles are hot.
 pub const HOT_SHARE: usize = 16;
@@ -36,18 +36,15 @@ pub const SKIN: f64 = 0.4;
 /// Relative safety margin on the hot threshold against rounding in D_k and |v_k|.
 const MARGIN: f64 = 1e-6;
 
-/// The list and the reference positions it was built at. Each listed pair appears once: row r (compressed,
-/// `nb[start[r]..start[r + 1]]`) holds the partners of particle `owner[r]` met through its half shell; the rows
-/// follow the build grid's cell order.
+/// The list (each pair once, in the build grid's cell order, with its gap at the build) and the reference
+/// positions it was built at.
 #[derive(Debug, Clone, Default)]
 pub struct Verlet {
     /// Skin width s (absolute).
     pub skin: f64,
     /// Whether the list is current (built and not yet invalidated).
     pub valid: bool,
-    pub owner: Vec<u32>,
-    pub start: Vec<u32>,
-    pub nb: Vec<u32>,
+    pub pairs: Vec<[u32; 2]>,
     /// Gap |r_ij| − σ_ij of each listed pair at the build.
     pub gap: Vec<f64>,
     /// e_k of this window for a cold particle, −∞ for a hot one (its pairs are then never taken from the list).
@@ -178,8 +175,7 @@ impl Verlet {
             .map(|b| {
                 let (k0, k1) = (b * CELLS, ((b + 1) * CELLS).min(ncell));
                 let rows = cstart[k1] as usize - cstart[k0] as usize;
-                let mut counts = Vec::with_capacity(rows);
-                let mut nb = Vec::with_capacity(rows * 2);
+                let mut pairs = Vec::with_capacity(rows * 2);
                 let mut gap = Vec::with_capacity(rows * 2);
                 let mut f = Forward::new();
                 for k in k0..k1 {
@@ -190,8 +186,8 @@ impl Verlet {
                     let c = [k % nc[0], (k / nc[0]) % nc[1], k / (nc[0] * nc[1])];
                     grid.forward(c, k, &mut f);
                     for p in a..e {
-                        let before = nb.len();
                         let rp = rec[p];
+                        let ip = order[p] as u32;
                         let si = rp[3] as usize * ns;
                         let mut test = |q: usize, sh: [f64; 3]| {
                             let rq = &rec[q];
@@ -199,7 +195,7 @@ impl Verlet {
                             let r2 = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
                             let sij = si + rq[3] as usize;
                             if r2 < cut[sij] {
-                                nb.push(order[q] as u32);
+                                pairs.push([ip, order[q] as u32]);
                                 gap.push(r2.sqrt() - sigma[sij]);
                             }
                         };
@@ -211,26 +207,15 @@ impl Verlet {
                                 test(q, sh);
                             }
                         }
-                        counts.push((nb.len() - before) as u32);
                     }
                 }
-                (counts, nb, gap)
+                (pairs, gap)
             })
             .collect();
-        self.owner.clear();
-        self.owner.extend(order.iter().map(|&i| i as u32));
-        self.start.clear();
-        self.start.reserve(n + 1);
-        self.start.push(0);
-        self.nb.clear();
+        self.pairs.clear();
         self.gap.clear();
-        let mut total = 0u32;
-        for (counts, nb, gap) in &parts {
-            for &c in counts {
-                total += c;
-                self.start.push(total);
-            }
-            self.nb.extend_from_slice(nb);
+        for (pairs, gap) in &parts {
+            self.pairs.extend_from_slice(pairs);
             self.gap.extend_from_slice(gap);
         }
         for a in 0..3 {
@@ -253,24 +238,12 @@ impl Verlet {
         for (a, &o) in order.iter().enumerate() {
             inv[o] = a as u32;
         }
-        for o in self.owner.iter_mut().chain(self.nb.iter_mut()) {
+        for o in self.pairs.iter_mut().flatten() {
             *o = inv[*o as usize];
         }
         for a in 0..3 {
             let p: Vec<f64> = order.iter().map(|&i| self.xref[a][i]).collect();
             self.xref[a] = p;
         }
-    }
-
-    /// Row r of the list: its owner, the owner's listed partners and their gaps.
-    #[inline]
-    pub fn row(&self, r: usize) -> (usize, &[u32], &[f64]) {
-        let (a, b) = (self.start[r] as usize, self.start[r + 1] as usize);
-        (self.owner[r] as usize, &self.nb[a..b], &self.gap[a..b])
-    }
-
-    /// Number of rows (one per particle).
-    pub fn rows(&self) -> usize {
-        self.owner.len()
     }
 }
