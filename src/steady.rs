@@ -196,6 +196,21 @@ pub fn solve_with(model: &Model, approximation: Approximation, options: &NewtonO
                 let first = solve_with(model, Approximation::Sonine, options)?;
                 let x0 = SVector::from([first.temperature_ratio.ln(), first.lambda[0], first.lambda[1]]);
                 let again = newton_3(&system, x0, options);
+                if !again.converged {
+                    // Where the cumulants are of order one the non-linear closure's HCS branch ends in a fold
+                    // (docs/beyond-sonine.md, "Where the non-linear closure has no HCS state").
+                    return Err(Error::NoConvergence {
+                        solver: "Newton (Sonine HCS)",
+                        iterations: full.iterations + again.iterations,
+                        residual: again.residual,
+                        reason: format!(
+                            "{}; the non-linear closure probably has no HCS root here: Newton stalls at a positive \
+                             residual, as past the fold of its branch, where the linear closure gives lambda = \
+                             ({:.3}, {:.3}) (the Sonine expansion has broken down; see docs/beyond-sonine.md)",
+                            again.reason, first.lambda[0], first.lambda[1]
+                        ),
+                    });
+                }
                 full = NewtonReport { iterations: full.iterations + again.iterations, ..again };
             } else if !full.converged {
                 // Fallback: the HCS cumulant equations are linear in lambda, so the problem reduces exactly to one

@@ -348,7 +348,10 @@ proptest! {
         }
     }
 
-    /// Relabelling 1 <-> 2 for both closures (a3 swaps with lambda).
+    /// Relabelling 1 <-> 2 for both closures (a3 swaps with lambda), outcome included: both labellings are
+    /// solved, or neither. Neither only for the non-linear closure in the HCS where the linear one has
+    /// max |lambda_i| > 0.5: its branch ends in a fold there (docs/beyond-sonine.md; in 20 000 random cases of
+    /// this domain 8 such, all at max |lambda_i| >= 0.63; the case saved in limits.proptest-regressions is one).
     #[test]
     fn beyond_sonine_relabelling_is_a_symmetry(
         d in 2usize..=3,
@@ -362,8 +365,18 @@ proptest! {
         let bath = driven.then_some([0.1, 0.2, 1.0, 2.0]);
         let m = model(&scene_text(d, phi, [10f64.powf(log_mass_ratio), 1.0], [10f64.powf(log_size_ratio), 1.0], x1, [a, b, c], bath, None));
         for approximation in BEYOND {
-            let s = steady::solve(&m, approximation).unwrap();
-            let r = steady::solve(&m.relabelled(), approximation).unwrap();
+            let (s, r) = match (steady::solve(&m, approximation), steady::solve(&m.relabelled(), approximation)) {
+                (Ok(s), Ok(r)) => (s, r),
+                (Err(e), Err(_)) => {
+                    let linear = steady::solve(&m, Approximation::Sonine).unwrap();
+                    let big = linear.lambda[0].abs().max(linear.lambda[1].abs());
+                    prop_assert!(approximation == Approximation::SonineNonlinear && !driven && big > 0.5,
+                        "{approximation:?} (driven {driven}) failed at linear max |lambda| = {big}: {e}");
+                    continue;
+                }
+                (s, r) => return Err(TestCaseError::fail(format!("{approximation:?}: one labelling solved: {:?} vs {:?}",
+                    s.map(|s| s.temperature_ratio), r.map(|r| r.temperature_ratio)))),
+            };
             prop_assert!((s.temperature_ratio * r.temperature_ratio - 1.0).abs() < 1e-10);
             prop_assert!((s.lambda[0] - r.lambda[1]).abs() < 1e-10 && (s.lambda[1] - r.lambda[0]).abs() < 1e-10);
             let (sa, ra) = (s.a3.unwrap_or([0.0; 2]), r.a3.unwrap_or([0.0; 2]));
