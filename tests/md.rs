@@ -141,36 +141,39 @@ fn dilute_cells_with_a_margin_miss_no_collision() {
 }
 
 /// The neighbour list is a cache: a dense kicked mixture of two sizes (the list rebuilt many times, pairs skipped
-/// by their build gap) follows the same trajectory bit for bit with the list as with the full cell scan of every
-/// particle at every window start. (In debug builds every list window is also checked against the full scan.)
+/// by their build gap), spheres and disks, follows the same trajectory bit for bit with the list as with the full
+/// cell scan of every particle at every window start. (In debug builds every list window is also checked against
+/// the full scan.)
 #[test]
 fn neighbour_list_changes_no_trajectory() {
-    let mut cfg = Config::new(
-        3,
-        vec![Species { mass: 2.0, diameter: 1.0 }, Species { mass: 1.0, diameter: 0.7 }],
-        vec![1200, 1200],
-        vec![0.85, 0.85, 0.85, 0.85],
-        0.25,
-        0.01,
-    )
-    .unwrap();
-    cfg.bath = Some(Bath { gamma_b: 0.1, xi_b2: 0.5, beta: 1.0, lambda: 2.0 });
-    let run = |list: bool| {
-        let mut s = Simulation::new(cfg.clone(), 3).unwrap();
-        s.use_neighbour_list(list);
-        for _ in 0..400 {
-            s.step().unwrap();
-        }
-        s
-    };
-    let (with, without) = (run(true), run(false));
-    let builds = with.list_stats().0;
-    assert!(builds >= 20, "the list was built {builds} times");
-    // (The one build is the set-up's first prediction, before the list was switched off.)
-    assert!(without.list_stats().0 <= 1);
-    assert!(with.counters.collisions > 20_000, "{} collisions", with.counters.collisions);
-    assert_eq!(with.counters, without.counters);
-    assert_eq!(with.state, without.state);
+    for (d, phi) in [(3, 0.25), (2, 0.45)] {
+        let mut cfg = Config::new(
+            d,
+            vec![Species { mass: 2.0, diameter: 1.0 }, Species { mass: 1.0, diameter: 0.7 }],
+            vec![1200, 1200],
+            vec![0.85, 0.85, 0.85, 0.85],
+            phi,
+            0.01,
+        )
+        .unwrap();
+        cfg.bath = Some(Bath { gamma_b: 0.1, xi_b2: 0.5, beta: 1.0, lambda: 2.0 });
+        let run = |list: bool| {
+            let mut s = Simulation::new(cfg.clone(), 3).unwrap();
+            s.use_neighbour_list(list);
+            for _ in 0..400 {
+                s.step().unwrap();
+            }
+            s
+        };
+        let (with, without) = (run(true), run(false));
+        let builds = with.list_stats().0;
+        assert!(builds >= 20, "d = {d}: the list was built {builds} times");
+        // (The one build is the set-up's first prediction, before the list was switched off.)
+        assert!(without.list_stats().0 <= 1);
+        assert!(with.counters.collisions > 10_000, "d = {d}: {} collisions", with.counters.collisions);
+        assert_eq!(with.counters, without.counters, "d = {d}");
+        assert_eq!(with.state, without.state, "d = {d}");
+    }
 }
 
 #[test]
