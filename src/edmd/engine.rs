@@ -991,7 +991,8 @@ fn crossing(st: &State, cells: &Cells, i: usize, now: f64, window: f64, p: &mut 
         let v = st.v[a][i];
         let lo = c[a] as f64 * cells.width[a] - cells.margin;
         gaps[a] = if v > 0.0 { lo + cells.width[a] + 2.0 * cells.margin - pi[a] } else { lo - pi[a] };
-        within[a] = v != 0.0 && !(gaps[a].abs() > v.abs() * reach && gaps[a] * v > 0.0);
+        // Bitwise, not short-circuit: the signs are unpredictable.
+        within[a] = (v != 0.0) & !((gaps[a].abs() > v.abs() * reach) & (gaps[a] * v > 0.0));
     }
     // In a short window most particles reach no wall: one predictable branch spares the divisions.
     if !(within[0] | within[1] | within[2]) {
