@@ -460,8 +460,8 @@ impl Simulation {
                 p.partner_collisions = self.state.collisions[j as usize];
             }
         }
-        // One pass over the particles: the crossings, the queue entries
-        // and the rms speed of each species (sums in ascending particle order) for the event cap.
+        // One pass over the particles: the crossings, the queue entries and the rms speed of each species (sums in
+        // ascending particle order) for the event cap.
         let ns = self.config.species.len();
         let (mut s2, mut count) = (vec![0.0f64; ns], vec![0usize; ns]);
         let mut events = std::mem::take(&mut self.events);
@@ -489,7 +489,7 @@ impl Simulation {
                     (p.t_collision, p.partner, p.partner_collisions),
                     (q.t_collision, q.partner, q.partner_collisions),
                     "collision of {i} (hot {})",
-                    self.verlet.is_hot[i]
+                    self.verlet.is_hot(i)
                 );
                 if p.t_crossing < window || q.t_crossing < window {
                     assert_eq!(
@@ -595,7 +595,7 @@ impl Simulation {
             let h = h as usize;
             for &k in cells.neighbours_of(cells.coord[h]) {
                 for j in cells.members(k) {
-                    if j == h || vl.is_hot[j] {
+                    if j == h || vl.is_hot(j) {
                         continue;
                     }
                     let p = &mut self.predictions[j];

@@ -50,9 +50,8 @@ pub struct Verlet {
     /// e_k of this window for a cold particle, −∞ for a hot one (its pairs are then never taken from the list).
     pub reach: Vec<f64>,
     pub xref: [Vec<f64>; 3],
-    /// Hot particles of the current window (ascending) and the per-particle flag.
+    /// Hot particles of the current window (ascending).
     pub hot: Vec<u32>,
-    pub is_hot: Vec<bool>,
     /// Number of list builds (diagnostics).
     pub builds: u64,
     /// Never use the list (every window takes the full cell scan; the trajectory is the same).
@@ -61,13 +60,19 @@ pub struct Verlet {
 
 impl Verlet {
     pub fn new(skin: f64, n: usize) -> Verlet {
-        Verlet { skin, is_hot: vec![false; n], ..Verlet::default() }
+        Verlet { skin, reach: vec![f64::NEG_INFINITY; n], ..Verlet::default() }
     }
 
     /// Hot threshold on e_k.
     #[inline]
     fn threshold(&self) -> f64 {
         0.5 * self.skin * (1.0 - MARGIN)
+    }
+
+    /// Whether particle i is hot in this window (its reach is −∞).
+    #[inline]
+    pub fn is_hot(&self, i: usize) -> bool {
+        self.reach[i] == f64::NEG_INFINITY
     }
 
     /// Whether a listed pair of build gap `gap` and reaches `ei`, `ej` (see [`Verlet::reach`]) may meet inside
@@ -108,7 +113,6 @@ impl Verlet {
         let l = st.box_length;
         let d = st.dimension;
         self.hot.clear();
-        self.is_hot.resize(st.len(), false);
         self.reach.resize(st.len(), f64::NEG_INFINITY);
         for i in 0..st.len() {
             let v2 = st.v[0][i] * st.v[0][i] + st.v[1][i] * st.v[1][i] + st.v[2][i] * st.v[2][i];
@@ -122,7 +126,6 @@ impl Verlet {
                 e += d2.sqrt();
             }
             let hot = e.is_nan() || e >= th;
-            self.is_hot[i] = hot;
             self.reach[i] = if hot { f64::NEG_INFINITY } else { e };
             if hot {
                 self.hot.push(i as u32);
