@@ -44,6 +44,7 @@ pub struct Verlet {
     pub skin: f64,
     /// Whether the list is current (built and not yet invalidated).
     pub valid: bool,
+    /// Every pair closer than σ_ij + s at the build, once, in the build grid's cell order.
     pub pairs: Vec<[u32; 2]>,
     /// Gap |r_ij| − σ_ij of each listed pair at the build.
     pub gap: Vec<f64>,
