@@ -509,28 +509,38 @@ impl Simulation {
     }
 
     /// The bulk re-prediction from the Verlet list: a cold particle against its listed neighbours that sit in
-    /// adjacent cells, a hot one against all neighbouring cells; then every hot particle's pairs are offered to
-    /// its cold neighbours. Every pair that can collide in the window is solved with the arithmetic of
-    /// [`scan_offsets`] (once for a pair of cold particles), so the predictions equal those of the full cell scan.
+    /// adjacent cells, a hot one against all neighbouring cells, and every pair a hot particle meets there is
+    /// offered to its cold partner too. Every pair that can collide in the window is solved with the arithmetic
+    /// of [`scan_offsets`] (once per pair), so the predictions equal those of the full cell scan.
     fn predict_from_list(&mut self) {
         let window = self.config.window;
         let ns = self.config.species.len();
         let (st, cells, sigma, vl) = (&self.state, &self.cells, &self.sigma, &self.verlet);
         let z = if st.dimension == 2 { Offsets::ZERO } else { Offsets::ALL };
-        self.predictions.iter_mut().for_each(|p| *p = Prediction::EMPTY);
-        let hot: Vec<Prediction> = vl
+        // Each hot particle's own scan, keeping every partner it meets in the window: the pair (h, j) solved
+        // from j's side has the separation and relative velocity negated exactly ((x_h − x_j) − shift against
+        // (x_j − x_h) + shift), hence the same contact time, so the hot scan's times are j's offers.
+        let hot: Vec<(Prediction, Vec<(u32, f64)>)> = vl
             .hot
             .par_iter()
             .with_min_len(64)
             .map(|&h| {
-                let mut p = Prediction::EMPTY;
-                scan_offsets(st, cells, sigma, ns, h as usize, 0.0, window, [Offsets::ALL, Offsets::ALL, z], &mut p);
-                p
+                let (mut p, mut met) = (Prediction::EMPTY, Vec::new());
+                scan_offsets_into::<true>(
+                    st,
+                    cells,
+                    sigma,
+                    ns,
+                    h as usize,
+                    0.0,
+                    window,
+                    [Offsets::ALL, Offsets::ALL, z],
+                    &mut p,
+                    &mut met,
+                );
+                (p, met)
             })
             .collect();
-        for (&h, p) in vl.hot.iter().zip(hot) {
-            self.predictions[h as usize] = p;
-        }
         // Each listed pair of cold particles that may meet in the window, once (the list holds each pair once),
         // offered to both: the separation (x_j − x_i) + shift is antisymmetric, so both get the contact time their
         // own scan would give. With more than one thread the pairs go in PAIR_BLOCKS blocks, each with its own
@@ -584,34 +594,24 @@ impl Simulation {
                 }
             }
         }
+        for (&h, (_, met)) in vl.hot.iter().zip(&hot) {
+            for &(j, t) in met {
+                let b = &mut best[j as usize];
+                if !vl.is_hot(j as usize) && better(t, h, b.0, b.1, window) {
+                    *b = (t, h);
+                }
+            }
+        }
         for (p, &(t, j)) in self.predictions.iter_mut().zip(best.iter()) {
+            *p = Prediction::EMPTY;
             if j != NONE {
                 p.t_collision = t;
                 p.partner = j;
                 p.partner_collisions = st.collisions[j as usize];
             }
         }
-        for &h in &vl.hot {
-            let h = h as usize;
-            for &k in cells.neighbours_of(cells.coord[h]) {
-                for j in cells.members(k) {
-                    if j == h || vl.is_hot(j) {
-                        continue;
-                    }
-                    let p = &mut self.predictions[j];
-                    let best_t = p.t_collision.min(window);
-                    let shift = cell_shift(st, cells, j, h).expect("adjacent cells");
-                    let pj = [st.x[0][j], st.x[1][j], st.x[2][j]];
-                    let sj = st.species[j] as usize * ns;
-                    if let Some(t) = listed_pair_time(st, sigma, sj, pj, st.velocity(j), h, shift, best_t)
-                        && better(t, h as u32, best_t, p.partner, window)
-                    {
-                        p.t_collision = t;
-                        p.partner = h as u32;
-                        p.partner_collisions = st.collisions[h];
-                    }
-                }
-            }
+        for (&h, (p, _)) in vl.hot.iter().zip(hot) {
+            self.predictions[h as usize] = p;
         }
     }
 
@@ -906,6 +906,26 @@ fn scan_offsets(
     off: [Offsets; 3],
     p: &mut Prediction,
 ) {
+    scan_offsets_into::<false>(st, cells, sigma, ns, i, now, window, off, p, &mut Vec::new());
+}
+
+/// [`scan_offsets`], and with `RECORD` every partner met within the window goes into `met` with its contact time
+/// (each pair then solved up to the window end instead of the running best: the same times, see
+/// `predict_from_list`).
+#[allow(clippy::too_many_arguments)]
+#[inline]
+fn scan_offsets_into<const RECORD: bool>(
+    st: &State,
+    cells: &Cells,
+    sigma: &[f64],
+    ns: usize,
+    i: usize,
+    now: f64,
+    window: f64,
+    off: [Offsets; 3],
+    p: &mut Prediction,
+    met: &mut Vec<(u32, f64)>,
+) {
     let pi = st.position_at(i, now);
     let vi = st.velocity(i);
     let si = st.species[i] as usize * ns;
@@ -961,7 +981,19 @@ fn scan_offsets(
                 (x1[j] + v1[j] * dt - pi[1]) + base[1],
                 (x2[j] + v2[j] * dt - pi[2]) + base[2],
             ];
-            offer(r, w, sigma[si + species[j] as usize], j, now, window, &mut best_t, &mut best_j);
+            let sg = sigma[si + species[j] as usize];
+            if RECORD {
+                if let Some(dt) = pair_time(r, w, sg, window - now) {
+                    let t = now + dt;
+                    met.push((j as u32, t));
+                    if better(t, j as u32, best_t, best_j, window) {
+                        best_t = t;
+                        best_j = j as u32;
+                    }
+                }
+            } else {
+                offer(r, w, sg, j, now, window, &mut best_t, &mut best_j);
+            }
         }
     }
     if best_j != p.partner {
