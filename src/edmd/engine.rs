@@ -547,7 +547,7 @@ impl Simulation {
         // running bests, merged after: every pair's time is computed the same way in any block, and the (time,
         // index) minimum does not depend on the order of the offers, so neither the blocks nor the thread count
         // change the result.
-        let pairs = vl.pairs.len();
+        let pairs = vl.in_reach();
         let blocks = if pairs >= 8192 && rayon::current_num_threads() > 1 { PAIR_BLOCKS } else { 1 };
         let solve_pairs = |range: std::ops::Range<usize>, best: &mut [(f64, u32)]| {
             for (&[i, j], &gap) in vl.pairs[range.clone()].iter().zip(&vl.gap[range]) {

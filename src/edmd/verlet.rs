@@ -15,8 +15,10 @@
 //! Most listed pairs cannot meet in a given window either: their gap at the build, g_ij = |r_ij| − σ_ij,
 //! shrinks by at most D_i + D_j since, and the window closes at most (|v_i| + |v_j|) Δt more, so a pair with
 //! g_ij > e_i + e_j is skipped without being solved ([`Verlet::may_meet`]; any other periodic image is farther
-//! than L − σ_max − 2 s ≥ 2 σ_max + s, beyond reach). The list is a cache: the predictions are the same with or
-//! without it (the same candidate set and the same arithmetic, see `engine.rs`; tested by
+//! than L − σ_max − 2 s ≥ 2 σ_max + s, beyond reach). The pairs are kept in [`BANDS`] bands of ascending build
+//! gap, so that a window whose largest cold reach is E visits only the bands whose lower edge is within 2 E: in
+//! the first windows after a build, when nobody has moved far yet, a fraction of the list. The list is a cache:
+//! the predictions are the same with or without it (the same candidate set and the same arithmetic, see `engine.rs`; tested by
 //! `neighbour_list_changes_no_trajectory`), so it is not part of a checkpoint.
 
 use rayon::prelude::*;
@@ -36,6 +38,9 @@ pub const SKIN: f64 = 0.4;
 /// Relative safety margin on the hot threshold against rounding in D_k and |v_k|.
 const MARGIN: f64 = 1e-6;
 
+/// Bands of build gap the pairs are sorted into (band b starts at gap b s / BANDS).
+pub const BANDS: usize = 8;
+
 /// The list (each pair once, in the build grid's cell order, with its gap at the build) and the reference
 /// positions it was built at.
 #[derive(Debug, Clone, Default)]
@@ -48,6 +53,12 @@ pub struct Verlet {
     pub pairs: Vec<[u32; 2]>,
     /// Gap |r_ij| − σ_ij of each listed pair at the build.
     pub gap: Vec<f64>,
+    /// Lower gap edge of each band (band b holds the pairs with edge[b] <= gap < edge[b + 1]; edge[0] = −∞).
+    pub edge: [f64; BANDS],
+    /// End of each band in `pairs`.
+    pub band_end: [usize; BANDS],
+    /// The largest reach of a cold particle in this window.
+    pub reach_max: f64,
     /// e_k of this window for a cold particle, −∞ for a hot one (its pairs are then never taken from the list).
     pub reach: Vec<f64>,
     pub xref: [Vec<f64>; 3],
@@ -74,6 +85,15 @@ impl Verlet {
     #[inline]
     pub fn is_hot(&self, i: usize) -> bool {
         self.reach[i] == f64::NEG_INFINITY
+    }
+
+    /// The listed pairs that may meet in this window are all among the first `in_reach()`: the bands beyond hold
+    /// gaps above 2 E(1 + margin) + margin s >= the bound of [`Verlet::may_meet`] for every pair of cold particles
+    /// (E = [`Verlet::reach_max`]; rounding is monotone, so the inequality holds in floating point too).
+    pub fn in_reach(&self) -> usize {
+        let bound = (self.reach_max + self.reach_max) * (1.0 + MARGIN) + MARGIN * self.skin;
+        let open = self.edge.iter().filter(|&&e| e <= bound).count();
+        self.band_end[open - 1]
     }
 
     /// Whether a listed pair of build gap `gap` and reaches `ei`, `ej` (see [`Verlet::reach`]) may meet inside
@@ -115,6 +135,7 @@ impl Verlet {
         let d = st.dimension;
         self.hot.clear();
         self.reach.resize(st.len(), f64::NEG_INFINITY);
+        let mut reach_max = 0.0f64;
         for i in 0..st.len() {
             let v2 = st.v[0][i] * st.v[0][i] + st.v[1][i] * st.v[1][i] + st.v[2][i] * st.v[2][i];
             let mut e = v2.sqrt() * window;
@@ -128,6 +149,7 @@ impl Verlet {
             }
             let hot = e.is_nan() || e >= th;
             self.reach[i] = if hot { f64::NEG_INFINITY } else { e };
+            reach_max = if hot { reach_max } else { reach_max.max(e) };
             if hot {
                 self.hot.push(i as u32);
                 if self.hot.len() > limit {
@@ -135,6 +157,7 @@ impl Verlet {
                 }
             }
         }
+        self.reach_max = reach_max;
         self.hot.len()
     }
 
@@ -216,12 +239,37 @@ impl Verlet {
                 (pairs, gap)
             })
             .collect();
-        self.pairs.clear();
-        self.gap.clear();
-        for (pairs, gap) in &parts {
-            self.pairs.extend_from_slice(pairs);
-            self.gap.extend_from_slice(gap);
+        // Into bands of ascending gap (a stable counting sort: cell order within a band).
+        self.edge[0] = f64::NEG_INFINITY;
+        for b in 1..BANDS {
+            self.edge[b] = b as f64 * s / BANDS as f64;
         }
+        let edge = self.edge;
+        let band = |g: f64| edge[1..].iter().map(|&e| (g >= e) as usize).sum::<usize>();
+        let mut end = [0usize; BANDS];
+        for (_, gap) in &parts {
+            for &g in gap {
+                end[band(g)] += 1;
+            }
+        }
+        for b in 1..BANDS {
+            end[b] += end[b - 1];
+        }
+        let total = end[BANDS - 1];
+        let mut at: [usize; BANDS] = std::array::from_fn(|b| if b == 0 { 0 } else { end[b - 1] });
+        self.pairs.clear();
+        self.pairs.resize(total, [0; 2]);
+        self.gap.clear();
+        self.gap.resize(total, 0.0);
+        for (pairs, gap) in &parts {
+            for (&pr, &g) in pairs.iter().zip(gap) {
+                let k = &mut at[band(g)];
+                self.pairs[*k] = pr;
+                self.gap[*k] = g;
+                *k += 1;
+            }
+        }
+        self.band_end = end;
         for a in 0..3 {
             self.xref[a].clear();
             self.xref[a].extend_from_slice(&st.x[a]);
