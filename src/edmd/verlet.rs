@@ -299,3 +299,83 @@ impl Verlet {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::{RngExt, SeedableRng};
+
+    /// A random (overlapping, which the list does not mind) state of two species in d dimensions.
+    fn random_state(d: usize, n: usize, l: f64, seed: u64) -> State {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+        let mut coord = |scale: f64, on: bool| -> Vec<f64> {
+            (0..n).map(|_| if on { scale * rng.random::<f64>() } else { 0.0 }).collect()
+        };
+        let x = [coord(l, true), coord(l, true), coord(l, d == 3)];
+        let v = [coord(1.0, true), coord(1.0, true), coord(1.0, d == 3)];
+        State {
+            dimension: d,
+            box_length: l,
+            x,
+            v,
+            species: (0..n).map(|i| (i % 2) as u16).collect(),
+            t: vec![0.0; n],
+            collisions: vec![0; n],
+            last_collision: vec![f64::NEG_INFINITY; n],
+        }
+    }
+
+    /// The build lists every pair closer than σ_ij + s exactly once (against all pairs by brute force), with its
+    /// gap, sorted into bands whose edges its gaps respect; and for any reaches, every pair past
+    /// [`Verlet::in_reach`] fails [`Verlet::may_meet`], while small reaches do cut the list short.
+    #[test]
+    fn bands_hold_every_near_pair_once_and_skip_only_pairs_that_cannot_meet() {
+        let sigma = [1.0, 0.85, 0.85, 0.7];
+        for (d, n, l) in [(3, 700, 11.0), (2, 500, 24.0)] {
+            let st = random_state(d, n, l, 7 + d as u64);
+            let mut vl = Verlet::new(SKIN, n);
+            // A window short enough that nobody is hot: the list is built.
+            assert!(vl.prepare(&st, &sigma, 1.0, 1e-3), "d = {d}");
+            let s = vl.skin;
+            let mut listed = std::collections::HashMap::new();
+            for (k, (&[i, j], &g)) in vl.pairs.iter().zip(&vl.gap).enumerate() {
+                assert!(listed.insert((i.min(j), i.max(j)), g).is_none(), "d = {d}: pair ({i}, {j}) listed twice");
+                let b = vl.band_end.iter().position(|&e| k < e).unwrap();
+                assert!(g >= vl.edge[b] && (b + 1 == BANDS || g < vl.edge[b + 1]), "d = {d}: gap {g} in band {b}");
+            }
+            for i in 0..n {
+                for j in i + 1..n {
+                    let r =
+                        st.minimum_image([st.x[0][i], st.x[1][i], st.x[2][i]], [st.x[0][j], st.x[1][j], st.x[2][j]]);
+                    let sg = sigma[st.species[i] as usize * 2 + st.species[j] as usize];
+                    let dist = (r[0] * r[0] + r[1] * r[1] + r[2] * r[2]).sqrt();
+                    match listed.get(&(i as u32, j as u32)) {
+                        Some(&g) => assert!((g - (dist - sg)).abs() < 1e-12, "d = {d}: gap of ({i}, {j})"),
+                        None => assert!(dist >= sg + s - 1e-12, "d = {d}: ({i}, {j}) at {dist} not listed"),
+                    }
+                }
+            }
+            let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(d as u64);
+            let mut cut_short = 0;
+            for round in 0..40 {
+                // Reaches below s/2, one particle in ten hot; the largest cold reach varies from round to round.
+                let top = 0.5 * s * (round as f64 + 1.0) / 40.0;
+                vl.reach_max = 0.0;
+                for e in vl.reach.iter_mut() {
+                    *e = if rng.random::<f64>() < 0.1 { f64::NEG_INFINITY } else { top * rng.random::<f64>() };
+                    vl.reach_max = vl.reach_max.max(*e);
+                }
+                let open = vl.in_reach();
+                cut_short += (open < vl.pairs.len()) as usize;
+                for (&[i, j], &g) in vl.pairs[open..].iter().zip(&vl.gap[open..]) {
+                    assert!(
+                        !vl.may_meet(g, vl.reach[i as usize], vl.reach[j as usize]),
+                        "d = {d}: pair ({i}, {j}) of gap {g} skipped at reach max {}",
+                        vl.reach_max
+                    );
+                }
+            }
+            assert!(cut_short >= 20, "d = {d}: the bands cut the list short in only {cut_short} of 40 rounds");
+        }
+    }
+}
