@@ -526,7 +526,7 @@ impl Simulation {
             .with_min_len(64)
             .map(|&h| {
                 let (mut p, mut met) = (Prediction::EMPTY, Vec::new());
-                scan_offsets_into::<true>(
+                scan_offsets::<true>(
                     st,
                     cells,
                     sigma,
@@ -658,7 +658,18 @@ impl Simulation {
             let mut off =
                 [Offsets::ALL, Offsets::ALL, if self.config.dimension == 2 { Offsets::ZERO } else { Offsets::ALL }];
             off[a] = Offsets::one(dir);
-            scan_offsets(&self.state, &self.cells, &self.sigma, ns, i, now, window, off, &mut q);
+            scan_offsets::<false>(
+                &self.state,
+                &self.cells,
+                &self.sigma,
+                ns,
+                i,
+                now,
+                window,
+                off,
+                &mut q,
+                &mut Vec::new(),
+            );
             q
         } else {
             predict(&self.state, &self.cells, &self.sigma, ns, i, now, window)
@@ -806,7 +817,18 @@ fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
 fn predict(st: &State, cells: &Cells, sigma: &[f64], ns: usize, i: usize, now: f64, window: f64) -> Prediction {
     let mut p = Prediction::EMPTY;
     let z = if st.dimension == 2 { Offsets::ZERO } else { Offsets::ALL };
-    scan_offsets(st, cells, sigma, ns, i, now, window, [Offsets::ALL, Offsets::ALL, z], &mut p);
+    scan_offsets::<false>(
+        st,
+        cells,
+        sigma,
+        ns,
+        i,
+        now,
+        window,
+        [Offsets::ALL, Offsets::ALL, z],
+        &mut p,
+        &mut Vec::new(),
+    );
     crossing(st, cells, i, now, window, &mut p);
     p
 }
@@ -892,29 +914,12 @@ impl Offsets {
 /// Improve p's collision candidate with the particles of the cells at the given offsets from i's cell.
 /// The periodic image of each neighbouring cell follows from its offset (a wrapped offset shifts by ±L),
 /// so no minimum-image branches are needed per pair; a pair is only solved for its contact time when the
-/// necessary condition c <= -2 b h (contact within the horizon h) holds.
+/// necessary condition c <= -2 b h (contact within the horizon h) holds. With `RECORD` every partner met within
+/// the window also goes into `met` with its contact time (each pair then solved up to the window end instead of
+/// the running best: the same times, see `predict_from_list`).
 #[allow(clippy::too_many_arguments)]
 #[inline]
-fn scan_offsets(
-    st: &State,
-    cells: &Cells,
-    sigma: &[f64],
-    ns: usize,
-    i: usize,
-    now: f64,
-    window: f64,
-    off: [Offsets; 3],
-    p: &mut Prediction,
-) {
-    scan_offsets_into::<false>(st, cells, sigma, ns, i, now, window, off, p, &mut Vec::new());
-}
-
-/// [`scan_offsets`], and with `RECORD` every partner met within the window goes into `met` with its contact time
-/// (each pair then solved up to the window end instead of the running best: the same times, see
-/// `predict_from_list`).
-#[allow(clippy::too_many_arguments)]
-#[inline]
-fn scan_offsets_into<const RECORD: bool>(
+fn scan_offsets<const RECORD: bool>(
     st: &State,
     cells: &Cells,
     sigma: &[f64],
