@@ -17,9 +17,11 @@
 //! g_ij > e_i + e_j is skipped without being solved ([`Verlet::may_meet`]; any other periodic image is farther
 //! than L − σ_max − 2 s ≥ 2 σ_max + s, beyond reach). The pairs are kept in [`BANDS`] bands of ascending build
 //! gap, so that a window whose largest cold reach is E visits only the bands whose lower edge is within 2 E: in
-//! the first windows after a build, when nobody has moved far yet, a fraction of the list. The list is a cache:
-//! the predictions are the same with or without it (the same candidate set and the same arithmetic, see `engine.rs`; tested by
-//! `neighbour_list_changes_no_trajectory`), so it is not part of a checkpoint.
+//! the first windows after a build, when nobody has moved far yet, a fraction of the list.
+//!
+//! The list is a cache: the predictions are the same with or without it (the same candidate set and the same
+//! arithmetic, see `engine.rs`; tested by `neighbour_list_changes_no_trajectory`), so it is not part of a
+//! checkpoint.
 
 use rayon::prelude::*;
 
@@ -53,8 +55,6 @@ pub struct Verlet {
     pub pairs: Vec<[u32; 2]>,
     /// Gap |r_ij| − σ_ij of each listed pair at the build.
     pub gap: Vec<f64>,
-    /// Lower gap edge of each band (band b holds the pairs with edge[b] <= gap < edge[b + 1]; edge[0] = −∞).
-    pub edge: [f64; BANDS],
     /// End of each band in `pairs`.
     pub band_end: [usize; BANDS],
     /// The largest reach of a cold particle in this window.
@@ -92,8 +92,13 @@ impl Verlet {
     /// (E = [`Verlet::reach_max`]; rounding is monotone, so the inequality holds in floating point too).
     pub fn in_reach(&self) -> usize {
         let bound = (self.reach_max + self.reach_max) * (1.0 + MARGIN) + MARGIN * self.skin;
-        let open = self.edge.iter().filter(|&&e| e <= bound).count();
+        let open = (0..BANDS).filter(|&b| self.edge(b) <= bound).count();
         self.band_end[open - 1]
+    }
+
+    /// Lower gap edge of band b: band b holds the pairs with edge(b) <= g_ij < edge(b + 1); edge(0) = −∞.
+    fn edge(&self, b: usize) -> f64 {
+        if b == 0 { f64::NEG_INFINITY } else { b as f64 * self.skin / BANDS as f64 }
     }
 
     /// Whether a listed pair of build gap `gap` and reaches `ei`, `ej` (see [`Verlet::reach`]) may meet inside
@@ -240,11 +245,7 @@ impl Verlet {
             })
             .collect();
         // Into bands of ascending gap (a stable counting sort: cell order within a band).
-        self.edge[0] = f64::NEG_INFINITY;
-        for b in 1..BANDS {
-            self.edge[b] = b as f64 * s / BANDS as f64;
-        }
-        let edge = self.edge;
+        let edge: [f64; BANDS] = std::array::from_fn(|b| self.edge(b));
         let band = |g: f64| edge[1..].iter().map(|&e| (g >= e) as usize).sum::<usize>();
         let mut end = [0usize; BANDS];
         for (_, gap) in &parts {
@@ -341,7 +342,7 @@ mod tests {
             for (k, (&[i, j], &g)) in vl.pairs.iter().zip(&vl.gap).enumerate() {
                 assert!(listed.insert((i.min(j), i.max(j)), g).is_none(), "d = {d}: pair ({i}, {j}) listed twice");
                 let b = vl.band_end.iter().position(|&e| k < e).unwrap();
-                assert!(g >= vl.edge[b] && (b + 1 == BANDS || g < vl.edge[b + 1]), "d = {d}: gap {g} in band {b}");
+                assert!(g >= vl.edge(b) && (b + 1 == BANDS || g < vl.edge(b + 1)), "d = {d}: gap {g} in band {b}");
             }
             for i in 0..n {
                 for j in i + 1..n {
