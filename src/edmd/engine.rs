@@ -881,19 +881,29 @@ fn listed_pair_time(
 }
 
 /// Offer partner j (separation `r`, relative velocity `w`, contact distance `sg`) at window time `now` to the
-/// running candidate (`best_t` absolute window time, `best_j`): the one pair-prediction kernel
-/// ([`pair_time`]) and the one order-independent minimum (earliest time, ties to the lower index, only events
-/// inside the window), so every scan predicts the same event from the same candidates.
+/// running candidate (`best_t` absolute window time, `best_j`), solving up to absolute time `until` (the running
+/// best, or the window end to learn every contact in the window): the one pair-prediction kernel ([`pair_time`])
+/// and the one order-independent minimum (earliest time, ties to the lower index, only events inside the window),
+/// so every scan predicts the same event from the same candidates. Returns the contact time found, if any.
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
-fn offer(r: [f64; 3], w: [f64; 3], sg: f64, j: usize, now: f64, window: f64, best_t: &mut f64, best_j: &mut u32) {
-    if let Some(dt) = pair_time(r, w, sg, *best_t - now) {
-        let t = now + dt;
-        if better(t, j as u32, *best_t, *best_j, window) {
-            *best_t = t;
-            *best_j = j as u32;
-        }
+fn offer(
+    r: [f64; 3],
+    w: [f64; 3],
+    sg: f64,
+    j: usize,
+    now: f64,
+    until: f64,
+    window: f64,
+    best_t: &mut f64,
+    best_j: &mut u32,
+) -> Option<f64> {
+    let t = now + pair_time(r, w, sg, until - now)?;
+    if better(t, j as u32, *best_t, *best_j, window) {
+        *best_t = t;
+        *best_j = j as u32;
     }
+    Some(t)
 }
 
 /// Offsets to scan along one axis (at most 3).
@@ -986,18 +996,12 @@ fn scan_offsets<const RECORD: bool>(
                 (x1[j] + v1[j] * dt - pi[1]) + base[1],
                 (x2[j] + v2[j] * dt - pi[2]) + base[2],
             ];
+            let until = if RECORD { window } else { best_t };
             let sg = sigma[si + species[j] as usize];
-            if RECORD {
-                if let Some(dt) = pair_time(r, w, sg, window - now) {
-                    let t = now + dt;
-                    met.push((j as u32, t));
-                    if better(t, j as u32, best_t, best_j, window) {
-                        best_t = t;
-                        best_j = j as u32;
-                    }
-                }
-            } else {
-                offer(r, w, sg, j, now, window, &mut best_t, &mut best_j);
+            if let Some(t) = offer(r, w, sg, j, now, until, window, &mut best_t, &mut best_j)
+                && RECORD
+            {
+                met.push((j as u32, t));
             }
         }
     }
