@@ -3,7 +3,7 @@
 //! record ranges with the image shift of each. Walking every cell's own records pairwise and its forward
 //! ranges meets every pair of records in the same or adjacent cells exactly once, provided the grid has at
 //! least 3 cells per axis (then o and −o never name the same cell). Used by the window-start pair search
-//! (`snapshot.rs`) and the neighbour-list build (`verlet.rs`).
+//! (`snapshot.rs`); the neighbour-list build has its own layout (`slot_grid.rs`).
 
 use super::cells::neighbour_axes;
 

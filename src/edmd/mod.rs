@@ -23,12 +23,12 @@
 //! numbers in both systems of units built on m0, σ0, T0 (their unit is written with (T0/m0)^{1/2}, not t0).
 //!
 //! Modules: [`config`] (the typed run specification), [`state`] (positions, velocities, counters), [`start`] (the
-//! initial configuration: lattice, random insertion, growth), [`cells`] (cell lists and the binning helper),
-//! [`events`] (queue), [`half_shell`] (the forward half shell of a packed grid), [`collision`] (pair kernel and
-//! the collision rule), [`kick`] (thermostats), [`engine`] (setup, propagation, finish), [`verlet`] (neighbour
-//! list for the bulk re-prediction), [`observables`] (samples, observers, statistics), [`replica`] (the run
-//! driver on `run::drive`), [`checkpoint`] (bit-exact serialisation), [`report`] (the JSON and table of
-//! `enskog md`).
+//! initial configuration: lattice, random insertion, growth), [`cells`] (cell lists and the binning helper), [`events`]
+//! (queue), [`half_shell`] (the forward half shell of a packed grid), [`slot_grid`] (the ghosted fixed-slot grid of the
+//! list build), [`collision`] (pair kernel and the collision rule), [`kick`] (thermostats), [`engine`] (setup,
+//! propagation, finish), [`verlet`] (neighbour list for the bulk re-prediction), [`observables`] (samples, observers,
+//! statistics), [`replica`] (the run driver on `run::drive`), [`checkpoint`] (bit-exact serialisation), [`report`] (the
+//! JSON and table of `enskog md`).
 
 pub mod cells;
 pub mod checkpoint;
@@ -41,6 +41,7 @@ pub mod kick;
 pub mod observables;
 pub mod replica;
 pub mod report;
+pub mod slot_grid;
 pub mod snapshot;
 pub mod start;
 pub mod state;

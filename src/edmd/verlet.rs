@@ -25,7 +25,7 @@
 
 use rayon::prelude::*;
 
-use super::half_shell::{Forward, PackedGrid};
+use super::slot_grid::SlotGrid;
 use super::state::State;
 
 /// Pairs and gaps of one block of cells during a build.
@@ -68,6 +68,8 @@ pub struct Verlet {
     pub builds: u64,
     /// Never use the list (every window takes the full cell scan; the trajectory is the same).
     pub disabled: bool,
+    /// The build's cell grid (a buffer kept across builds).
+    grid: SlotGrid,
 }
 
 impl Verlet {
@@ -166,12 +168,11 @@ impl Verlet {
         self.hot.len()
     }
 
-    /// Build the list at the current (synchronised) positions on a temporary grid of cells at least
-    /// σ_max + s wide, so that every pair closer than σ_ij + s lies in the same or adjacent cells; each pair is
-    /// met once, through the forward half shell ([`PackedGrid::forward`]), and listed once. Returns false (list
+    /// Build the list at the current (synchronised) positions on a grid of cells at least σ_max + s wide, so
+    /// that every pair closer than σ_ij + s lies in the same or adjacent cells; each pair is met once, through
+    /// the forward half shell of a [`SlotGrid`] (or from its overflow particle), and listed once. Returns false (list
     /// unusable) when the box holds fewer than 3 such cells per axis.
     fn build(&mut self, st: &State, sigma: &[f64], sigma_max: f64) -> bool {
-        let n = st.len();
         let d = st.dimension;
         let l = st.box_length;
         let s = self.skin;
@@ -180,70 +181,37 @@ impl Verlet {
             return false;
         }
         let nc = [per, per, if d == 2 { 1 } else { per }];
-        let inv_w = per as f64 / l;
-        let ncell = nc[0] * nc[1] * nc[2];
-        let index = |i: usize| {
-            let mut k = 0;
-            for a in (0..d).rev() {
-                // floor by truncation and a correction below zero (`f64::floor` is a libm call on baseline x86-64).
-                let q = st.x[a][i] * inv_w;
-                let t = q as i64;
-                let c = (t - (q < t as f64) as i64).clamp(0, nc[a] as i64 - 1) as usize;
-                k = k * nc[a] + c;
-            }
-            k
-        };
-        let (cstart, order) = super::cells::counting_sort((0..n).map(index), ncell);
         let ns = sigma.len().isqrt();
-        // x, y, z and species per record, in cell order.
-        let rec: Vec<[f64; 4]> =
-            order.iter().map(|&i| [st.x[0][i], st.x[1][i], st.x[2][i], st.species[i] as f64]).collect();
-        // Squared cut-off (σ_ij + s)² per species pair.
+        // Squared cut-off (σ_ij + s)² per species pair, and the largest.
         let cut: Vec<f64> = sigma.iter().map(|sg| (sg + s) * (sg + s)).collect();
-        let grid = PackedGrid { n: nc, l, start: &cstart };
-        const CELLS: usize = 256;
-        let parts: Vec<Block> = (0..ncell.div_ceil(CELLS))
+        let cut_max = cut.iter().copied().fold(0.0, f64::max);
+        let mut grid = std::mem::take(&mut self.grid);
+        grid.fill(st, nc, l);
+        let search = Search { grid: &grid, sigma, cut: &cut, cut_max, ns };
+        // Blocks of whole rows of real cells (y, z), about 256 cells each.
+        let rows = nc[1] * nc[2];
+        let per_block = 256usize.div_ceil(nc[0]);
+        let mut parts: Vec<Block> = (0..rows.div_ceil(per_block))
             .into_par_iter()
             .map(|b| {
-                let (k0, k1) = (b * CELLS, ((b + 1) * CELLS).min(ncell));
-                let rows = cstart[k1] as usize - cstart[k0] as usize;
-                let mut pairs = Vec::with_capacity(rows * 2);
-                let mut gap = Vec::with_capacity(rows * 2);
-                let mut f = Forward::new();
-                for k in k0..k1 {
-                    let (a, e) = (cstart[k] as usize, cstart[k + 1] as usize);
-                    if a == e {
-                        continue;
-                    }
-                    let c = [k % nc[0], (k / nc[0]) % nc[1], k / (nc[0] * nc[1])];
-                    grid.forward(c, k, &mut f);
-                    for p in a..e {
-                        let rp = rec[p];
-                        let ip = order[p] as u32;
-                        let si = rp[3] as usize * ns;
-                        let mut test = |q: usize, sh: [f64; 3]| {
-                            let rq = &rec[q];
-                            let r = [(rq[0] - rp[0]) + sh[0], (rq[1] - rp[1]) + sh[1], (rq[2] - rp[2]) + sh[2]];
-                            let r2 = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
-                            let sij = si + rq[3] as usize;
-                            if r2 < cut[sij] {
-                                pairs.push([ip, order[q] as u32]);
-                                gap.push(r2.sqrt() - sigma[sij]);
-                            }
-                        };
-                        for q in p + 1..e {
-                            test(q, [0.0; 3]);
-                        }
-                        for (&(a2, e2), &sh) in f.ranges[..f.len].iter().zip(&f.shifts[..f.len]) {
-                            for q in a2..e2 {
-                                test(q, sh);
-                            }
-                        }
-                    }
+                let rows = b * per_block..((b + 1) * per_block).min(rows);
+                let guess = 2 * rows.len() * nc[0];
+                let mut out = (Vec::with_capacity(guess), Vec::with_capacity(guess));
+                match grid.cap {
+                    2 => search.rows::<2>(rows, &mut out),
+                    3 => search.rows::<3>(rows, &mut out),
+                    4 => search.rows::<4>(rows, &mut out),
+                    6 => search.rows::<6>(rows, &mut out),
+                    8 => search.rows::<8>(rows, &mut out),
+                    _ => search.rows::<16>(rows, &mut out),
                 }
-                (pairs, gap)
+                out
             })
             .collect();
+        let mut spilled = (Vec::new(), Vec::new());
+        search.overflow(st, &mut spilled);
+        parts.push(spilled);
+        self.grid = grid;
         // Into bands of ascending gap (a stable counting sort: cell order within a band).
         let edge: [f64; BANDS] = std::array::from_fn(|b| self.edge(b));
         let band = |g: f64| edge[1..].iter().map(|&e| (g >= e) as usize).sum::<usize>();
@@ -301,16 +269,132 @@ impl Verlet {
     }
 }
 
+/// The pair search of one build over a [`SlotGrid`].
+struct Search<'a> {
+    grid: &'a SlotGrid,
+    sigma: &'a [f64],
+    /// (σ_ij + s)² per species pair, and its largest value.
+    cut: &'a [f64],
+    cut_max: f64,
+    ns: usize,
+}
+
+impl Search<'_> {
+    /// Bit q set when slot `first + q` lies within the largest cut-off of `p`, for the W = C slots of one cell
+    /// or, with `ROW`, the 3 C of a row of three (a loop of fixed length, no branch).
+    #[inline(always)]
+    fn near<const C: usize, const ROW: bool>(&self, first: usize, p: [f64; 3]) -> u64 {
+        let g = self.grid;
+        let w = if ROW { 3 * C } else { C };
+        let (x, y, z) = (&g.x[0][first..first + w], &g.x[1][first..first + w], &g.x[2][first..first + w]);
+        let mut m = 0u64;
+        for q in 0..w {
+            let r = [x[q] - p[0], y[q] - p[1], z[q] - p[2]];
+            m |= ((r[0] * r[0] + r[1] * r[1] + r[2] * r[2] < self.cut_max) as u64) << q;
+        }
+        m
+    }
+
+    /// List particle `i` (at `p`, species row `si`) with the slots of `mask` (bit q: slot `first + q`) that lie
+    /// within their own cut-off.
+    #[inline(always)]
+    fn take(&self, i: u32, p: [f64; 3], si: usize, first: usize, mut mask: u64, out: &mut Block) {
+        let g = self.grid;
+        while mask != 0 {
+            let q = first + mask.trailing_zeros() as usize;
+            mask &= mask - 1;
+            let r = [g.x[0][q] - p[0], g.x[1][q] - p[1], g.x[2][q] - p[2]];
+            let r2 = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
+            let sij = si + g.species[q] as usize;
+            if r2 < self.cut[sij] {
+                out.0.push([i, g.id[q]]);
+                out.1.push(r2.sqrt() - self.sigma[sij]);
+            }
+        }
+    }
+
+    /// Every pair of slotted particles with the first in one of the rows `rows` of real cells (row y + n_y z):
+    /// within the cell (slot order) and with the forward half shell, C = [`SlotGrid::cap`] slots per cell.
+    fn rows<const C: usize>(&self, rows: std::ops::Range<usize>, out: &mut Block) {
+        let g = self.grid;
+        let n = g.n;
+        for row in rows {
+            let start = g.padded([0, row % n[1], row / n[1]]);
+            for kp in start..start + n[0] {
+                let own = kp * C;
+                let (runs, len) = g.forward_runs(kp);
+                for s in 0..C {
+                    let i = g.id[own + s];
+                    if i == u32::MAX {
+                        break;
+                    }
+                    let p = [g.x[0][own + s], g.x[1][own + s], g.x[2][own + s]];
+                    let si = g.species[own + s] as usize * self.ns;
+                    let later = self.near::<C, false>(own, p) & !((2u64 << s) - 1);
+                    self.take(i, p, si, own, later, out);
+                    // The next cell, then the rows of three.
+                    let (first, _) = runs[0];
+                    self.take(i, p, si, first, self.near::<C, false>(first, p), out);
+                    for &(first, _) in &runs[1..len] {
+                        self.take(i, p, si, first, self.near::<C, true>(first, p), out);
+                    }
+                }
+            }
+        }
+    }
+
+    /// Every pair with an overflow particle: each against all slotted particles of its own and the adjacent
+    /// cells, and the overflow particles against each other (minimum image).
+    fn overflow(&self, st: &State, out: &mut Block) {
+        let g = self.grid;
+        let (c, p0, p01) = (g.cap, g.p[0] as i64, (g.p[0] * g.p[1]) as i64);
+        let zs: &[i64] = if g.p[2] == 1 { &[0] } else { &[-1, 0, 1] };
+        for &(i, kp) in &g.overflow {
+            let iu = i as usize;
+            let p = [st.x[0][iu], st.x[1][iu], st.x[2][iu]];
+            let si = st.species[iu] as usize * self.ns;
+            for &dz in zs {
+                for dy in -1..=1 {
+                    for dx in -1..=1 {
+                        let first = (kp as i64 + dz * p01 + dy * p0 + dx) as usize * c;
+                        let mut mask = 0u64;
+                        for q in 0..c {
+                            mask |= ((g.id[first + q] != u32::MAX) as u64) << q;
+                        }
+                        self.take(i, p, si, first, mask, out);
+                    }
+                }
+            }
+        }
+        for (a, &(i, _)) in g.overflow.iter().enumerate() {
+            for &(j, _) in &g.overflow[a + 1..] {
+                let (iu, ju) = (i as usize, j as usize);
+                let r =
+                    st.minimum_image([st.x[0][iu], st.x[1][iu], st.x[2][iu]], [st.x[0][ju], st.x[1][ju], st.x[2][ju]]);
+                let r2 = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
+                let sij = st.species[iu] as usize * self.ns + st.species[ju] as usize;
+                if r2 < self.cut[sij] {
+                    out.0.push([i, j]);
+                    out.1.push(r2.sqrt() - self.sigma[sij]);
+                }
+            }
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use rand::{RngExt, SeedableRng};
 
-    /// A random (overlapping, which the list does not mind) state of two species in d dimensions.
-    fn random_state(d: usize, n: usize, l: f64, seed: u64) -> State {
+    /// A random (overlapping, which the list does not mind) state of two species in d dimensions; with `cluster`,
+    /// every other particle sits in a corner cube of edge 2.5 (cells far beyond any slot capacity).
+    fn random_state(d: usize, n: usize, l: f64, seed: u64, cluster: bool) -> State {
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
         let mut coord = |scale: f64, on: bool| -> Vec<f64> {
-            (0..n).map(|_| if on { scale * rng.random::<f64>() } else { 0.0 }).collect()
+            (0..n)
+                .map(|i| if !on { 0.0 } else if cluster && i % 2 == 0 { 2.5 } else { scale } * rng.random::<f64>())
+                .collect()
         };
         let x = [coord(l, true), coord(l, true), coord(l, d == 3)];
         let v = [coord(1.0, true), coord(1.0, true), coord(1.0, d == 3)];
@@ -327,16 +411,22 @@ mod tests {
     }
 
     /// The build lists every pair closer than σ_ij + s exactly once (against all pairs by brute force), with its
-    /// gap, sorted into bands whose edges its gaps respect; and for any reaches, every pair past
-    /// [`Verlet::in_reach`] fails [`Verlet::may_meet`], while small reaches do cut the list short.
+    /// gap, sorted into bands whose edges its gaps respect; also when clustered cells overflow their slots. For
+    /// any reaches, every pair past [`Verlet::in_reach`] fails [`Verlet::may_meet`], while small reaches do cut
+    /// the list short.
     #[test]
     fn bands_hold_every_near_pair_once_and_skip_only_pairs_that_cannot_meet() {
         let sigma = [1.0, 0.85, 0.85, 0.7];
-        for (d, n, l) in [(3, 700, 11.0), (2, 500, 24.0)] {
-            let st = random_state(d, n, l, 7 + d as u64);
+        for (d, n, l, cluster) in
+            [(3, 700, 11.0, false), (2, 500, 24.0, false), (3, 600, 11.0, true), (2, 400, 24.0, true)]
+        {
+            let st = random_state(d, n, l, 7 + d as u64, cluster);
             let mut vl = Verlet::new(SKIN, n);
             // A window short enough that nobody is hot: the list is built.
             assert!(vl.prepare(&st, &sigma, 1.0, 1e-3), "d = {d}");
+            // Clustered: the corner cells spill, beyond the largest capacity.
+            let spilled = vl.grid.overflow.len();
+            assert_eq!(cluster, spilled > n / 20, "d = {d}: {spilled} overflow particles at capacity {}", vl.grid.cap);
             let s = vl.skin;
             let mut listed = std::collections::HashMap::new();
             for (k, (&[i, j], &g)) in vl.pairs.iter().zip(&vl.gap).enumerate() {
