@@ -124,27 +124,48 @@ pub fn kick(
     kind: NoiseKind,
     rngs: &mut [ChaCha8Rng],
 ) {
-    let [vx, vy, vz] = v;
-    let draw = move |rng: &mut ChaCha8Rng| -> f64 {
-        match kind {
-            NoiseKind::Gaussian => StandardNormal.sample(rng),
-            NoiseKind::Uniform => 3f64.sqrt() * (2.0 * rng.random::<f64>() - 1.0),
-            NoiseKind::PaperUniform => 2.0 * rng.random::<f64>() - 1.0,
+    match kind {
+        NoiseKind::Gaussian => kick_with(dimension, v, species, decay, amp, rngs, |r| StandardNormal.sample(r)),
+        NoiseKind::Uniform => {
+            kick_with(dimension, v, species, decay, amp, rngs, |r| 3f64.sqrt() * (2.0 * r.random::<f64>() - 1.0))
         }
-    };
+        NoiseKind::PaperUniform => {
+            kick_with(dimension, v, species, decay, amp, rngs, |r| 2.0 * r.random::<f64>() - 1.0)
+        }
+    }
+}
+
+/// [`kick`] for one noise law `draw` (monomorphised, so that the draw is inlined into the loop: the velocity
+/// update then costs little beyond the random numbers).
+fn kick_with(
+    dimension: usize,
+    v: &mut [Vec<f64>; 3],
+    species: &[u16],
+    decay: &[f64],
+    amp: &[f64],
+    rngs: &mut [ChaCha8Rng],
+    draw: impl Fn(&mut ChaCha8Rng) -> f64 + Sync,
+) {
+    let [vx, vy, vz] = v;
     vx.par_chunks_mut(CHUNK)
         .zip(vy.par_chunks_mut(CHUNK))
         .zip(vz.par_chunks_mut(CHUNK))
         .zip(species.par_chunks(CHUNK))
         .zip(rngs.par_iter_mut())
         .for_each(|((((cx, cy), cz), sp), rng)| {
-            for k in 0..sp.len() {
-                let s = sp[k] as usize;
-                let (a, b) = (decay[s], amp[s]);
-                cx[k] = a * cx[k] + b * draw(rng);
-                cy[k] = a * cy[k] + b * draw(rng);
-                if dimension == 3 {
+            // d = 3 and d = 2 as two loops: no test on the dimension per particle.
+            if dimension == 3 {
+                for k in 0..sp.len() {
+                    let (a, b) = (decay[sp[k] as usize], amp[sp[k] as usize]);
+                    cx[k] = a * cx[k] + b * draw(rng);
+                    cy[k] = a * cy[k] + b * draw(rng);
                     cz[k] = a * cz[k] + b * draw(rng);
+                }
+            } else {
+                for k in 0..sp.len() {
+                    let (a, b) = (decay[sp[k] as usize], amp[sp[k] as usize]);
+                    cx[k] = a * cx[k] + b * draw(rng);
+                    cy[k] = a * cy[k] + b * draw(rng);
                 }
             }
         });
