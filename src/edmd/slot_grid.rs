@@ -5,8 +5,9 @@
 //! from the cell, with no image shift to apply: a pair search tests all of them without a loop of varying length
 //! (whose exits the branch predictor misses at about one particle per cell) and without branches on the result
 //! (empty slots sit at [`FAR`]). A cell holding more than C particles keeps the first C in its slots; the rest
-//! are *overflow* particles, which the search treats on their own (at most N / [`OVERFLOW_SHARE`] of them: the
-//! capacity is chosen per fill).
+//! are *overflow* particles, which the search treats on their own. The capacity is chosen per fill: the smallest
+//! that leaves at most N / [`OVERFLOW_SHARE`] of them, but no more than [`MEAN_FACTOR`] times the mean occupancy
+//! (a cluster then overflows instead of widening every cell).
 
 use super::state::State;
 
@@ -16,8 +17,11 @@ pub const FAR: f64 = 1e30;
 /// The capacity is the smallest that leaves at most N / OVERFLOW_SHARE particles without a slot.
 pub const OVERFLOW_SHARE: usize = 64;
 
+/// The capacity is at most the smallest one at or above MEAN_FACTOR times the mean occupancy of a cell.
+pub const MEAN_FACTOR: f64 = 4.0;
+
 /// Capacities the search is compiled for (per cell).
-pub const CAPACITIES: [usize; 6] = [2, 3, 4, 6, 8, 16];
+pub const CAPACITIES: [usize; 11] = [2, 3, 4, 6, 8, 12, 16, 24, 32, 48, 64];
 
 /// The slot grid of one list build (buffers kept across builds).
 #[derive(Debug, Clone, Default)]
@@ -78,8 +82,14 @@ impl SlotGrid {
         }
         let limit = st.len() / OVERFLOW_SHARE;
         let spill = |c: u32| self.count.iter().map(|&m| m.saturating_sub(c) as usize).sum::<usize>();
-        let cap =
-            CAPACITIES.iter().copied().find(|&c| spill(c as u32) <= limit).unwrap_or(CAPACITIES[CAPACITIES.len() - 1]);
+        // A few crowded cells (a cluster) must not size every cell: at most MEAN_FACTOR times the mean occupancy.
+        let mean = st.len() as f64 / (n[0] * n[1] * n[2]) as f64;
+        let largest = CAPACITIES
+            .iter()
+            .copied()
+            .find(|&c| c as f64 >= MEAN_FACTOR * mean)
+            .unwrap_or(CAPACITIES[CAPACITIES.len() - 1]);
+        let cap = CAPACITIES.iter().copied().find(|&c| c == largest || spill(c as u32) <= limit).unwrap_or(largest);
         self.cap = cap;
         let slots = total * cap;
         for a in 0..3 {

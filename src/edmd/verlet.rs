@@ -203,7 +203,12 @@ impl Verlet {
                     4 => search.rows::<4>(rows, &mut out),
                     6 => search.rows::<6>(rows, &mut out),
                     8 => search.rows::<8>(rows, &mut out),
-                    _ => search.rows::<16>(rows, &mut out),
+                    12 => search.rows::<12>(rows, &mut out),
+                    16 => search.rows::<16>(rows, &mut out),
+                    24 => search.rows::<24>(rows, &mut out),
+                    32 => search.rows::<32>(rows, &mut out),
+                    48 => search.rows::<48>(rows, &mut out),
+                    _ => search.rows::<64>(rows, &mut out),
                 }
                 out
             })
@@ -330,13 +335,20 @@ impl Search<'_> {
                     }
                     let p = [g.x[0][own + s], g.x[1][own + s], g.x[2][own + s]];
                     let si = g.species[own + s] as usize * self.ns;
-                    let later = self.near::<C, false>(own, p) & !((2u64 << s) - 1);
+                    let later = self.near::<C, false>(own, p) & (u64::MAX << s << 1);
                     self.take(i, p, si, own, later, out);
                     // The next cell, then the rows of three.
                     let (first, _) = runs[0];
                     self.take(i, p, si, first, self.near::<C, false>(first, p), out);
                     for &(first, _) in &runs[1..len] {
-                        self.take(i, p, si, first, self.near::<C, true>(first, p), out);
+                        if 3 * C <= 64 {
+                            self.take(i, p, si, first, self.near::<C, true>(first, p), out);
+                        } else {
+                            // A row's 3 C slots do not fit one mask: cell by cell.
+                            for cell in (first..first + 3 * C).step_by(C) {
+                                self.take(i, p, si, cell, self.near::<C, false>(cell, p), out);
+                            }
+                        }
                     }
                 }
             }
@@ -366,16 +378,34 @@ impl Search<'_> {
                 }
             }
         }
-        for (a, &(i, _)) in g.overflow.iter().enumerate() {
-            for &(j, _) in &g.overflow[a + 1..] {
-                let (iu, ju) = (i as usize, j as usize);
-                let r =
-                    st.minimum_image([st.x[0][iu], st.x[1][iu], st.x[2][iu]], [st.x[0][ju], st.x[1][ju], st.x[2][ju]]);
-                let r2 = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
-                let sij = st.species[iu] as usize * self.ns + st.species[ju] as usize;
-                if r2 < self.cut[sij] {
-                    out.0.push([i, j]);
-                    out.1.push(r2.sqrt() - self.sigma[sij]);
+        // The overflow particles against each other, sorted by cell (stably: ascending index within a cell), each
+        // pair once (from its lower index) between the same or adjacent cells, by minimum image: linear in their
+        // number, which is large when small particles crowd cells sized for large ones.
+        let mut by_cell = g.overflow.clone();
+        by_cell.sort_by_key(|&(_, k)| k);
+        let (n, p) = (g.n, g.p);
+        let oz = (p[2] > 1) as usize;
+        let wrap = |c: usize, d: i64, n: usize| (c as i64 + d).rem_euclid(n as i64) as usize;
+        for &(i, kp) in &by_cell {
+            let iu = i as usize;
+            let c = [kp % p[0] - 1, (kp / p[0]) % p[1] - 1, kp / (p[0] * p[1]) - oz];
+            let xi = [st.x[0][iu], st.x[1][iu], st.x[2][iu]];
+            for &dz in zs {
+                for dy in -1..=1 {
+                    for dx in -1..=1 {
+                        let k2 = g.padded([wrap(c[0], dx, n[0]), wrap(c[1], dy, n[1]), wrap(c[2], dz, n[2])]);
+                        let first = by_cell.partition_point(|&(_, k)| k < k2);
+                        for &(j, _) in by_cell[first..].iter().take_while(|&&(_, k)| k == k2).filter(|&&(j, _)| j > i) {
+                            let ju = j as usize;
+                            let r = st.minimum_image(xi, [st.x[0][ju], st.x[1][ju], st.x[2][ju]]);
+                            let r2 = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
+                            let sij = st.species[iu] as usize * self.ns + st.species[ju] as usize;
+                            if r2 < self.cut[sij] {
+                                out.0.push([i, j]);
+                                out.1.push(r2.sqrt() - self.sigma[sij]);
+                            }
+                        }
+                    }
                 }
             }
         }
@@ -417,9 +447,15 @@ mod tests {
     #[test]
     fn bands_hold_every_near_pair_once_and_skip_only_pairs_that_cannot_meet() {
         let sigma = [1.0, 0.85, 0.85, 0.7];
-        for (d, n, l, cluster) in
-            [(3, 700, 11.0, false), (2, 500, 24.0, false), (3, 600, 11.0, true), (2, 400, 24.0, true)]
-        {
+        // Uniform, clustered, and crowded (about 24 particles per build cell: rows of 3 C slots exceed one mask).
+        let cases = [
+            (3, 700, 11.0, false),
+            (2, 500, 24.0, false),
+            (3, 600, 11.0, true),
+            (2, 400, 24.0, true),
+            (3, 3000, 8.0, false),
+        ];
+        for (d, n, l, cluster) in cases {
             let st = random_state(d, n, l, 7 + d as u64, cluster);
             let mut vl = Verlet::new(SKIN, n);
             // A window short enough that nobody is hot: the list is built.
@@ -427,10 +463,14 @@ mod tests {
             // Clustered: the corner cells spill, beyond the largest capacity.
             let spilled = vl.grid.overflow.len();
             assert_eq!(cluster, spilled > n / 20, "d = {d}: {spilled} overflow particles at capacity {}", vl.grid.cap);
+            assert!(n < 3000 || 3 * vl.grid.cap > 64, "crowded case at capacity {}", vl.grid.cap);
             let s = vl.skin;
             let mut listed = std::collections::HashMap::new();
             for (k, (&[i, j], &g)) in vl.pairs.iter().zip(&vl.gap).enumerate() {
-                assert!(listed.insert((i.min(j), i.max(j)), g).is_none(), "d = {d}: pair ({i}, {j}) listed twice");
+                assert!(
+                    i != j && listed.insert((i.min(j), i.max(j)), g).is_none(),
+                    "d = {d}: pair ({i}, {j}) listed twice"
+                );
                 let b = vl.band_end.iter().position(|&e| k < e).unwrap();
                 assert!(g >= vl.edge(b) && (b + 1 == BANDS || g < vl.edge(b + 1)), "d = {d}: gap {g} in band {b}");
             }
