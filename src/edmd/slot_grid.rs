@@ -134,12 +134,9 @@ impl SlotGrid {
             let (sz, hz) = image(2, pz);
             for py in 0..p[1] {
                 let (sy, hy) = image(1, py);
-                let inner = hz == 0.0 && hy == 0.0;
-                let xs: &mut dyn Iterator<Item = usize> =
-                    if inner { &mut [0, p[0] - 1].into_iter() } else { &mut (0..p[0]) };
-                for px in xs {
+                for px in 0..p[0] {
                     let (sx, hx) = image(0, px);
-                    if hx == 0.0 && inner {
+                    if hx == 0.0 && hy == 0.0 && hz == 0.0 {
                         continue;
                     }
                     let (to, from) = (((pz * p[1] + py) * p[0] + px) * cap, ((sz * p[1] + sy) * p[0] + sx) * cap);
@@ -155,18 +152,19 @@ impl SlotGrid {
         }
     }
 
-    /// The forward half shell of padded cell `k` as runs of slots: (first slot, number of slots). Cell k + 1, then
-    /// the rows of three cells (x − 1 to x + 1) at (y + 1, z) and, in d = 3, at (y − 1..y + 1, z + 1): every other
-    /// real cell adjacent to k is met from exactly one of the two (given at least 3 real cells per axis).
+    /// The forward half shell of padded cell `k`: the first slots of cell k + 1 (C slots), then of the rows of three
+    /// cells (x − 1 to x + 1, 3 C slots each) at (y + 1, z) and, in d = 3, at (y − 1..y + 1, z + 1), and how many
+    /// there are. Every other real cell adjacent to k is met from exactly one of the two (given at least 3 real
+    /// cells per axis).
     #[inline(always)]
-    pub fn forward_runs(&self, k: usize) -> ([(usize, usize); 5], usize) {
+    pub fn forward_runs(&self, k: usize) -> ([usize; 5], usize) {
         let (c, p0, p01) = (self.cap, self.p[0], self.p[0] * self.p[1]);
-        let mut runs = [((k + 1) * c, c), ((k + p0 - 1) * c, 3 * c), (0, 0), (0, 0), (0, 0)];
+        let mut runs = [(k + 1) * c, (k + p0 - 1) * c, 0, 0, 0];
         if self.p[2] == 1 {
             return (runs, 2);
         }
         for (r, y) in runs[2..].iter_mut().zip([-1i64, 0, 1]) {
-            *r = (((k + p01) as i64 + y * p0 as i64 - 1) as usize * c, 3 * c);
+            *r = ((k + p01) as i64 + y * p0 as i64 - 1) as usize * c;
         }
         (runs, 5)
     }

@@ -338,9 +338,8 @@ impl Search<'_> {
                     let later = self.near::<C, false>(own, p) & (u64::MAX << s << 1);
                     self.take(i, p, si, own, later, out);
                     // The next cell, then the rows of three.
-                    let (first, _) = runs[0];
-                    self.take(i, p, si, first, self.near::<C, false>(first, p), out);
-                    for &(first, _) in &runs[1..len] {
+                    self.take(i, p, si, runs[0], self.near::<C, false>(runs[0], p), out);
+                    for &first in &runs[1..len] {
                         if 3 * C <= 64 {
                             self.take(i, p, si, first, self.near::<C, true>(first, p), out);
                         } else {
