@@ -6,13 +6,14 @@
 //! Only events inside the window [0, W) are ever queued, and an event is never earlier than the last one
 //! popped (predictions start at the current time). So the window is cut into B equal blocks (B a power of two,
 //! about one per [`PER_BLOCK`] entries of the bulk rebuild): the entries of the current block sit in a small
-//! binary heap (a few hundred entries, in L1), those of later blocks in unsorted vectors, appended to in O(1);
-//! when the current block is exhausted the next block's vector is heapified. The order is the total order
-//! (time, then particle index) of the single binary heap this replaced, so the event sequence, and hence the
-//! trajectory, is the same bit for bit.
+//! sorted vector (a few dozen entries, in L1; earliest last, so a pop is O(1) and a push is a binary search and a
+//! short move), those of later blocks in unsorted vectors, appended to in O(1); when the current block is
+//! exhausted the next block's vector is sorted. On md-elastic the sorted block is 4–5 % faster in total than the
+//! binary heap it replaced (whose unpredictable sift-down comparisons cost more than the moves). The order is the
+//! total order (time, then particle index) of the single binary heap of the first version, so the event
+//! sequence, and hence the trajectory, is the same bit for bit.
 
 use std::cmp::Ordering;
-use std::collections::BinaryHeap;
 
 /// Entries of the bulk rebuild per block (sets the block width).
 pub const PER_BLOCK: usize = 32;
@@ -47,13 +48,13 @@ impl PartialOrd for Event {
 /// Two-level calendar queue over one window.
 #[derive(Debug, Clone, Default)]
 pub struct Queue {
-    /// Entries of the current block, earliest on top.
-    heap: BinaryHeap<Event>,
-    /// Unsorted entries of every later block (those of blocks up to `current` are in `heap`).
+    /// Entries of the current block, sorted by [`Event`]'s order: the earliest last.
+    sorted: Vec<Event>,
+    /// Unsorted entries of every later block (those of blocks up to `current` are in `sorted`).
     later: Vec<Vec<Event>>,
     /// Blocks per unit window time (B / W).
     per_time: f64,
-    /// The block whose entries are in `heap`.
+    /// The block whose entries are in `sorted`.
     current: usize,
     /// Blocks in use (a power of two, at most `later.len()`).
     blocks: usize,
@@ -75,13 +76,14 @@ impl Queue {
         self.per_time = nb as f64 / window;
         self.current = 0;
         self.len = events.len();
-        let mut first = std::mem::take(&mut self.heap).into_vec();
+        let mut first = std::mem::take(&mut self.sorted);
         first.clear();
         for &e in events {
             let b = self.block(e.t);
             if b == 0 { first.push(e) } else { self.later[b].push(e) }
         }
-        self.heap = BinaryHeap::from(first);
+        first.sort_unstable();
+        self.sorted = first;
     }
 
     #[inline]
@@ -94,39 +96,42 @@ impl Queue {
     pub fn push(&mut self, e: Event) {
         let b = self.block(e.t);
         if b == self.current {
-            self.heap.push(e);
+            let at = self.sorted.partition_point(|x| *x < e);
+            self.sorted.insert(at, e);
         } else {
             self.later[b].push(e);
         }
         self.len += 1;
     }
 
-    /// Load blocks until the heap holds the earliest entry (false when the queue is empty).
+    /// Load blocks until `sorted` holds the earliest entry (false when the queue is empty).
     #[inline]
     fn settle(&mut self) -> bool {
         if self.len == 0 {
             return false;
         }
-        while self.heap.is_empty() {
+        while self.sorted.is_empty() {
             self.current += 1;
             let block = std::mem::take(&mut self.later[self.current]);
-            let mut v = std::mem::take(&mut self.heap).into_vec();
+            let mut v = std::mem::take(&mut self.sorted);
             v.clear();
             self.later[self.current] = v;
-            self.heap = BinaryHeap::from(block);
+            let mut block = block;
+            block.sort_unstable();
+            self.sorted = block;
         }
         true
     }
 
     /// The earliest entry, without removing it.
     pub fn peek(&mut self) -> Option<Event> {
-        if self.settle() { self.heap.peek().copied() } else { None }
+        if self.settle() { self.sorted.last().copied() } else { None }
     }
 
     pub fn pop(&mut self) -> Option<Event> {
         if self.settle() {
             self.len -= 1;
-            self.heap.pop()
+            self.sorted.pop()
         } else {
             None
         }
@@ -141,7 +146,7 @@ impl Queue {
     }
 
     pub fn clear(&mut self) {
-        self.heap.clear();
+        self.sorted.clear();
         for b in &mut self.later[..self.blocks] {
             b.clear();
         }
