@@ -112,11 +112,10 @@ impl Queue {
         }
         while self.sorted.is_empty() {
             self.current += 1;
-            let block = std::mem::take(&mut self.later[self.current]);
+            let mut block = std::mem::take(&mut self.later[self.current]);
             let mut v = std::mem::take(&mut self.sorted);
             v.clear();
             self.later[self.current] = v;
-            let mut block = block;
             block.sort_unstable();
             self.sorted = block;
         }

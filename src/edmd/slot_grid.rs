@@ -49,8 +49,7 @@ impl SlotGrid {
     /// Padded index of real cell (cx, cy, cz).
     #[inline]
     pub fn padded(&self, c: [usize; 3]) -> usize {
-        let oz = (self.p[2] > 1) as usize;
-        ((c[2] + oz) * self.p[1] + c[1] + 1) * self.p[0] + c[0] + 1
+        padded_index(self.p, c)
     }
 
     /// Fill the grid with the particles of `st` in `n` real cells per axis of a box of edge `l` (coordinates in
@@ -60,7 +59,6 @@ impl SlotGrid {
         self.n = n;
         self.p = [n[0] + 2, n[1] + 2, if n[2] == 1 { 1 } else { n[2] + 2 }];
         let p = self.p;
-        let oz = (p[2] > 1) as usize;
         // Padded cell of every particle, and the occupancy of each.
         let inv_w = [n[0] as f64 / l, n[1] as f64 / l, n[2] as f64 / l];
         self.cell.clear();
@@ -72,7 +70,7 @@ impl SlotGrid {
                 let t = q as i64;
                 *ca = (t - (q < t as f64) as i64).clamp(0, n[a] as i64 - 1) as usize;
             }
-            (((c[2] + oz) * p[1] + c[1] + 1) * p[0] + c[0] + 1) as u32
+            padded_index(p, c) as u32
         }));
         let total = p[0] * p[1] * p[2];
         self.count.clear();
@@ -168,4 +166,11 @@ impl SlotGrid {
         }
         (runs, 5)
     }
+}
+
+/// Padded index of real cell c in a grid of `p` padded cells per axis (no padding along z when p[2] = 1).
+#[inline]
+fn padded_index(p: [usize; 3], c: [usize; 3]) -> usize {
+    let oz = (p[2] > 1) as usize;
+    ((c[2] + oz) * p[1] + c[1] + 1) * p[0] + c[0] + 1
 }
