@@ -80,7 +80,7 @@ fn kicked<M: Measurement>(c: &mut Criterion<M>, name: &str, threads: &[usize]) {
     let sim = pool(1).install(kicked_sim);
     eprintln!(
         "kicked scene: T = {:.4} after {} kicks, {} collisions, {} crossings, (list builds, hot now) = {:?}",
-        sim.sample().mixture_temperature,
+        sim.estimate([&sim.sample()]).temperature,
         sim.counters.kicks,
         sim.counters.collisions,
         sim.counters.crossings,

@@ -96,6 +96,12 @@ pub fn bonferroni_threshold(family_alpha: f64, comparisons: usize) -> f64 {
     normal_quantile(1.0 - family_alpha / (2.0 * comparisons.max(1) as f64))
 }
 
+/// The Bonferroni threshold of [`bonferroni_threshold`] for errors with `dof` degrees of freedom: the
+/// Student-t quantile (normal for `None`). Errors from R replicas have R - 1 degrees of freedom.
+pub fn bonferroni_t_threshold(family_alpha: f64, comparisons: usize, dof: Option<usize>) -> f64 {
+    two_sided_quantile(1.0 - family_alpha / comparisons.max(1) as f64, dof)
+}
+
 /// Smallest true deviation (in the units of `sigma`, the standard error of the tested difference) that a
 /// two-sided test at threshold `threshold` (in standard errors) detects with probability `power`:
 /// (threshold + z_power) σ. A statistical test must claim to see only effects larger than this.

@@ -101,38 +101,59 @@ pub fn conditional_powers(q: f64, t: f64, d: f64) -> [f64; 3] {
 
 impl Linear {
     /// The exact OU step (Gaussian noise) fused with the sample of the step: returns, per species, the
-    /// conditional expectations E[S_k | v] (k = 1, 2, 3; S_k = sum |v|^{2k}) of the power sums at the middle
-    /// of this bath step, i.e. after `mid` (the half step) applied to the velocities before the step — the
-    /// symmetric point of the Strang step, where the O(dt^2) scheme is to be sampled. These are unbiased
-    /// estimators of the power sums at that point (E[E[S | v]] = E[S]) with the variance of the half step's
-    /// noise removed (Rao-Blackwell), and they cost no random numbers: every step is sampled in the pass that
-    /// applies the bath anyway.
+    /// conditional expectations E[S_k | v] (k = 1, 2, 3; S_k = sum |x - X|^{2k}, X the centre of mass) of the
+    /// power sums at the middle of this bath step, i.e. after `mid` (the half step) applied to the velocities
+    /// before the step: the symmetric point of the Strang step, where the O(dt^2) scheme is to be sampled.
+    ///
+    /// After the half step x_i = a_i v_i + s_i w_i, so x_i - X = (a_i v_i - X̄) + (s_i w_i - sum_j μ_j s_j w_j)
+    /// with X̄ = sum_j μ_j a_j v_j (μ_j = m_j / M): a Gaussian of per-component variance
+    /// t'_i = s_i² (1 - 2μ_i) + sum_j μ_j² s_j² about a known centre, so [`conditional_powers`] applies with
+    /// q = |a_i v_i - X̄|² and t = t'_i. These are unbiased estimators of the centre-of-mass-frame power sums at
+    /// that point (E[E[S | v]] = E[S]) with the variance of the half step's noise removed (Rao-Blackwell), and
+    /// they cost no random numbers.
     #[allow(clippy::needless_range_loop)] // parallel per-species arrays
     pub fn apply_sampled<const D: usize>(
         &self,
         state: &mut State<D>,
         rng: &mut ChaCha8Rng,
         mid: &Linear,
+        mass: [f64; 2],
     ) -> [[f64; 3]; 2] {
         debug_assert_eq!(self.noise, NoiseKind::Gaussian);
         let z = Ziggurat::get();
         let d = D as f64;
+        let counts = [state.v[0].len() as f64, state.v[1].len() as f64];
+        let total = mass[0] * counts[0] + mass[1] * counts[1];
+        let mu = [mass[0] / total, mass[1] / total];
+        let mut centre = [0.0; D];
+        for s in 0..2 {
+            let w = mu[s] * mid.decay[s];
+            for u in &state.v[s] {
+                for k in 0..D {
+                    centre[k] += w * u[k];
+                }
+            }
+        }
+        let t_mid = [0, 1].map(|s| mid.amplitude[s] * mid.amplitude[s]);
+        let shared: f64 = (0..2).map(|s| counts[s] * mu[s] * mu[s] * t_mid[s]).sum();
         let mut sums = [[0.0; 3]; 2];
         for s in 0..2 {
             let (a, b) = (self.decay[s], self.amplitude[s]);
-            let (a2, t) = (mid.decay[s] * mid.decay[s], mid.amplitude[s] * mid.amplitude[s]);
+            let am = mid.decay[s];
+            let t = t_mid[s] * (1.0 - 2.0 * mu[s]) + shared;
             let mut vmax2: f64 = 0.0;
             let mut acc = [0.0; 3];
             for u in state.v[s].iter_mut() {
-                let mut r = 0.0;
+                let mut q = 0.0;
                 let mut v2 = 0.0;
-                for c in u.iter_mut() {
-                    r += *c * *c;
+                for (c, x0) in u.iter_mut().zip(&centre) {
+                    let y = am * *c - x0;
+                    q += y * y;
                     let x = a * *c + b * z.sample(rng);
                     *c = x;
                     v2 += x * x;
                 }
-                let p = conditional_powers(a2 * r, t, d);
+                let p = conditional_powers(q, t, d);
                 acc[0] += p[0];
                 acc[1] += p[1];
                 acc[2] += p[2];

@@ -16,7 +16,7 @@ use crate::codec::{Reader, Writer, fnv1a};
 use crate::error::{Error, Result};
 use crate::run::Slot;
 
-const MAGIC: &[u8; 8] = b"ENSKDSM1";
+const MAGIC: &[u8; 8] = b"ENSKDSM2";
 
 /// What a checkpoint keeps of a running replica besides its samples.
 #[derive(Debug, Clone, PartialEq)]
@@ -90,7 +90,9 @@ impl Checkpoint {
             w.u64(o.records.len() as u64);
             for s in &o.records {
                 w.f64(s.time);
-                s.sums.iter().flatten().for_each(|x| w.f64(*x));
+                for sums in [&s.sums, &s.pre_kick, &s.post_kick] {
+                    sums.iter().flatten().for_each(|x| w.f64(*x));
+                }
                 s.energy.iter().chain(&s.zeta_steps).for_each(|x| w.f64(*x));
                 w.u64(s.collisions);
             }
@@ -101,6 +103,7 @@ impl Checkpoint {
             w.u64(o.collisions);
             w.u64(o.candidates);
             o.energy.iter().for_each(|x| w.f64(*x));
+            o.initial.iter().flatten().for_each(|x| w.f64(*x));
             match &r.running {
                 None => w.u64(0),
                 Some(run) => {
@@ -135,13 +138,18 @@ impl Checkpoint {
             let mut records = Vec::with_capacity(len.min(1 << 20));
             for _ in 0..len {
                 let time = r.f64()?;
-                let mut sums = [[0.0; 3]; 2];
-                for x in sums.iter_mut().flatten() {
-                    *x = r.f64()?;
-                }
+                let (sums, pre_kick, post_kick) = (sums(&mut r)?, sums(&mut r)?, sums(&mut r)?);
                 let energy = [r.f64()?, r.f64()?];
                 let zeta_steps = [r.f64()?, r.f64()?];
-                records.push(SampleRecord { time, sums, energy, zeta_steps, collisions: r.u64()? });
+                records.push(SampleRecord {
+                    time,
+                    sums,
+                    pre_kick,
+                    post_kick,
+                    energy,
+                    zeta_steps,
+                    collisions: r.u64()?,
+                });
             }
             let mut histogram = Histogram::new();
             for sp in 0..2 {
@@ -152,6 +160,7 @@ impl Checkpoint {
             }
             let (collisions, candidates) = (r.u64()?, r.u64()?);
             let energy = [r.f64()?, r.f64()?];
+            let initial = sums(&mut r)?;
             let running = match r.u64()? {
                 0 => None,
                 1 => {
@@ -171,7 +180,7 @@ impl Checkpoint {
                 }
                 _ => return Err(r.bad("replica flag")),
             };
-            let output = ReplicaOutput { records, histogram, collisions, candidates, energy };
+            let output = ReplicaOutput { records, histogram, collisions, candidates, energy, initial };
             replicas.push(ReplicaSnapshot { output, running });
         }
         if r.at != bytes.len() {
@@ -179,4 +188,13 @@ impl Checkpoint {
         }
         Ok(Checkpoint { fingerprint, replicas })
     }
+}
+
+/// Two species' power sums (six words).
+fn sums(r: &mut Reader<'_>) -> Result<[[f64; 3]; 2]> {
+    let mut out = [[0.0; 3]; 2];
+    for x in out.iter_mut().flatten() {
+        *x = r.f64()?;
+    }
+    Ok(out)
 }

@@ -23,7 +23,7 @@ pub mod replica;
 pub mod spec;
 pub mod state;
 
-pub use observables::{Report, SeriesPoint, SpeedDistribution};
+pub use observables::{BLOCKS, Report, SeriesPoint, SpeedDistribution};
 pub use replica::{AnyEngine, ReplicaOutput};
 pub use spec::{BathStep, Settings, Spec, T0_PER_CODE_TIME};
 

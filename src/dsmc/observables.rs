@@ -1,51 +1,53 @@
 //! Observables of a DSMC run and their error bars.
 //!
-//! Per sample (at the end of each sampling interval; in kick mode before the kick, as `enskog md`) every
-//! replica records the power sums S_k = sum |v|^{2k} (k = 1, 2, 3) of each species, the change of sum |v|^2 of
-//! each species in collisions during the interval, and the collision count. Velocities are taken in the
-//! laboratory frame when there is a bath: the homogeneous kinetic equation has no mean flow and the bath
-//! does not drift (its drag damps the centre-of-mass velocity), and the laboratory-frame power sums are
-//! unbiased estimators of the one-particle moments of the N-particle process (subtracting the sample's mean
-//! velocity would bias them by O(1/N)). Without a bath the rescaling keeps the velocities in the
-//! centre-of-mass frame (`bath_step::rescale`).
+//! Per sample every replica records the power sums S_k = sum |c|^{2k} (k = 1, 2, 3) of each species of the
+//! velocities relative to the instantaneous centre of mass, as [`crate::observe`] defines them for MD and
+//! DSMC alike: with the kick, the cycle average of the interval's last kick interval (the trapezoid of its
+//! post- and pre-kick sums, kept as diagnostics); with the exact bath, the mean over the interval's steps of
+//! the conditional sums at each step's symmetric point; without a bath, the instant (the rescaling keeps the
+//! velocities in the centre-of-mass frame). It also records the change of sum |v|^2 of each species in
+//! collisions during the interval and the collision count.
 //!
-//! From a group of samples (a block, a replica, everything) with mean moments <v^{2k}>_s = <S_k>/N_s:
+//! From a group of samples (a block, a replica, everything), [`MixtureEstimate::from_pooled`] gives the
+//! one-particle moments <v^{2k}>_s of the kinetic equation (pooled means, corrected for the finite-N
+//! centre-of-mass frame), and from them:
 //! * T_s = m_s <v^2>_s / d (eq. tempi); T = sum_s x_s T_s (eq. temp), x_s = N_s/N; chi_1 = T_1/T;
-//! * lambda_s = 2 [d <v^4> / ((d+2) <v^2>^2) - 1]: eq. (26) [eq:26] with theta_s c^2 = m_s v^2/(2 T_s);
-//!   lambda_s = 2 a_2 in the Sonine notation of the literature;
-//! * the sixth-degree cumulant a_3 of the Sonine expansion f = f_M [1 + a_2 S_2(c^2) + a_3 S_3(c^2)] with
-//!   S_p the Laguerre polynomials L_p^{(d/2-1)}: <c^6>/<c^6>_M = 1 + 3 a_2 - a_3, <c^6>_M = d(d+2)(d+4)/8
-//!   (T. P. C. van Noije and M. H. Ernst, Granular Matter 1, 57 (1998); N. V. Brilliantov and T. Pöschel,
-//!   Kinetic Theory of Granular Gases, Oxford 2004), i.e.
+//! * lambda_s = 2 [d <v^4> / ((d+2) <v^2>^2) - 1]: eq. (26) [eq:26]; lambda_s = 2 a_2 in the Sonine notation;
+//! * the sixth-degree cumulant a_3 of f = f_M [1 + a_2 S_2(c^2) + a_3 S_3(c^2)] (Laguerre S_p = L_p^{(d/2-1)}),
 //!   a_3 = 1 + 3 a_2 - d^2 <v^6> / ((d+2)(d+4) <v^2>^3); the first-Sonine approximation eq. (23) has a_3 = 0;
 //! * zeta_s from the energy lost in collisions, eq. (zetai): zeta_s = -(m_s/2) Delta sum|v|^2 / (t (d/2) N_s T_s)
-//!   = -Delta S_1 / (t <S_1>); without a bath (rescaled every step) the ratio is taken step by step at the
-//!   middle of the step, and reduced with v0 at the middle temperature of the step (T, and the collision
-//!   rate with T^{1/2}, decay inside a step before the rescaling restores T); reduced as in eq. (zetaired) with n (not n_i: the printed n_i is a misprint, see
-//!   proofs/README.md): zeta_s* = zeta_s / (n sigma_12^{d-1} v0), v0 = sqrt(2T/m̄); zeta* = sum_s x_s chi_s zeta_s*
-//!   (eq. zeta).
+//!   = -Delta S_1 / (t N_s <v^2>_s); without a bath (rescaled every step) the ratio is taken step by step at
+//!   the middle of the step, and reduced with v0 at the middle temperature of the step (T, and the collision
+//!   rate with T^{1/2}, decay inside a step before the rescaling restores T); reduced as in eq. (zetaired)
+//!   with n (not n_i: the printed n_i is a misprint, see proofs/README.md):
+//!   zeta_s* = zeta_s / (n sigma_12^{d-1} v0), v0 = sqrt(2T/m̄); zeta* = sum_s x_s chi_s zeta_s* (eq. zeta).
 //!
 //! Error bars (one standard error, `stats::Estimate`): every replica's steady samples are cut into `blocks`
-//! consecutive blocks; each block gives every quantity above (ratios of the block's means), and the error is
-//! the standard error over all R x B block values (dof R B - 1). Replicas are independent by construction
-//! (own seed); blocks are independent when much longer than the integrated autocorrelation time, which is
-//! measured and reported (`autocorrelation_samples`). The error over the R replica values alone is reported
-//! next to it as a check. Central values are the same quantities of the pooled samples.
+//! consecutive blocks; each block gives every quantity above, and the error is the standard error over all
+//! R x B block values (dof R B - 1). Replicas are independent by construction (own seed); blocks are
+//! independent when much longer than the integrated autocorrelation time, which is measured and reported
+//! (`autocorrelation_samples`). The error over the R replica values alone is reported next to it as a check.
+//! Central values are the same quantities of the pooled samples.
 
 use serde::Serialize;
 
 use super::spec::{Spec, T0_PER_CODE_TIME};
 use super::state::norm2;
 use crate::mixture::gamma_half;
+use crate::observe::{KickPhases, MixtureEstimate, PhaseEstimates, Species};
 use crate::stats::{Estimate, integrated_autocorrelation_time};
 
 /// One sample of one replica.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct SampleRecord {
-    /// Code time of the sample.
+    /// Code time the sample belongs to (the middle of what it averages).
     pub time: f64,
-    /// Power sums sum |v|^2, |v|^4, |v|^6 of each species.
+    /// Power sums sum |c|^2, |c|^4, |c|^6 of each species (the estimator: cycle or step average).
     pub sums: [[f64; 3]; 2],
+    /// The same just before the kick that closes the sampled kick interval (= `sums` without a kick).
+    pub pre_kick: [[f64; 3]; 2],
+    /// The same just after the kick that opened it (= `sums` without a kick).
+    pub post_kick: [[f64; 3]; 2],
     /// Change of sum |v|^2 of each species in the collisions of the interval that ends here.
     pub energy: [f64; 2],
     /// Without a bath: sum over the steps of the interval of zeta_s dt (measured step by step).
@@ -134,46 +136,75 @@ impl Quantities {
     }
 }
 
-#[allow(clippy::needless_range_loop)] // parallel per-species arrays
+/// Which power sums of a record an estimate reads.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Read {
+    Mean,
+    PreKick,
+    PostKick,
+}
+
+fn sums_of(r: &SampleRecord, read: Read) -> &[[f64; 3]; 2] {
+    match read {
+        Read::Mean => &r.sums,
+        Read::PreKick => &r.pre_kick,
+        Read::PostKick => &r.post_kick,
+    }
+}
+
+/// The simulated species of a run.
+fn species(spec: &Spec) -> [Species; 2] {
+    [0, 1].map(|s| Species { mass: spec.mass[s], count: spec.counts[s] })
+}
+
+/// The mixture estimate of the `read` sums pooled over `groups`.
+fn estimate(spec: &Spec, groups: &[&[SampleRecord]], read: Read) -> MixtureEstimate {
+    let mut pooled = [[0.0; 3]; 2];
+    let mut n = 0;
+    for g in groups {
+        for r in g.iter() {
+            for (acc, x) in pooled.iter_mut().zip(sums_of(r, read)) {
+                crate::observe::add_scaled(acc, x, 1.0);
+            }
+            n += 1;
+        }
+    }
+    MixtureEstimate::from_pooled(spec.dimension, &species(spec), &pooled, n.max(1))
+}
+
 fn quantities(spec: &Spec, groups: &[&[SampleRecord]]) -> Quantities {
-    let d = spec.dimension as f64;
     let n: usize = groups.iter().map(|g| g.len()).sum();
-    let mut mean = [[0.0; 3]; 2];
     let mut energy = [0.0; 2];
     let mut zeta_steps = [0.0; 2];
     let mut collisions = 0u64;
-    for g in groups {
-        for r in g.iter() {
-            for s in 0..2 {
-                for k in 0..3 {
-                    mean[s][k] += r.sums[s][k];
-                }
-                energy[s] += r.energy[s];
-                zeta_steps[s] += r.zeta_steps[s];
-            }
-            collisions += r.collisions;
+    for r in groups.iter().flat_map(|g| g.iter()) {
+        for s in 0..2 {
+            energy[s] += r.energy[s];
+            zeta_steps[s] += r.zeta_steps[s];
         }
+        collisions += r.collisions;
     }
+    let e = estimate(spec, groups, Read::Mean);
+    let d = spec.dimension as f64;
     let time = n as f64 * spec.sample_time();
     let x = spec.mole_fraction();
-    let mut q = Quantities::default();
-    for s in 0..2 {
-        let ns = spec.counts[s] as f64;
-        let m2 = mean[s][0] / (n as f64 * ns);
-        let m4 = mean[s][1] / (n as f64 * ns);
-        let m6 = mean[s][2] / (n as f64 * ns);
-        q.partial[s] = spec.mass[s] * m2 / d;
-        q.lambda[s] = 2.0 * (d * m4 / ((d + 2.0) * m2 * m2) - 1.0);
-        let a2 = 0.5 * q.lambda[s];
-        q.a3[s] = 1.0 + 3.0 * a2 - d * d * m6 / ((d + 2.0) * (d + 4.0) * m2 * m2 * m2);
+    let mut q = Quantities {
+        ratio: e.temperature_ratio(),
+        chi1: e.chi1(),
+        temperature: e.temperature,
+        ..Quantities::default()
+    };
+    for (s, c) in e.species.iter().enumerate() {
+        q.partial[s] = c.temperature;
+        q.lambda[s] = c.lambda;
+        q.a3[s] = c.a3;
+        // N_s <v^2>_s = N_s d T_s / m_s.
+        let total_v2 = spec.counts[s] as f64 * d * c.temperature / spec.mass[s];
         q.zeta[s] = match spec.bath {
-            Some(_) => -energy[s] / (time * mean[s][0] / n as f64),
+            Some(_) => -energy[s] / (time * total_v2),
             None => zeta_steps[s] / time,
         };
     }
-    q.temperature = x[0] * q.partial[0] + x[1] * q.partial[1];
-    q.ratio = q.partial[0] / q.partial[1];
-    q.chi1 = q.partial[0] / q.temperature;
     let v0 = (2.0 * q.temperature / spec.reduced_mass).sqrt();
     let scale = spec.collision_density * v0;
     for s in 0..2 {
@@ -241,6 +272,8 @@ pub struct Report {
     pub cooling_rate: Estimate,
     /// Collisions per particle per t0.
     pub collision_rate: Estimate,
+    /// The estimators read just before and just after the kicks (kick bath only): the phase diagnostics.
+    pub kick_phases: Option<KickPhases>,
     /// The same quantities with errors from the R replica values only (R - 1 dof): a check of the blocks.
     pub replica_errors: ReplicaErrors,
     /// Integrated autocorrelation time, in samples, of the per-sample T1/T2, lambda_1 and lambda_2 (replica 0).
@@ -310,24 +343,29 @@ pub fn summarise(spec: &Spec, outputs: &[super::replica::ReplicaOutput]) -> crat
         integrated_autocorrelation_time(&per_sample(&|r| lam(r, 0))),
         integrated_autocorrelation_time(&per_sample(&|r| lam(r, 1))),
     ];
-    // Replica-averaged series.
-    let npts = outputs.iter().map(|o| o.records.len()).min().unwrap_or(0);
-    let series = (0..npts)
-        .map(|k| {
-            let per_rep: Vec<Quantities> = outputs.iter().map(|o| quantities(spec, &[&o.records[k..=k]])).collect();
-            let all = quantities(spec, &outputs.iter().map(|o| &o.records[k..=k]).collect::<Vec<_>>());
-            let e = |f: &dyn Fn(&Quantities) -> f64, c: f64| {
-                let x = Estimate::from_independent(&per_rep.iter().map(f).collect::<Vec<_>>());
-                Estimate { value: c, ..x }
-            };
-            SeriesPoint {
-                time: outputs[0].records[k].time * T0_PER_CODE_TIME,
-                temperature: e(&|q| q.temperature, all.temperature),
-                chi1: e(&|q| q.chi1, all.chi1),
-                lambda: [e(&|q| q.lambda[0], all.lambda[0]), e(&|q| q.lambda[1], all.lambda[1])],
-            }
-        })
-        .collect();
+    let series = series(spec, outputs);
+    let blocks_of = |read: Read| -> Vec<MixtureEstimate> {
+        steady
+            .iter()
+            .flat_map(|s| (0..blocks).map(move |b| &s[b * per..(b + 1) * per]))
+            .map(|b| estimate(spec, &[b], read))
+            .collect()
+    };
+    let phase = |read: Read| {
+        let values = blocks_of(read);
+        let central = estimate(spec, &steady.iter().map(|s| &s[..len]).collect::<Vec<_>>(), read);
+        let e = |f: &dyn Fn(&MixtureEstimate) -> f64| Estimate {
+            value: f(&central),
+            ..Estimate::from_independent(&values.iter().map(f).collect::<Vec<_>>())
+        };
+        PhaseEstimates {
+            temperature_ratio: e(&|m| m.temperature_ratio()),
+            temperature: e(&|m| m.temperature),
+            lambda: vec![e(&|m| m.species[0].lambda), e(&|m| m.species[1].lambda)],
+        }
+    };
+    let kick_phases = matches!(spec.bath_step, super::spec::BathStep::Kick(_))
+        .then(|| KickPhases { pre_kick: phase(Read::PreKick), post_kick: phase(Read::PostKick) });
     let speed = speed_distribution(spec, outputs, [pooled.lambda[0], pooled.lambda[1]]);
     Ok(Report {
         error_method: "blocks",
@@ -343,6 +381,7 @@ pub fn summarise(spec: &Spec, outputs: &[super::replica::ReplicaOutput]) -> crat
         zeta: [b(9), b(10)],
         cooling_rate: b(11),
         collision_rate: b(12),
+        kick_phases,
         replica_errors: ReplicaErrors {
             temperature_ratio: r(0),
             chi1: r(1),
@@ -357,6 +396,42 @@ pub fn summarise(spec: &Spec, outputs: &[super::replica::ReplicaOutput]) -> crat
         series,
         speed,
     })
+}
+
+/// The replica-averaged series from t = 0 (equilibration included): at each sample time the estimators of the
+/// sums pooled over the replicas, with one standard error over the replicas' own values (R - 1 dof).
+fn series(spec: &Spec, outputs: &[super::replica::ReplicaOutput]) -> Vec<SeriesPoint> {
+    let sp = species(spec);
+    let npts = outputs.iter().map(|o| o.records.len()).min().unwrap_or(0);
+    let at = |sums: &[[[f64; 3]; 2]], time: f64| {
+        let one = |x: &[[f64; 3]; 2]| MixtureEstimate::from_pooled(spec.dimension, &sp, x, 1);
+        let per: Vec<MixtureEstimate> = sums.iter().map(one).collect();
+        let mut pooled = [[0.0; 3]; 2];
+        for x in sums {
+            for (acc, y) in pooled.iter_mut().zip(x) {
+                crate::observe::add_scaled(acc, y, 1.0);
+            }
+        }
+        let all = MixtureEstimate::from_pooled(spec.dimension, &sp, &pooled, sums.len());
+        let e = |f: &dyn Fn(&MixtureEstimate) -> f64| Estimate {
+            value: f(&all),
+            ..Estimate::from_independent(&per.iter().map(f).collect::<Vec<_>>())
+        };
+        SeriesPoint {
+            time: time * T0_PER_CODE_TIME,
+            temperature: e(&|m| m.temperature),
+            chi1: e(&|m| m.chi1()),
+            lambda: [e(&|m| m.species[0].lambda), e(&|m| m.species[1].lambda)],
+        }
+    };
+    let start = at(&outputs.iter().map(|o| o.initial).collect::<Vec<_>>(), 0.0);
+    std::iter::once(start)
+        .chain(
+            (0..npts).map(|k| {
+                at(&outputs.iter().map(|o| o.records[k].sums).collect::<Vec<_>>(), outputs[0].records[k].time)
+            }),
+        )
+        .collect()
 }
 
 fn speed_distribution(spec: &Spec, outputs: &[super::replica::ReplicaOutput], lambda: [f64; 2]) -> SpeedDistribution {

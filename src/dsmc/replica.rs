@@ -11,6 +11,7 @@ use super::observables::{Histogram, SampleRecord};
 use super::spec::{BathStep, Spec};
 use super::state::{State, norm2};
 use crate::error::{Error, Result};
+use crate::observe::{Phases, add_scaled};
 use crate::run::{Replica, replica_seed};
 
 /// How the velocities are driven between collision steps.
@@ -35,6 +36,8 @@ pub struct ReplicaOutput {
     pub candidates: u64,
     /// Change of sum |v|^2 per species in all the collisions of the replica.
     pub energy: [f64; 2],
+    /// Centre-of-mass power sums of the initial state (t = 0, the first point of the time series).
+    pub initial: [[f64; 3]; 2],
 }
 
 /// A replica in d = D dimensions.
@@ -48,6 +51,7 @@ pub struct Engine<const D: usize> {
     records: Vec<SampleRecord>,
     histogram: Histogram,
     tally: Tally,
+    initial: [[f64; 3]; 2],
 }
 
 impl<const D: usize> Engine<D> {
@@ -56,6 +60,7 @@ impl<const D: usize> Engine<D> {
         assert_eq!(spec.dimension, D, "engine dimension");
         let mut rng = ChaCha8Rng::seed_from_u64(replica_seed(spec.seed, &[index]));
         let mut state = State::maxwellian(spec.counts, spec.mass, spec.initial_temperature, &mut rng);
+        let initial = state.peculiar_sums(spec.mass);
         let driver = match (spec.bath, spec.bath_step) {
             (None, _) => Driver::Rescale(spec.initial_temperature),
             (Some(b), BathStep::Exact) => Driver::Exact {
@@ -77,6 +82,7 @@ impl<const D: usize> Engine<D> {
             records: Vec::with_capacity(spec.total_samples() as usize),
             histogram: Histogram::new(),
             tally: Tally::default(),
+            initial,
         }
     }
 
@@ -93,6 +99,7 @@ impl<const D: usize> Engine<D> {
             collisions: self.tally.collisions,
             candidates: self.tally.candidates,
             energy: self.tally.energy,
+            initial: self.initial,
         }
     }
 
@@ -128,53 +135,55 @@ impl<const D: usize> Engine<D> {
         Ok(e)
     }
 
-    /// One sampling interval: `steps_per_sample` steps, then a sample.
+    /// One sampling interval: `steps_per_sample` steps, then a sample (`crate::observe`: centre-of-mass frame;
+    /// with the kick, the cycle average of the interval's last kick interval; with the exact bath, the mean
+    /// over the interval's steps at their symmetric points). The sample is labelled with the time its average
+    /// belongs to.
     fn segment(&mut self) -> Result<()> {
         let k = self.spec.steps_per_sample;
         let dt = self.spec.dt;
+        let mass = self.spec.mass;
         let mut seg = Tally::default();
         let mut zeta_steps = [0.0; 2];
-        // With the exact bath the sample is the mean over the interval's steps of the conditional power sums
-        // at each step's symmetric point (`Linear::apply_sampled`); otherwise the state at the interval's end.
-        let mut sampled: Option<[[f64; 3]; 2]> = None;
-        // The (conditional) power sums at the interval's last symmetric point: the speed histogram's scale.
-        let mut last: Option<[[f64; 3]; 2]> = None;
-        match self.driver {
+        // (the sample's phases, the power sums of the state the speed histogram sees, label before the end)
+        let (phases, scale, offset): (Phases, [[f64; 3]; 2], f64) = match self.driver {
             Driver::Exact { half, full } => {
                 // The state enters after a full bath step (or the initial half step); each step is C(dt)
-                // then B(dt) = B(dt/2) B(dt/2), sampled in between. The last step of the interval applies its
-                // two halves separately so that the speed histogram sees the symmetric point itself.
+                // then B(dt) = B(dt/2) B(dt/2), sampled in between (the end of a Strang step). The last step
+                // of the interval applies its two halves separately so that the speed histogram sees the
+                // symmetric point itself.
                 let mut acc = [[0.0; 3]; 2];
-                let mut add = |p: [[f64; 3]; 2]| {
-                    for s in 0..2 {
-                        for j in 0..3 {
-                            acc[s][j] += p[s][j];
-                        }
-                    }
-                };
+                let mut last = [[0.0; 3]; 2];
                 for step in 0..k {
                     seg.add(&self.collider.advance(&mut self.state, &mut self.rng, dt));
-                    if step + 1 < k {
-                        add(full.apply_sampled(&mut self.state, &mut self.rng, &half));
+                    let p = if step + 1 < k {
+                        full.apply_sampled(&mut self.state, &mut self.rng, &half, mass)
                     } else {
-                        let p = half.apply_sampled(&mut self.state, &mut self.rng, &half);
-                        add(p);
-                        last = Some(p);
+                        let p = half.apply_sampled(&mut self.state, &mut self.rng, &half, mass);
+                        last = p;
+                        p
+                    };
+                    for s in 0..2 {
+                        add_scaled(&mut acc[s], &p[s], 1.0 / k as f64);
                     }
                 }
-                let kf = k as f64;
-                sampled = Some(acc.map(|p| p.map(|x| x / kf)));
+                (Phases::instant(acc.to_vec()), last, 0.5 * (k - 1) as f64 * dt)
             }
             Driver::Kick(kick) => {
+                let mut post = [[0.0; 3]; 2];
                 for step in 0..k {
+                    if step + 1 == k {
+                        post = self.state.peculiar_sums(mass);
+                    }
                     seg.add(&self.collider.advance(&mut self.state, &mut self.rng, dt));
                     if step + 1 < k {
                         kick.apply(&mut self.state, &mut self.rng);
                     }
                 }
+                let pre = self.state.peculiar_sums(mass);
+                (Phases::trapezoid(post.to_vec(), pre.to_vec()), pre, 0.5 * dt)
             }
             Driver::Rescale(target) => {
-                let mass = self.spec.mass;
                 for _ in 0..k {
                     let before = [sum_v2(&self.state.v[0]), sum_v2(&self.state.v[1])];
                     let t = self.collider.advance(&mut self.state, &mut self.rng, dt);
@@ -193,8 +202,10 @@ impl<const D: usize> Engine<D> {
                     seg.add(&t);
                     rescale(&mut self.state, mass, target);
                 }
+                let now = self.state.peculiar_sums(mass);
+                (Phases::instant(now.to_vec()), now, 0.0)
             }
-        }
+        };
         if !self.state.is_finite() {
             return Err(Error::Numerical {
                 method: "dsmc",
@@ -202,20 +213,22 @@ impl<const D: usize> Engine<D> {
             });
         }
         let index = self.records.len() as u64 + 1;
-        let sums = sampled.unwrap_or_else(|| [self.state.power_sums(0), self.state.power_sums(1)]);
+        let pair = |v: &[[f64; 3]]| [v[0], v[1]];
         let record = SampleRecord {
-            time: index as f64 * self.spec.sample_time(),
-            sums,
+            time: index as f64 * self.spec.sample_time() - offset,
+            sums: pair(&phases.mean),
+            pre_kick: pair(&phases.pre_kick),
+            post_kick: pair(&phases.post_kick),
             energy: seg.energy,
             zeta_steps,
             collisions: seg.collisions,
         };
         if index > self.spec.equilibration_samples {
-            self.histogram.add(&self.state.v, &last.unwrap_or(sums));
+            self.histogram.add(&self.state.v, &scale);
         }
         self.records.push(record);
         self.tally.add(&seg);
-        // The kick that closes the kick interval comes after the (pre-kick) sample, as in `enskog md`.
+        // The kick that closes the kick interval comes after the sample, as in `enskog md`.
         match self.driver {
             Driver::Kick(kick) => kick.apply(&mut self.state, &mut self.rng),
             // The second half of the interval's last bath step.

@@ -53,9 +53,41 @@ impl<const D: usize> State<D> {
         p
     }
 
-    /// Partial temperature T_s = m_s <v^2> / d (eq. tempi).
-    pub fn partial_temperature(&self, s: usize, mass: f64) -> f64 {
-        mass * self.power_sums(s)[0] / (D as f64 * self.v[s].len() as f64)
+    /// Centre-of-mass velocity V = sum_s m_s sum_k v_k / M.
+    pub fn centre_of_mass(&self, mass: [f64; 2]) -> [f64; D] {
+        let mut p = [0.0; D];
+        let mut total = 0.0;
+        for s in 0..2 {
+            let mut ps = [0.0; D];
+            for u in &self.v[s] {
+                for k in 0..D {
+                    ps[k] += u[k];
+                }
+            }
+            for k in 0..D {
+                p[k] += mass[s] * ps[k];
+            }
+            total += mass[s] * self.v[s].len() as f64;
+        }
+        p.map(|x| x / total)
+    }
+
+    /// Power sums sum |v - V|^{2k} (k = 1, 2, 3) of both species relative to the centre of mass.
+    pub fn peculiar_sums(&self, mass: [f64; 2]) -> [[f64; 3]; 2] {
+        let vcm = self.centre_of_mass(mass);
+        [0, 1].map(|s| {
+            let mut p = [0.0; 3];
+            for u in &self.v[s] {
+                let mut w = 0.0;
+                for k in 0..D {
+                    w += (u[k] - vcm[k]) * (u[k] - vcm[k]);
+                }
+                p[0] += w;
+                p[1] += w * w;
+                p[2] += w * w * w;
+            }
+            p
+        })
     }
 
     /// Every component finite.

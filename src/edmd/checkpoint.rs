@@ -19,11 +19,12 @@ use super::kick::thermostat_for;
 use super::observables::{ReplicaSeries, Sample};
 use super::replica::MdReplica;
 use super::state::State;
+use crate::observe::{Phases, Sums};
 
 /// Format 4: dilute cells have a margin (`cells.rs`), so a particle may lie past its cell's walls. The layout is
 /// that of format 3, but an older binary would take such a state for a broken one (or miss collisions), and a
 /// format-3 state would not continue as its own version did: files of older formats are refused.
-const MAGIC: &[u8; 8] = b"ENSKGMD4";
+const MAGIC: &[u8; 8] = b"ENSKGMD5";
 
 /// One replica in a checkpoint.
 #[derive(Debug, Clone)]
@@ -72,9 +73,9 @@ impl WriteMd for Writer {
         self.u64(s.samples.len() as u64);
         for x in &s.samples {
             self.f64(x.time);
-            self.f64s(&x.temperature);
-            self.f64s(&x.lambda);
-            self.f64(x.mixture_temperature);
+            for phase in [&x.phases.mean, &x.phases.pre_kick, &x.phases.post_kick] {
+                self.f64s(&phase.iter().flatten().copied().collect::<Vec<f64>>());
+            }
             self.u64(x.collisions);
             self.f64(x.virial);
         }
@@ -128,11 +129,18 @@ impl ReadMd for Reader<'_> {
         let n = self.len(1 << 32)?;
         let mut samples = Vec::with_capacity(n);
         for _ in 0..n {
+            let time = self.f64()?;
+            let mut phase = || -> Result<Vec<Sums>> {
+                let flat = self.f64s()?;
+                if flat.len() % 3 != 0 {
+                    return Err(self.bad("power sums"));
+                }
+                Ok(flat.chunks_exact(3).map(|c| [c[0], c[1], c[2]]).collect())
+            };
+            let (mean, pre_kick, post_kick) = (phase()?, phase()?, phase()?);
             samples.push(Sample {
-                time: self.f64()?,
-                temperature: self.f64s()?,
-                lambda: self.f64s()?,
-                mixture_temperature: self.f64()?,
+                time,
+                phases: Phases { mean, pre_kick, post_kick },
                 collisions: self.u64()?,
                 virial: self.f64()?,
             });

@@ -7,6 +7,7 @@ use rand_distr::{Distribution, StandardNormal};
 use rayon::prelude::*;
 
 use crate::error::{Error, Result};
+use crate::observe::{CycleIntegral, Phases, Sums, powers};
 
 use super::cells::{Cells, counting_sort};
 use super::collision::{pair_time, resolve};
@@ -111,6 +112,9 @@ pub struct Simulation {
     events: Vec<Event>,
     /// The running best (time, partner) per particle of the list pass (a buffer kept across windows).
     pair_best: Vec<(f64, u32)>,
+    /// The time integral of the power sums over the current window, while one is being averaged
+    /// ([`Simulation::begin_cycle`]); ended by the kick. Never part of a checkpoint (it lives inside a segment).
+    pub(crate) cycle: Option<CycleIntegral>,
 }
 
 /// Mean particles per cell when the cells may be wider than σ_max (dilute gases). Smaller cells mean fewer
@@ -235,6 +239,7 @@ impl Simulation {
             snapshot: Snapshot::default(),
             events: Vec::new(),
             pair_best: Vec::new(),
+            cycle: None,
         };
         sim.rebuild();
         Ok(sim)
@@ -350,8 +355,49 @@ impl Simulation {
         Ok(())
     }
 
+    /// Centre-of-mass velocity V = Σ m_i v_i / M.
+    pub fn centre_of_mass_velocity(&self) -> [f64; 3] {
+        let p = self.momentum();
+        let total: f64 = self.config.counts.iter().zip(&self.mass).map(|(&c, m)| c as f64 * m).sum();
+        p.map(|x| x / total)
+    }
+
+    /// Power sums Σ |v_i − V|^{2k} (k = 1, 2, 3) of each species at the current velocities.
+    pub fn peculiar_sums(&self, vcm: [f64; 3]) -> Vec<Sums> {
+        let d = self.config.dimension;
+        let mut sums = vec![[0.0; 3]; self.config.species.len()];
+        for i in 0..self.len() {
+            let c2: f64 = (0..d).map(|a| (self.state.v[a][i] - vcm[a]).powi(2)).sum();
+            let p = powers(c2);
+            let acc = &mut sums[self.state.species[i] as usize];
+            for k in 0..3 {
+                acc[k] += p[k];
+            }
+        }
+        sums
+    }
+
+    /// Start averaging the power sums over the current window (call at its start, after the kick that opened
+    /// it): from here every collision adds its change, weighted by the time left in the window.
+    pub fn begin_cycle(&mut self) {
+        let vcm = self.centre_of_mass_velocity();
+        let post = self.peculiar_sums(vcm);
+        self.cycle = Some(CycleIntegral::begin(vcm, self.config.window, post));
+    }
+
+    /// The sample of the current velocities: with a window being averaged (after [`Simulation::propagate`]),
+    /// its time average and its post- and pre-kick sums; otherwise the instant, all three phases equal. Always
+    /// relative to the centre of mass.
+    pub fn phases(&self) -> Phases {
+        match &self.cycle {
+            Some(c) => c.finish(self.peculiar_sums(c.centre_of_mass)),
+            None => Phases::instant(self.peculiar_sums(self.centre_of_mass_velocity())),
+        }
+    }
+
     /// Close the window: the kick of eqs. (v1)-(v2) (with a bath), then the bulk rebuild of the queue.
     pub fn finish(&mut self) {
+        self.cycle = None;
         if self.thermostat.apply(&mut self.state) {
             self.counters.kicks += 1;
         }
@@ -711,7 +757,15 @@ impl Simulation {
         }
         let mut vi = self.state.velocity(i);
         let mut vj = self.state.velocity(j);
+        let (ui, uj) = (vi, vj);
         let out = resolve(&mut vi, &mut vj, self.mass[si], self.mass[sj], r, alpha);
+        if let Some(c) = &mut self.cycle {
+            let d = self.config.dimension;
+            let (bi, bj) = (c.peculiar2(ui, d), c.peculiar2(uj, d));
+            let (ai, aj) = (c.peculiar2(vi, d), c.peculiar2(vj, d));
+            c.collision(si, bi, ai, now);
+            c.collision(sj, bj, aj, now);
+        }
         if !(vi.iter().chain(vj.iter()).all(|x| x.is_finite()) && out.impulse.is_finite()) {
             return Err(Error::Numerical {
                 method: "event-driven MD",
@@ -1059,7 +1113,55 @@ fn crossing(st: &State, cells: &Cells, i: usize, now: f64, window: f64, p: &mut 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::bath::Bath;
     use crate::mixture::Species;
+
+    /// The exact window average of the power sums (collision changes weighted by the time left) against a
+    /// brute-force time average of the same window read at 4000 instants (`propagate_until`): S(t) is
+    /// piecewise constant, so the midpoint sum is off by at most (jumps in the window) x |jump| / 4000. A
+    /// dense kicked binary mixture has many collisions per window, so the average differs visibly from both
+    /// the post- and the pre-kick sums, and weighting each change by the time elapsed instead of the time left
+    /// fails the comparison.
+    #[test]
+    fn window_average_of_the_power_sums_is_exact() {
+        let species = vec![Species { mass: 4.0, diameter: 1.0 }, Species { mass: 1.0, diameter: 1.0 }];
+        let mut cfg = Config::new(3, species, vec![200, 200], vec![0.8; 4], 0.2, 0.3).unwrap();
+        cfg.bath = Some(Bath::PAPER_MD);
+        let mut sim = Simulation::new(cfg, 0).unwrap();
+        for _ in 0..5 {
+            sim.step().unwrap();
+        }
+        sim.begin_cycle();
+        let c0 = sim.counters.collisions;
+        let vcm = sim.centre_of_mass_velocity();
+        let m = 4000;
+        let window = sim.config.window;
+        let mut brute = vec![[0.0; 3]; 2];
+        for j in 0..m {
+            sim.propagate_until((j as f64 + 0.5) * window / m as f64).unwrap();
+            for (acc, x) in brute.iter_mut().zip(sim.peculiar_sums(vcm)) {
+                crate::observe::add_scaled(acc, &x, 1.0 / m as f64);
+            }
+        }
+        sim.propagate().unwrap();
+        let jumps = sim.counters.collisions - c0;
+        let p = sim.phases();
+        assert!(jumps > 100, "a window with few collisions tests little: {jumps}");
+        for s in 0..2 {
+            for k in 0..3 {
+                let (exact, b) = (p.mean[s][k], brute[s][k]);
+                let spread = (p.post_kick[s][k] - p.pre_kick[s][k]).abs();
+                assert!(spread > 1e-3 * exact, "species {s}, k = {k}: the window hardly changes S");
+                assert!((exact - b).abs() < 0.01 * spread, "species {s}, k = {k}: {exact} vs brute force {b}");
+                // Weighted by the time elapsed instead: mean' = pre + post - mean.
+                let wrong = p.pre_kick[s][k] + p.post_kick[s][k] - exact;
+                assert!((wrong - b).abs() > 0.05 * spread, "the test cannot tell the weights apart");
+            }
+        }
+        // Momentum is conserved in the window: the centre of mass did not move.
+        let v = sim.centre_of_mass_velocity();
+        assert!((0..3).all(|a| (v[a] - vcm[a]).abs() < 1e-12), "{v:?} vs {vcm:?}");
+    }
 
     /// Restoring cell coordinates outside the scene's grid (a checkpoint of another grid) is an error, not a
     /// panic or a silently wrong cell list.

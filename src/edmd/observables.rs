@@ -1,44 +1,37 @@
-//! Observables and statistics: per-species temperatures T_i and cumulants λ_i (eq. 26), the granular
-//! temperature T = Σ_i x_i T_i (eq. temp), the collision rate and the pressure from the collisional virial;
-//! steady-state averages with error bars.
+//! Observables and statistics of an MD run: per-species temperatures T_i, cumulants λ_i (eq. 26) and a_3, the
+//! granular temperature T = Σ_i x_i T_i (eq. temp), the collision rate and the pressure from the collisional
+//! virial; steady-state averages with error bars.
 //!
-//! Frame: with a bath the velocities are taken in the laboratory frame, the bath's rest frame, in which the
-//! kinetic equation's mean flow is zero (as `enskog dsmc` does). The kick does not conserve momentum, so the
-//! centre-of-mass velocity V_cm performs a random walk; collisions conserve it, so this one mode is heated by
-//! the bath and never cooled, and it carries O(1/N) of the energy. Subtracting the sample's V_cm removes that
-//! mode from the heavy species above all: at the Fig. 1 state (N = 1000, m1/m2 = 10) it lowered T1/T2 by
-//! 0.0048, 2.7 standard errors, and made MD disagree with DSMC (docs/reproduction.md, finding 4). Without a
-//! bath the total momentum is conserved and removed at the start, and velocities are taken relative to V_cm.
+//! What a sample is comes from [`crate::observe`], shared with DSMC: power sums of the velocities relative to
+//! the instantaneous centre of mass; with a bath, their exact time average over the kick window that ends at
+//! the sample time (the sample is labelled with the window's middle), with the pre- and post-kick sums kept as
+//! diagnostics; without one, the instant.
 //!
-//! Averaging rule: samples are taken at window ends (before the kick) every `sample_every`; a sample enters
-//! the steady-state averages iff it was taken at t >= `equilibration`. Each replica gives one time average per
-//! quantity (ratios such as T1/T2 and χ1 are ratios of the replica's time averages; λ_i is the time average of
-//! the per-sample λ_i). Error bars are [`Estimate`]s, one standard error with its degrees of freedom (the
-//! toolkit's convention): over the R replica averages (R - 1 degrees of freedom) when R >= 2, else over 10
-//! consecutive blocks of the single replica's steady samples (9 degrees of freedom; blocks longer than the
-//! correlation time are assumed). `Estimate::half_width(0.95)` gives the 95 % Student-t interval.
+//! Averaging rule: a sample enters the steady-state averages iff it was taken at t >= `equilibration`. Each
+//! replica gives one value per quantity from its pooled sums ([`MixtureEstimate::from_samples`]: ratios of
+//! pooled means, the finite-N correction of the centre-of-mass frame). Error bars are [`Estimate`]s, one
+//! standard error with its degrees of freedom: over the R replica values (R - 1 degrees of freedom) when
+//! R >= 2, else over 10 consecutive blocks of the single replica's steady samples (9 degrees of freedom;
+//! blocks longer than the correlation time are assumed). `Estimate::half_width(0.95)` gives the 95 %
+//! Student-t interval.
 
 use serde::Serialize;
 
 use crate::error::{Error, Result};
+use crate::observe::{KickPhases, MixtureEstimate, Phase, PhaseEstimates, Phases, Species};
 use crate::stats::Estimate;
 
 use super::T0_PER_CODE_TIME;
 use super::config::{Config, Plan};
 use super::engine::Simulation;
 
-/// One snapshot of the velocity statistics.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+/// One sample of the velocity statistics.
+#[derive(Debug, Clone, PartialEq)]
 pub struct Sample {
-    /// Time in code units.
+    /// Code time the sample belongs to: the middle of the averaged kick window with a bath, else the instant.
     pub time: f64,
-    /// T_i = m_i ⟨c²⟩_i / d, c = v with a bath, v - V_cm without (module doc).
-    pub temperature: Vec<f64>,
-    /// λ_i = 2 [d ⟨c⁴⟩_i / ((d + 2) ⟨c²⟩_i²) - 1] (eq. 26), with the ratio of sample moments multiplied by
-    /// (N_i d + 2)/(N_i d), which removes its finite-N_i bias exactly for Gaussian velocities.
-    pub lambda: Vec<f64>,
-    /// T = Σ_i x_i T_i.
-    pub mixture_temperature: f64,
+    /// Power sums of each species relative to the centre of mass ([`Simulation::phases`]).
+    pub phases: Phases,
     /// Collisions so far (cumulative over the run).
     pub collisions: u64,
     /// Collisional virial Σ J |r| so far.
@@ -46,64 +39,37 @@ pub struct Sample {
 }
 
 impl Simulation {
-    /// [`Simulation::sample`] labelled with its time (inside a window the simulation clock is the window
-    /// start; [`Plan::sample_time`] gives the time of a sample).
+    /// The sample of the current velocities ([`Simulation::phases`]) labelled with `time`.
     pub fn sample_at(&self, time: f64) -> Sample {
-        let mut s = self.sample();
-        s.time = time;
-        s
+        Sample { time, phases: self.phases(), collisions: self.counters.collisions, virial: self.counters.virial }
     }
 
-    /// Snapshot of the current velocities (valid at any time: velocities only change at events and kicks).
+    /// [`Simulation::sample_at`] at the current window start.
     pub fn sample(&self) -> Sample {
-        let d = self.config.dimension;
-        let ns = self.config.species.len();
-        let n = self.len();
-        // The frame of the module doc: the bath's rest frame with a bath, the centre of mass without.
-        let mut vcm = [0.0; 3];
-        if self.config.bath.is_none() {
-            let mut mt = 0.0;
-            for i in 0..n {
-                let m = self.mass_of(i);
-                mt += m;
-                for (a, c) in vcm.iter_mut().enumerate() {
-                    *c += m * self.state.v[a][i];
-                }
-            }
-            vcm.iter_mut().for_each(|c| *c /= mt);
-        }
-        let mut s2 = vec![0.0; ns];
-        let mut s4 = vec![0.0; ns];
-        let mut cnt = vec![0usize; ns];
-        for i in 0..n {
-            let s = self.state.species[i] as usize;
-            let c2: f64 = (0..d).map(|a| (self.state.v[a][i] - vcm[a]).powi(2)).sum();
-            s2[s] += c2;
-            s4[s] += c2 * c2;
-            cnt[s] += 1;
-        }
-        let mut temperature = vec![0.0; ns];
-        let mut lambda = vec![0.0; ns];
-        let mut tmix = 0.0;
-        for s in 0..ns {
-            let k = cnt[s].max(1) as f64;
-            let (m2, m4) = (s2[s] / k, s4[s] / k);
-            temperature[s] = self.config.species[s].mass * m2 / d as f64;
-            // Finite-sample correction (N_i d + 2)/(N_i d): for N_i isotropic Gaussian vectors
-            // E[N_i S4/S2²] = N_i (d+2)/(N_i d + 2) exactly, so the plain ratio is biased by -4/(N_i d + 2).
-            let kd = k * d as f64;
-            lambda[s] = 2.0 * (d as f64 * m4 / ((d as f64 + 2.0) * m2 * m2) * (kd + 2.0) / kd - 1.0);
-            tmix += cnt[s] as f64 / n as f64 * temperature[s];
-        }
-        Sample {
-            time: self.time(),
-            temperature,
-            lambda,
-            mixture_temperature: tmix,
-            collisions: self.counters.collisions,
-            virial: self.counters.virial,
-        }
+        self.sample_at(self.time())
     }
+
+    /// The kinetic-equation estimates of a set of samples of this simulation ([`MixtureEstimate::from_samples`],
+    /// cycle averages).
+    pub fn estimate<'a>(&self, samples: impl IntoIterator<Item = &'a Sample>) -> MixtureEstimate {
+        let species = self.observed_species();
+        MixtureEstimate::from_samples(
+            self.config.dimension,
+            &species,
+            Phase::Mean,
+            samples.into_iter().map(|s| &s.phases),
+        )
+    }
+
+    /// The simulated species (mass, number) of the estimators.
+    pub fn observed_species(&self) -> Vec<Species> {
+        species_of(&self.config)
+    }
+}
+
+/// The simulated species of a configuration.
+pub fn species_of(config: &Config) -> Vec<Species> {
+    config.species.iter().zip(&config.counts).map(|(s, &count)| Species { mass: s.mass, count }).collect()
 }
 
 /// Receives the samples of a run (one [`Observer::observe`] call per sample time, the simulation paused
@@ -115,7 +81,7 @@ pub trait Observer {
 }
 
 /// One replica's record: every sample (from t = 0) and the run counters.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct ReplicaSeries {
     pub replica: u64,
     pub samples: Vec<Sample>,
@@ -125,7 +91,6 @@ pub struct ReplicaSeries {
     pub tc_events: u64,
     pub kinetic_energy_lost: f64,
     /// Sample index from which samples are steady ([`Plan::steady_from`]).
-    #[serde(skip)]
     pub steady_index: u64,
 }
 
@@ -134,7 +99,7 @@ impl ReplicaSeries {
     pub fn start(replica: u64, sim: &Simulation, plan: &Plan) -> ReplicaSeries {
         ReplicaSeries {
             replica,
-            samples: vec![sim.sample()],
+            samples: vec![sim.sample_at(0.0)],
             steady_from: if plan.steady_from == 0 { 0 } else { usize::MAX },
             collisions: 0,
             tc_events: 0,
@@ -147,10 +112,10 @@ impl ReplicaSeries {
 impl Observer for ReplicaSeries {
     fn observe(&mut self, k: u64, time: f64, sim: &Simulation) -> Result<()> {
         let s = sim.sample_at(time);
-        if !s.mixture_temperature.is_finite() {
+        if !s.phases.mean.iter().flatten().all(|x| x.is_finite()) {
             return Err(Error::Numerical {
                 method: "event-driven MD",
-                reason: format!("non-finite temperature at t = {}", s.time),
+                reason: format!("non-finite velocity moments at t = {}", s.time),
             });
         }
         self.samples.push(s);
@@ -167,38 +132,34 @@ impl Observer for ReplicaSeries {
 /// Steady-state quantities of one stretch of samples.
 #[derive(Debug, Clone, PartialEq)]
 struct Averages {
-    ratio: f64,
-    chi1: f64,
-    temperature: f64,
-    partial: Vec<f64>,
-    lambda: Vec<f64>,
+    mean: MixtureEstimate,
+    pre_kick: MixtureEstimate,
+    post_kick: MixtureEstimate,
     /// Collisions per particle per code time unit.
     rate: f64,
     /// p / (n T).
     compressibility: f64,
 }
 
+/// `samples[0]` opens the stretch (its counters are the start); the rest are averaged.
 fn averages(samples: &[Sample], config: &Config) -> Averages {
     let k = samples.len() - 1;
     let body = &samples[1..];
-    let ns = config.species.len();
-    let mean = |f: &dyn Fn(&Sample) -> f64| body.iter().map(f).sum::<f64>() / k as f64;
-    let partial: Vec<f64> = (0..ns).map(|s| mean(&|x: &Sample| x.temperature[s])).collect();
-    let lambda = (0..ns).map(|s| mean(&|x: &Sample| x.lambda[s])).collect();
-    let temperature = mean(&|x: &Sample| x.mixture_temperature);
+    let species = species_of(config);
+    let d = config.dimension;
+    let at = |phase| MixtureEstimate::from_samples(d, &species, phase, body.iter().map(|s| &s.phases));
+    let mean = at(Phase::Mean);
     let (a, b) = (&samples[0], &samples[k]);
     let dt = b.time - a.time;
     let n = config.particles() as f64;
     let coll = (b.collisions - a.collisions) as f64;
     let virial = b.virial - a.virial;
     Averages {
-        ratio: if ns >= 2 { partial[0] / partial[1] } else { 1.0 },
-        chi1: partial[0] / temperature,
-        temperature,
-        partial,
-        lambda,
         rate: 2.0 * coll / (n * dt),
-        compressibility: 1.0 + virial / (config.dimension as f64 * n * temperature * dt),
+        compressibility: 1.0 + virial / (d as f64 * n * mean.temperature * dt),
+        mean,
+        pre_kick: at(Phase::PreKick),
+        post_kick: at(Phase::PostKick),
     }
 }
 
@@ -214,6 +175,10 @@ pub struct MdReport {
     pub temperature: Estimate,
     pub partial_temperatures: Vec<Estimate>,
     pub lambda: Vec<Estimate>,
+    /// Sixth-degree Sonine coefficients a_3 of each species.
+    pub sixth_cumulant: Vec<Estimate>,
+    /// The same estimators read just before and just after the kicks (with a bath): the phase diagnostics.
+    pub kick_phases: Option<KickPhases>,
     /// Collisions per particle per t0.
     pub collision_rate: Estimate,
     /// p / (n T) from the collisional virial.
@@ -227,8 +192,9 @@ pub struct MdReport {
     pub series: Vec<SeriesPoint>,
 }
 
-/// One point of the replica-averaged time series: means over the replicas of each replica's value at that
-/// time, with one standard error over the replicas (R - 1 degrees of freedom; infinite for one replica).
+/// One point of the replica-averaged time series: the estimators of the sums pooled over the replicas at that
+/// time, with one standard error over the replicas' own values (R - 1 degrees of freedom; infinite for one
+/// replica).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct SeriesPoint {
     /// t / t0.
@@ -268,33 +234,57 @@ pub fn summarise(config: &Config, runs: &[ReplicaSeries]) -> Result<MdReport> {
     };
     let ns = config.species.len();
     let est = |f: &dyn Fn(&Averages) -> f64| Estimate::from_independent(&groups.iter().map(f).collect::<Vec<_>>());
-    let npts = runs.iter().map(|r| r.samples.len()).min().unwrap_or(0);
-    let series = (0..npts)
-        .map(|k| {
-            let over = |f: &dyn Fn(&Sample) -> f64| {
-                Estimate::from_independent(&runs.iter().map(|r| f(&r.samples[k])).collect::<Vec<_>>())
-            };
-            SeriesPoint {
-                time: runs[0].samples[k].time * T0_PER_CODE_TIME,
-                temperature: over(&|s| s.mixture_temperature),
-                chi1: over(&|s| s.temperature[0] / s.mixture_temperature),
-                lambda: (0..ns).map(|i| over(&|s| s.lambda[i])).collect(),
-            }
-        })
-        .collect();
+    let phase = |f: &dyn Fn(&Averages) -> &MixtureEstimate| PhaseEstimates {
+        temperature_ratio: est(&|a| f(a).temperature_ratio()),
+        temperature: est(&|a| f(a).temperature),
+        lambda: (0..ns).map(|s| est(&|a| f(a).species[s].lambda)).collect(),
+    };
+    let kick_phases = config
+        .bath
+        .is_some()
+        .then(|| KickPhases { pre_kick: phase(&|a| &a.pre_kick), post_kick: phase(&|a| &a.post_kick) });
     Ok(MdReport {
         error_method: method,
         replicas: runs.len(),
-        temperature_ratio: est(&|a| a.ratio),
-        chi1: est(&|a| a.chi1),
-        temperature: est(&|a| a.temperature),
-        partial_temperatures: (0..ns).map(|s| est(&|a| a.partial[s])).collect(),
-        lambda: (0..ns).map(|s| est(&|a| a.lambda[s])).collect(),
+        temperature_ratio: est(&|a| a.mean.temperature_ratio()),
+        chi1: est(&|a| a.mean.chi1()),
+        temperature: est(&|a| a.mean.temperature),
+        partial_temperatures: (0..ns).map(|s| est(&|a| a.mean.species[s].temperature)).collect(),
+        lambda: (0..ns).map(|s| est(&|a| a.mean.species[s].lambda)).collect(),
+        sixth_cumulant: (0..ns).map(|s| est(&|a| a.mean.species[s].a3)).collect(),
+        kick_phases,
         collision_rate: est(&|a| a.rate / T0_PER_CODE_TIME),
         compressibility: est(&|a| a.compressibility),
         collisions: runs.iter().map(|r| r.collisions).sum(),
         tc_events: runs.iter().map(|r| r.tc_events).sum(),
         steady_samples: len,
-        series,
+        series: series(config, runs),
     })
+}
+
+/// The replica-averaged time series from t = 0 (see [`SeriesPoint`]).
+fn series(config: &Config, runs: &[ReplicaSeries]) -> Vec<SeriesPoint> {
+    let species = species_of(config);
+    let (d, ns) = (config.dimension, species.len());
+    let npts = runs.iter().map(|r| r.samples.len()).min().unwrap_or(0);
+    (0..npts)
+        .map(|k| {
+            let one = |r: &ReplicaSeries| {
+                MixtureEstimate::from_samples(d, &species, Phase::Mean, std::iter::once(&r.samples[k].phases))
+            };
+            let per: Vec<MixtureEstimate> = runs.iter().map(one).collect();
+            let all =
+                MixtureEstimate::from_samples(d, &species, Phase::Mean, runs.iter().map(|r| &r.samples[k].phases));
+            let over = |f: &dyn Fn(&MixtureEstimate) -> f64| Estimate {
+                value: f(&all),
+                ..Estimate::from_independent(&per.iter().map(f).collect::<Vec<_>>())
+            };
+            SeriesPoint {
+                time: runs[0].samples[k].time * T0_PER_CODE_TIME,
+                temperature: over(&|e| e.temperature),
+                chi1: over(&|e| e.chi1()),
+                lambda: (0..ns).map(|i| over(&|e| e.species[i].lambda)).collect(),
+            }
+        })
+        .collect()
 }

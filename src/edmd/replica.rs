@@ -46,10 +46,15 @@ impl MdReplica {
         match self.plan.sampling {
             Sampling::EveryWindows(e) => {
                 for w in 0..e {
+                    // The sample is the time average over the last kick window of the interval (`observe`),
+                    // labelled with that window's middle.
+                    if w + 1 == e {
+                        self.sim.begin_cycle();
+                    }
                     self.sim.propagate()?;
                     if w + 1 == e {
                         let k = self.series.samples.len() as u64;
-                        let t = self.plan.sample_time(k, window);
+                        let t = self.plan.sample_time(k, window) - 0.5 * window;
                         self.series.observe(k, t, &self.sim)?;
                         observer.observe(k, t, &self.sim)?;
                     }

@@ -5,6 +5,7 @@
 
 use serde::Serialize;
 
+use crate::observe::KickPhaseRows;
 use crate::stats::Estimate;
 use crate::steady::{Approximation, SteadyState};
 
@@ -62,6 +63,13 @@ pub struct MdSummary {
     pub temperature_err: f64,
     pub partial_temperatures: Vec<f64>,
     pub partial_temperatures_err: Vec<f64>,
+    pub sixth_cumulant1: f64,
+    pub sixth_cumulant1_err: f64,
+    pub sixth_cumulant2: f64,
+    pub sixth_cumulant2_err: f64,
+    /// The estimators read just before and just after the kicks (the reported values are kick-cycle
+    /// averages); absent without a bath.
+    pub kick_phases: Option<KickPhaseRows>,
     pub xi_star: Option<f64>,
     pub collision_rate_per_particle_per_t0: f64,
     pub collision_rate_err: f64,
@@ -102,6 +110,11 @@ impl MdSummary {
             temperature_err: r.temperature.err,
             partial_temperatures: r.partial_temperatures.iter().map(|x| x.value).collect(),
             partial_temperatures_err: r.partial_temperatures.iter().map(|x| x.err).collect(),
+            sixth_cumulant1: r.sixth_cumulant[0].value,
+            sixth_cumulant1_err: r.sixth_cumulant[0].err,
+            sixth_cumulant2: r.sixth_cumulant[1].value,
+            sixth_cumulant2_err: r.sixth_cumulant[1].err,
+            kick_phases: r.kick_phases.as_ref().map(KickPhaseRows::from),
             xi_star: xi_star(r.temperature.value),
             collision_rate_per_particle_per_t0: r.collision_rate.value,
             collision_rate_err: r.collision_rate.err,

@@ -42,6 +42,9 @@ pub enum Style {
     Dashed,
     /// Markers only.
     Points,
+    /// Error bars: a vertical segment between each pair of points (2k, 2k + 1), in the colour of the series
+    /// before it (which they belong to); never in the legend.
+    Bars,
 }
 
 /// One labelled data series.
@@ -207,10 +210,19 @@ where
         .light_line_style(RGBColor(235, 235, 235))
         .draw()
         .map_err(fail)?;
-    for (k, (s, points)) in series.iter().enumerate() {
-        let color = PALETTE[k % PALETTE.len()].to_rgba();
+    // Colours follow the series that are not error bars; bars take the colour of the series before them.
+    let mut k: usize = 0;
+    for (s, points) in series.iter() {
+        let color = PALETTE[(if s.style == Style::Bars { k.saturating_sub(1) } else { k }) % PALETTE.len()].to_rgba();
         let shape = ShapeStyle { color, filled: true, stroke_width: 2 };
         let anno = match s.style {
+            Style::Bars => {
+                for pair in points.chunks_exact(2) {
+                    ctx.draw_series(LineSeries::new(pair.iter().copied(), ShapeStyle { stroke_width: 1, ..shape }))
+                        .map_err(fail)?;
+                }
+                continue;
+            }
             Style::Line => ctx.draw_series(LineSeries::new(points.iter().copied(), shape)).map_err(fail)?,
             Style::Dashed => {
                 ctx.draw_series(DashedLineSeries::new(points.iter().copied(), 10, 6, shape)).map_err(fail)?
@@ -219,6 +231,7 @@ where
                 .draw_series(points.iter().map(|&p| Circle::new(p, 4, ShapeStyle { stroke_width: 1, ..shape })))
                 .map_err(fail)?,
         };
+        k += 1;
         if !s.label.is_empty() {
             let style = s.style;
             anno.label(s.label.clone()).legend(move |(lx, ly)| match style {

@@ -59,19 +59,35 @@ fn nan_or<'de, D: serde::Deserializer<'de>>(d: D) -> std::result::Result<f64, D:
 }
 
 impl Row {
+    /// Degrees of freedom of the row's errors, from how its method forms them: MD over its R replicas
+    /// (R - 1; 10 blocks of one replica, 9); steady DSMC over R x `dsmc::BLOCKS` blocks; every transient
+    /// series point over the R replicas; `None` (no statistical error) for theory.
+    pub fn dof(&self) -> Option<usize> {
+        let r = self.replicas;
+        match self.method.as_str() {
+            "md" if r >= 2 => Some(r - 1),
+            "md" => Some(9),
+            "dsmc" | "dsmc-exact" if self.case == "-" => Some(r.saturating_sub(1)),
+            "dsmc" | "dsmc-exact" => Some((r * crate::dsmc::BLOCKS).saturating_sub(1)),
+            _ => None,
+        }
+    }
+    fn estimate(&self, value: f64, err: f64) -> Estimate {
+        Estimate { value, err, dof: self.dof() }
+    }
     pub fn temperature_ratio(&self) -> Estimate {
-        Estimate::normal(self.temperature_ratio, self.temperature_ratio_err)
+        self.estimate(self.temperature_ratio, self.temperature_ratio_err)
     }
     pub fn lambda(&self, i: usize) -> Estimate {
         if i == 0 {
-            Estimate::normal(self.lambda1, self.lambda1_err)
+            self.estimate(self.lambda1, self.lambda1_err)
         } else {
-            Estimate::normal(self.lambda2, self.lambda2_err)
+            self.estimate(self.lambda2, self.lambda2_err)
         }
     }
     /// a3_i (`i` = 0, 1); value NaN where the method gives none.
     pub fn a3(&self, i: usize) -> Estimate {
-        if i == 0 { Estimate::normal(self.a3_1, self.a3_1_err) } else { Estimate::normal(self.a3_2, self.a3_2_err) }
+        if i == 0 { self.estimate(self.a3_1, self.a3_1_err) } else { self.estimate(self.a3_2, self.a3_2_err) }
     }
 }
 
@@ -210,10 +226,9 @@ fn theory_transient(scene: &Scene, preset: &Preset, approximation: Approximation
 }
 
 /// The DSMC run that is compared with MD (`dsmc`, the kick): MD's particle number, and as many replicas as keep
-/// the particle-time of `size`. Both are the same N-particle process (momentum-conserving collisions, a kick
-/// that does not conserve momentum), whose centre-of-mass mode shifts the laboratory-frame T_i by O(1/N)
-/// (docs/md.md, "Frame"); at equal N the shift cancels in the Enskog error DSMC(kick) - MD. `dsmc-exact`, the
-/// reference of the Sonine error, keeps its own (larger) N.
+/// the particle-time of `size`, so that the Enskog error DSMC(kick) - MD compares the same N, the same kick
+/// and the same estimator (`crate::observe`). `dsmc-exact`, the reference of the Sonine error, keeps its own
+/// (larger) N.
 fn at_md_particles(size: &RunSize, md: &RunSize) -> RunSize {
     let replicas = (size.particles * size.replicas).div_ceil(md.particles).max(2);
     RunSize { particles: md.particles, replicas, ..*size }
