@@ -224,16 +224,27 @@ fn md_against_dsmc(preset: &Preset, control: f64) {
     let md = value(&fig1_steady(0.9, Method::Md), preset);
     let dsmc = value(&fig1_steady(0.9, Method::Dsmc), preset);
     let wrong = value(&fig1_steady(control, Method::Dsmc), preset);
-    let z = enskog::stats::bonferroni_threshold(0.01, 3);
+    // Student-t thresholds with the difference's (Welch) degrees of freedom: MD's errors come from R replicas.
+    let threshold = |d: &Estimate| enskog::stats::bonferroni_t_threshold(0.01, 3, d.dof);
     let check = |name: &str, a: Estimate, b: Estimate| {
         let d = a.minus(&b);
-        eprintln!("{name}: MD {:.5} ± {:.5}, DSMC {:.5} ± {:.5}, z = {:+.2}", a.value, a.err, b.value, b.err, d.z(0.0));
+        let z = threshold(&d);
+        eprintln!(
+            "{name}: MD {:.5} ± {:.5}, DSMC {:.5} ± {:.5}, z = {:+.2} (threshold {z:.2}, {:?} dof)",
+            a.value,
+            a.err,
+            b.value,
+            b.err,
+            d.z(0.0),
+            d.dof
+        );
         assert!(d.z(0.0).abs() <= z, "{name}: MD and DSMC disagree");
     };
     check("T1/T2", md.temperature_ratio(), dsmc.temperature_ratio());
     check("lambda1", md.lambda(0), dsmc.lambda(0));
     check("lambda2", md.lambda(1), dsmc.lambda(1));
     let d = md.temperature_ratio().minus(&wrong.temperature_ratio());
+    let z = threshold(&d);
     let effect = (wrong.temperature_ratio - dsmc.temperature_ratio).abs();
     let detectable = detectable_deviation(d.err, z, 0.9);
     eprintln!(
