@@ -10,8 +10,9 @@
 //! Decision: z = (midpoint - lambda_2,DSMC)/s.e. > t, t = `bonferroni_threshold(1e-3, 1)` (3.29). The run
 //! (4 replicas x 5000 particles, dt = 0.05 t0, 600 t0 sampled) has s.e. ~6.6e-4, so the smallest detectable
 //! distance (`stats::detectable_deviation`, 80 % power) is ~2.7e-3 < 3.1e-3 (asserted). The negative
-//! control: with the second-Sonine reference shifted by the first-Sonine error (+0.0051), the same decision
-//! must refuse "closer to the shifted reference".
+//! control feeds the same decision a wrong input: DSMC of the mixture at alpha = 0.95 (lambda_2 about -0.036,
+//! on the first-Sonine side of the alpha = 0.9 midpoint by about 0.007), judged against the alpha = 0.9
+//! theories, must be refused; a decision that accepted any DSMC value, or had its sign reversed, fails it.
 
 use enskog::dsmc;
 use enskog::scene::{DsmcRecord, Scene};
@@ -57,9 +58,12 @@ fn dsmc_lambda2_is_closer_to_second_than_to_first_sonine_at_fig1() {
     );
     assert!(detectable < EFFECT, "the run cannot resolve the effect: detectable {detectable:.2e}");
     assert!(yes, "DSMC lambda_2 is not closer to the second Sonine (z = {z:.2})");
-    // Negative control: a second-Sonine reference shifted by the first-Sonine error is rejected.
-    let shifted = second + (first - d.value);
-    let (wrong, z_wrong) = closer(&d, shifted, first, t);
-    println!("shifted reference {shifted:.5}: z = {z_wrong:.2}");
-    assert!(!wrong, "the decision accepted a reference shifted by the first-Sonine error");
+    // Negative control: DSMC of a wrong input (alpha = 0.95) against the alpha = 0.9 theories is refused.
+    let mut w = s.clone();
+    w.restitution = enskog::scene::RestitutionRecord { alpha: Some(0.95), a11: None, a22: None, a12: None };
+    w.dsmc = Some(DsmcRecord { particles: 4000, duration: 300.0, replicas: 2, seed: 1213, ..s.dsmc.clone().unwrap() });
+    let wrong = dsmc::run(&w.dsmc_spec().unwrap()).unwrap().lambda[1];
+    let (accepted, z_wrong) = closer(&wrong, second, first, t);
+    println!("control (DSMC at alpha = 0.95): lambda2 {:.5} ± {:.5}, z = {z_wrong:.2}", wrong.value, wrong.err);
+    assert!(!accepted, "the decision accepted DSMC of the wrong restitution coefficient");
 }

@@ -157,9 +157,11 @@ fn van_noije_ernst_a2(d: f64, alpha: f64) -> f64 {
 /// The undriven single gas (two mechanically equal species), d = 2 and 3, alpha = 0.8, in scaled variables,
 /// against van Noije & Ernst's first-Sonine values: a2 (= lambda/2) and zeta* = zeta_0 (1 + 3 a2/16) with
 /// zeta_0 = sqrt 2 pi^{(d-1)/2} g (1 - alpha^2)/(d Gamma(d/2)) for v0 = sqrt(2T/m) (the mixture's v0 uses
-/// m̄ = m/2: zeta*_mixture = zeta*_vNE / sqrt 2; g the contact value). Allowances for the Sonine truncation
-/// (added to the statistical band): for a2, the size of the first neglected Sonine coefficient, |a3| as
-/// measured; for zeta*, where a2 enters only through 3 a2/16, 0.5 %. Independently of the truncation, zeta*
+/// m̄ = m/2: zeta*_mixture = zeta*_vNE / sqrt 2; g the contact value). a2 is held against the toolkit's second
+/// Sonine (`Approximation::Sonine2`) with an allowance for the truncation fixed by the theory alone, not by the
+/// run: the size of the last correction, |a2(second) - a2(first)| (1.5e-3 in d = 3, 2.8e-3 in d = 2 at
+/// alpha = 0.8), added to the statistical band; for zeta*, where a2 enters only through 3 a2/16, 0.5 %.
+/// Independently of the truncation, zeta*
 /// must equal zeta_0 (1 + 3 a2/16) at the *measured* a2 within 0.3 % (the linear relation; a3 and a2^2 terms
 /// are smaller). Effect to see: a2 itself, the departure from the Maxwellian.
 #[test]
@@ -206,7 +208,10 @@ fn homogeneous_cooling_state_of_one_gas_matches_van_noije_ernst() {
             r.cooling_rate.value,
             r.cooling_rate.err
         );
-        within(&format!("d={d} a2"), &band(&a2, a3.value.abs()), a2_ref, t, a2_ref.abs());
+        let second = 0.5 * steady::solve(&model, Approximation::Sonine2).unwrap().lambda[0];
+        let allowance = (second - a2_ref).abs();
+        println!("d = {d}: second-Sonine a2 {second:.5}, allowance {allowance:.5}");
+        within(&format!("d={d} a2"), &band(&a2, allowance), second, t, a2_ref.abs());
         within(&format!("d={d} zeta*"), &band(&r.cooling_rate, 0.005 * zeta_ref), zeta_ref, t, 0.02 * zeta_ref);
         let linear = zeta0 * (1.0 + 3.0 * a2.value / 16.0);
         within(

@@ -223,7 +223,7 @@ fn pressure_mono(d: usize, phi: f64, n: usize, collisions: u64) -> (f64, f64, f6
     run_collisions(&mut sim, target);
     let b = sim.sample();
     let dt = b.time - a.time;
-    let t = b.mixture_temperature; // energy is conserved: T is constant
+    let t = sim.estimate([&b]).temperature; // energy is conserved: T is constant
     let z = 1.0 + (b.virial - a.virial) / (d as f64 * n as f64 * t * dt);
     let rate = 2.0 * (b.collisions - a.collisions) as f64 / (n as f64 * dt);
     (z, rate, t)
@@ -257,10 +257,10 @@ fn pressure_and_collision_rate_of_hard_disks() {
     assert!((rate / nu - 1.0).abs() < 0.01, "rate {rate}, Enskog {nu}");
 }
 
-/// alpha = 1 with the bath (beta = 1, lambda = 2, equal masses): T, taken in the bath's rest frame, relaxes to
+/// alpha = 1 with the bath (beta = 1, lambda = 2, equal masses): T (centre-of-mass frame, finite-N corrected) relaxes to
 /// the exact fixed point of the discrete kick (every velocity component, the centre-of-mass mode included, is
 /// an independent kicked variable at that fixed point: collisions conserve P and energy), and lambda to 0 (the
-/// estimator's finite-N correction is exact for Gaussian velocities); bounds: 3 standard errors over 20 blocks.
+/// pooled block estimator with its centre-of-mass correction is exact for Gaussian velocities); bounds: 3 standard errors over 20 blocks.
 #[test]
 fn elastic_gas_with_bath_relaxes_to_the_discrete_fixed_point() {
     let bath = Bath { gamma_b: 1.0, xi_b2: 2.0, beta: 1.0, lambda: 2.0 };
@@ -278,17 +278,15 @@ fn elastic_gas_with_bath_relaxes_to_the_discrete_fixed_point() {
     let mut tb = Vec::new();
     let mut lb = Vec::new();
     for _ in 0..blocks {
-        let (mut st, mut sl, mut k) = (0.0, 0.0, 0);
+        let mut block = Vec::new();
         for _ in 0..100 {
             sim.propagate().unwrap();
-            let s = sim.sample();
+            block.push(sim.sample());
             sim.finish();
-            st += s.mixture_temperature;
-            sl += s.lambda[0];
-            k += 1;
         }
-        tb.push(st / k as f64);
-        lb.push(sl / k as f64);
+        let e = sim.estimate(&block);
+        tb.push(e.temperature);
+        lb.push(e.species[0].lambda);
     }
     let t = Estimate::from_independent(&tb);
     let l = Estimate::from_independent(&lb);
@@ -311,8 +309,8 @@ fn elastic_gas_with_bath_relaxes_to_the_discrete_fixed_point() {
     assert!((t.value - exact).abs() < 3.0 * t.err, "T = {} ± {}, exact {exact}", t.value, t.err);
     // The same bound rejects a wrong reference: the continuum value of eq. (10) that ignores the kick interval.
     assert!((t.value - continuum).abs() > 3.0 * t.err, "the test cannot tell the kick bias from 0");
-    // Gaussian velocities about a known mean: E[N S4/S2^2] = N(d+2)/(Nd+2) exactly, which the estimator's
-    // factor (Nd+2)/(Nd) removes.
+    // Gaussian velocities: lambda from the block's pooled sums (a ratio bias O(1/(100 N)) only), corrected for
+    // the centre-of-mass frame.
     let l_exact = 0.0;
     assert!((l.value - l_exact).abs() < 3.0 * l.err, "lambda = {} ± {} vs {l_exact}", l.value, l.err);
 }
@@ -354,7 +352,7 @@ fn pressure_of_a_binary_sphere_mixture_matches_bmcsl() {
     let a = sim.sample();
     run_collisions(&mut sim, 1_040_000);
     let b = sim.sample();
-    let z = 1.0 + (b.virial - a.virial) / (3.0 * 2000.0 * b.mixture_temperature * (b.time - a.time));
+    let z = 1.0 + (b.virial - a.virial) / (3.0 * 2000.0 * sim.estimate([&b]).temperature * (b.time - a.time));
     eprintln!("BMCSL mixture: Z = {z:.5} (BMCSL {z_th:.5})");
     assert!((z / z_th - 1.0).abs() < 0.005, "Z = {z}, BMCSL {z_th}");
     sim.check_overlaps(1e-9).unwrap();
@@ -492,51 +490,62 @@ initial_temperature = 1.0
     )
 }
 
-/// Dilute inelastic binary mixture (phi = 0.00785, alpha = 0.9, m1/m2 = 4) against the Sonine theory:
-/// |T1/T2 (MD) - theory| <= k * (95 % half-width) + 1 % of theory.
-fn dilute_against_theory(text: &str, k: f64) {
+/// Dilute inelastic binary mixture (phi = 0.00785, alpha = 0.9, m1/m2 = 4, Delta t = 0.02 t0) against the
+/// theory of the kinetic equation. Reference: the second Sonine (`Approximation::Sonine2`); allowance, fixed by
+/// the theory alone: the size of its last correction |Sonine2 - Sonine| on T1/T2 plus the elastic kick bias of
+/// Delta t on T1/T2 (`Bath::kick_bias` of each species); decision |MD - reference| <= allowance + t sigma,
+/// t the two-sided 99 % Student-t quantile with MD's R - 1 degrees of freedom. The test must resolve the
+/// Maxwellian theory (T1/T2 0.9658 against 0.9599): its smallest detectable deviation, allowance +
+/// (t + z_0.8) sigma, is asserted below |Maxwellian - Sonine2|, and the Maxwellian is asserted rejected.
+fn dilute_against_theory(text: &str) {
     use enskog::scene::Scene;
+    use enskog::stats::{detectable_deviation, two_sided_quantile};
     use enskog::steady::{Approximation, solve};
     let scene = Scene::from_toml(text).unwrap();
     let model = scene.to_model().unwrap();
     let spec = scene.md.as_ref().unwrap().to_run(&model).unwrap();
-    let th = solve(&spec.theory, Approximation::Sonine).unwrap();
+    let th = |a| solve(&spec.theory, a).unwrap();
+    let (first, second, maxwellian) =
+        (th(Approximation::Sonine), th(Approximation::Sonine2), th(Approximation::Maxwellian));
+    let bath = spec.theory.bath.unwrap();
+    let dt = spec.config.window;
+    let kick = |s: usize| bath.kick_bias(spec.config.species[s].mass, dt);
+    let kick_bias = second.temperature_ratio * ((1.0 + kick(0)) / (1.0 + kick(1)) - 1.0);
+    let allowance = (second.temperature_ratio - first.temperature_ratio).abs() + kick_bias.abs();
     let r = enskog::edmd::run(&spec, None, &Control::silent()).unwrap().unwrap();
-    let (hw_ratio, hw_t) = (r.temperature_ratio.half_width(0.95), r.temperature.half_width(0.95));
+    let e = r.temperature_ratio;
+    let t = two_sided_quantile(0.99, e.dof);
+    let detectable = allowance + detectable_deviation(e.err, t, 0.8);
+    let effect = (maxwellian.temperature_ratio - second.temperature_ratio).abs();
     eprintln!(
-        "dilute: T1/T2 = {:.5} ± {:.5} ({}; theory {:.5}); lambda1 = {:.4} ± {:.4} ({:.4}); lambda2 = {:.4} ± {:.4} ({:.4}); T = {:.5} ± {:.5} ({:.5})",
-        r.temperature_ratio.value,
-        hw_ratio,
-        r.error_method,
-        th.temperature_ratio,
+        "dilute: T1/T2 = {:.5} ± {:.5} ({:?} dof); second Sonine {:.5}, first {:.5}, Maxwellian {:.5}; allowance {allowance:.5} \
+         (kick {kick_bias:+.5}); detectable {detectable:.5} < effect {effect:.5}; lambda {:.5} ± {:.5}, {:.5} ± {:.5} (second Sonine {:.5}, {:.5})",
+        e.value,
+        e.err,
+        e.dof,
+        second.temperature_ratio,
+        first.temperature_ratio,
+        maxwellian.temperature_ratio,
         r.lambda[0].value,
-        r.lambda[0].half_width(0.95),
-        th.lambda[0],
+        r.lambda[0].err,
         r.lambda[1].value,
-        r.lambda[1].half_width(0.95),
-        th.lambda[1],
-        r.temperature.value,
-        hw_t,
-        th.temperature.unwrap()
+        r.lambda[1].err,
+        second.lambda[0],
+        second.lambda[1]
     );
-    let dev = (r.temperature_ratio.value - th.temperature_ratio).abs();
-    assert!(dev <= k * hw_ratio + 0.01 * th.temperature_ratio, "T1/T2 off by {dev}");
-    let dev_t = (r.temperature.value - th.temperature.unwrap()).abs();
-    assert!(dev_t <= k * hw_t + 0.01 * th.temperature.unwrap(), "T off by {dev_t}");
+    assert!(detectable < effect, "the run cannot tell the Maxwellian theory from the Sonine one");
+    assert!((e.value - second.temperature_ratio).abs() <= allowance + t * e.err, "MD misses the theory's T1/T2");
+    assert!((e.value - maxwellian.temperature_ratio).abs() > allowance + t * e.err, "the Maxwellian was not rejected");
 }
 
-/// Short version (one replica, block errors over 10 blocks of 15 t0): blocks this short are not fully
-/// independent of each other, so the bound uses the 99.9 % Student-t width (k = t_{0.9995,9}/t_{0.975,9} = 2.1)
-/// instead of the 95 % one.
-#[test]
-fn dilute_binary_temperature_ratio_matches_theory_short() {
-    dilute_against_theory(&dilute_scene(1000, 100.0, 150.0, 1), 2.1);
-}
-
+/// Long: `cargo test --test md -- --ignored dilute_binary`. The default run's dilute MD check is
+/// tests/observables.rs (MD at the Fig. 1 state against the kinetic equation, where the Maxwellian theory is
+/// 0.009 off and resolved in about a minute; at m1/m2 = 4 the Maxwellian is only 0.0059 off, which needs this
+/// run's 8 x 2000 x 500 t0).
 #[test]
 #[ignore = "long: 8 replicas of N = 2000 over 500 t0"]
 fn dilute_binary_temperature_ratio_matches_theory_long() {
-    dilute_against_theory(&dilute_scene(2000, 200.0, 500.0, 8), 1.0);
+    dilute_against_theory(&dilute_scene(2000, 200.0, 500.0, 8));
 }
 
 #[test]
@@ -757,7 +766,7 @@ fn pressure_of_case_ii_from_the_random_start_matches_bmcsl() {
     let a = sim.sample();
     run_collisions(&mut sim, 1_040_000);
     let b = sim.sample();
-    let z = 1.0 + (b.virial - a.virial) / (3.0 * n_total * b.mixture_temperature * (b.time - a.time));
+    let z = 1.0 + (b.virial - a.virial) / (3.0 * n_total * sim.estimate([&b]).temperature * (b.time - a.time));
     eprintln!("case II, sigma1/sigma2 = 2: Z = {z:.5} (BMCSL {z_th:.5})");
     assert!((z / z_th - 1.0).abs() < 0.005, "Z = {z}, BMCSL {z_th}");
     sim.check_overlaps(1e-9).unwrap();

@@ -313,10 +313,35 @@ fn single_gas_first_sonine_reproduces_van_noije_ernst() {
     }
 }
 
-/// Prints the single-gas second-Sonine a2, a3 (linear and with products) for docs/beyond-sonine.md:
-/// `cargo test --test sonine2 single_gas_second_sonine_table -- --nocapture`.
+/// The linear second-Sonine HCS of one gas in closed form (docs/beyond-sonine.md, derived symbolically by
+/// `python3 docs/derivations/single_gas.py`, independently of the moment code): (a2, a3) in d = 2 and 3.
+fn second_sonine_hcs_closed_form(d: usize, a: f64) -> (f64, f64) {
+    let p = |c: &[f64]| c.iter().rev().fold(0.0, |acc, &k| acc * a + k);
+    let (n2, n3, den) = match d {
+        3 => (
+            p(&[1623.0, -311.0, -1206.0, -842.0, -4352.0, 3072.0, -240.0, 240.0]),
+            p(&[-217.0, 169.0, 838.0, -710.0, -864.0, 736.0, -80.0, 80.0]),
+            p(&[214357.0, -172458.0, 112155.0, 25716.0, -4410.0, -84480.0, 34800.0, -5600.0, 2800.0]),
+        ),
+        2 => (
+            p(&[849.0, -321.0, -30.0, -738.0, -3520.0, 2880.0, -240.0, 240.0]),
+            p(&[-183.0, 159.0, 702.0, -638.0, -704.0, 640.0, -80.0, 80.0]),
+            p(&[102195.0, -128358.0, 70017.0, 9060.0, 15950.0, -74240.0, 34800.0, -5600.0, 2800.0]),
+        ),
+        _ => unreachable!("closed forms for d = 2, 3 only"),
+    };
+    (16.0 * (1.0 - a) * n2 / den, 128.0 * (1.0 - a) * n3 / den)
+}
+
+/// The single-gas second-Sonine a2, a3 (linear and with products) of docs/beyond-sonine.md
+/// (`cargo test --test sonine2 single_gas_second_sonine_table -- --nocapture` prints the table): the linear
+/// HCS solution of the moment equations equals the symbolic closed forms to 1e-10 (an independent
+/// derivation; a wrong sixth-degree coefficient in either fails), the products-kept solution is a root of the
+/// full equations, and every printed entry equals the committed table to its last digit.
 #[test]
 fn single_gas_second_sonine_table() {
+    let table = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/docs/beyond-sonine.md")).unwrap();
+    let mut checked = 0;
     for state in [State::Cooling, State::WhiteNoise] {
         for d in [2, 3] {
             for alpha in [0.3, 0.5, 0.7, 0.8, 0.9, 0.95] {
@@ -333,9 +358,32 @@ fn single_gas_second_sonine_table() {
                 );
                 let r = residuals(d, alpha, state, ln, an, false);
                 assert!(r[0].abs() < 1e-12 && r[1].abs() < 1e-12);
+                if state == State::Cooling {
+                    let (a2, a3) = second_sonine_hcs_closed_form(d, alpha);
+                    assert!((l / 2.0 - a2).abs() < 1e-10, "d={d} alpha={alpha}: a2 {} vs closed form {a2}", l / 2.0);
+                    assert!((a - a3).abs() < 1e-10, "d={d} alpha={alpha}: a3 {a} vs closed form {a3}");
+                }
+                let label = match state {
+                    State::Cooling => format!("| HCS, {d} | {alpha} |"),
+                    State::WhiteNoise => format!("| white noise, {d} | {alpha} |"),
+                };
+                if let Some(line) = table.lines().find(|x| x.starts_with(&label)) {
+                    let fmt = |x: f64| format!("{x:.5}").replace('-', "−");
+                    let row = format!(
+                        "{label} {} | {} | {} | {} | {} |",
+                        fmt(l1 / 2.0),
+                        fmt(l / 2.0),
+                        fmt(a),
+                        fmt(ln / 2.0),
+                        fmt(an)
+                    );
+                    assert_eq!(line.trim(), row, "docs/beyond-sonine.md row differs from the computed one");
+                    checked += 1;
+                }
             }
         }
     }
+    assert!(checked >= 10, "only {checked} table rows found in docs/beyond-sonine.md");
 }
 
 fn close(a: f64, b: f64) -> bool {
