@@ -535,12 +535,26 @@ impl MdRecord {
         cfg.bath = model.bath;
         let duration = self.duration / T0_PER_CODE_TIME;
         let every = self.sample_every / T0_PER_CODE_TIME;
-        let (window, auto) = match (&model.bath, self.dt) {
-            (Some(b), KickIntervalRecord::Word(AutoWord::Auto)) => {
-                (config::auto_kick_interval(&cfg, b, self.replicas, duration, every), true)
+        let mut theory = model.clone();
+        theory.bath = model.bath.map(|b| b.fokker_planck_equivalent(self.noise));
+        // The theory's steady partial temperatures: what the kick strength of `"auto"` is measured against.
+        let temperatures = |auto: bool| -> Result<Vec<f64>> {
+            match crate::steady::solve(&theory, crate::steady::Approximation::Sonine) {
+                Ok(st) => Ok(st.temperature.map_or(vec![], |t| st.chi.iter().map(|c| c * t).collect())),
+                Err(e) if auto => Err(Error::field(
+                    "md.dt",
+                    format!("\"auto\" needs the theory's steady temperatures, which failed ({e}); give md.dt in t0"),
+                )),
+                Err(_) => Ok(vec![]),
             }
-            (Some(_), KickIntervalRecord::Value(dt)) => (dt / T0_PER_CODE_TIME, false),
-            (None, _) => (config::free_window(&cfg, every), false),
+        };
+        let (window, auto, temps) = match (&model.bath, self.dt) {
+            (Some(b), KickIntervalRecord::Word(AutoWord::Auto)) => {
+                let temps = temperatures(true)?;
+                (config::auto_kick_interval(&cfg, b, &temps, self.replicas, duration, every), true, temps)
+            }
+            (Some(_), KickIntervalRecord::Value(dt)) => (dt / T0_PER_CODE_TIME, false, temperatures(false)?),
+            (None, _) => (config::free_window(&cfg, every), false, vec![]),
         };
         cfg.window = window;
         cfg.validate()?;
@@ -548,27 +562,35 @@ impl MdRecord {
         let kick_interval = match &model.bath {
             Some(b) => {
                 let m_min = cfg.species.iter().map(|s| s.mass).fold(f64::INFINITY, f64::min);
-                let (et, el) = config::expected_errors(&cfg, b, self.replicas, duration, every);
+                let errors = config::expected_errors(&cfg, b, self.replicas, duration, every);
+                let strength =
+                    if temps.is_empty() { f64::NAN } else { config::largest_kick_strength(&cfg, b, &temps, window) };
                 KickInterval {
                     dt: Some(window * T0_PER_CODE_TIME),
                     auto,
+                    kick_strength: strength,
+                    temperature_ratio_bias: config::KICK_RATIO_BIAS * strength,
                     temperature_bias: b.kick_bias(m_min, window),
                     lambda_bias: config::kick_lambda_bias(b, self.noise, cfg.dimension, m_min, window),
-                    expected_temperature_err: et,
-                    expected_lambda_err: el,
+                    lambda_strength_bias: config::KICK_LAMBDA_BIAS * strength * strength,
+                    expected_temperature_err: errors.temperature,
+                    expected_temperature_ratio_err: errors.temperature_ratio,
+                    expected_lambda_err: errors.lambda,
                 }
             }
             None => KickInterval {
                 dt: None,
                 auto: false,
+                kick_strength: 0.0,
+                temperature_ratio_bias: 0.0,
                 temperature_bias: 0.0,
                 lambda_bias: 0.0,
+                lambda_strength_bias: 0.0,
                 expected_temperature_err: f64::NAN,
+                expected_temperature_ratio_err: f64::NAN,
                 expected_lambda_err: f64::NAN,
             },
         };
-        let mut theory = model.clone();
-        theory.bath = model.bath.map(|b| b.fokker_planck_equivalent(self.noise));
         Ok(RunSpec { config: cfg, plan, replicas: self.replicas, theory, kick_interval })
     }
 }

@@ -587,18 +587,23 @@ fn inelastic_collapse_without_guard_stops_with_a_typed_error() {
 }
 
 /// The elastic bias of the kick rule: `Bath::kick_bias` is the discrete fixed point over the Fokker-Planck
-/// value, minus 1, and `dt = "auto"` picks the largest whole fraction of the sampling interval whose biases on
-/// T and lambda stay within the stated fraction of the expected error bars.
+/// value, minus 1, and is half the kick strength at T = T_bath; `dt = "auto"` picks the largest whole fraction
+/// of the sampling interval whose biases on T1/T2 (the measured law KICK_RATIO_BIAS x epsilon at the theory's
+/// steady T_i), on lambda and on T (elastic) stay within the stated fraction of the expected error bars.
 #[test]
 fn kick_bias_and_the_automatic_kick_interval() {
-    use enskog::edmd::config::{AUTO_BIAS_FRACTION, expected_errors, kick_lambda_bias};
+    use enskog::edmd::config::{
+        AUTO_BIAS_FRACTION, KICK_LAMBDA_BIAS, KICK_RATIO_BIAS, expected_errors, kick_lambda_bias, kick_strength,
+    };
     use enskog::scene::Scene;
     let bath = Bath { gamma_b: 0.1, xi_b2: 0.2, beta: 1.0, lambda: 2.0 };
     for (m, dt) in [(1.0, 0.01), (4.0, 0.02), (1.0, 0.5), (10.0, 1e-9)] {
         let exact = bath.discrete_fixed_point(NoiseKind::Gaussian, m, dt) / bath.bare_temperature(m) - 1.0;
         assert!((bath.kick_bias(m, dt) - exact).abs() < 1e-12 * (1.0 + exact), "m = {m}, dt = {dt}");
-        // First order: gamma_b dt / m^beta.
+        // First order: gamma_b dt / m^beta = epsilon / 2 at T = T_bath.
         assert!((bath.kick_bias(m, dt) / (0.1 * dt / m) - 1.0).abs() < 0.1 * dt / m + 1e-6);
+        let eps = kick_strength(&bath, NoiseKind::Gaussian, m, bath.bare_temperature(m), dt);
+        assert!((eps / 2.0 / (0.1 * dt / m) - 1.0).abs() < 1e-12);
     }
     for noise in ["gaussian", "uniform"] {
         let text = dilute_scene(1000, 100.0, 200.0, 4)
@@ -610,20 +615,32 @@ fn kick_bias_and_the_automatic_kick_interval() {
         assert!(k.auto);
         let dt = k.dt.unwrap();
         eprintln!(
-            "{noise}: auto dt = {dt:.5} t0, T bias {:.2e} (expected err {:.2e}), lambda bias {:.2e} (err {:.2e})",
-            k.temperature_bias, k.expected_temperature_err, k.lambda_bias, k.expected_lambda_err
+            "{noise}: auto dt = {dt:.5} t0, kick strength {:.4}, T1/T2 bias {:.2e} (expected err {:.2e}), lambda bias \
+             {:.2e} (err {:.2e})",
+            k.kick_strength,
+            k.temperature_ratio_bias,
+            k.expected_temperature_ratio_err,
+            k.lambda_bias,
+            k.expected_lambda_err
         );
+        assert!(k.temperature_ratio_bias <= AUTO_BIAS_FRACTION * k.expected_temperature_ratio_err * (1.0 + 1e-9));
         assert!(k.temperature_bias <= AUTO_BIAS_FRACTION * k.expected_temperature_err * (1.0 + 1e-9));
         assert!(k.lambda_bias.abs() <= AUTO_BIAS_FRACTION * k.expected_lambda_err * (1.0 + 1e-9));
+        assert!(k.lambda_strength_bias <= AUTO_BIAS_FRACTION * k.expected_lambda_err * (1.0 + 1e-9));
         // The largest such whole fraction of sample_every = 0.5 t0: one kick fewer per sample breaks a bound.
         let kicks = (0.5 / dt).round();
         assert!((kicks * dt - 0.5).abs() < 1e-9);
+        let window = dt / enskog::edmd::T0_PER_CODE_TIME;
         let coarser = 0.5 / (kicks - 1.0) / enskog::edmd::T0_PER_CODE_TIME;
-        let (et, el) =
-            expected_errors(&spec.config, &bath, 4, 200.0 / enskog::edmd::T0_PER_CODE_TIME, 0.5 / 2f64.sqrt());
+        let e = expected_errors(&spec.config, &bath, 4, 200.0 / enskog::edmd::T0_PER_CODE_TIME, 0.5 / 2f64.sqrt());
         let kind = spec.config.noise;
-        let too_big = bath.kick_bias(1.0, coarser) > AUTO_BIAS_FRACTION * et
-            || kick_lambda_bias(&bath, kind, 3, 1.0, coarser).abs() > AUTO_BIAS_FRACTION * el;
+        let ratio_bias = k.temperature_ratio_bias * coarser / window;
+        assert!((ratio_bias / (KICK_RATIO_BIAS * k.kick_strength * coarser / window) - 1.0).abs() < 1e-12);
+        let strength = k.kick_strength * coarser / window;
+        let too_big = ratio_bias > AUTO_BIAS_FRACTION * e.temperature_ratio
+            || bath.kick_bias(1.0, coarser) > AUTO_BIAS_FRACTION * e.temperature
+            || KICK_LAMBDA_BIAS * strength * strength > AUTO_BIAS_FRACTION * e.lambda
+            || kick_lambda_bias(&bath, kind, 3, 1.0, coarser).abs() > AUTO_BIAS_FRACTION * e.lambda;
         assert!(kicks == 1.0 || too_big, "dt = {dt} is not the largest");
     }
 }

@@ -2,7 +2,8 @@
 //! kicked DSMC at a coarse kick interval, Δt = 0.05 t0, reproduce large-N DSMC with the exact bath at the Fig. 1
 //! state (φ = 0.00785, σ = 0.01, m1/m2 = 10, α = 0.9, the bath of eq. (35)).
 //!
-//! Reference: the exact-bath DSMC of docs/observables.md at N = 4000, 10⁴ and 10⁵ (dt = 0.02 t0), pooled:
+//! Reference: the exact-bath DSMC of docs/observables.md at N = 4000 (two runs), 10⁴ and 10⁵ (dt = 0.02 t0),
+//! weighted mean:
 //! T1/T2 = [`REFERENCE`] ± [`REFERENCE_ERR`]
 //! (`cargo run --release --example observables_scan`).
 //!
@@ -19,8 +20,8 @@ use enskog::scene::Scene;
 use enskog::stats::{Estimate, detectable_deviation, two_sided_quantile};
 
 /// Exact-bath DSMC at N >= 4000 (docs/observables.md, particle-number scan), pooled.
-const REFERENCE: f64 = 0.92450;
-const REFERENCE_ERR: f64 = 0.00020;
+const REFERENCE: f64 = 0.92440;
+const REFERENCE_ERR: f64 = 0.00018;
 /// The former estimators' artefact at this state, which the tests must be able to see.
 const ARTEFACT: f64 = 0.008;
 

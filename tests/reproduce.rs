@@ -282,13 +282,14 @@ fn md_and_dsmc_agree_at_the_dilute_density_and_alpha_088_is_rejected() {
     md_against_dsmc(&short_preset(), 0.88);
 }
 
-/// The default-run version: a quarter of the MD time and a coarser control, alpha = 0.8, whose effect on T1/T2
-/// this sample size can see (the test asserts it).
+/// The default-run version: 8 MD replicas of 60 t0 (7 dof: with 4 replicas the Student-t threshold of 3 dof
+/// left the alpha = 0.8 effect undetectable) and a coarser control, alpha = 0.8, whose effect on T1/T2 this
+/// sample size can see (the test asserts it).
 #[test]
 fn md_and_dsmc_agree_at_the_dilute_density_and_alpha_08_is_rejected() {
     let mut p = short_preset();
     p.dsmc = RunSize { particles: 1000, replicas: 8, equilibration: 50.0, duration: 300.0, sample_every: 1.0 };
-    p.md = RunSize { particles: 1000, replicas: 4, equilibration: 30.0, duration: 100.0, sample_every: 1.0 };
+    p.md = RunSize { particles: 1000, replicas: 8, equilibration: 30.0, duration: 60.0, sample_every: 1.0 };
     md_against_dsmc(&p, 0.8);
 }
 

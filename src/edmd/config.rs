@@ -273,25 +273,60 @@ pub struct RunSpec {
     pub kick_interval: KickInterval,
 }
 
-/// The kick interval of a run and the bias of the kick rule it implies (elastic case, [`Bath::kick_bias`]).
+/// The kick interval of a run and the biases it implies.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct KickInterval {
     /// Δt in t0 (`None` without a bath).
     pub dt: Option<f64>,
     /// Chosen by `dt = "auto"`.
     pub auto: bool,
-    /// Relative bias of T (lightest species, the largest) of the discrete kick against eq. (10), elastic case.
+    /// The largest kick strength ε_s over the species ([`kick_strength`], at the theory's steady T_s).
+    pub kick_strength: f64,
+    /// Relative bias of the cycle-averaged T1/T2 bounded by the measured law [`KICK_RATIO_BIAS`] × ε.
+    pub temperature_ratio_bias: f64,
+    /// Relative bias of T of the discrete kick against eq. (10), elastic case, lightest species.
     pub temperature_bias: f64,
     /// Bias of λ_i of the discrete kick against eq. (10), elastic case (0 for Gaussian noise).
     pub lambda_bias: f64,
-    /// The expected relative standard error of T and the standard error of λ_i of the run
+    /// Bias of the cycle-averaged λ_i bounded by the measured law [`KICK_LAMBDA_BIAS`] × ε² (Gaussian noise).
+    pub lambda_strength_bias: f64,
+    /// The expected relative standard errors of T and T1/T2 and the standard error of λ_i of the run
     /// ([`expected_errors`]) that `"auto"` compares the biases with.
     pub expected_temperature_err: f64,
+    pub expected_temperature_ratio_err: f64,
     pub expected_lambda_err: f64,
 }
 
 /// The fraction of the run's expected error bar that `dt = "auto"` allows the kick bias to reach.
 pub const AUTO_BIAS_FRACTION: f64 = 0.2;
+
+/// The measured bound on the kick's bias of the cycle-averaged T1/T2 against the exact Fokker–Planck bath,
+/// |Δ(T1/T2)| / (T1/T2) <= KICK_RATIO_BIAS × max_s ε_s (docs/observables.md, Sec. 4: DSMC at the Fig. 1 state
+/// and a dense σ = 0.01 state, Δt = 0.005 … 0.1 t0, ε up to 0.24; the largest measured ratio, 0.072 ± 0.003 at
+/// ε = 0.24, plus two of its errors, rounded up).
+pub const KICK_RATIO_BIAS: f64 = 0.08;
+
+/// The measured bound on the kick's bias of the cycle-averaged λ_i with Gaussian noise, |Δλ| <=
+/// KICK_LAMBDA_BIAS × ε² (docs/observables.md, Sec. 4: Δλ_2 = 0.50 ε² at both dense points, ε = 0.12 and 0.24,
+/// within the errors of the Fig. 1 points; the bound adds two errors of the ε = 0.12 point).
+pub const KICK_LAMBDA_BIAS: f64 = 0.65;
+
+/// The kick strength of a species of mass m at temperature T: the variance one kick's noise adds over the
+/// thermal variance, ε = ξ_b² ⟨w²⟩ Δt / (m^{λ−1} T) (Sec. II asks v^(ξ) ≪ (2T/m)^{1/2}, i.e. ε ≪ 1). In the
+/// elastic case T = T_bath and ε/2 = γ_b Δt / m^β, the first-order elastic bias [`Bath::kick_bias`].
+pub fn kick_strength(bath: &Bath, kind: NoiseKind, mass: f64, temperature: f64, dt: f64) -> f64 {
+    bath.xi_b2 * kind.variance() * dt / (mass.powf(bath.lambda - 1.0) * temperature)
+}
+
+/// The largest kick strength over the species at their steady temperatures `temperatures`.
+pub fn largest_kick_strength(config: &Config, bath: &Bath, temperatures: &[f64], dt: f64) -> f64 {
+    config
+        .species
+        .iter()
+        .zip(temperatures)
+        .map(|(s, &t)| kick_strength(bath, config.noise, s.mass, t, dt))
+        .fold(0.0, f64::max)
+}
 
 /// Bias of λ_i of the discrete kick, elastic and collisionless: after many kicks v = Σ_k a^k s w_k, whose
 /// components have the excess kurtosis γ2(w) (1 - a²)/(1 + a²) = γ2(w) tanh(γ_b Δt / m^β); for independent
@@ -304,14 +339,20 @@ pub fn kick_lambda_bias(bath: &Bath, kind: NoiseKind, dimension: usize, mass: f6
     2.0 * g2 * (bath.gamma_b * dt / mass.powf(bath.beta)).tanh() / (dimension as f64 + 2.0)
 }
 
-/// Expected errors of a run of `replicas` × `duration` (code time, as `sample_every`) with `n_min` particles in the smallest
-/// species and `n` in all: the relative standard error of T, sqrt(2/(d n)) sqrt(τ_int / (R D)), and the
-/// standard error of λ_i, sqrt(v_λ / n_min) sqrt(τ_int / (R D)), where v_λ = N Var(λ̂) of the Gaussian
-/// (delta method on the sample moments of c²), and τ_int = m_min^β / γ_b is the integrated autocorrelation time
-/// of the collisionless bath (T relaxes as e^{-2 γ_b t / m^β}), floored at the sampling interval. Collisions
-/// only shorten τ_int, so these are estimates, to be compared with the run's measured error bars (reported
-/// next to them).
-pub fn expected_errors(config: &Config, bath: &Bath, replicas: usize, duration: f64, sample_every: f64) -> (f64, f64) {
+/// Expected errors of a run of `replicas` × `duration` (code time, as `sample_every`): the relative standard
+/// errors of T, sqrt(2/(d n)) f, and of T1/T2, sqrt(2/(d n_1) + 2/(d n_2)) f, and the standard error of λ_i,
+/// sqrt(v_λ / n_min) f, with f = sqrt(τ_int / (R D)), v_λ = N Var(λ̂) of the Gaussian (delta method on the
+/// sample moments of c²), and τ_int = m_min^β / γ_b the integrated autocorrelation time of the collisionless
+/// bath (T relaxes as e^{-2 γ_b t / m^β}), floored at the sampling interval. Collisions only shorten τ_int,
+/// so these overstate the errors (measured: by about 2 on T1/T2 at the Fig. 1 state, docs/observables.md);
+/// the run reports them next to its measured error bars.
+pub fn expected_errors(
+    config: &Config,
+    bath: &Bath,
+    replicas: usize,
+    duration: f64,
+    sample_every: f64,
+) -> ExpectedErrors {
     let d = config.dimension as f64;
     let n = config.particles() as f64;
     let n_min = config.counts.iter().copied().min().unwrap_or(1).max(1) as f64;
@@ -325,24 +366,57 @@ pub fn expected_errors(config: &Config, bath: &Bath, replicas: usize, duration: 
     let var_r = (m4 - m2 * m2) / m1.powi(4) - 4.0 * m2 * (m3 - m1 * m2) / m1.powi(5)
         + 4.0 * m2 * m2 * (m2 - m1 * m1) / m1.powi(6);
     let v_lambda = (2.0 * d / (d + 2.0)).powi(2) * var_r;
-    ((2.0 / (d * n)).sqrt() * time_factor, (v_lambda / n_min).sqrt() * time_factor)
+    let ratio: f64 = config.counts.iter().map(|&c| 2.0 / (d * c.max(1) as f64)).sum();
+    ExpectedErrors {
+        temperature: (2.0 / (d * n)).sqrt() * time_factor,
+        temperature_ratio: ratio.sqrt() * time_factor,
+        lambda: (v_lambda / n_min).sqrt() * time_factor,
+    }
 }
 
-/// `dt = "auto"`: the largest Δt (code units) whose elastic kick biases on T ([`Bath::kick_bias`]) and λ_i
-/// ([`kick_lambda_bias`]) both stay at or below [`AUTO_BIAS_FRACTION`] of the expected errors of the run
-/// ([`expected_errors`]), and never above the sampling interval (samples are at kicks).
-pub fn auto_kick_interval(config: &Config, bath: &Bath, replicas: usize, duration: f64, sample_every: f64) -> f64 {
-    let (err_t, err_l) = expected_errors(config, bath, replicas, duration, sample_every);
+/// What [`expected_errors`] returns.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ExpectedErrors {
+    /// Relative standard error of T.
+    pub temperature: f64,
+    /// Relative standard error of T1/T2.
+    pub temperature_ratio: f64,
+    /// Standard error of λ_i.
+    pub lambda: f64,
+}
+
+/// `dt = "auto"`: the largest Δt (code units), a whole fraction of `sample_every`, whose biases on T1/T2 (the
+/// measured law [`KICK_RATIO_BIAS`] × ε at the steady `temperatures` of the theory), on λ_i (the measured
+/// [`KICK_LAMBDA_BIAS`] × ε², and [`kick_lambda_bias`] for non-Gaussian noise) and on T (the elastic
+/// [`Bath::kick_bias`] of the lightest species, which bounds the measured inelastic bias of T at both states
+/// of docs/observables.md) all stay at or below [`AUTO_BIAS_FRACTION`] of the run's expected errors
+/// ([`expected_errors`]).
+pub fn auto_kick_interval(
+    config: &Config,
+    bath: &Bath,
+    temperatures: &[f64],
+    replicas: usize,
+    duration: f64,
+    sample_every: f64,
+) -> f64 {
+    let errors = expected_errors(config, bath, replicas, duration, sample_every);
     let masses: Vec<f64> = config.species.iter().map(|s| s.mass).collect();
-    let mut dt = if bath.gamma_b > 0.0 {
-        bath.largest_kick_interval(&masses, AUTO_BIAS_FRACTION * err_t)
+    // ε is linear in Δt: ε(Δt) = Δt ε(1).
+    let per_unit = largest_kick_strength(config, bath, temperatures, 1.0);
+    let mut dt = if per_unit > 0.0 {
+        let ratio = AUTO_BIAS_FRACTION * errors.temperature_ratio / (KICK_RATIO_BIAS * per_unit);
+        let lambda = (AUTO_BIAS_FRACTION * errors.lambda / KICK_LAMBDA_BIAS).sqrt() / per_unit;
+        ratio.min(lambda)
     } else {
         f64::INFINITY
     };
+    if bath.gamma_b > 0.0 {
+        dt = dt.min(bath.largest_kick_interval(&masses, AUTO_BIAS_FRACTION * errors.temperature));
+    }
     if config.noise != NoiseKind::Gaussian && bath.gamma_b > 0.0 {
         // |λ bias| = 2.4/(d+2) tanh(γ_b Δt / m^β) <= f err_λ.
         let m_min = masses.iter().map(|m| m.powf(bath.beta)).fold(f64::INFINITY, f64::min);
-        let y = AUTO_BIAS_FRACTION * err_l * (config.dimension as f64 + 2.0) / 2.4;
+        let y = AUTO_BIAS_FRACTION * errors.lambda * (config.dimension as f64 + 2.0) / 2.4;
         if y < 1.0 {
             dt = dt.min(y.atanh() * m_min / bath.gamma_b);
         }

@@ -183,10 +183,13 @@ pub fn table(scene: &str, spec: &RunSpec, r: &MdReport, th: &SteadyState, wall: 
         let k = &spec.kick_interval;
         let _ = writeln!(
             s,
-            "  kick bias (elastic estimate): T {:+.2e} relative, lambda {:+.2e}; measured relative error of T {:.2e}",
-            k.temperature_bias,
+            "  kick strength {:.3}: T1/T2 bias <= {:.1e} relative (measured law), lambda {:+.2e} (elastic); \
+             relative error of T1/T2 {:.1e} (expected {:.1e})",
+            k.kick_strength,
+            k.temperature_ratio_bias,
             k.lambda_bias,
-            r.temperature.err / r.temperature.value
+            r.temperature_ratio.err / r.temperature_ratio.value,
+            k.expected_temperature_ratio_err
         );
     }
     let _ = writeln!(

@@ -114,6 +114,7 @@ pub fn write_chart(chart: &Chart, stem: &Path) -> Result<Vec<PathBuf>> {
     }
     let x = axis_range(all.iter().map(|p| p.0), chart.log_x);
     let y = axis_range(all.iter().map(|p| p.1), chart.log_y);
+    let corner = legend_corner(&all, x, y, chart.log_x, chart.log_y);
     if let Some(parent) = stem.parent().filter(|p| !p.as_os_str().is_empty()) {
         std::fs::create_dir_all(parent).map_err(|source| io_error(parent, source))?;
     }
@@ -121,12 +122,12 @@ pub fn write_chart(chart: &Chart, stem: &Path) -> Result<Vec<PathBuf>> {
     let png = with_extension(stem, "png");
     {
         let root = SVGBackend::new(&svg, SIZE).into_drawing_area();
-        render(&root, chart, &series, x, y).map_err(|e| draw_error(&svg, e))?;
+        render(&root, chart, &series, x, y, corner.clone()).map_err(|e| draw_error(&svg, e))?;
         root.present().map_err(|e| draw_error(&svg, e.to_string()))?;
     }
     {
         let root = BitMapBackend::new(&png, SIZE).into_drawing_area();
-        render(&root, chart, &series, x, y).map_err(|e| draw_error(&png, e))?;
+        render(&root, chart, &series, x, y, corner).map_err(|e| draw_error(&png, e))?;
         root.present().map_err(|e| draw_error(&png, e.to_string()))?;
     }
     Ok(vec![svg, png])
@@ -161,6 +162,34 @@ fn axis_range(values: impl Iterator<Item = f64>, log: bool) -> (f64, f64) {
     }
 }
 
+/// The corner of the plot whose quarter (in axis coordinates) holds the fewest data points: where the legend
+/// covers the least data.
+fn legend_corner(points: &[(f64, f64)], x: (f64, f64), y: (f64, f64), log_x: bool, log_y: bool) -> SeriesLabelPosition {
+    let unit = |v: f64, (lo, hi): (f64, f64), log: bool| {
+        if log { (v.ln() - lo.ln()) / (hi.ln() - lo.ln()) } else { (v - lo) / (hi - lo) }
+    };
+    let mut count = [0usize; 4]; // upper right, upper left, lower right, lower left
+    for &(px, py) in points {
+        let (u, v) = (unit(px, x, log_x), unit(py, y, log_y));
+        let right = u >= 0.5;
+        let upper = v >= 0.5;
+        count[match (upper, right) {
+            (true, true) => 0,
+            (true, false) => 1,
+            (false, true) => 2,
+            (false, false) => 3,
+        }] += 1;
+    }
+    let best = (0..4).min_by_key(|&k| count[k]).unwrap_or(0);
+    [
+        SeriesLabelPosition::UpperRight,
+        SeriesLabelPosition::UpperLeft,
+        SeriesLabelPosition::LowerRight,
+        SeriesLabelPosition::LowerLeft,
+    ][best]
+        .clone()
+}
+
 /// Dispatch on the four linear/log axis combinations.
 fn render<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
@@ -168,12 +197,13 @@ fn render<DB: DrawingBackend>(
     series: &[(&Series, Vec<(f64, f64)>)],
     x: (f64, f64),
     y: (f64, f64),
+    corner: SeriesLabelPosition,
 ) -> std::result::Result<(), String> {
     match (chart.log_x, chart.log_y) {
-        (false, false) => draw(root, chart, series, x.0..x.1, y.0..y.1),
-        (true, false) => draw(root, chart, series, (x.0..x.1).log_scale(), y.0..y.1),
-        (false, true) => draw(root, chart, series, x.0..x.1, (y.0..y.1).log_scale()),
-        (true, true) => draw(root, chart, series, (x.0..x.1).log_scale(), (y.0..y.1).log_scale()),
+        (false, false) => draw(root, chart, series, x.0..x.1, y.0..y.1, corner),
+        (true, false) => draw(root, chart, series, (x.0..x.1).log_scale(), y.0..y.1, corner),
+        (false, true) => draw(root, chart, series, x.0..x.1, (y.0..y.1).log_scale(), corner),
+        (true, true) => draw(root, chart, series, (x.0..x.1).log_scale(), (y.0..y.1).log_scale(), corner),
     }
 }
 
@@ -183,6 +213,7 @@ fn draw<DB, X, Y>(
     series: &[(&Series, Vec<(f64, f64)>)],
     x: X,
     y: Y,
+    corner: SeriesLabelPosition,
 ) -> std::result::Result<(), String>
 where
     DB: DrawingBackend,
@@ -245,7 +276,7 @@ where
             .background_style(WHITE.mix(0.85))
             .border_style(BLACK)
             .label_font((FAMILY, 16))
-            .position(SeriesLabelPosition::UpperRight)
+            .position(corner)
             .draw()
             .map_err(fail)?;
     }

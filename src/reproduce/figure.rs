@@ -179,10 +179,12 @@ impl Method {
 
 /// Changes whenever a method computes something else from the same settings, so that `merge` refuses point
 /// files of an older computation (part of [`Preset::fingerprint`]).
-/// 2: MD in the bath's rest frame, DSMC with the kick at MD's particle number. Engine changes that keep the
-/// sampled law (the MD cell size and renumbering schedule of 2026-12-15) change trajectories in rounding only;
-/// their points are samples of the same quantity and still merge.
-pub const METHODS_REVISION: &str = "2";
+/// 2: MD in the bath's rest frame, DSMC with the kick at MD's particle number.
+/// 3: MD and DSMC measure through `crate::observe` (centre-of-mass frame with its finite-N correction, kick-cycle
+/// averages, pooled-mean cumulants).
+/// Engine changes that keep the sampled law (the MD cell size and renumbering schedule of 2026-12-15) change
+/// trajectories in rounding only; their points are samples of the same quantity and still merge.
+pub const METHODS_REVISION: &str = "3";
 
 /// Size of the runs of one stochastic method (times in t0).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -291,7 +293,12 @@ impl Preset {
                 size(10000, 8, 100.0, 300.0, 1.0),
                 size(8000, 20, 0.0, 100.0, 1.0),
                 size(10000, 20, 0.0, 100.0, 1.0),
-            )),
+            )
+            // The cycle-averaged kick bias on T1/T2 measured at the Fig. 1 state: -0.0001 +- 0.0006 at 0.02 t0,
+            // -0.0002 +- 0.0005 at 0.05 t0 (docs/observables.md); the preset's dense states (sigma = 1) have
+            // weaker kicks than Fig. 1 (T closer to T_bath). 0.02 t0 keeps the bound KICK_RATIO_BIAS x epsilon
+            // (7e-4) below the preset's error bars at half the kicks of 0.01 t0.
+            .with_kick_dt(0.02)),
             // For the tests: seconds, not minutes; the same code paths.
             "tiny" => {
                 let mut p = base(
