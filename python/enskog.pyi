@@ -21,6 +21,9 @@ __version__: str
 DEFAULT_SCENE: str
 """The TOML text of the embedded default scene (Fig. 1 of the paper)."""
 
+_source_hash: str
+"""A hash of the enskog crate's sources the module was built from (the tests compare it with the checkout)."""
+
 Scene = Union[None, str, "os.PathLike[str]", Mapping[str, Any]]
 """None (the embedded default), a path to a TOML scene file, or a dict with the TOML schema."""
 

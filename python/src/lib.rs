@@ -411,6 +411,8 @@ fn enskog(m: &Bound<'_, PyModule>) -> PyResult<()> {
         ["__version__", "DEFAULT_SCENE", "steady", "sweep", "transient", "moments", "audit", "md", "dsmc"],
     )?;
     m.add("DEFAULT_SCENE", enskog_core::scene::DEFAULT_SCENE)?;
+    // Which sources of the enskog crate this module was built from (see build.rs; "unknown" outside the repo).
+    m.add("_source_hash", env!("ENSKOG_SOURCE_HASH"))?;
     m.add_function(wrap_pyfunction!(py_steady, m)?)?;
     m.add_function(wrap_pyfunction!(py_sweep, m)?)?;
     m.add_function(wrap_pyfunction!(py_transient, m)?)?;

@@ -132,8 +132,28 @@ class Cli:
         return text[start + len("error: ") :].rstrip("\n")
 
 
+def source_hash() -> str:
+    """The hash python/build.rs records in `enskog._source_hash`, of this checkout's Cargo.toml and src/."""
+    files = ["Cargo.toml"] + sorted(p.relative_to(REPO).as_posix() for p in (REPO / "src").rglob("*") if p.is_file())
+    h = 0xCBF29CE484222325
+    for name in sorted(files):
+        for data in (name.encode(), (REPO / name).read_bytes()):
+            for b in data + b"\0":
+                h = ((h ^ b) * 0x100000001B3) & 0xFFFFFFFFFFFFFFFF
+    return f"{h:016x}"
+
+
 @pytest.fixture(scope="session")
 def cli(cli_path) -> Cli:
+    import enskog
+
+    built = getattr(enskog, "_source_hash", "unknown")
+    if built != "unknown" and built != source_hash():
+        pytest.fail(
+            "the installed module `enskog` was built from other sources than this checkout's src/ (edited since?): "
+            "reinstall it with `pip install ./python` before comparing it with the CLI",
+            pytrace=False,
+        )
     return Cli(cli_path)
 
 

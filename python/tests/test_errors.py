@@ -140,3 +140,19 @@ def test_unknown_words():
         enskog.transient(method="euler")
     with pytest.raises(ValueError, match="`approximation`"):
         enskog.transient(approximation="printed")
+
+
+def test_model_warnings_are_python_warnings(cli, write):
+    """The CLI's stderr warnings (a volume fraction past the fluid range) are UserWarnings with the same text."""
+    import warnings
+
+    dense = dict(FIG1, volume_fraction=0.52)
+    p = cli.run("steady", write(to_toml(dense)), "--json")
+    assert p.returncode == 0, p.stderr
+    lines = [line[len("warning: ") :] for line in p.stderr.splitlines() if line.startswith("warning: ")]
+    assert lines
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        enskog.steady(dense)
+    assert [str(w.message) for w in caught] == lines
+    assert all(issubclass(w.category, UserWarning) for w in caught)
