@@ -256,10 +256,8 @@ fn md_against_dsmc(preset: &Preset, control: f64) {
     assert!(d.z(0.0).abs() > z, "MD at alpha = 0.9 was not told from DSMC at alpha = {control}");
 }
 
-/// Small runs with the paper-like kick interval 0.01 t0 (the quick preset's 0.05 t0 shifts DSMC's T1/T2 by a
-/// kick bias of the size of the Sonine allowance; docs/reproduction.md). DSMC has MD's N: the centre-of-mass
-/// mode, heated by the kick and not cooled by collisions, shifts the laboratory-frame T1/T2 by O(1/N) in both
-/// (DSMC N = 1000 minus N = 4000: +0.0018 ± 0.0010; docs/md.md, "Frame").
+/// Small runs at the kick interval 0.01 t0 with DSMC at MD's N (like with like: same N, kick and estimator,
+/// docs/observables.md).
 fn short_preset() -> Preset {
     let mut p = Preset::named("quick").unwrap();
     p.kick_dt = 0.01;
