@@ -335,6 +335,7 @@ mod tests {
     /// one-particle T_s and λ_s, while the plain centre-of-mass-frame moments are off by O(1/N), a deviation
     /// the test resolves (it fails when the correction is dropped).
     #[test]
+    #[allow(clippy::needless_range_loop)] // parallel per-species arrays
     fn finite_n_correction_recovers_the_one_particle_moments() {
         let d = 3;
         let species = [Species { mass: 10.0, count: 20 }, Species { mass: 1.0, count: 20 }];

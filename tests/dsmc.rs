@@ -400,9 +400,11 @@ fn bad_dsmc_tables_name_the_key() {
 
 /// MD and DSMC with the same bath (the kick rule, same Delta t and noise) at phi = 0.00785 (m1/m2 = 4,
 /// scenes/md-quick.toml physics): the Enskog equation (molecular chaos) and the MD agree on T1/T2 and
-/// lambda_i within combined error bars. Effect to see: a failure of molecular chaos of 1 % in T1/T2 or 0.005
-/// in lambda_2 (the first-Sonine error there is 0.003). Long (MD 8 x 2000 particles x 500 t0, tens of
-/// minutes): `cargo test --release --test dsmc -- --ignored --nocapture md_and_dsmc`.
+/// lambda_i within combined error bars, at equal N (2000) and with the same estimators (`enskog::observe`), with
+/// Student-t thresholds of the differences' degrees of freedom (MD: R - 1 = 7). Effect to see: a failure of
+/// molecular chaos of 1 % in T1/T2 or 0.005 in lambda_2 (the first-Sonine error there is 0.003). Long (MD 8 x
+/// 2000 particles x 700 t0, a few minutes in release): `cargo test --release --test dsmc -- --ignored
+/// --nocapture md_and_dsmc`.
 #[cfg(feature = "md")]
 #[test]
 #[ignore = "long: event-driven MD of 8 x 2000 particles over 700 t0"]
@@ -419,6 +421,8 @@ fn md_and_dsmc_agree_at_phi_0_00785() {
     let spec = md.to_run(&model).unwrap();
     let m = run_md(&spec, None, &Control::silent()).unwrap().expect("not interrupted");
     s.dsmc = Some(enskog::scene::DsmcRecord {
+        particles: md.particles,
+        replicas: 20,
         dt: spec.kick_interval.dt.expect("md-quick has a bath"),
         bath_step: enskog::scene::BathStepKind::Kick,
         noise: md.noise,
@@ -427,14 +431,27 @@ fn md_and_dsmc_agree_at_phi_0_00785() {
         ..Default::default()
     });
     let r = run(&s);
-    let t = bonferroni_threshold(1e-2, 3);
-    within(
-        "DSMC - MD, T1/T2",
-        &r.temperature_ratio.minus(&m.temperature_ratio),
-        0.0,
-        t,
-        0.01 * r.temperature_ratio.value,
+    let check = |name: &str, d: Estimate, effect: f64| {
+        let t = enskog::stats::bonferroni_t_threshold(1e-2, 3, d.dof);
+        within(name, &d, 0.0, t, effect);
+    };
+    check("DSMC - MD, T1/T2", r.temperature_ratio.minus(&m.temperature_ratio), 0.01 * r.temperature_ratio.value);
+    check("DSMC - MD, lambda1", r.lambda[0].minus(&m.lambda[0]), 0.005);
+    check("DSMC - MD, lambda2", r.lambda[1].minus(&m.lambda[1]), 0.005);
+    println!(
+        "MD: T1/T2 {:.5} ± {:.5}, lambda {:.5} ± {:.5} / {:.5} ± {:.5}; DSMC(kick, N = {}): {:.5} ± {:.5}, {:.5} ± {:.5} / {:.5} ± {:.5}",
+        m.temperature_ratio.value,
+        m.temperature_ratio.err,
+        m.lambda[0].value,
+        m.lambda[0].err,
+        m.lambda[1].value,
+        m.lambda[1].err,
+        md.particles,
+        r.temperature_ratio.value,
+        r.temperature_ratio.err,
+        r.lambda[0].value,
+        r.lambda[0].err,
+        r.lambda[1].value,
+        r.lambda[1].err
     );
-    within("DSMC - MD, lambda1", &r.lambda[0].minus(&m.lambda[0]), 0.0, t, 0.005);
-    within("DSMC - MD, lambda2", &r.lambda[1].minus(&m.lambda[1]), 0.0, t, 0.005);
 }

@@ -54,6 +54,7 @@ impl<const D: usize> State<D> {
     }
 
     /// Centre-of-mass velocity V = sum_s m_s sum_k v_k / M.
+    #[allow(clippy::needless_range_loop)] // parallel per-species arrays
     pub fn centre_of_mass(&self, mass: [f64; 2]) -> [f64; D] {
         let mut p = [0.0; D];
         let mut total = 0.0;

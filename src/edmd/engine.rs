@@ -1123,6 +1123,7 @@ mod tests {
     /// the post- and the pre-kick sums, and weighting each change by the time elapsed instead of the time left
     /// fails the comparison.
     #[test]
+    #[allow(clippy::needless_range_loop)] // parallel per-species arrays
     fn window_average_of_the_power_sums_is_exact() {
         let species = vec![Species { mass: 4.0, diameter: 1.0 }, Species { mass: 1.0, diameter: 1.0 }];
         let mut cfg = Config::new(3, species, vec![200, 200], vec![0.8; 4], 0.2, 0.3).unwrap();
@@ -1136,7 +1137,7 @@ mod tests {
         let vcm = sim.centre_of_mass_velocity();
         let m = 4000;
         let window = sim.config.window;
-        let mut brute = vec![[0.0; 3]; 2];
+        let mut brute = [[0.0; 3]; 2];
         for j in 0..m {
             sim.propagate_until((j as f64 + 0.5) * window / m as f64).unwrap();
             for (acc, x) in brute.iter_mut().zip(sim.peculiar_sums(vcm)) {

@@ -13,8 +13,10 @@ use serde::Serialize;
 
 use crate::error::{Error, Result};
 use crate::report::Csv;
+#[cfg(feature = "plot")]
+use crate::reproduce::Figure;
 use crate::reproduce::store::MergedFigure;
-use crate::reproduce::{Figure, Preset, Row};
+use crate::reproduce::{Preset, Row};
 use crate::stats::Estimate;
 
 /// The CSV columns, in order.

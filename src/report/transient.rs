@@ -1,12 +1,14 @@
 //! Report of `enskog transient`: the sampled path of [`crate::transient::run`] as a table, and Figs. 1-2 of the
-//! paper (feature `plot`). The JSON report is the list of [`Sample`]s itself.
+//! paper (feature `plot`). The JSON report is the list of [`crate::transient::Sample`]s itself.
 
 use std::path::{Path as FsPath, PathBuf};
 
 use super::{Align, Table};
 use crate::error::Result;
 use crate::model::Model;
-use crate::transient::{Initial, Options, Path, Sample};
+#[cfg(feature = "plot")]
+use crate::transient::Sample;
+use crate::transient::{Initial, Options, Path};
 
 /// The text report: start, the sample table, the integrator's statistics. `scene` names the scene's source.
 pub fn text(model: &Model, initial: &Initial, until: f64, options: &Options, path: &Path, scene: &str) -> String {
