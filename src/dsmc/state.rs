@@ -41,18 +41,6 @@ impl<const D: usize> State<D> {
         }
     }
 
-    /// Kinetic-energy moments of species s: (sum v^2, sum v^4, sum v^6).
-    pub fn power_sums(&self, s: usize) -> [f64; 3] {
-        let mut p = [0.0; 3];
-        for u in &self.v[s] {
-            let w = norm2(u);
-            p[0] += w;
-            p[1] += w * w;
-            p[2] += w * w * w;
-        }
-        p
-    }
-
     /// Centre-of-mass velocity V = sum_s m_s sum_k v_k / M.
     #[allow(clippy::needless_range_loop)] // parallel per-species arrays
     pub fn centre_of_mass(&self, mass: [f64; 2]) -> [f64; D] {
