@@ -145,7 +145,8 @@ def test_numbers_do_not_depend_on_the_thread_count(kind, dsmc_runs, md_runs):
 def test_runs_release_the_gil(tmp_path):
     """While dsmc runs on a thread, Python code keeps running on this one."""
     path = tmp_path / "scene.toml"
-    path.write_text(physics("md-quick") + table("dsmc", dict(DSMC_TABLE, duration=500.0, replicas=1)))
+    # Long enough (about 2 s in a release build) that the check below does not depend on the machine's speed.
+    path.write_text(physics("md-quick") + table("dsmc", dict(DSMC_TABLE, duration=5000.0, replicas=1)))
     done = {}
     worker = threading.Thread(target=lambda: done.update(r=enskog.dsmc(path)))
     start = time.perf_counter()
@@ -165,6 +166,9 @@ INTERRUPT = textwrap.dedent(
     """
     import os, signal, sys, threading, time
     import enskog
+    # A process started in the background by a non-interactive shell inherits SIGINT ignored, and Python then
+    # keeps it ignored: install Python's own Ctrl-C handler, as an interactive session has it.
+    signal.signal(signal.SIGINT, signal.default_int_handler)
     kind, path = sys.argv[1], sys.argv[2]
     threading.Timer(1.0, lambda: os.kill(os.getpid(), signal.SIGINT)).start()
     start = time.perf_counter()
