@@ -60,12 +60,9 @@ fn scene(phi: f64, m1: f64) -> Result<Scene> {
     ))
 }
 
+/// CPU seconds of this process (`reproduce::compute::cpu_seconds`; NaN where /proc is missing).
 fn cpu_seconds() -> f64 {
-    let stat = std::fs::read_to_string("/proc/self/stat").unwrap_or_default();
-    let after = stat.rsplit_once(')').map_or("", |s| s.1);
-    let f: Vec<&str> = after.split_whitespace().collect();
-    let field = |k: usize| f.get(k).and_then(|x| x.parse::<f64>().ok());
-    field(11).zip(field(12)).map_or(f64::NAN, |(u, s)| (u + s) / 100.0)
+    enskog::reproduce::compute::cpu_seconds().unwrap_or(f64::NAN)
 }
 
 #[allow(clippy::too_many_arguments)]

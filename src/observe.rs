@@ -236,22 +236,31 @@ impl MixtureEstimate {
         MixtureEstimate { species: cumulants, temperature }
     }
 
-    /// Sum the sums of `phase` over a group of samples and estimate.
+    /// Pool sets of per-species sums (one set per sample) and estimate.
+    pub fn from_sum_sets<'a>(
+        d: usize,
+        species: &[Species],
+        sets: impl IntoIterator<Item = &'a [Sums]>,
+    ) -> MixtureEstimate {
+        let mut pooled = vec![[0.0; 3]; species.len()];
+        let mut n = 0;
+        for set in sets {
+            for (acc, s) in pooled.iter_mut().zip(set) {
+                add_scaled(acc, s, 1.0);
+            }
+            n += 1;
+        }
+        MixtureEstimate::from_pooled(d, species, &pooled, n.max(1))
+    }
+
+    /// Pool the sums of `phase` over a group of samples and estimate.
     pub fn from_samples<'a>(
         d: usize,
         species: &[Species],
         phase: Phase,
         samples: impl IntoIterator<Item = &'a Phases>,
     ) -> MixtureEstimate {
-        let mut pooled = vec![[0.0; 3]; species.len()];
-        let mut n = 0;
-        for p in samples {
-            for (acc, s) in pooled.iter_mut().zip(p.get(phase)) {
-                add_scaled(acc, s, 1.0);
-            }
-            n += 1;
-        }
-        MixtureEstimate::from_pooled(d, species, &pooled, n.max(1))
+        MixtureEstimate::from_sum_sets(d, species, samples.into_iter().map(|p| p.get(phase)))
     }
 
     /// T_1/T_2 (1 with a single species).

@@ -34,7 +34,7 @@ use serde::Serialize;
 use super::spec::{Spec, T0_PER_CODE_TIME};
 use super::state::norm2;
 use crate::mixture::gamma_half;
-use crate::observe::{KickPhases, MixtureEstimate, PhaseEstimates, Species};
+use crate::observe::{KickPhases, MixtureEstimate, Phase, PhaseEstimates, Species};
 use crate::stats::{Estimate, integrated_autocorrelation_time};
 
 /// One sample of one replica.
@@ -136,19 +136,12 @@ impl Quantities {
     }
 }
 
-/// Which power sums of a record an estimate reads.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum Read {
-    Mean,
-    PreKick,
-    PostKick,
-}
-
-fn sums_of(r: &SampleRecord, read: Read) -> &[[f64; 3]; 2] {
-    match read {
-        Read::Mean => &r.sums,
-        Read::PreKick => &r.pre_kick,
-        Read::PostKick => &r.post_kick,
+/// The power sums of a record at one phase of the kick cycle.
+fn sums_of(r: &SampleRecord, phase: Phase) -> &[[f64; 3]] {
+    match phase {
+        Phase::Mean => &r.sums,
+        Phase::PreKick => &r.pre_kick,
+        Phase::PostKick => &r.post_kick,
     }
 }
 
@@ -157,19 +150,10 @@ fn species(spec: &Spec) -> [Species; 2] {
     [0, 1].map(|s| Species { mass: spec.mass[s], count: spec.counts[s] })
 }
 
-/// The mixture estimate of the `read` sums pooled over `groups`.
-fn estimate(spec: &Spec, groups: &[&[SampleRecord]], read: Read) -> MixtureEstimate {
-    let mut pooled = [[0.0; 3]; 2];
-    let mut n = 0;
-    for g in groups {
-        for r in g.iter() {
-            for (acc, x) in pooled.iter_mut().zip(sums_of(r, read)) {
-                crate::observe::add_scaled(acc, x, 1.0);
-            }
-            n += 1;
-        }
-    }
-    MixtureEstimate::from_pooled(spec.dimension, &species(spec), &pooled, n.max(1))
+/// The mixture estimate of the `phase` sums pooled over `groups`.
+fn estimate(spec: &Spec, groups: &[&[SampleRecord]], phase: Phase) -> MixtureEstimate {
+    let records = groups.iter().flat_map(|g| g.iter());
+    MixtureEstimate::from_sum_sets(spec.dimension, &species(spec), records.map(|r| sums_of(r, phase)))
 }
 
 fn quantities(spec: &Spec, groups: &[&[SampleRecord]]) -> Quantities {
@@ -184,7 +168,7 @@ fn quantities(spec: &Spec, groups: &[&[SampleRecord]]) -> Quantities {
         }
         collisions += r.collisions;
     }
-    let e = estimate(spec, groups, Read::Mean);
+    let e = estimate(spec, groups, Phase::Mean);
     let d = spec.dimension as f64;
     let time = n as f64 * spec.sample_time();
     let x = spec.mole_fraction();
@@ -344,14 +328,14 @@ pub fn summarise(spec: &Spec, outputs: &[super::replica::ReplicaOutput]) -> crat
         integrated_autocorrelation_time(&per_sample(&|r| lam(r, 1))),
     ];
     let series = series(spec, outputs);
-    let blocks_of = |read: Read| -> Vec<MixtureEstimate> {
+    let blocks_of = |read: Phase| -> Vec<MixtureEstimate> {
         steady
             .iter()
             .flat_map(|s| (0..blocks).map(move |b| &s[b * per..(b + 1) * per]))
             .map(|b| estimate(spec, &[b], read))
             .collect()
     };
-    let phase = |read: Read| {
+    let phase = |read: Phase| {
         let values = blocks_of(read);
         let central = estimate(spec, &steady.iter().map(|s| &s[..len]).collect::<Vec<_>>(), read);
         let e = |f: &dyn Fn(&MixtureEstimate) -> f64| Estimate {
@@ -365,7 +349,7 @@ pub fn summarise(spec: &Spec, outputs: &[super::replica::ReplicaOutput]) -> crat
         }
     };
     let kick_phases = matches!(spec.bath_step, super::spec::BathStep::Kick(_))
-        .then(|| KickPhases { pre_kick: phase(Read::PreKick), post_kick: phase(Read::PostKick) });
+        .then(|| KickPhases { pre_kick: phase(Phase::PreKick), post_kick: phase(Phase::PostKick) });
     let speed = speed_distribution(spec, outputs, [pooled.lambda[0], pooled.lambda[1]]);
     Ok(Report {
         error_method: "blocks",
@@ -404,15 +388,10 @@ fn series(spec: &Spec, outputs: &[super::replica::ReplicaOutput]) -> Vec<SeriesP
     let sp = species(spec);
     let npts = outputs.iter().map(|o| o.records.len()).min().unwrap_or(0);
     let at = |sums: &[[[f64; 3]; 2]], time: f64| {
-        let one = |x: &[[f64; 3]; 2]| MixtureEstimate::from_pooled(spec.dimension, &sp, x, 1);
-        let per: Vec<MixtureEstimate> = sums.iter().map(one).collect();
-        let mut pooled = [[0.0; 3]; 2];
-        for x in sums {
-            for (acc, y) in pooled.iter_mut().zip(x) {
-                crate::observe::add_scaled(acc, y, 1.0);
-            }
-        }
-        let all = MixtureEstimate::from_pooled(spec.dimension, &sp, &pooled, sums.len());
+        let pool =
+            |sets: &[[[f64; 3]; 2]]| MixtureEstimate::from_sum_sets(spec.dimension, &sp, sets.iter().map(|x| &x[..]));
+        let per: Vec<MixtureEstimate> = sums.chunks(1).map(pool).collect();
+        let all = pool(sums);
         let e = |f: &dyn Fn(&MixtureEstimate) -> f64| Estimate {
             value: f(&all),
             ..Estimate::from_independent(&per.iter().map(f).collect::<Vec<_>>())
