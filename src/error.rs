@@ -5,13 +5,24 @@ use thiserror::Error;
 /// Everything that can go wrong between a scene file and a result.
 #[derive(Debug, Error)]
 pub enum Error {
-    /// The scene file could not be read.
-    #[error("cannot read scene `{path}`: {source}")]
+    /// A file (scene, checkpoint, point file) could not be read.
+    #[error("cannot read `{path}`: {source}")]
     Io {
         path: String,
         #[source]
         source: std::io::Error,
     },
+    /// A file (checkpoint, report, figure) could not be written: the run could not deliver.
+    #[error("cannot write `{path}`: {source}")]
+    Write {
+        path: String,
+        #[source]
+        source: std::io::Error,
+    },
+    /// A checkpoint or point file is not what it claims to be: wrong kind, corrupt (checksum), truncated, or
+    /// written for another run.
+    #[error("`{path}`: {reason}")]
+    Corrupt { path: String, reason: String },
     /// The scene is not valid TOML or does not match the schema (missing or unknown key, wrong type).
     #[error("scene: {0}")]
     Parse(String),

@@ -1,14 +1,19 @@
 //! One driver for independent replicas, shared by MD and DSMC: replicas run in parallel on all cores, each
-//! from its own seed, with progress, an interrupt flag and an observer hook (where checkpoints are written).
+//! from its own seed ([`replica_seed`]), with progress, an interrupt flag and an observer hook; [`drive_saved`]
+//! adds the checkpoints (periodic, final, and on an interrupt) through one codec ([`crate::codec::seal`]) and
+//! one atomic write ([`crate::codec::write_atomic`]).
 //!
 //! Reproducibility: a replica's trajectory depends only on its seed ([`replica_seed`]), never on the thread
 //! that runs it; results come back in replica order. So a run gives the same numbers bit for bit on one
 //! core, on all cores, or split across machines.
 
+use std::path::Path;
+use std::sync::Mutex;
 use std::sync::atomic::{AtomicU64, Ordering};
 
 use rayon::prelude::*;
 
+use crate::codec::{self, Writer};
 use crate::error::Result;
 
 /// One independent replica of a stochastic run, advanced one segment (e.g. one sample) at a time.
@@ -19,11 +24,15 @@ pub trait Replica: Send {
     fn advance(&mut self) -> Result<bool>;
     /// Work units done so far (for progress; e.g. windows or time steps).
     fn work_done(&self) -> u64;
+    /// Whether every segment has run (a replica saved right after its last segment is complete but not yet
+    /// finished).
+    fn complete(&self) -> bool;
     /// The result of a complete replica.
     fn finish(self) -> Result<Self::Output>;
 }
 
 /// Where a replica ended: complete, or stopped (interrupt) with its state kept for a checkpoint.
+#[derive(Debug)]
 pub enum Slot<R: Replica> {
     Done(R::Output),
     Stopped(R),
@@ -62,6 +71,9 @@ pub fn drive<R: Replica>(replicas: Vec<R>, hooks: &Hooks<'_, R>) -> Result<Vec<S
         .enumerate()
         .map(|(index, mut replica)| {
             let mut last = replica.work_done();
+            if replica.complete() {
+                return Ok(Slot::Done(replica.finish()?));
+            }
             loop {
                 if (hooks.interrupted)() {
                     return Ok(Slot::Stopped(replica));
@@ -89,6 +101,117 @@ pub fn drive_all<R: Replica>(replicas: Vec<R>) -> Result<Vec<R::Output>> {
             Slot::Stopped(_) => unreachable!("no interrupt hook"),
         })
         .collect()
+}
+
+/// A replica whose state and output can be saved bit for bit (the layout is the owner's; [`drive_saved`]
+/// frames it).
+pub trait Saved: Replica {
+    /// Append the running state (everything needed to continue bit for bit).
+    fn save(&self, w: &mut Writer);
+    /// Append a finished replica's output.
+    fn save_output(output: &Self::Output, w: &mut Writer);
+}
+
+/// Slot kinds in a checkpoint part.
+pub const SAVED_DONE: u64 = 0;
+pub const SAVED_RUNNING: u64 = 1;
+
+/// The bytes of one slot: its kind ([`SAVED_DONE`] or [`SAVED_RUNNING`]), then the owner's layout.
+pub fn encode_slot<R: Saved>(slot: &Slot<R>) -> Vec<u8> {
+    let mut w = Writer::default();
+    match slot {
+        Slot::Done(o) => {
+            w.u64(SAVED_DONE);
+            R::save_output(o, &mut w);
+        }
+        Slot::Stopped(r) => {
+            w.u64(SAVED_RUNNING);
+            r.save(&mut w);
+        }
+    }
+    w.0
+}
+
+/// How a run is watched, stopped and saved. Every closure may be called from several threads at once.
+pub struct Control<'a> {
+    /// Work units done over the replicas still running when the run (or its continuation) started.
+    pub progress: &'a (dyn Fn(u64) + Sync),
+    /// Polled after every segment: when true every replica stops at its next segment boundary and the run is
+    /// saved to `checkpoint`.
+    pub interrupted: &'a (dyn Fn() -> bool + Sync),
+    /// Asked after every segment whether to write a periodic checkpoint now (with `periodic`).
+    pub checkpoint_due: &'a (dyn Fn() -> bool + Sync),
+    /// Where checkpoints go (periodic ones, the final one and the one of an interrupt).
+    pub checkpoint: Option<&'a Path>,
+    /// Write periodic and final checkpoints (otherwise only an interrupt writes one).
+    pub periodic: bool,
+}
+
+impl Control<'_> {
+    /// No progress, no interrupt, no checkpoint.
+    pub fn silent() -> Control<'static> {
+        Control {
+            progress: &no_progress,
+            interrupted: &never,
+            checkpoint_due: &never,
+            checkpoint: None,
+            periodic: false,
+        }
+    }
+}
+
+/// The frame of a run's checkpoint file: its magic and the fingerprint of the run specification.
+#[derive(Debug, Clone, Copy)]
+pub struct CheckpointFrame {
+    pub magic: &'static [u8; 8],
+    pub fingerprint: u64,
+}
+
+/// Drive the stopped replicas of `slots` (finished ones are kept) until they finish or `control` interrupts
+/// them, writing checkpoints as `control` asks: periodically and at the end with `control.periodic`, and
+/// always when interrupted. Returns every slot in replica order; a resumed run continues bit for bit.
+pub fn drive_saved<R: Saved>(slots: Vec<Slot<R>>, control: &Control<'_>, frame: CheckpointFrame) -> Result<Vec<Slot<R>>> {
+    let latest: Mutex<Vec<Vec<u8>>> =
+        Mutex::new(if control.periodic { slots.iter().map(encode_slot).collect() } else { Vec::new() });
+    let write = |parts: &[Vec<u8>]| match control.checkpoint {
+        Some(p) => codec::write_atomic(p, &codec::seal(frame.magic, frame.fingerprint, parts)),
+        None => Ok(()),
+    };
+    let mut out: Vec<Option<Slot<R>>> = Vec::with_capacity(slots.len());
+    let (mut running, mut index) = (Vec::new(), Vec::new());
+    for (k, slot) in slots.into_iter().enumerate() {
+        match slot {
+            Slot::Stopped(r) => {
+                running.push(r);
+                index.push(k);
+                out.push(None);
+            }
+            done => out.push(Some(done)),
+        }
+    }
+    let observe = |r: usize, replica: &R| -> Result<()> {
+        if control.periodic {
+            let mut parts = latest.lock().expect("no panic while holding the lock");
+            let mut w = Writer::default();
+            w.u64(SAVED_RUNNING);
+            replica.save(&mut w);
+            parts[index[r]] = w.0;
+            if (control.checkpoint_due)() {
+                write(&parts)?;
+            }
+        }
+        Ok(())
+    };
+    let hooks = Hooks { progress: control.progress, interrupted: control.interrupted, observe: &observe };
+    for (slot, &k) in drive(running, &hooks)?.into_iter().zip(&index) {
+        out[k] = Some(slot);
+    }
+    let out: Vec<Slot<R>> = out.into_iter().map(|s| s.expect("every replica is placed")).collect();
+    let stopped = out.iter().any(|s| matches!(s, Slot::Stopped(_)));
+    if stopped || control.periodic {
+        write(&out.iter().map(encode_slot).collect::<Vec<_>>())?;
+    }
+    Ok(out)
 }
 
 /// The seed of one task, from a base seed and a path of integers (e.g. figure, point, method, replica):
@@ -130,6 +253,9 @@ mod tests {
         }
         fn work_done(&self) -> u64 {
             self.step
+        }
+        fn complete(&self) -> bool {
+            self.step == self.steps
         }
         fn finish(self) -> Result<u64> {
             Ok(self.sum)

@@ -317,9 +317,9 @@ use enskog::dsmc::Spec;
 /// shifted by one word it does not (the comparison can fail). A checkpoint of another run is refused.
 #[test]
 fn a_run_continued_from_a_checkpoint_equals_the_uninterrupted_run() {
-    use enskog::dsmc::checkpoint::Checkpoint;
-    use enskog::run::{Hooks, Replica, Slot};
-    use std::sync::atomic::{AtomicBool, Ordering};
+    use enskog::dsmc::checkpoint;
+    use enskog::run::{Control, Slot, encode_slot};
+    use std::sync::atomic::{AtomicU64, Ordering};
     let dir = std::env::temp_dir().join(format!("enskog-dsmc-ckpt-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     for (k, (bath, table)) in [
@@ -343,34 +343,46 @@ fn a_run_continued_from_a_checkpoint_equals_the_uninterrupted_run() {
         );
         let spec = s.dsmc_spec().unwrap();
         let whole = dsmc::run(&spec).unwrap();
-        let stop = AtomicBool::new(false);
-        let observe = |_: usize, e: &dsmc::AnyEngine| {
-            if e.work_done() >= 7 {
-                stop.store(true, Ordering::SeqCst);
-            }
-            Ok(())
-        };
-        let hooks = Hooks { progress: &|_| {}, interrupted: &|| stop.load(Ordering::SeqCst), observe: &observe };
-        let slots = dsmc::run_slots(&spec, dsmc::start(&spec).unwrap(), &hooks).unwrap();
-        assert!(slots.iter().any(|s| matches!(s, Slot::Stopped(_))), "case {k}: nothing was interrupted");
+        // Stop when 20 of the 3 x 14 samples are done (the replicas stop at their next sample boundary).
+        let done = AtomicU64::new(0);
         let path = dir.join(format!("run{k}.dsmc-ckpt"));
-        Checkpoint::from_slots(&spec, &slots).save(&path).unwrap();
-        let restored = Checkpoint::load(&path).unwrap();
-        assert_eq!(restored, Checkpoint::from_slots(&spec, &slots), "case {k}: the file round trip");
-        let silent = Hooks::silent(&|_, _| Ok(()));
-        let resumed = dsmc::run_slots(&spec, restored.into_slots(&spec).unwrap(), &silent).unwrap();
-        let (report, interrupted) = dsmc::summarise_slots(&spec, resumed).unwrap();
+        let control = Control {
+            progress: &|w| done.store(w, Ordering::SeqCst),
+            interrupted: &|| done.load(Ordering::SeqCst) >= 20,
+            checkpoint: Some(&path),
+            ..Control::silent()
+        };
+        // The partial report may be impossible (a replica stopped before its first steady sample): only the
+        // checkpoint matters here.
+        if let Ok((_, stopped)) = dsmc::run_with(&spec, None, &control) {
+            assert!(stopped, "case {k}: nothing was interrupted");
+        }
+        let restored = checkpoint::load(&path, &spec).unwrap();
+        assert!(restored.iter().any(|s| matches!(s, Slot::Stopped(_))), "case {k}: no replica was saved running");
+        // The file round trip: the loaded replicas encode to the bytes of the file's parts.
+        let bytes = std::fs::read(&path).unwrap();
+        let parts = enskog::codec::open(&bytes, b"ENSKDSM3", "DSMC checkpoint", checkpoint::fingerprint(&spec), "f")
+            .unwrap();
+        for (slot, part) in restored.iter().zip(&parts) {
+            assert_eq!(encode_slot(slot), part.bytes, "case {k}: the file round trip");
+        }
+        let (report, interrupted) = dsmc::run_with(&spec, Some(restored), &Control::silent()).unwrap();
         assert!(!interrupted);
         assert_eq!(report, whole, "case {k}: resumed run differs from the uninterrupted one");
         // Negative control: the same checkpoint with one stream advanced by one word must not reproduce it.
-        let mut shifted = Checkpoint::load(&path).unwrap();
-        let running = shifted.replicas.iter_mut().find_map(|r| r.running.as_mut()).expect("a running replica");
-        running.rng.set_word_pos(running.rng.get_word_pos() + 1);
-        let resumed = dsmc::run_slots(&spec, shifted.into_slots(&spec).unwrap(), &silent).unwrap();
-        assert_ne!(dsmc::summarise_slots(&spec, resumed).unwrap().0, whole, "case {k}: the control passed");
+        let mut shifted = checkpoint::load(&path, &spec).unwrap();
+        let (index, slot) =
+            shifted.iter_mut().enumerate().find(|(_, s)| matches!(s, Slot::Stopped(_))).expect("a running replica");
+        if let Slot::Stopped(engine) = slot {
+            let mut running = engine.running();
+            running.rng.set_word_pos(running.rng.get_word_pos() + 1);
+            *engine = dsmc::AnyEngine::restore(&spec, index as u64, engine.output_so_far(), running).unwrap();
+        }
+        let (report, _) = dsmc::run_with(&spec, Some(shifted), &Control::silent()).unwrap();
+        assert_ne!(report, whole, "case {k}: the control passed");
         // Another seed is another run.
         let other = Spec { seed: 18, ..spec.clone() };
-        assert!(Checkpoint::load(&path).unwrap().into_slots(&other).is_err());
+        assert!(checkpoint::load(&path, &other).is_err());
     }
     std::fs::remove_dir_all(&dir).unwrap();
 }
@@ -409,7 +421,8 @@ fn bad_dsmc_tables_name_the_key() {
 #[test]
 #[ignore = "long: event-driven MD of 8 x 2000 particles over 700 t0"]
 fn md_and_dsmc_agree_at_phi_0_00785() {
-    use enskog::edmd::{Control, run as run_md};
+    use enskog::edmd::run as run_md;
+    use enskog::run::Control;
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes/md-quick.toml");
     let mut s = Scene::from_path(&path).unwrap();
     let mut md = s.md.clone().unwrap();

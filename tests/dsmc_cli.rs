@@ -44,13 +44,47 @@ fn json_has_the_md_keys_and_the_dsmc_extras() {
     }
     assert!(v["collisions"].as_u64().unwrap() > 0);
     assert!(v["collisions_per_second"].as_f64().unwrap() > 0.0);
-    assert_eq!(v["confidence"], "one standard error");
+    assert_eq!(v["error"], "one standard error");
+    assert_eq!(v["method"], "dsmc");
     assert!(v["theory"]["sonine"]["temperature_ratio"].as_f64().is_some());
     assert_eq!(v["appendix_zeta_at_measured_state"].as_array().unwrap().len(), 2);
     // Same seed, same numbers.
     let again: serde_json::Value =
         serde_json::from_slice(&common::enskog(&["dsmc", p.to_str().unwrap(), "--json"]).stdout).unwrap();
     assert_eq!(v["temperature_ratio"], again["temperature_ratio"]);
+}
+
+/// MD and DSMC name the same quantities the same way: every key of MD's JSON (top level and series rows) that
+/// is not MD-only is in DSMC's too, with a number (or null) of the same kind, and every estimate has its
+/// `_err`. A renamed key in either report fails this.
+#[test]
+fn md_and_dsmc_reports_share_their_field_names() {
+    let md_table = "\n[md]\nparticles = 200\ndt = 0.05\nequilibration = 2.0\nduration = 4.0\nsample_every = 0.5\n\
+                    replicas = 2\nseed = 3\nnoise = \"paper-uniform\"\ninitial_temperature = 1.0\n";
+    let p = common::scene_file("dsmc-cli", "both.toml", &format!("{}{md_table}", scene_text()));
+    let run = |method: &str| {
+        let out = common::enskog(&[method, p.to_str().unwrap(), "--json"]);
+        assert!(out.status.success(), "{method}: {}", String::from_utf8_lossy(&out.stderr));
+        serde_json::from_slice::<serde_json::Value>(&out.stdout).unwrap()
+    };
+    let (md, dsmc) = (run("md"), run("dsmc"));
+    let md_only = ["box_length", "compressibility", "compressibility_err", "tc_events", "kick_interval"];
+    let keys = |v: &serde_json::Value| v.as_object().unwrap().keys().cloned().collect::<Vec<_>>();
+    for k in keys(&md).iter().filter(|k| !md_only.contains(&k.as_str())) {
+        assert!(dsmc.get(k).is_some(), "DSMC lacks MD's key `{k}`");
+        assert_eq!(md[k].is_number(), dsmc[k].is_number(), "key `{k}`: {} vs {}", md[k], dsmc[k]);
+        if md[k].is_number() && !["collisions", "collisions_per_second", "wall_seconds", "particles", "replicas",
+            "dimension", "steady_samples_per_replica", "xi_star"].contains(&k.as_str()) && !k.ends_with("_err") {
+            assert!(md.get(format!("{k}_err")).is_some(), "estimate `{k}` without `{k}_err`");
+        }
+    }
+    for k in keys(&md["series"][0]) {
+        assert!(dsmc["series"][0].get(&k).is_some(), "DSMC's series lacks MD's key `{k}`");
+    }
+    for k in keys(&md["theory"]) {
+        assert!(dsmc["theory"].get(&k).is_some(), "DSMC's theory lacks MD's key `{k}`");
+    }
+    assert_eq!((md["method"].as_str(), md["error"].as_str()), (Some("md"), Some("one standard error")));
 }
 
 #[test]

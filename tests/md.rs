@@ -2,7 +2,8 @@
 
 use enskog::bath::{Bath, NoiseKind};
 use enskog::edmd::collision::{contact_time, resolve};
-use enskog::edmd::{Config, Control, Simulation};
+use enskog::edmd::{Config, Simulation};
+use enskog::run::Control;
 use enskog::mixture::Species;
 use enskog::pair_correlation::{carnahan_starling, henderson};
 use enskog::stats::Estimate;
@@ -401,7 +402,7 @@ fn checkpoint_resume_continues_bit_for_bit() {
 /// gives the report of the uninterrupted run, bit for bit, on one thread or two.
 #[test]
 fn interrupted_multi_replica_run_resumes_bit_for_bit() {
-    use enskog::edmd::checkpoint::Checkpoint;
+    use enskog::edmd::checkpoint;
     use enskog::scene::Scene;
     use std::sync::atomic::{AtomicU64, Ordering};
     let scene = Scene::from_toml(&dilute_scene(300, 2.0, 4.0, 3)).unwrap();
@@ -412,31 +413,24 @@ fn interrupted_multi_replica_run_resumes_bit_for_bit() {
     let done = AtomicU64::new(0);
     let progress = |w: u64| done.store(w, Ordering::Relaxed);
     let stop = || done.load(Ordering::Relaxed) >= 300;
-    let control = Control {
-        progress: &progress,
-        interrupted: &stop,
-        checkpoint_due: &|| false,
-        checkpoint: Some(&path),
-        periodic: false,
-    };
+    let control = Control { progress: &progress, interrupted: &stop, checkpoint: Some(&path), ..Control::silent() };
     let first = pool(2).install(|| enskog::edmd::run(&spec, None, &control)).unwrap();
     assert!(first.is_none(), "the run must stop part-way");
-    let ck = Checkpoint::load(&path, &spec).unwrap();
-    assert_eq!(ck.replicas.len(), 3);
+    let ck = checkpoint::load(&path, &spec).unwrap();
+    assert_eq!(ck.len(), 3);
     let rest = pool(2).install(|| enskog::edmd::run(&spec, Some(ck), &Control::silent())).unwrap().unwrap();
     assert_eq!(whole, rest);
-    let _ = std::fs::remove_file(&path);
-    // Another scene is refused.
+    // Another scene is refused, and so is a file of another format, naming it.
     let other = Scene::from_toml(&dilute_scene(300, 2.0, 4.0, 3).replace("seed = 5", "seed = 6")).unwrap();
     let other = other.md.as_ref().unwrap().to_run(&other.to_model().unwrap()).unwrap();
-    let bytes = Checkpoint { fingerprint: enskog::edmd::checkpoint::fingerprint(&spec), replicas: vec![] }.to_bytes();
-    assert!(Checkpoint::from_bytes(&bytes, &other, "memory").is_err());
-    // A file of format 3 (cells without margins) is refused with a clear error.
+    let bytes = std::fs::read(&path).unwrap();
+    let _ = std::fs::remove_file(&path);
+    assert!(checkpoint::decode(&bytes, &other, "memory").is_err());
     let mut old = bytes.clone();
-    old[..8].copy_from_slice(b"ENSKGMD3");
-    let err = Checkpoint::from_bytes(&old, &spec, "memory").unwrap_err().to_string();
-    assert!(err.contains("older version"), "{err}");
-    assert!(Checkpoint::from_bytes(&bytes, &spec, "memory").is_ok());
+    old[..8].copy_from_slice(b"ENSKGMD5");
+    let err = checkpoint::decode(&old, &spec, "memory").unwrap_err().to_string();
+    assert!(err.contains("another version"), "{err}");
+    assert!(checkpoint::decode(&bytes, &spec, "memory").is_ok());
 }
 
 /// The TC guard: a strongly inelastic dense gas without bath. With the guard the run proceeds and the guard
@@ -687,7 +681,7 @@ fn species_of(cfg: &Config) -> Vec<u16> {
 /// run from it conserves energy and keeps every pair apart.
 #[test]
 fn random_start_places_large_size_ratios_without_overlap() {
-    use enskog::edmd::engine::replica_rng;
+    use enskog::edmd::streams::replica_rng;
     use enskog::edmd::start::{GAP, Start, positions};
     for d in [2, 3] {
         for ratio in [2.0, 3.0, 5.0] {
@@ -727,7 +721,7 @@ fn random_start_places_large_size_ratios_without_overlap() {
 /// beyond the fluid (0.6, equal spheres) is refused naming `volume_fraction`, never placed with an overlap.
 #[test]
 fn growth_start_reaches_dense_fluids_and_refuses_jammed_ones() {
-    use enskog::edmd::engine::replica_rng;
+    use enskog::edmd::streams::replica_rng;
     use enskog::edmd::start::{GAP, Start, positions};
     for (cfg, growth) in [(mono(3, 250, 0.45, 1.0, 0.5), true), (case_ii(3, 3.0, 400, 0.42), false)] {
         let species = species_of(&cfg);

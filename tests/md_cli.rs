@@ -52,7 +52,8 @@ fn json_report_and_resume_equal_an_uninterrupted_run() {
     ] {
         assert!(a[k].is_number(), "key {k} in {a}");
     }
-    assert!(a["theory"]["temperature_ratio"].is_number());
+    assert!(a["theory"]["sonine"]["temperature_ratio"].is_number());
+    assert!(a["theory"]["maxwellian"]["temperature_ratio"].is_number());
     // paper-uniform noise: the theory is evaluated with the effective xi_b^2 = 0.2/3.
     assert!((a["theory"]["effective_xi_b2"].as_f64().unwrap() - 0.2 / 3.0).abs() < 1e-15);
     // Interrupt inside the second replica (a replica is 300 windows), then resume.

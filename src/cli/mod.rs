@@ -10,6 +10,8 @@ pub mod moments;
 #[cfg(all(feature = "md", feature = "dsmc", feature = "ode"))]
 pub mod reproduce;
 pub mod steady;
+#[cfg(any(feature = "md", feature = "dsmc"))]
+pub mod stochastic;
 pub mod sweep;
 #[cfg(feature = "ode")]
 pub mod transient;
@@ -19,11 +21,12 @@ use std::path::PathBuf;
 use enskog::Error;
 use enskog::scene::Scene;
 
-/// Exit codes: 2 for bad input (scene, arguments), 1 for a method that could not deliver.
+/// Exit codes: 2 for bad input (an unreadable, invalid or corrupt input file, a bad value), 1 for a run that
+/// could not deliver (no convergence, numerical trouble, a failed write).
 pub fn exit_code(e: &Error) -> u8 {
     match e {
-        Error::Io { .. } | Error::Parse(_) | Error::InvalidField { .. } => 2,
-        Error::NoConvergence { .. } | Error::Unsupported(_) | Error::Numerical { .. } => 1,
+        Error::Io { .. } | Error::Corrupt { .. } | Error::Parse(_) | Error::InvalidField { .. } => 2,
+        Error::Write { .. } | Error::NoConvergence { .. } | Error::Unsupported(_) | Error::Numerical { .. } => 1,
     }
 }
 

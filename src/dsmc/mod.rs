@@ -6,7 +6,7 @@
 //!
 //! Data flow: `Scene::dsmc_spec` (scene + `[dsmc]` table, once) -> [`Spec`] (code units) -> one
 //! [`replica::AnyEngine`] per replica (own ChaCha8 stream from `run::replica_seed`) driven in parallel by
-//! `run::drive` -> [`observables::summarise`] -> [`Report`].
+//! `run::drive_saved` -> [`observables::summarise`] -> [`Report`].
 //!
 //! Modules: [`spec`] (run specification, units, collision kernels), [`state`] (velocities, speed bounds),
 //! [`collide`] (the collision operator eq. (2) as an exact majorant jump process), [`bath_step`] (exact
@@ -22,66 +22,41 @@ pub mod observables;
 pub mod replica;
 pub mod spec;
 pub mod state;
+pub mod theory;
 
-pub use observables::{BLOCKS, Report, SeriesPoint, SpeedDistribution};
-pub use replica::{AnyEngine, ReplicaOutput};
+pub use observables::{BLOCKS, Report, ReplicaOutput, SeriesPoint, SpeedDistribution};
+pub use replica::AnyEngine;
 pub use spec::{BathStep, Settings, Spec, T0_PER_CODE_TIME};
 
 use crate::error::Result;
-use crate::run::{Hooks, Slot, drive};
+use crate::run::{Control, Slot, drive_saved};
 
-/// The replicas of a run, in replica order.
-pub fn replicas(spec: &Spec) -> Result<Vec<AnyEngine>> {
-    (0..spec.replicas as u64).map(|r| AnyEngine::new(spec, r)).collect()
+/// A fresh run: every replica stopped before its first sample.
+pub fn start(spec: &Spec) -> Result<Vec<Slot<AnyEngine>>> {
+    (0..spec.replicas as u64).map(|r| AnyEngine::new(spec, r).map(Slot::Stopped)).collect()
 }
 
 /// Run every replica to completion on all cores and summarise. Results do not depend on the number of
 /// threads (each replica has its own stream; outputs come back in replica order).
 pub fn run(spec: &Spec) -> Result<Report> {
-    run_with(spec, &Hooks::silent(&|_, _| Ok(()))).map(|(report, _)| report)
+    run_with(spec, None, &Control::silent()).map(|(report, _)| report)
 }
 
-/// [`run`] with progress and interrupt hooks. On an interrupt the samples taken so far by every replica are
-/// summarised (the report says how many steady samples each replica had) and the second value is `true`;
-/// [`run_slots`] keeps the stopped replicas for a checkpoint.
-pub fn run_with(spec: &Spec, hooks: &Hooks<'_, AnyEngine>) -> Result<(Report, bool)> {
-    let slots = run_slots(spec, start(spec)?, hooks)?;
-    summarise_slots(spec, slots)
-}
-
-/// A fresh run: every replica stopped before its first sample.
-pub fn start(spec: &Spec) -> Result<Vec<Slot<AnyEngine>>> {
-    Ok(replicas(spec)?.into_iter().map(Slot::Stopped).collect())
-}
-
-/// Drive the stopped replicas of `slots` on (all cores) until they finish or the interrupt hook fires; the
-/// finished ones are kept. Replica order, seeds and streams are those of the original run, so a run
-/// continued from a checkpoint gives the same numbers bit for bit as an uninterrupted one.
-pub fn run_slots(
-    spec: &Spec,
-    slots: Vec<Slot<AnyEngine>>,
-    hooks: &Hooks<'_, AnyEngine>,
-) -> Result<Vec<Slot<AnyEngine>>> {
-    if slots.len() != spec.replicas {
-        return Err(crate::Error::Unsupported(format!("{} replicas for a run of {}", slots.len(), spec.replicas)));
-    }
-    let mut out: Vec<Option<Slot<AnyEngine>>> = Vec::with_capacity(slots.len());
-    let mut running = Vec::new();
-    let mut positions = Vec::new();
-    for (k, slot) in slots.into_iter().enumerate() {
-        match slot {
-            Slot::Stopped(e) => {
-                running.push(e);
-                positions.push(k);
-                out.push(None);
-            }
-            done => out.push(Some(done)),
+/// Run (or continue, from the slots of a checkpoint, [`checkpoint::load`]) every replica of `spec` on all
+/// cores under `control` (progress, interrupt, checkpoints: `run::drive_saved`) and summarise. On an
+/// interrupt the samples taken so far by every replica are summarised (the report says how many steady
+/// samples each replica had), the state is saved in `control.checkpoint`, and the second value is `true`.
+/// A continued run gives the same numbers bit for bit as an uninterrupted one.
+pub fn run_with(spec: &Spec, resume: Option<Vec<Slot<AnyEngine>>>, control: &Control<'_>) -> Result<(Report, bool)> {
+    let slots = match resume {
+        Some(s) if s.len() != spec.replicas => {
+            return Err(crate::Error::Unsupported(format!("{} replicas for a run of {}", s.len(), spec.replicas)));
         }
-    }
-    for (k, slot) in positions.into_iter().zip(drive(running, hooks)?) {
-        out[k] = Some(slot);
-    }
-    Ok(out.into_iter().map(|s| s.expect("every replica is placed")).collect())
+        Some(s) => s,
+        None => start(spec)?,
+    };
+    let slots = drive_saved(slots, control, checkpoint::frame(spec))?;
+    summarise_slots(spec, slots)
 }
 
 /// The report of a run's replicas (stopped ones contribute the samples they have); `true` if any stopped.
@@ -93,9 +68,13 @@ pub fn summarise_slots(spec: &Spec, slots: Vec<Slot<AnyEngine>>) -> Result<(Repo
             Slot::Done(o) => o,
             Slot::Stopped(engine) => {
                 interrupted = true;
-                crate::run::Replica::finish(engine)?
+                engine.output_so_far()
             }
         });
     }
-    Ok((observables::summarise(spec, &outputs)?, interrupted))
+    match observables::summarise(spec, &outputs) {
+        Ok(report) => Ok((report, interrupted)),
+        Err(e) if interrupted => Err(crate::Error::Unsupported(format!("stopped before the report could be made ({e})"))),
+        Err(e) => Err(e),
+    }
 }

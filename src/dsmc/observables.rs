@@ -55,6 +55,21 @@ pub struct SampleRecord {
     pub collisions: u64,
 }
 
+/// What a finished replica hands back (and a running one has produced so far).
+#[derive(Debug, Clone, PartialEq)]
+pub struct ReplicaOutput {
+    /// Every sample, equilibration included.
+    pub records: Vec<SampleRecord>,
+    /// Scaled-speed histograms of the steady samples.
+    pub histogram: Histogram,
+    pub collisions: u64,
+    pub candidates: u64,
+    /// Change of sum |v|^2 per species in all the collisions of the replica.
+    pub energy: [f64; 2],
+    /// Centre-of-mass power sums of the initial state (t = 0, the first point of the time series).
+    pub initial: [[f64; 3]; 2],
+}
+
 /// Histogram bins of the scaled speed x = |v| (m_s / (2 T_s))^{1/2} (T_s of the sample).
 pub const SPEED_BINS: usize = 112;
 /// Upper edge of the last bin.
@@ -283,7 +298,7 @@ pub struct ReplicaErrors {
 pub const BLOCKS: usize = 10;
 
 /// Combine the replicas (see the module documentation).
-pub fn summarise(spec: &Spec, outputs: &[super::replica::ReplicaOutput]) -> crate::Result<Report> {
+pub fn summarise(spec: &Spec, outputs: &[ReplicaOutput]) -> crate::Result<Report> {
     use crate::error::Error;
     if outputs.is_empty() {
         return Err(Error::Unsupported("dsmc: no replica was run".into()));
@@ -384,7 +399,7 @@ pub fn summarise(spec: &Spec, outputs: &[super::replica::ReplicaOutput]) -> crat
 
 /// The replica-averaged series from t = 0 (equilibration included): at each sample time the estimators of the
 /// sums pooled over the replicas, with one standard error over the replicas' own values (R - 1 dof).
-fn series(spec: &Spec, outputs: &[super::replica::ReplicaOutput]) -> Vec<SeriesPoint> {
+fn series(spec: &Spec, outputs: &[ReplicaOutput]) -> Vec<SeriesPoint> {
     let sp = species(spec);
     let npts = outputs.iter().map(|o| o.records.len()).min().unwrap_or(0);
     let at = |sums: &[[[f64; 3]; 2]], time: f64| {
@@ -413,7 +428,7 @@ fn series(spec: &Spec, outputs: &[super::replica::ReplicaOutput]) -> Vec<SeriesP
         .collect()
 }
 
-fn speed_distribution(spec: &Spec, outputs: &[super::replica::ReplicaOutput], lambda: [f64; 2]) -> SpeedDistribution {
+fn speed_distribution(spec: &Spec, outputs: &[ReplicaOutput], lambda: [f64; 2]) -> SpeedDistribution {
     let d = spec.dimension;
     let width = SPEED_MAX / SPEED_BINS as f64;
     let x: Vec<f64> = (0..SPEED_BINS).map(|b| (b as f64 + 0.5) * width).collect();

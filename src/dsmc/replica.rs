@@ -5,9 +5,8 @@ use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
 use super::bath_step::{Linear, rescale};
-use super::checkpoint::{ReplicaSnapshot, Running};
 use super::collide::{Collider, Tally};
-use super::observables::{Histogram, SampleRecord};
+use super::observables::{Histogram, ReplicaOutput, SampleRecord};
 use super::spec::{BathStep, Spec};
 use super::state::{State, norm2};
 use crate::error::{Error, Result};
@@ -25,19 +24,13 @@ enum Driver {
     Rescale(f64),
 }
 
-/// What a finished replica hands back.
+/// The state of a running replica besides its output: velocities, speed bounds and its generator.
 #[derive(Debug, Clone, PartialEq)]
-pub struct ReplicaOutput {
-    /// Every sample, equilibration included.
-    pub records: Vec<SampleRecord>,
-    /// Scaled-speed histograms of the steady samples.
-    pub histogram: Histogram,
-    pub collisions: u64,
-    pub candidates: u64,
-    /// Change of sum |v|^2 per species in all the collisions of the replica.
-    pub energy: [f64; 2],
-    /// Centre-of-mass power sums of the initial state (t = 0, the first point of the time series).
-    pub initial: [[f64; 3]; 2],
+pub struct Running {
+    /// Velocities, species 0 then species 1, d components each.
+    pub velocities: Vec<f64>,
+    pub vmax2: [f64; 2],
+    pub rng: ChaCha8Rng,
 }
 
 /// A replica in d = D dimensions.
@@ -103,24 +96,24 @@ impl<const D: usize> Engine<D> {
         }
     }
 
-    /// Everything a checkpoint needs to continue this replica bit for bit (at a sample boundary the speed
-    /// classes are rebuilt by the next collision step, so they are not part of it).
-    pub fn snapshot(&self) -> ReplicaSnapshot {
-        ReplicaSnapshot {
-            output: self.output(),
-            running: Some(Running {
-                velocities: self.state.v.iter().flatten().flatten().copied().collect(),
-                vmax2: self.state.vmax2,
-                rng: self.rng.clone(),
-            }),
+    /// Everything a checkpoint needs to continue this replica bit for bit besides its output (at a sample
+    /// boundary the speed classes are rebuilt by the next collision step, so they are not part of it).
+    pub fn running(&self) -> Running {
+        Running {
+            velocities: self.state.v.iter().flatten().flatten().copied().collect(),
+            vmax2: self.state.vmax2,
+            rng: self.rng.clone(),
         }
     }
 
-    /// Replica `index` of the run continued from a snapshot of a running replica.
-    pub fn restore(spec: &Spec, index: u64, snapshot: ReplicaSnapshot) -> Result<Engine<D>> {
-        let running = snapshot.running.ok_or_else(|| Error::Unsupported("a finished replica has no state".into()))?;
+    /// What the replica has produced so far.
+    pub fn output_so_far(&self) -> ReplicaOutput {
+        self.output()
+    }
+
+    /// Replica `index` of the run continued from its output so far and its running state.
+    pub fn restore(spec: &Spec, index: u64, out: ReplicaOutput, running: Running) -> Result<Engine<D>> {
         let n = spec.particles();
-        let out = snapshot.output;
         if running.velocities.len() != n * D || out.records.len() as u64 > spec.total_samples() {
             return Err(Error::Unsupported(format!("the checkpoint of replica {index} does not fit the run")));
         }
@@ -255,6 +248,10 @@ impl<const D: usize> Replica for Engine<D> {
         self.records.len() as u64
     }
 
+    fn complete(&self) -> bool {
+        self.records.len() as u64 >= self.spec.total_samples()
+    }
+
     fn finish(self) -> Result<ReplicaOutput> {
         Ok(self.output())
     }
@@ -303,21 +300,26 @@ impl AnyEngine {
 }
 
 impl AnyEngine {
-    /// See [`Engine::snapshot`].
-    pub fn snapshot(&self) -> ReplicaSnapshot {
-        each!(self, e => e.snapshot())
+    /// See [`Engine::running`].
+    pub fn running(&self) -> Running {
+        each!(self, e => e.running())
+    }
+
+    /// See [`Engine::output_so_far`].
+    pub fn output_so_far(&self) -> ReplicaOutput {
+        each!(self, e => e.output_so_far())
     }
 
     /// See [`Engine::restore`].
-    pub fn restore(spec: &Spec, index: u64, snapshot: ReplicaSnapshot) -> Result<AnyEngine> {
+    pub fn restore(spec: &Spec, index: u64, out: ReplicaOutput, running: Running) -> Result<AnyEngine> {
         Ok(match spec.dimension {
-            2 => AnyEngine::D2(Engine::restore(spec, index, snapshot)?),
-            3 => AnyEngine::D3(Engine::restore(spec, index, snapshot)?),
-            4 => AnyEngine::D4(Engine::restore(spec, index, snapshot)?),
-            5 => AnyEngine::D5(Engine::restore(spec, index, snapshot)?),
-            6 => AnyEngine::D6(Engine::restore(spec, index, snapshot)?),
-            7 => AnyEngine::D7(Engine::restore(spec, index, snapshot)?),
-            8 => AnyEngine::D8(Engine::restore(spec, index, snapshot)?),
+            2 => AnyEngine::D2(Engine::restore(spec, index, out, running)?),
+            3 => AnyEngine::D3(Engine::restore(spec, index, out, running)?),
+            4 => AnyEngine::D4(Engine::restore(spec, index, out, running)?),
+            5 => AnyEngine::D5(Engine::restore(spec, index, out, running)?),
+            6 => AnyEngine::D6(Engine::restore(spec, index, out, running)?),
+            7 => AnyEngine::D7(Engine::restore(spec, index, out, running)?),
+            8 => AnyEngine::D8(Engine::restore(spec, index, out, running)?),
             d => return Err(Error::field("dimension", format!("DSMC supports 2 <= d <= 8, got {d}"))),
         })
     }
@@ -332,6 +334,10 @@ impl Replica for AnyEngine {
 
     fn work_done(&self) -> u64 {
         each!(self, e => e.work_done())
+    }
+
+    fn complete(&self) -> bool {
+        each!(self, e => e.complete())
     }
 
     fn finish(self) -> Result<ReplicaOutput> {

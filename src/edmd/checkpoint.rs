@@ -1,5 +1,5 @@
-//! Bit-exact checkpoints: only serialisation (the run driver is [`super::replica`]). A checkpoint holds every
-//! replica's state: a finished replica's record, or a running replica's positions, velocities, per-particle
+//! Bit-exact checkpoints: only serialisation (the frame, checksum and atomic write are [`crate::codec`], the
+//! driver that writes them is [`crate::run::drive_saved`]). A checkpoint holds every replica's state: a finished replica's record, or a running replica's positions, velocities, per-particle
 //! times and counters, integer cell coordinates, the word position of every random stream of its thermostat,
 //! the run counters and the samples so far. Floats are stored as their IEEE-754 bits (little-endian), so a
 //! resumed run continues the same trajectories bit for bit.
@@ -10,8 +10,9 @@
 
 use std::path::Path;
 
-use crate::codec::{Reader, Writer, fnv1a};
+use crate::codec::{self, Reader, Writer, fnv1a};
 use crate::error::{Error, Result};
+use crate::run::{CheckpointFrame, Replica, SAVED_DONE, SAVED_RUNNING, Saved, Slot};
 
 use super::config::{Config, RunSpec};
 use super::engine::{Counters, Simulation};
@@ -21,25 +22,8 @@ use super::replica::MdReplica;
 use super::state::State;
 use crate::observe::{Phases, Sums};
 
-/// Format 4: dilute cells have a margin (`cells.rs`), so a particle may lie past its cell's walls. The layout is
-/// that of format 3, but an older binary would take such a state for a broken one (or miss collisions), and a
-/// format-3 state would not continue as its own version did: files of older formats are refused.
-const MAGIC: &[u8; 8] = b"ENSKGMD5";
-
-/// One replica in a checkpoint.
-#[derive(Debug, Clone)]
-pub enum ReplicaState {
-    Finished(ReplicaSeries),
-    Running(Box<MdReplica>),
-}
-
-/// Everything needed to continue a multi-replica run, in replica order.
-#[derive(Debug, Clone)]
-pub struct Checkpoint {
-    /// Fingerprint of the run specification the run was started with.
-    pub fingerprint: u64,
-    pub replicas: Vec<ReplicaState>,
-}
+/// Format 6: the frame of `codec::seal` (checksummed); replicas seeded through `run::replica_seed`.
+const MAGIC: &[u8; 8] = b"ENSKGMD6";
 
 fn fnv(text: &str) -> u64 {
     fnv1a(text.bytes())
@@ -54,6 +38,11 @@ pub fn config_fingerprint(config: &Config) -> u64 {
 /// scene.
 pub fn fingerprint(spec: &RunSpec) -> u64 {
     fnv(&format!("{:?}{:?}{}", spec.config, spec.plan, spec.replicas))
+}
+
+/// The checkpoint frame of the run `spec`.
+pub fn frame(spec: &RunSpec) -> CheckpointFrame {
+    CheckpointFrame { magic: MAGIC, fingerprint: fingerprint(spec) }
 }
 
 /// The MD layout on top of [`crate::codec`]'s words.
@@ -149,10 +138,10 @@ impl ReadMd for Reader<'_> {
     }
     fn simulation(&mut self, config: &Config) -> Result<Simulation> {
         if self.u64()? != config_fingerprint(config) {
-            return Err(Error::Unsupported(format!(
-                "checkpoint `{}` was written for another scene or [md] table; resume with the original scene",
-                self.path
-            )));
+            return Err(Error::Corrupt {
+                path: self.path.clone(),
+                reason: "written for another scene or [md] table; resume with the original scene".into(),
+            });
         }
         let replica = self.u64()?;
         let windows = self.u64()?;
@@ -224,97 +213,45 @@ pub fn simulation_from_bytes(bytes: &[u8], config: &Config, path: &str) -> Resul
     Reader::new(bytes, path).simulation(config)
 }
 
-/// The bytes of a running replica (its record and its simulation).
-pub fn encode_running(m: &MdReplica) -> Vec<u8> {
-    let mut w = Writer::default();
-    w.u64(1);
-    w.series(&m.series);
-    w.simulation(&m.sim);
-    w.0
-}
-
-/// The bytes of one replica's state.
-pub fn encode_replica(s: &ReplicaState) -> Vec<u8> {
-    match s {
-        ReplicaState::Running(m) => encode_running(m),
-        ReplicaState::Finished(series) => {
-            let mut w = Writer::default();
-            w.u64(0);
-            w.series(series);
-            w.0
-        }
+impl Saved for MdReplica {
+    fn save(&self, w: &mut Writer) {
+        w.series(&self.series);
+        w.simulation(&self.sim);
+    }
+    fn save_output(output: &ReplicaSeries, w: &mut Writer) {
+        w.series(output);
     }
 }
 
-/// A checkpoint file from the bytes of every replica ([`encode_replica`]).
-pub fn assemble(fingerprint: u64, replicas: &[Vec<u8>]) -> Vec<u8> {
-    let mut w = Writer::default();
-    w.0.extend_from_slice(MAGIC);
-    w.u64(fingerprint);
-    w.u64(replicas.len() as u64);
-    for r in replicas {
-        w.u64(r.len() as u64);
-        w.0.extend_from_slice(r);
+/// The replicas of a checkpoint written for the run `spec` (bytes of a file at `path`, named in errors).
+pub fn decode(bytes: &[u8], spec: &RunSpec, path: &str) -> Result<Vec<Slot<MdReplica>>> {
+    let parts = codec::open(bytes, MAGIC, "MD checkpoint", fingerprint(spec), path)?;
+    if parts.len() != spec.replicas {
+        return Err(Reader::new(bytes, path).bad("replica count"));
     }
-    w.0
-}
-
-/// Write bytes atomically (temporary file, then rename).
-pub fn write_atomically(path: &Path, bytes: &[u8]) -> Result<()> {
-    let tmp = path.with_extension("tmp");
-    let io = |source| Error::Io { path: path.display().to_string(), source };
-    std::fs::write(&tmp, bytes).map_err(io)?;
-    std::fs::rename(&tmp, path).map_err(io)
-}
-
-impl Checkpoint {
-    /// Serialise to bytes.
-    pub fn to_bytes(&self) -> Vec<u8> {
-        assemble(self.fingerprint, &self.replicas.iter().map(encode_replica).collect::<Vec<_>>())
-    }
-
-    /// Parse bytes written by [`Checkpoint::to_bytes`] for the run `spec`.
-    pub fn from_bytes(bytes: &[u8], spec: &RunSpec, path: &str) -> Result<Checkpoint> {
-        let mut r = Reader::new(bytes, path);
-        if bytes.len() < 8 || &bytes[..8] != MAGIC {
-            return Err(r.bad("not an enskog MD checkpoint (or one of an older version)"));
-        }
-        r.at = 8;
-        let fp = r.u64()?;
-        if fp != fingerprint(spec) {
-            return Err(Error::Unsupported(format!(
-                "checkpoint `{path}` was written for another scene or [md] table; resume with the original scene"
-            )));
-        }
-        let n = r.len(1 << 20)?;
-        let mut replicas = Vec::with_capacity(n);
-        for _ in 0..n {
-            let len = r.len(1 << 48)?;
-            let end = r.at + len;
+    parts
+        .into_iter()
+        .map(|mut r| {
             let kind = r.u64()?;
             let series = r.series()?;
-            let state = if kind == 1 {
-                let sim = r.simulation(&spec.config)?;
-                ReplicaState::Running(Box::new(MdReplica { sim, series, plan: spec.plan }))
-            } else {
-                ReplicaState::Finished(series)
+            let slot = match kind {
+                SAVED_DONE => Slot::Done(series),
+                SAVED_RUNNING => {
+                    let sim = r.simulation(&spec.config)?;
+                    let m = MdReplica { sim, series, plan: spec.plan };
+                    if m.complete() { Slot::Done(m.finish()?) } else { Slot::Stopped(m) }
+                }
+                _ => return Err(r.bad("replica kind")),
             };
-            if r.at != end {
+            if !r.done() {
                 return Err(r.bad("replica length"));
             }
-            replicas.push(state);
-        }
-        Ok(Checkpoint { fingerprint: fp, replicas })
-    }
+            Ok(slot)
+        })
+        .collect()
+}
 
-    /// Write atomically (temporary file, then rename).
-    pub fn save(&self, path: &Path) -> Result<()> {
-        write_atomically(path, &self.to_bytes())
-    }
-
-    /// Read a checkpoint file.
-    pub fn load(path: &Path, spec: &RunSpec) -> Result<Checkpoint> {
-        let bytes = std::fs::read(path).map_err(|source| Error::Io { path: path.display().to_string(), source })?;
-        Self::from_bytes(&bytes, spec, &path.display().to_string())
-    }
+/// Read the checkpoint file `path` of the run `spec`.
+pub fn load(path: &Path, spec: &RunSpec) -> Result<Vec<Slot<MdReplica>>> {
+    decode(&codec::read(path)?, spec, &path.display().to_string())
 }

@@ -106,7 +106,7 @@ pub fn thermostat_for(config: &Config, replica: u64) -> Box<dyn Thermostat> {
         Some(b) => {
             let (decay, amplitude) = config.species.iter().map(|s| b.kick_factors(s.mass, config.window)).unzip();
             let rngs = (0..config.particles().div_ceil(CHUNK))
-                .map(|c| super::engine::replica_rng(config.seed, replica, c as u64 + 1))
+                .map(|c| super::streams::replica_rng(config.seed, replica, c as u64 + 1))
                 .collect();
             Box::new(PaperKick { dimension: config.dimension, decay, amplitude, noise: config.noise, rngs })
         }

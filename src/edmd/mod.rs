@@ -26,31 +26,34 @@
 //! initial configuration: lattice, random insertion, growth), [`cells`] (cell lists and the binning helper), [`events`]
 //! (queue), [`half_shell`] (the forward half shell of a packed grid), [`slot_grid`] (the ghosted fixed-slot grid of the
 //! list build), [`collision`] (pair kernel and the collision rule), [`kick`] (thermostats), [`engine`] (setup,
-//! propagation, finish), [`verlet`] (neighbour list for the bulk re-prediction), [`observables`] (samples, observers,
-//! statistics), [`replica`] (the run driver on `run::drive`), [`checkpoint`] (bit-exact serialisation), [`report`] (the
-//! JSON and table of `enskog md`).
+//! propagation, finish), [`predict`] (next collision and crossing of a particle), [`streams`] (random streams), [`verlet`] (neighbour list for the bulk re-prediction), [`observables`] (samples, observers,
+//! statistics), [`replica`] (one replica's segment loop), [`driver`] (the run on `run::drive_saved`), [`checkpoint`] (bit-exact serialisation).
+//! The JSON and table of `enskog md` are `crate::report::md`.
 
 pub mod cells;
 pub mod checkpoint;
 pub mod collision;
 pub mod config;
+pub mod driver;
 pub mod engine;
 pub mod events;
 pub mod half_shell;
 pub mod kick;
 pub mod observables;
+pub mod predict;
 pub mod replica;
-pub mod report;
 pub mod slot_grid;
 pub mod snapshot;
 pub mod start;
 pub mod state;
+pub mod streams;
 pub mod verlet;
 
 pub use config::{Config, Plan, RunSpec};
 pub use engine::{Counters, Simulation};
 pub use observables::{MdReport, Observer, ReplicaSeries, Sample};
-pub use replica::{Control, MdReplica, run};
+pub use driver::run;
+pub use replica::MdReplica;
 
 /// t/t0 = √2 · t/τ: paper time units per code time unit.
 pub const T0_PER_CODE_TIME: f64 = std::f64::consts::SQRT_2;

@@ -4,15 +4,22 @@
 //!
 //! Conventions of every report: an error bar is **one standard error** ([`crate::stats::Estimate`]; in JSON
 //! the key `err` inside an estimate object, or the suffix `_err` on a flat key); a table that prints a 95 %
-//! interval says so in its header. Per command: [`steady`], [`transient`], [`moments`], [`sweep`], [`audit`].
+//! interval says so in its header. Per command: [`steady`], [`transient`], [`moments`], [`sweep`], [`audit`], [`md`], [`dsmc`] (the last two share
+//! [`simulation`]).
 
 pub mod audit;
 pub mod csv;
+#[cfg(feature = "dsmc")]
+pub mod dsmc;
+#[cfg(feature = "md")]
+pub mod md;
 pub mod moments;
 #[cfg(feature = "plot")]
 pub mod plot;
 #[cfg(all(feature = "md", feature = "dsmc", feature = "ode"))]
 pub mod reproduce;
+#[cfg(feature = "replicas")]
+pub mod simulation;
 pub mod steady;
 pub mod sweep;
 mod table;

@@ -257,9 +257,8 @@ fn dsmc(
         initial_temperature: 1.0,
     });
     let spec = s.dsmc_spec()?;
-    let observe = |_: usize, _: &crate::dsmc::AnyEngine| Ok(());
-    let hooks = crate::run::Hooks { progress: &|_| {}, interrupted, observe: &observe };
-    let (r, stopped) = crate::dsmc::run_with(&spec, &hooks)?;
+    let control = crate::run::Control { interrupted, ..crate::run::Control::silent() };
+    let (r, stopped) = crate::dsmc::run_with(&spec, None, &control)?;
     if stopped {
         return Ok(None);
     }
@@ -316,7 +315,7 @@ fn md(
         tc: 1e-6,
     };
     let spec = record.to_run(&scene.to_model()?)?;
-    let control = crate::edmd::Control { interrupted, ..crate::edmd::Control::silent() };
+    let control = crate::run::Control { interrupted, ..crate::run::Control::silent() };
     let Some(r) = crate::edmd::run(&spec, None, &control)? else {
         return Ok(None);
     };

@@ -1,0 +1,289 @@
+//! Event prediction: a particle's next collision (the cell scan and the neighbour-list pass share one pair
+//! kernel and one order-independent minimum) and its next cell crossing, inside the current window.
+
+use super::cells::Cells;
+use super::collision::pair_time;
+use super::snapshot::better;
+use super::state::State;
+
+/// No partner.
+pub const NONE: u32 = u32::MAX;
+
+/// A particle's next collision and next cell crossing inside the current window (∞ when none).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Prediction {
+    pub t_collision: f64,
+    pub partner: u32,
+    /// The partner's collision counter when predicted; the prediction is stale once it changes.
+    pub partner_collisions: u64,
+    pub t_crossing: f64,
+    pub axis: u8,
+    pub direction: i8,
+}
+
+impl Prediction {
+    pub(super) const EMPTY: Prediction = Prediction {
+        t_collision: f64::INFINITY,
+        partner: NONE,
+        partner_collisions: 0,
+        t_crossing: f64::INFINITY,
+        axis: 0,
+        direction: 0,
+    };
+
+    /// Time of the earlier of the two events.
+    #[inline]
+    pub fn time(&self) -> f64 {
+        self.t_collision.min(self.t_crossing)
+    }
+}
+
+#[inline]
+pub(super) fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+/// Full prediction for particle i at window time `now`: earliest collision with any particle of the adjacent
+/// cells (ties to the lower index) and earliest cell crossing; events at or after `window` are dropped.
+#[allow(clippy::too_many_arguments)]
+pub(super) fn predict(st: &State, cells: &Cells, sigma: &[f64], ns: usize, i: usize, now: f64, window: f64) -> Prediction {
+    let mut p = Prediction::EMPTY;
+    let z = if st.dimension == 2 { Offsets::ZERO } else { Offsets::ALL };
+    scan_offsets::<false>(
+        st,
+        cells,
+        sigma,
+        ns,
+        i,
+        now,
+        window,
+        [Offsets::ALL, Offsets::ALL, z],
+        &mut p,
+        &mut Vec::new(),
+    );
+    crossing(st, cells, i, now, window, &mut p);
+    p
+}
+
+/// Image shift of particle j as seen from particle i when their cells are adjacent (None otherwise): the shift
+/// [`scan_offsets`] applies to j's cell (offset -1, 0 or +1 per axis from i's cell, ±L across the boundary).
+#[inline(always)]
+pub(super) fn cell_shift(st: &State, cells: &Cells, i: usize, j: usize) -> Option<[f64; 3]> {
+    let (ci, cj) = (cells.coord[i], cells.coord[j]);
+    // Most pairs are one cell apart at most without wrapping: then j's cell is i's offset cell itself, no shift.
+    let near = |a: usize| (cj[a] as i64 - ci[a] as i64).abs() <= 1;
+    if near(0) & near(1) & near(2) {
+        return Some([0.0; 3]);
+    }
+    let l = st.box_length;
+    let mut shift = [0.0f64; 3];
+    let mut adjacent = true;
+    // Written with selects instead of branches: the offsets are unpredictable.
+    for a in 0..3 {
+        let n = cells.n[a] as i64;
+        let d = cj[a] as i64 - ci[a] as i64;
+        let dd = if d < 0 { d + n } else { d };
+        let o = if dd == n - 1 { -1 } else { dd };
+        adjacent &= n == 1 || o <= 1;
+        let q = ci[a] as i64 + o;
+        let up = if q >= n { l } else { 0.0 };
+        let down = if q < 0 { l } else { 0.0 };
+        shift[a] = if n == 1 { 0.0 } else { up - down };
+    }
+    if adjacent { Some(shift) } else { None }
+}
+
+/// The contact time of i (at `pi`, velocity `vi`, species row `si`) and j (shifted by `shift`) at window time 0,
+/// if within `horizon`: the separation (x_j − x_i) + shift and [`pair_time`], as in every scan.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+pub(super) fn listed_pair_time(
+    st: &State,
+    sigma: &[f64],
+    si: usize,
+    pi: [f64; 3],
+    vi: [f64; 3],
+    j: usize,
+    shift: [f64; 3],
+    horizon: f64,
+) -> Option<f64> {
+    let w = [st.v[0][j] - vi[0], st.v[1][j] - vi[1], st.v[2][j] - vi[2]];
+    let r = [(st.x[0][j] - pi[0]) + shift[0], (st.x[1][j] - pi[1]) + shift[1], (st.x[2][j] - pi[2]) + shift[2]];
+    pair_time(r, w, sigma[si + st.species[j] as usize], horizon)
+}
+
+/// Offer partner j (separation `r`, relative velocity `w`, contact distance `sg`) at window time `now` to the
+/// running candidate (`best_t` absolute window time, `best_j`), solving up to absolute time `until` (the running
+/// best, or the window end to learn every contact in the window): the one pair-prediction kernel ([`pair_time`])
+/// and the one order-independent minimum (earliest time, ties to the lower index, only events inside the window),
+/// so every scan predicts the same event from the same candidates. Returns the contact time found, if any.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+pub(super) fn offer(
+    r: [f64; 3],
+    w: [f64; 3],
+    sg: f64,
+    j: usize,
+    now: f64,
+    until: f64,
+    window: f64,
+    best_t: &mut f64,
+    best_j: &mut u32,
+) -> Option<f64> {
+    let t = now + pair_time(r, w, sg, until - now)?;
+    if better(t, j as u32, *best_t, *best_j, window) {
+        *best_t = t;
+        *best_j = j as u32;
+    }
+    Some(t)
+}
+
+/// Offsets to scan along one axis (at most 3).
+#[derive(Clone, Copy)]
+pub(super) struct Offsets {
+    v: [i64; 3],
+    len: usize,
+}
+
+impl Offsets {
+    pub(super) const ALL: Offsets = Offsets { v: [-1, 0, 1], len: 3 };
+    pub(super) const ZERO: Offsets = Offsets { v: [0, 0, 0], len: 1 };
+    pub(super) fn one(d: i64) -> Offsets {
+        Offsets { v: [d, 0, 0], len: 1 }
+    }
+}
+
+/// Improve p's collision candidate with the particles of the cells at the given offsets from i's cell.
+/// The periodic image of each neighbouring cell follows from its offset (a wrapped offset shifts by ±L),
+/// so no minimum-image branches are needed per pair; a pair is only solved for its contact time when the
+/// necessary condition c <= -2 b h (contact within the horizon h) holds. With `RECORD` every partner met within
+/// the window also goes into `met` with its contact time (each pair then solved up to the window end instead of
+/// the running best: the same times, see `predict_from_list`).
+#[allow(clippy::too_many_arguments)]
+#[inline]
+pub(super) fn scan_offsets<const RECORD: bool>(
+    st: &State,
+    cells: &Cells,
+    sigma: &[f64],
+    ns: usize,
+    i: usize,
+    now: f64,
+    window: f64,
+    off: [Offsets; 3],
+    p: &mut Prediction,
+    met: &mut Vec<(u32, f64)>,
+) {
+    let pi = st.position_at(i, now);
+    let vi = st.velocity(i);
+    let si = st.species[i] as usize * ns;
+    let c = cells.coord[i];
+    let l = st.box_length;
+    let (mut best_t, mut best_j) = (p.t_collision.min(window), p.partner);
+    // Per axis: wrapped cell coordinate and image shift of each offset.
+    let mut coord = [[0u32; 3]; 3];
+    let mut shift = [[0.0f64; 3]; 3];
+    for a in 0..3 {
+        let n = cells.n[a] as i64;
+        for k in 0..off[a].len {
+            let (q, shift_k) = super::cells::wrap_image(c[a] as i64 + off[a].v[k], n, l);
+            coord[a][k] = q as u32;
+            shift[a][k] = shift_k;
+        }
+    }
+    // The non-empty cells to scan and the image base of each, first (compacted without branches: most cells
+    // are empty, and an unpredictable loop exit per empty cell cost more than the pairs); then one flat loop
+    // over their members. The candidates are those of all the cells, and `offer` does not depend on their
+    // order, so the prediction is the same.
+    let mut heads = [NONE; 27];
+    let mut bases = [[0.0f64; 3]; 27];
+    let mut m = 0;
+    for kz in 0..off[2].len {
+        for ky in 0..off[1].len {
+            for kx in 0..off[0].len {
+                let h = cells.head[cells.index([coord[0][kx], coord[1][ky], coord[2][kz]])];
+                heads[m] = h;
+                bases[m] = [shift[0][kx], shift[1][ky], shift[2][kz]];
+                m += (h != NONE) as usize;
+            }
+        }
+    }
+    let n = st.len();
+    let (x, v, t, species, next) = (&st.x, &st.v, &st.t[..n], &st.species[..n], &cells.next[..n]);
+    let (x0, x1, x2, v0, v1, v2) = (&x[0][..n], &x[1][..n], &x[2][..n], &v[0][..n], &v[1][..n], &v[2][..n]);
+    for (&head, base) in heads[..m].iter().zip(&bases[..m]) {
+        let mut jj = head;
+        while jj != NONE {
+            let j = jj as usize;
+            // The cell lists hold only particle indices < n (Cells::insert), so the slices of length n are
+            // indexed in bounds; the checks are left to the optimiser.
+            jj = next[j];
+            if j == i {
+                continue;
+            }
+            let dt = now - t[j];
+            let w = [v0[j] - vi[0], v1[j] - vi[1], v2[j] - vi[2]];
+            // (x_j - x_i) + shift: antisymmetric in i and j, as in the bulk search (snapshot.rs).
+            let r = [
+                (x0[j] + v0[j] * dt - pi[0]) + base[0],
+                (x1[j] + v1[j] * dt - pi[1]) + base[1],
+                (x2[j] + v2[j] * dt - pi[2]) + base[2],
+            ];
+            let until = if RECORD { window } else { best_t };
+            let sg = sigma[si + species[j] as usize];
+            if let Some(t) = offer(r, w, sg, j, now, until, window, &mut best_t, &mut best_j)
+                && RECORD
+            {
+                met.push((j as u32, t));
+            }
+        }
+    }
+    if best_j != p.partner {
+        p.t_collision = best_t;
+        p.partner = best_j;
+        p.partner_collisions = st.collisions[best_j as usize];
+    }
+}
+
+/// The one crossing solver: the earliest cell-wall crossing of particle i after window time `now`, if it lies
+/// within the window. A wall farther than |v| (window - now) (with a relative margin of 1e-9) is not solved for,
+/// and when no wall is nearer the crossing is left at ∞: a crossing at or after the window end is never
+/// queued, and its value is never read (an event is the earlier of collision and crossing, and only events
+/// inside the window are queued).
+#[allow(clippy::needless_range_loop)]
+#[inline(always)]
+pub(super) fn crossing(st: &State, cells: &Cells, i: usize, now: f64, window: f64, p: &mut Prediction) {
+    let pi = st.position_at(i, now);
+    let c = cells.coord[i];
+    let reach = (window - now) * (1.0 + 1e-9);
+    // Per axis the wall ahead (gap along v) and whether it is within reach: a wall beyond reach is not a
+    // crossing of this window; a particle already past its wall (rounding) and moving on crosses at once; a
+    // component at rest never crosses.
+    let mut gaps = [0.0f64; 3];
+    let mut within = [false; 3];
+    for a in 0..st.dimension {
+        let v = st.v[a][i];
+        let lo = c[a] as f64 * cells.width[a] - cells.margin;
+        gaps[a] = if v > 0.0 { lo + cells.width[a] + 2.0 * cells.margin - pi[a] } else { lo - pi[a] };
+        // Bitwise, not short-circuit: the signs are unpredictable.
+        within[a] = (v != 0.0) & !((gaps[a].abs() > v.abs() * reach) & (gaps[a] * v > 0.0));
+    }
+    // In a short window most particles reach no wall: one predictable branch spares the divisions.
+    if !(within[0] | within[1] | within[2]) {
+        p.t_crossing = f64::INFINITY;
+        return;
+    }
+    let (mut best, mut axis, mut direction) = (f64::INFINITY, p.axis, p.direction);
+    // The axes within reach are solved and the earliest kept by selects: the signs of the velocity components
+    // are unpredictable, and a branch per axis cost more than the division.
+    for a in 0..st.dimension {
+        let v = st.v[a][i];
+        let t = now + (gaps[a] / v).max(0.0);
+        let take = within[a] & (t < best);
+        best = if take { t } else { best };
+        axis = if take { a as u8 } else { axis };
+        direction = if take { if v > 0.0 { 1 } else { -1 } } else { direction };
+    }
+    p.t_crossing = best;
+    p.axis = axis;
+    p.direction = direction;
+}
