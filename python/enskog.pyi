@@ -104,16 +104,16 @@ def audit(only: Optional[str] = None) -> List[Dict[str, Any]]:
 def md(scene: Scene = None, **overrides: Any) -> Columns:
     """Event-driven MD of the scene's ``[md]`` table (``overrides`` set its keys, e.g. particles=500,
     duration=50.0 in t0, seed=3): the dict of ``enskog md --json`` with lists as numpy arrays; ``series`` is a
-    dict of arrays over sample times (t in t0, temperature in T0, chi1, lambda of shape (samples, 2), errors).
+    dict of arrays over sample times (t in t0, temperature in T0, chi1, lambda1, lambda2, each with ``_err``).
 
     Releases the GIL; Ctrl-C raises KeyboardInterrupt after stopping the run.
     """
 
 def dsmc(scene: Scene = None, **overrides: Any) -> Columns:
     """DSMC of the homogeneous kinetic equation (the scene's ``[dsmc]`` table or its defaults; ``overrides``
-    set its keys, e.g. particles=500, duration=20.0 in t0, replicas=2, seed=3): the library's report with
-    estimates as {value, err, dof}, ``series`` and ``speed`` as dicts of arrays, plus ``theory`` (the Sonine and
-    Maxwellian steady records), ``scene`` and ``wall_seconds``.
+    set its keys, e.g. particles=500, duration=20.0 in t0, replicas=2, seed=3): the dict of ``enskog dsmc
+    --json`` (the keys of ``md`` for the same quantities, each estimate with ``_err``), ``series`` and ``speed``
+    as dicts of arrays, ``theory`` with the Sonine and Maxwellian steady states.
 
     Releases the GIL; Ctrl-C raises KeyboardInterrupt after stopping the run.
     """

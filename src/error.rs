@@ -44,6 +44,18 @@ pub enum Error {
 pub type Result<T> = std::result::Result<T, Error>;
 
 impl Error {
+    /// Whether the error is the user's input (an unreadable, invalid or corrupt input file, a bad value: exit
+    /// code 2) rather than a run that could not deliver (no convergence, numerical trouble, a failed write:
+    /// exit code 1). The one classification the CLI and the Python package share.
+    pub fn is_bad_input(&self) -> bool {
+        match self {
+            Error::Io { .. } | Error::Corrupt { .. } | Error::Parse(_) | Error::InvalidField { .. } => true,
+            Error::Write { .. } | Error::NoConvergence { .. } | Error::Unsupported(_) | Error::Numerical { .. } => {
+                false
+            }
+        }
+    }
+
     /// Shorthand for [`Error::InvalidField`].
     pub fn field(field: impl Into<String>, reason: impl Into<String>) -> Self {
         Error::InvalidField { field: field.into(), reason: reason.into() }

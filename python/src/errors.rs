@@ -1,6 +1,7 @@
 //! The library's errors as Python exceptions, mapped as the CLI maps them to exit codes: bad input (exit 2:
 //! unreadable file, TOML/schema error, a value out of range) is `ValueError`; a method that cannot deliver
-//! (exit 1: no convergence, unsupported question, numerical trouble) is `RuntimeError`. The message is the
+//! (exit 1: no convergence, unsupported question, numerical trouble, a failed write) is `RuntimeError`
+//! (`Error::is_bad_input`). The message is the
 //! CLI's (`error: ` stripped).
 
 use std::ffi::CString;
@@ -11,12 +12,7 @@ use pyo3::prelude::*;
 
 /// The exception of a library error.
 pub fn to_py(e: Error) -> PyErr {
-    match e {
-        Error::Io { .. } | Error::Parse(_) | Error::InvalidField { .. } => PyValueError::new_err(e.to_string()),
-        Error::NoConvergence { .. } | Error::Unsupported(_) | Error::Numerical { .. } => {
-            PyRuntimeError::new_err(e.to_string())
-        }
-    }
+    if e.is_bad_input() { PyValueError::new_err(e.to_string()) } else { PyRuntimeError::new_err(e.to_string()) }
 }
 
 /// Name the Python argument in a field error (`renames` maps the library's field names to arguments), as the

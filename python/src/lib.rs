@@ -12,13 +12,16 @@ mod scene;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
 
-use enskog_core::edmd::report::MdSummary;
-use enskog_core::edmd::{self, Control};
+use enskog_core::dsmc::theory::Theory;
+use enskog_core::report::dsmc::DsmcSummary;
+use enskog_core::report::md::MdSummary;
+use enskog_core::report::simulation::TheoryColumns;
+use enskog_core::edmd;
+use enskog_core::run::Control;
 use enskog_core::moments::source::{Closed, Exact, MomentSource, MonteCarlo, Qmc};
 use enskog_core::moments::{monte_carlo, qmc};
 use enskog_core::report::moments::MomentsRecord;
 use enskog_core::report::steady::SteadyRecord;
-use enskog_core::run::Hooks;
 use enskog_core::state_point::StatePoint;
 use enskog_core::steady::{self, Approximation};
 use enskog_core::sweep::{self, Parameter};
@@ -296,9 +299,9 @@ fn py_audit<'py>(py: Python<'py>, only: Option<&str>) -> PyResult<Bound<'py, PyA
 /// Returns:
 ///     dict with the estimates (temperature_ratio, chi1, lambda1, lambda2, temperature in T0, partial
 ///     temperatures, collision rate per particle per t0, compressibility p/(nT), each with `_err` = ONE
-///     standard error), counters, kick_interval, wall_seconds (s), theory (the first-Sonine steady state with
-///     the bath equivalent to the kick) and series (a dict of arrays over sample times: t in t0, temperature,
-///     chi1, lambda with shape (samples, 2), their errors, xi_star).
+///     standard error), counters, kick_interval, wall_seconds (s), theory ({sonine, maxwellian}: the steady
+///     states with the bath equivalent to the kick, and effective_xi_b2) and series (a dict of arrays over
+///     sample times: t in t0, temperature, chi1, lambda1, lambda2, their errors, xi_star).
 #[pyfunction]
 #[pyo3(name = "md", signature = (scene=None, **overrides))]
 fn py_md<'py>(
@@ -314,16 +317,11 @@ fn py_md<'py>(
     })?;
     let model = model_of(py, &scene)?;
     let spec = md.to_run(&model).map_err(to_py)?;
-    let theory = steady::solve(&spec.theory, Approximation::Sonine).map_err(to_py)?;
+    let sonine = steady::solve(&spec.theory, Approximation::Sonine).map_err(to_py)?;
+    let maxwellian = steady::solve(&spec.theory, Approximation::Maxwellian).ok();
     let (outcome, wall) = interrupt::run(py, |stop: &AtomicBool| {
         let interrupted = || stop.load(Ordering::SeqCst);
-        let control = Control {
-            progress: &|_| {},
-            interrupted: &interrupted,
-            checkpoint_due: &|| false,
-            checkpoint: None,
-            periodic: false,
-        };
+        let control = Control { interrupted: &interrupted, ..Control::silent() };
         let started = Instant::now();
         let outcome = edmd::run(&spec, None, &control);
         (outcome, started.elapsed().as_secs_f64())
@@ -331,12 +329,13 @@ fn py_md<'py>(
     let report = outcome
         .map_err(to_py)?
         .ok_or_else(|| to_py(Error::Unsupported("md: the run stopped before its end".into())))?;
-    convert::columns(py, &value(&MdSummary::new(&label, &spec, &report, &theory, wall))?)
+    let theory = TheoryColumns::new(Some(&sonine), maxwellian.as_ref(), &spec.theory);
+    convert::columns(py, &value(&MdSummary::new(&label, &spec, &report, theory, wall, false))?)
 }
 
 /// Direct simulation Monte Carlo of the homogeneous kinetic equation (the scene's `[dsmc]` table, or its
-/// defaults), next to the first-Sonine and Maxwellian theory: the library's report as a dict with its lists as
-/// numpy arrays.
+/// defaults), next to the first-Sonine and Maxwellian theory: the dict of `enskog dsmc --json` with its lists
+/// as numpy arrays (the same keys as `md` for the same quantities).
 ///
 /// Releases the GIL while it runs; Ctrl-C (KeyboardInterrupt) stops every replica after its current sample.
 ///
@@ -347,13 +346,12 @@ fn py_md<'py>(
 ///         sample_every) are in t0, initial_temperature in T0.
 ///
 /// Returns:
-///     dict of the report: estimates as {value, err, dof} (err ONE standard error; for pairs such as lambda a
-///     dict of arrays of shape (2,)): temperature_ratio, chi1, temperature (T/T0), partial_temperatures,
-///     lambda, sixth_cumulant (a3), zeta (zeta_i* from collisions), cooling_rate, collision_rate (per particle
-///     per t0); replica_errors, autocorrelation_samples, collisions, candidates; series (dict of arrays over
-///     sample times: time in t0, temperature, chi1, lambda); speed (the scaled speed distributions); and, added
-///     here, theory ({sonine, maxwellian}: the steady records of `steady`, None where unsolved, and
-///     effective_xi_b2), scene and wall_seconds (s).
+///     dict with the estimates (temperature_ratio, chi1, lambda1, lambda2, temperature in T0, partial
+///     temperatures, sixth_cumulant1/2 (a3), zeta1/2 (zeta_i* from collisions), cooling_rate, collision_rate per
+///     particle per t0, each with `_err` = ONE standard error), replica_errors, autocorrelation_samples,
+///     counters, wall_seconds (s), theory ({sonine, maxwellian}: steady states, None where unsolved, and
+///     effective_xi_b2) and series (a dict of arrays over sample times: t in t0, temperature, chi1, lambda1,
+///     lambda2, their errors, xi_star, and the first-Sonine path theory_sonine).
 #[pyfunction]
 #[pyo3(name = "dsmc", signature = (scene=None, **overrides))]
 fn py_dsmc<'py>(
@@ -368,28 +366,17 @@ fn py_dsmc<'py>(
     model.bath = spec.fokker_planck_bath();
     let (outcome, wall) = interrupt::run(py, |stop: &AtomicBool| {
         let interrupted = || stop.load(Ordering::SeqCst);
-        let hooks = Hooks { progress: &|_| {}, interrupted: &interrupted, observe: &|_, _| Ok(()) };
+        let control = Control { interrupted: &interrupted, ..Control::silent() };
         let started = Instant::now();
-        let outcome = dsmc::run_with(&spec, &hooks);
+        let outcome = dsmc::run_with(&spec, None, &control);
         (outcome, started.elapsed().as_secs_f64())
     })?;
     let (report, stopped) = outcome.map_err(to_py)?;
     if stopped {
         return Err(to_py(Error::Unsupported("dsmc: the run stopped before its end".into())));
     }
-    let mut out = value(&report)?;
-    let solve = |a| steady::solve(&model, a).ok().map(|s| SteadyRecord::from(&s));
-    let theory = serde_json::json!({
-        "sonine": value(&solve(Approximation::Sonine))?,
-        "maxwellian": value(&solve(Approximation::Maxwellian))?,
-        "effective_xi_b2": model.bath.map(|b| b.xi_b2),
-    });
-    if let serde_json::Value::Object(m) = &mut out {
-        for (k, v) in [("theory", theory), ("scene", source.label().into()), ("wall_seconds", wall.into())] {
-            m.entry(k).or_insert(v);
-        }
-    }
-    convert::columns(py, &out)
+    let theory = Theory::new(&model, &spec, &report);
+    convert::columns(py, &value(&DsmcSummary::new(&source.label(), &spec, &report, &theory, wall, false))?)
 }
 
 /// Enskog kinetic theory of driven granular binary mixtures (N. Khalil and V. Garzo, J. Chem. Phys. 140,

@@ -16,16 +16,6 @@ import enskog
 from conftest import DSMC_TABLE, MD_TABLE, REPO, assert_matches, physics, table
 
 
-def estimate(got, cli, name, key=None, index=None, err_key=None):
-    """A report estimate {value, err} (or a dict of arrays, at index) equals the CLI's flat key and key_err."""
-    e = got[name]
-    value, err = (e["value"], e["err"]) if index is None else (e["value"][index], e["err"][index])
-    key = key or name
-    err_key = err_key or f"{key}_err"
-    assert value == cli[key], key
-    assert (np.isnan(err) and cli[err_key] is None) or err == cli[err_key], key
-
-
 @pytest.fixture(scope="module")
 def dsmc_runs(cli, tmp_path_factory):
     folder = tmp_path_factory.mktemp("dsmc")
@@ -36,47 +26,37 @@ def dsmc_runs(cli, tmp_path_factory):
     return path, bare, cli.json("dsmc", path), enskog.dsmc(path)
 
 
+VARYING = {"wall_seconds", "collisions_per_second"}
+
+
 def test_dsmc_equals_cli(dsmc_runs):
     _, _, want, got = dsmc_runs
-    for name in ["temperature_ratio", "chi1", "temperature", "cooling_rate"]:
-        estimate(got, want, name)
-    estimate(got, want, "collision_rate", "collision_rate_per_particle_per_t0", err_key="collision_rate_err")
-    for i in range(2):
-        estimate(got, want, "lambda", f"lambda{i + 1}", i)
-        estimate(got, want, "sixth_cumulant", f"sixth_cumulant{i + 1}", i)
-        estimate(got, want, "zeta", f"zeta{i + 1}", i)
-        assert got["partial_temperatures"]["value"][i] == want["partial_temperatures"][i]
-    for key in ["collisions", "candidates", "replicas", "blocks_per_replica", "steady_samples_per_replica",
-                "error_method"]:
-        assert got[key] == want[key], key
-    np.testing.assert_array_equal(got["autocorrelation_samples"], want["autocorrelation_samples"])
+    assert set(got) == set(want)
+    assert_matches({k: v for k, v in got.items() if k not in VARYING | {"scene"}},
+                   {k: v for k, v in want.items() if k not in VARYING | {"scene"}})
     series = got["series"]
     n = len(want["series"])
-    assert series["time"].shape == (n,) and series["time"].dtype == np.float64
-    np.testing.assert_array_equal(series["time"], [p["t"] for p in want["series"]])
-    np.testing.assert_array_equal(series["temperature"]["value"], [p["temperature"] for p in want["series"]])
-    np.testing.assert_array_equal(series["chi1"]["value"], [p["chi1"] for p in want["series"]])
-    assert series["lambda"]["value"].shape == (n, 2)
-    np.testing.assert_array_equal(series["lambda"]["value"][:, 0], [p["lambda1"] for p in want["series"]])
-    np.testing.assert_array_equal(series["lambda"]["value"][:, 1], [p["lambda2"] for p in want["series"]])
-    speed = got["speed"]
-    bins = speed["x"].shape[0]
-    assert speed["density"]["value"].shape == (2, bins) and speed["sonine"].shape == (2, bins)
-    # The theory next to it: the records of `steady` for the model with the Fokker-Planck bath of the run.
-    for approximation in ["sonine", "maxwellian"]:
-        th, cli_th = got["theory"][approximation], want["theory"][approximation]
-        for key in ["temperature_ratio", "chi1", "lambda1", "lambda2", "temperature", "xi_star", "cooling_rate"]:
-            assert th[key] == cli_th[key], (approximation, key)
-    assert got["theory"]["effective_xi_b2"] == want["theory"]["effective_xi_b2"]
+    assert series["t"].shape == (n,) and series["t"].dtype == np.float64
+    np.testing.assert_array_equal(series["lambda1"], [p["lambda1"] for p in want["series"]])
+    np.testing.assert_array_equal(series["lambda2_err"], [p["lambda2_err"] for p in want["series"]])
+    bins = got["speed"]["x"].shape[0]
+    assert got["speed"]["p1"].shape == (bins,) and got["speed"]["p2_err"].shape == (bins,)
     assert got["wall_seconds"] > 0 and got["scene"].endswith("scene.toml")
+
+
+def test_dsmc_and_md_share_their_keys(dsmc_runs, md_runs):
+    """The same quantity has the same key in both reports (MD adds only its own: box, virial, TC, kick)."""
+    md_only = {"box_length", "compressibility", "compressibility_err", "tc_events", "kick_interval"}
+    assert set(md_runs[2]) - md_only <= set(dsmc_runs[3])
+    assert set(md_runs[2]["series"]) <= set(dsmc_runs[3]["series"])
 
 
 def test_dsmc_overrides_equal_the_table(dsmc_runs):
     _, bare, _, got = dsmc_runs
     again = enskog.dsmc(bare, **DSMC_TABLE)
-    for name in ["temperature_ratio", "chi1", "temperature", "lambda", "zeta", "cooling_rate"]:
-        for k in ["value", "err"]:
-            np.testing.assert_array_equal(np.asarray(again[name][k]), np.asarray(got[name][k]), err_msg=name)
+    for name in ["temperature_ratio", "chi1", "temperature", "lambda1", "lambda2", "zeta1", "cooling_rate"]:
+        for k in [name, f"{name}_err"]:
+            assert again[k] == got[k], k
     assert again["collisions"] == got["collisions"]
     # Another seed, another trajectory.
     other = enskog.dsmc(bare, **dict(DSMC_TABLE, seed=4))
@@ -90,7 +70,7 @@ def test_dsmc_from_dict_scene():
     scene["species"][0]["mass"] = 4.0
     got = enskog.dsmc(dict(scene, dsmc=dict(DSMC_TABLE, duration=5.0, replicas=1)))
     assert got["replicas"] == 1 and got["scene"] == "<dict>"
-    assert 0.5 < got["temperature_ratio"]["value"] < 1.5
+    assert 0.5 < got["temperature_ratio"] < 1.5
 
 
 @pytest.fixture(scope="module")
@@ -103,13 +83,12 @@ def md_runs(cli, tmp_path_factory):
 
 def test_md_equals_cli(md_runs):
     path, want, got = md_runs
-    varying = {"wall_seconds", "collisions_per_second"}
     assert set(got) == set(want)
-    assert_matches({k: v for k, v in got.items() if k not in varying}, {k: v for k, v in want.items() if k not in varying})
+    assert_matches({k: v for k, v in got.items() if k not in VARYING}, {k: v for k, v in want.items() if k not in VARYING})
     n = len(want["series"])
     series = got["series"]
     assert series["t"].shape == (n,) and series["t"].dtype == np.float64
-    assert series["lambda"].shape == (n, 2) and series["lambda_err"].shape == (n, 2)
+    assert series["lambda1"].shape == (n,) and series["lambda2_err"].shape == (n,)
     assert isinstance(got["partial_temperatures"], np.ndarray) and got["partial_temperatures"].shape == (2,)
     assert got["scene"] == str(path) and got["wall_seconds"] > 0
 

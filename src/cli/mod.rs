@@ -24,10 +24,7 @@ use enskog::scene::Scene;
 /// Exit codes: 2 for bad input (an unreadable, invalid or corrupt input file, a bad value), 1 for a run that
 /// could not deliver (no convergence, numerical trouble, a failed write).
 pub fn exit_code(e: &Error) -> u8 {
-    match e {
-        Error::Io { .. } | Error::Corrupt { .. } | Error::Parse(_) | Error::InvalidField { .. } => 2,
-        Error::Write { .. } | Error::NoConvergence { .. } | Error::Unsupported(_) | Error::Numerical { .. } => 1,
-    }
+    if e.is_bad_input() { 2 } else { 1 }
 }
 
 /// Load a scene from a path, or the embedded default scene when none is given.

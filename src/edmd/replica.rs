@@ -1,4 +1,4 @@
-//! One MD replica as a [`Replica`] of `run::drive_saved` (driven by [`super::driver::run`]): replicas run in
+//! One MD replica as a [`Replica`] of `run::drive_saved` (driven by `edmd::driver::run`): replicas run in
 //! parallel on all cores, results come back in replica order, and the numbers do not depend on the thread
 //! count (a replica's trajectory depends only on its seed).
 //!

@@ -36,6 +36,37 @@ pub struct DsmcSeriesRow {
     pub theory_sonine: Option<TheoryPathRow>,
 }
 
+/// The scaled speed distributions P(x) of both species (x = |v|(m_i/2T_i)^{1/2}), with the Maxwellian and the
+/// first-Sonine forms at the measured λ_i: the columns of `dsmc-speed.csv`.
+#[derive(Debug, Clone, Serialize)]
+pub struct SpeedColumns {
+    pub x: Vec<f64>,
+    pub p1: Vec<f64>,
+    pub p1_err: Vec<f64>,
+    pub p2: Vec<f64>,
+    pub p2_err: Vec<f64>,
+    pub maxwellian: Vec<f64>,
+    pub sonine1_measured_lambda: Vec<f64>,
+    pub sonine2_measured_lambda: Vec<f64>,
+}
+
+impl SpeedColumns {
+    fn new(r: &Report) -> SpeedColumns {
+        let sp = &r.speed;
+        let col = |s: usize, f: fn(&Estimate) -> f64| sp.density[s].iter().map(f).collect();
+        SpeedColumns {
+            x: sp.x.clone(),
+            p1: col(0, |e| e.value),
+            p1_err: col(0, |e| e.err),
+            p2: col(1, |e| e.value),
+            p2_err: col(1, |e| e.err),
+            maxwellian: sp.maxwellian.clone(),
+            sonine1_measured_lambda: sp.sonine[0].clone(),
+            sonine2_measured_lambda: sp.sonine[1].clone(),
+        }
+    }
+}
+
 /// The JSON object of `enskog dsmc --json`: the fields every stochastic run reports and those only DSMC has.
 #[derive(Debug, Clone, Serialize)]
 pub struct DsmcSummary {
@@ -66,6 +97,7 @@ pub struct DsmcSummary {
     #[serde(flatten)]
     pub throughput: Throughput,
     pub series: Vec<DsmcSeriesRow>,
+    pub speed: SpeedColumns,
     pub theory: TheoryColumns,
 }
 
@@ -133,6 +165,7 @@ impl DsmcSummary {
                     theory_sonine: path_row(k),
                 })
                 .collect(),
+            speed: SpeedColumns::new(r),
             theory: TheoryColumns::new(th.sonine.as_ref(), th.maxwellian.as_ref(), model),
         }
     }

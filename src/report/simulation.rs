@@ -1,6 +1,6 @@
 //! The fields every stochastic run reports (MD and DSMC alike): the same names for the same quantities, top
-//! level and time series, each estimate with its `_err` (one standard error). [`super::md`] and
-//! [`super::dsmc`] flatten these into their JSON objects and add what only their method has.
+//! level and time series, each estimate with its `_err` (one standard error). The MD and DSMC reports
+//! (`report::md`, `report::dsmc`) flatten these into their JSON objects and add what only their method has.
 
 use serde::Serialize;
 
