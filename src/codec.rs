@@ -65,10 +65,11 @@ impl<'a> Reader<'a> {
     pub fn f64(&mut self) -> Result<f64> {
         self.u64().map(f64::from_bits)
     }
-    /// A length word, refused above `max` (a corrupt length must not allocate).
+    /// A length word (a count of items of at least one byte each), refused above `max` or above the bytes
+    /// left (a corrupt length must not allocate).
     pub fn len(&mut self, max: u64) -> Result<usize> {
         let n = self.u64()?;
-        if n > max { Err(self.bad("implausible length")) } else { Ok(n as usize) }
+        if n > max || n > (self.bytes.len() - self.at) as u64 { Err(self.bad("implausible length")) } else { Ok(n as usize) }
     }
     /// What [`Writer::f64s`] wrote (at most 2^32 values).
     pub fn f64s(&mut self) -> Result<Vec<f64>> {

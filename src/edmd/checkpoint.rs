@@ -178,6 +178,17 @@ impl ReadMd for Reader<'_> {
         if x.iter().chain(v.iter()).any(|a| a.len() != n) || t.len() != n || last_collision.len() != n {
             return Err(self.bad("array lengths"));
         }
+        // A state the engine can continue: known species, finite velocities, every particle synchronised to the
+        // window start (t = 0), positions in the box (each in its cell: `Simulation::assemble`).
+        let l = config.box_length;
+        if species.iter().any(|&s| s as usize >= config.species.len())
+            || v.iter().flatten().any(|a| !a.is_finite())
+            || t.iter().any(|&a| a != 0.0)
+            || x.iter().flatten().any(|a| !(-l..=2.0 * l).contains(a))
+            || last_collision.iter().any(|a| a.is_nan())
+        {
+            return Err(self.bad("a particle's species, position, velocity or time is out of range"));
+        }
         let nr = self.len(1 << 32)?;
         let mut positions = Vec::with_capacity(nr);
         for _ in 0..nr {

@@ -174,6 +174,22 @@ impl Simulation {
                 reason: format!("a cell coordinate lies outside the {:?} grid of this scene", cells.n),
             });
         }
+        if let Some(c) = &coord {
+            // A restored particle lies in its cell, up to the margin the cells allow (and rounding).
+            let slack = cells.margin + 1e-9 * config.box_length;
+            let outside = (0..n).any(|i| {
+                (0..config.dimension).any(|a| {
+                    let lo = c[i][a] as f64 * cells.width[a];
+                    !(lo - slack..=lo + cells.width[a] + slack).contains(&state.x[a][i])
+                })
+            });
+            if outside {
+                return Err(Error::Numerical {
+                    method: "checkpoint",
+                    reason: "a particle lies outside the cell the checkpoint files it under".into(),
+                });
+            }
+        }
         for i in 0..n {
             let c = match &coord {
                 Some(c) => c[i],
