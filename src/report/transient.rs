@@ -119,5 +119,5 @@ pub fn figures(path: &Path, driven: bool, dir: &FsPath) -> Result<Vec<PathBuf>> 
 /// Without the `plot` feature there are no figures.
 #[cfg(not(feature = "plot"))]
 pub fn figures(_: &Path, _: bool, _: &FsPath) -> Result<Vec<PathBuf>> {
-    Err(crate::error::Error::Unsupported("--plot needs the `plot` feature".to_string()))
+    Err(crate::error::Error::Unsupported("figures need the `plot` feature".to_string()))
 }
