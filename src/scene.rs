@@ -14,6 +14,10 @@ use crate::pair_correlation::ContactModel;
 /// sigma1 = sigma2 = 0.01, m1/m2 = 10, alpha = 0.9, the MD bath of eq. (35) with beta = 1, lambda = 2).
 pub const DEFAULT_SCENE: &str = include_str!("../scenes/fig1.toml");
 
+/// Most steps of a run over all its replicas: MD kick windows or DSMC steps, 2^53 (the integers f64 holds
+/// exactly; a run near it would take years). Larger counts would overflow the u64 step counters.
+pub const MAX_RUN_STEPS: f64 = 9_007_199_254_740_992.0;
+
 /// A scene as written in the file.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -281,6 +285,21 @@ impl DsmcRecord {
                 ),
             ));
         }
+        // The step and sample counts of `dsmc::Spec::new`, as f64.
+        let steps_per_sample = (self.sample_every / self.dt).round().max(1.0);
+        let sample_time = steps_per_sample * self.dt;
+        let samples = (self.duration / sample_time).round() + (self.equilibration / sample_time).ceil();
+        let steps = samples * steps_per_sample * self.replicas as f64;
+        if !(steps <= MAX_RUN_STEPS) {
+            return Err(Error::field(
+                "dsmc.duration",
+                format!(
+                    "gives {steps:e} steps over all replicas (equilibration + duration at dt = {}, {} replicas), \
+                     more than {MAX_RUN_STEPS:e}",
+                    self.dt, self.replicas
+                ),
+            ));
+        }
         Ok(())
     }
 }
@@ -345,6 +364,7 @@ impl Scene {
         let composition = self.composition()?;
         let alpha = self.restitution.matrix()?;
         let mixture = Mixture::new(d, species, composition, self.volume_fraction, alpha);
+        derived_finite(&mixture)?;
         let contact_model = match &self.contact {
             Some(c) => c.model,
             None => ContactModel::default_for(d).ok_or_else(|| {
@@ -396,6 +416,46 @@ impl Scene {
         }
         Ok(make(v))
     }
+}
+
+/// The quantities the model derives from the masses and sizes must be finite: extreme but finite inputs
+/// (masses near f64::MAX or below 1e-300, diameters whose d-th power underflows) can make them 0/0 or inf.
+fn derived_finite(m: &Mixture) -> Result<()> {
+    let masses = [m.reduced_mass(), m.reduced_mass_ratio(0), m.reduced_mass_ratio(1)];
+    if !masses.iter().all(|v| v.is_finite() && *v > 0.0) {
+        return Err(Error::field(
+            "species[].mass",
+            format!(
+                "m1 = {}, m2 = {} give a reduced mass {} and M_i = ({}, {}) outside the f64 range",
+                m.mass(0),
+                m.mass(1),
+                masses[0],
+                masses[1],
+                masses[2]
+            ),
+        ));
+    }
+    let x = m.mole_fraction;
+    if !x.iter().all(|v| v.is_finite() && *v > 0.0 && *v < 1.0) {
+        return Err(Error::field(
+            "species[].diameter",
+            format!(
+                "sigma1 = {}, sigma2 = {} give mole fractions ({}, {}) outside (0, 1) in f64 (the particle volumes \
+                 under- or overflow)",
+                m.diameter(0),
+                m.diameter(1),
+                x[0],
+                x[1]
+            ),
+        ));
+    }
+    if !(m.number_density.is_finite() && m.number_density >= 0.0) {
+        return Err(Error::field(
+            "volume_fraction",
+            format!("gives a number density n = {} outside the f64 range", m.number_density),
+        ));
+    }
+    Ok(())
 }
 
 impl Scene {
@@ -558,6 +618,26 @@ impl MdRecord {
         };
         cfg.window = window;
         cfg.validate()?;
+        if !cfg.box_length.is_finite() {
+            return Err(Error::field(
+                "volume_fraction",
+                format!("{} gives an MD box of length {} (in f64)", m.volume_fraction, cfg.box_length),
+            ));
+        }
+        // An upper bound of the kick windows of `Plan::new` over all replicas, as f64.
+        let samples = (self.equilibration / self.sample_every).round() + (self.duration / self.sample_every).round();
+        let steps = (samples + 1.0) * (every / window).max(window / every).max(1.0) * self.replicas as f64;
+        if !(steps <= MAX_RUN_STEPS) {
+            return Err(Error::field(
+                "md.duration",
+                format!(
+                    "gives about {steps:e} kick windows over all replicas (equilibration + duration at a window of \
+                     {} t0, {} replicas), more than {MAX_RUN_STEPS:e}",
+                    window * T0_PER_CODE_TIME,
+                    self.replicas
+                ),
+            ));
+        }
         let plan = Plan::new(window, model.bath.is_some(), self.equilibration, self.duration, self.sample_every)?;
         let kick_interval = match &model.bath {
             Some(b) => {
