@@ -4,7 +4,8 @@
 
 use enskog::Error;
 use enskog::model::CollisionParameters;
-use enskog::moments::monte_carlo::{self, Config, Quadrature, Variant};
+use enskog::moments::monte_carlo::{self, Config, Variant};
+use enskog::moments::quadrature::Quadrature;
 use enskog::moments::sampling::inverse_normal_cdf;
 use enskog::moments::{closed, qmc};
 use enskog::stats::Estimate;

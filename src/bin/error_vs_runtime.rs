@@ -14,7 +14,8 @@ use std::fmt::Write as _;
 use std::time::Instant;
 
 use enskog::model::CollisionParameters;
-use enskog::moments::monte_carlo::{self, Quadrature, Variant};
+use enskog::moments::monte_carlo::{self, Variant};
+use enskog::moments::quadrature::Quadrature;
 use enskog::moments::{closed, qmc};
 use enskog::report::Csv;
 

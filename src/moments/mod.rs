@@ -13,6 +13,8 @@ pub mod monte_carlo;
 pub mod nonlinear;
 #[cfg(feature = "quadrature")]
 pub mod qmc;
+#[cfg(feature = "quadrature")]
+pub mod quadrature;
 pub mod ring;
 #[cfg(feature = "quadrature")]
 pub mod sampling;

@@ -1,11 +1,11 @@
 //! Randomised quasi-Monte Carlo quadrature of the collision moments ζ_i* (eq. zetaired) and Σ_i (eq. 29)
 //! with the first-Sonine distributions (eq. 23): Owen-scrambled Sobol points (`sobol_burley`, Burley's
-//! hash-based scrambling), mapped to normal deviates by the inverse CDF, the same integrand as
-//! [`super::monte_carlo`].
+//! hash-based scrambling), mapped to normal deviates by the inverse CDF, the integrand of [`super::sampling`]
+//! (the one Monte Carlo samples).
 //!
 //! Error bar: R independent randomisations (independent scramble seeds per randomisation and pair); the
 //! estimate is the mean of the R randomisation means and its error the standard error over them, with
-//! R − 1 degrees of freedom ([`super::monte_carlo::Quadrature::degrees_of_freedom`]).
+//! R − 1 degrees of freedom ([`Quadrature::degrees_of_freedom`]).
 //!
 //! `sobol_burley` returns `f32` coordinates k·2⁻²³ and at most 2¹⁶ points per sequence. Each coordinate is
 //! jittered uniformly within its 2⁻²³ cell from a ChaCha8 stream (keyed by seed, stream = randomisation),
@@ -16,8 +16,8 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use rayon::prelude::*;
 
-use super::monte_carlo::{Quadrature, Variant, finish, validate_samples};
-use super::sampling::{self, Central, PairKernel, PowerSums, Q, QuantityStat, inverse_normal_cdf};
+use super::quadrature::{Quadrature, finish, kernels, validate_samples};
+use super::sampling::{self, Central, PairKernel, PowerSums, Q, QuantityStat, Variant, inverse_normal_cdf};
 use crate::error::{Error, Result};
 use crate::model::CollisionParameters;
 use crate::state_point::StatePoint;
@@ -85,7 +85,7 @@ pub fn estimate_at(p: &CollisionParameters, state: &StatePoint, config: &Config)
     validate_samples(config.samples, MIN_SAMPLES)?;
     let (theta, lambda) = (state.theta(), state.lambda());
     let (r, n) = layout(config.samples, config.randomisations)?;
-    let kernels = super::monte_carlo::kernels(p, theta, lambda, config.variant, config.samples, config.seed);
+    let kernels = kernels(p, theta, lambda, config.variant, config.samples, config.seed);
     let dims = kernels[0].normals();
     if dims > 4 * sobol_burley::NUM_DIMENSION_SETS_4D as usize {
         return Err(Error::Unsupported(format!("QMC needs {dims} Sobol dimensions, more than sobol_burley's 256")));

@@ -1,4 +1,4 @@
-//! Sampling code shared by [`super::monte_carlo`] and [`super::qmc`]: the per-collision integrand of the
+//! Sampling code shared by the Monte Carlo and quasi-Monte Carlo estimators: the per-collision integrand of the
 //! weak form of the reduced Enskog operator (eq. 17), its Sonine weights (eq. 23), the bookkeeping of the
 //! twelve Appendix coefficients, and streaming moment accumulators.
 //!

@@ -134,7 +134,7 @@ impl MomentSource for Qmc {
 }
 
 #[cfg(feature = "quadrature")]
-fn from_quadrature(r: super::monte_carlo::Quadrature, state: &StatePoint, seed: u64) -> MomentEstimate {
+fn from_quadrature(r: super::quadrature::Quadrature, state: &StatePoint, seed: u64) -> MomentEstimate {
     let dof = r.degrees_of_freedom.map_or("normal".to_string(), |k| format!("Student t, {k} dof"));
     MomentEstimate {
         method: r.method,
