@@ -156,38 +156,34 @@ fn read_csv(path: &Path) -> Result<Vec<Outcome>> {
     Ok(out)
 }
 
-fn main() -> Result<()> {
-    let quick = std::env::args().any(|a| a == "--quick");
-    let replot = std::env::args().any(|a| a == "--replot");
-    let scale = if quick { 0.05 } else { 1.0 };
-    let states = [
-        State { name: "fig1", scene: scene(0.00785, 10.0)?, budget: 4e7 * scale, equilibration: 50.0 },
-        State { name: "dense", scene: scene(0.1, 4.0)?, budget: 6e6 * scale, equilibration: 10.0 },
-    ];
-    let dts = [0.005, 0.01, 0.02, 0.05, 0.1];
-    let ns: &[usize] = if quick { &[250, 1000, 4000] } else { &[250, 500, 1000, 4000, 10_000, 100_000] };
-    let reference_dt = 0.02;
-    let docs = Path::new(env!("CARGO_MANIFEST_DIR")).join("docs");
-    let stem = if quick { "observables-quick" } else { "observables" };
+/// The kick intervals of the dt scan (t0).
+const DTS: [f64; 5] = [0.005, 0.01, 0.02, 0.05, 0.1];
+/// The exact bath's step, the reference of the dt scan and the step of the N scan (t0).
+const REFERENCE_DT: f64 = 0.02;
+
+/// Both scans at every state: the exact-bath reference, the kick intervals, the particle numbers.
+fn run_scans(states: &[State], ns: &[usize]) -> Result<Vec<Outcome>> {
     let mut all = Vec::new();
-    if replot {
-        all = read_csv(&docs.join(format!("{stem}.csv")))?;
-    }
-    for (k, st) in states.iter().enumerate().filter(|_| !replot) {
+    for (k, st) in states.iter().enumerate() {
         let seed = 2100 + 100 * k as u64;
-        all.push(run(st, "dt", BathStepKind::Exact, reference_dt, 4000, seed)?);
-        for (j, &dt) in dts.iter().enumerate() {
+        all.push(run(st, "dt", BathStepKind::Exact, REFERENCE_DT, 4000, seed)?);
+        for (j, &dt) in DTS.iter().enumerate() {
             all.push(run(st, "dt", BathStepKind::Kick, dt, 4000, seed + 1 + j as u64)?);
         }
         for (j, &n) in ns.iter().enumerate() {
-            all.push(run(st, "n", BathStepKind::Exact, reference_dt, n, seed + 50 + j as u64)?);
+            all.push(run(st, "n", BathStepKind::Exact, REFERENCE_DT, n, seed + 50 + j as u64)?);
         }
     }
+    Ok(all)
+}
+
+/// The outcomes as CSV (the format [`read_csv`] reads back).
+fn write_csv(path: &Path, all: &[Outcome]) -> Result<()> {
     let mut csv = String::from(
         "state,scan,bath,dt_t0,particles,replicas,temperature_ratio,temperature_ratio_err,lambda1,lambda1_err,\
          lambda2,lambda2_err,pre_kick_ratio,pre_kick_ratio_err,post_kick_ratio,post_kick_ratio_err,cpu_seconds\n",
     );
-    for o in &all {
+    for o in all {
         let opt = |e: &Option<Estimate>| e.map_or(",".into(), |e| format!("{},{}", e.value, e.err));
         csv.push_str(&format!(
             "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
@@ -208,108 +204,141 @@ fn main() -> Result<()> {
             o.cpu
         ));
     }
-    std::fs::write(docs.join(format!("{stem}.csv")), csv)
-        .map_err(|e| enskog::Error::Io { path: format!("docs/{stem}.csv"), source: e })?;
+    let name = path.file_name().map_or(String::new(), |n| n.to_string_lossy().into_owned());
+    std::fs::write(path, csv).map_err(|e| enskog::Error::Io { path: format!("docs/{name}"), source: e })
+}
+
+/// The Markdown table of the kick-interval scan of one state.
+fn print_kick_table(name: &str, reference: &Outcome, kicks: &[&Outcome]) {
+    println!("\n### {name}: kick interval (N = 4000), against the exact bath {}\n", pm(&reference.ratio));
+    println!("| dt / t0 | T1/T2 (cycle average) | minus exact | pre-kick | post-kick | lambda1 | lambda2 | CPU-s |");
+    println!("|---|---|---|---|---|---|---|---|");
+    for o in kicks {
+        let d = o.ratio.minus(&reference.ratio);
+        let f = |e: &Option<Estimate>| e.map_or("-".into(), |e| pm(&e));
+        println!(
+            "| {} | {} | {:+.5} ± {:.5} | {} | {} | {} | {} | {:.0} |",
+            o.dt,
+            pm(&o.ratio),
+            d.value,
+            d.err,
+            f(&o.pre_ratio),
+            f(&o.post_ratio),
+            pm(&o.lambda[0]),
+            pm(&o.lambda[1]),
+            o.cpu
+        );
+    }
+}
+
+/// The Markdown table of the particle-number scan of one state, against its largest N.
+fn print_size_table(name: &str, sizes: &[&Outcome]) {
+    let largest = sizes.last().expect("an N scan");
+    println!("\n### {name}: particle number (exact bath, dt = {REFERENCE_DT} t0)\n");
+    println!("| N | replicas | T1/T2 | minus largest N | lambda1 | lambda2 | CPU-s |");
+    println!("|---|---|---|---|---|---|---|");
+    for o in sizes {
+        let d = o.ratio.minus(&largest.ratio);
+        println!(
+            "| {} | {} | {} | {:+.5} ± {:.5} | {} | {} | {:.0} |",
+            o.particles,
+            o.replicas,
+            pm(&o.ratio),
+            d.value,
+            d.err,
+            pm(&o.lambda[0]),
+            pm(&o.lambda[1]),
+            o.cpu
+        );
+    }
+}
+
+/// Error bars (1 s.e.) as a series of vertical segments.
+fn bars(points: Vec<(f64, Estimate)>) -> Series {
+    Series {
+        label: String::new(),
+        points: points.iter().flat_map(|(x, e)| [(*x, e.value - e.err), (*x, e.value + e.err)]).collect(),
+        style: Style::Bars,
+    }
+}
+
+/// The charts of one state: T1/T2 against the kick interval and against N.
+fn write_charts(figures: &Path, name: &str, reference: &Outcome, kicks: &[&Outcome], sizes: &[&Outcome]) -> Result<()> {
+    let dt_series = vec![
+        Series {
+            label: "kick, cycle average".into(),
+            points: kicks.iter().map(|o| (o.dt, o.ratio.value)).collect(),
+            style: Style::Points,
+        },
+        bars(kicks.iter().map(|o| (o.dt, o.ratio)).collect()),
+        Series {
+            label: "kick, pre-kick (the former estimator's phase)".into(),
+            points: kicks.iter().filter_map(|o| o.pre_ratio.map(|e| (o.dt, e.value))).collect(),
+            style: Style::Points,
+        },
+        bars(kicks.iter().filter_map(|o| o.pre_ratio.map(|e| (o.dt, e))).collect()),
+        Series {
+            label: format!("exact bath, dt = {REFERENCE_DT}"),
+            points: vec![(DTS[0], reference.ratio.value), (DTS[DTS.len() - 1], reference.ratio.value)],
+            style: Style::Line,
+        },
+    ];
+    write_chart(
+        &Chart {
+            title: format!("{name}: T1/T2 against the kick interval (N = 4000; bars: 1 s.e.)"),
+            x_label: "Δt / t0".into(),
+            y_label: "T1/T2".into(),
+            log_x: true,
+            log_y: false,
+            series: dt_series,
+        },
+        &figures.join(format!("{name}-dt")),
+    )?;
+    let n_series = vec![
+        Series {
+            label: "exact bath".into(),
+            points: sizes.iter().map(|o| (o.particles as f64, o.ratio.value)).collect(),
+            style: Style::Points,
+        },
+        bars(sizes.iter().map(|o| (o.particles as f64, o.ratio)).collect()),
+    ];
+    write_chart(
+        &Chart {
+            title: format!("{name}: T1/T2 against N (exact bath; bars: 1 s.e.)"),
+            x_label: "N".into(),
+            y_label: "T1/T2".into(),
+            log_x: true,
+            log_y: false,
+            series: n_series,
+        },
+        &figures.join(format!("{name}-n")),
+    )?;
+    Ok(())
+}
+
+fn main() -> Result<()> {
+    let quick = std::env::args().any(|a| a == "--quick");
+    let replot = std::env::args().any(|a| a == "--replot");
+    let scale = if quick { 0.05 } else { 1.0 };
+    let states = [
+        State { name: "fig1", scene: scene(0.00785, 10.0)?, budget: 4e7 * scale, equilibration: 50.0 },
+        State { name: "dense", scene: scene(0.1, 4.0)?, budget: 6e6 * scale, equilibration: 10.0 },
+    ];
+    let ns: &[usize] = if quick { &[250, 1000, 4000] } else { &[250, 500, 1000, 4000, 10_000, 100_000] };
+    let docs = Path::new(env!("CARGO_MANIFEST_DIR")).join("docs");
+    let stem = if quick { "observables-quick" } else { "observables" };
+    let all = if replot { read_csv(&docs.join(format!("{stem}.csv")))? } else { run_scans(&states, ns)? };
+    write_csv(&docs.join(format!("{stem}.csv")), &all)?;
     let figures = docs.join("figures").join(stem);
     std::fs::create_dir_all(&figures)
         .map_err(|e| enskog::Error::Io { path: figures.display().to_string(), source: e })?;
     for st in &states {
         let reference = all.iter().find(|o| o.state == st.name && o.scan == "dt" && o.bath == "exact").expect("ref");
-        println!("\n### {}: kick interval (N = 4000), against the exact bath {}\n", st.name, pm(&reference.ratio));
-        println!(
-            "| dt / t0 | T1/T2 (cycle average) | minus exact | pre-kick | post-kick | lambda1 | lambda2 | CPU-s |"
-        );
-        println!("|---|---|---|---|---|---|---|---|");
         let kicks: Vec<&Outcome> = all.iter().filter(|o| o.state == st.name && o.bath == "kick").collect();
-        for o in &kicks {
-            let d = o.ratio.minus(&reference.ratio);
-            let f = |e: &Option<Estimate>| e.map_or("-".into(), |e| pm(&e));
-            println!(
-                "| {} | {} | {:+.5} ± {:.5} | {} | {} | {} | {} | {:.0} |",
-                o.dt,
-                pm(&o.ratio),
-                d.value,
-                d.err,
-                f(&o.pre_ratio),
-                f(&o.post_ratio),
-                pm(&o.lambda[0]),
-                pm(&o.lambda[1]),
-                o.cpu
-            );
-        }
         let sizes: Vec<&Outcome> = all.iter().filter(|o| o.state == st.name && o.scan == "n").collect();
-        let largest = sizes.last().expect("an N scan");
-        println!("\n### {}: particle number (exact bath, dt = {reference_dt} t0)\n", st.name);
-        println!("| N | replicas | T1/T2 | minus largest N | lambda1 | lambda2 | CPU-s |");
-        println!("|---|---|---|---|---|---|---|");
-        for o in &sizes {
-            let d = o.ratio.minus(&largest.ratio);
-            println!(
-                "| {} | {} | {} | {:+.5} ± {:.5} | {} | {} | {:.0} |",
-                o.particles,
-                o.replicas,
-                pm(&o.ratio),
-                d.value,
-                d.err,
-                pm(&o.lambda[0]),
-                pm(&o.lambda[1]),
-                o.cpu
-            );
-        }
-        let bars = |points: Vec<(f64, Estimate)>| Series {
-            label: String::new(),
-            points: points.iter().flat_map(|(x, e)| [(*x, e.value - e.err), (*x, e.value + e.err)]).collect(),
-            style: Style::Bars,
-        };
-        let dt_series = vec![
-            Series {
-                label: "kick, cycle average".into(),
-                points: kicks.iter().map(|o| (o.dt, o.ratio.value)).collect(),
-                style: Style::Points,
-            },
-            bars(kicks.iter().map(|o| (o.dt, o.ratio)).collect()),
-            Series {
-                label: "kick, pre-kick (the former estimator's phase)".into(),
-                points: kicks.iter().filter_map(|o| o.pre_ratio.map(|e| (o.dt, e.value))).collect(),
-                style: Style::Points,
-            },
-            bars(kicks.iter().filter_map(|o| o.pre_ratio.map(|e| (o.dt, e))).collect()),
-            Series {
-                label: format!("exact bath, dt = {reference_dt}"),
-                points: vec![(dts[0], reference.ratio.value), (dts[dts.len() - 1], reference.ratio.value)],
-                style: Style::Line,
-            },
-        ];
-        write_chart(
-            &Chart {
-                title: format!("{}: T1/T2 against the kick interval (N = 4000; bars: 1 s.e.)", st.name),
-                x_label: "Δt / t0".into(),
-                y_label: "T1/T2".into(),
-                log_x: true,
-                log_y: false,
-                series: dt_series,
-            },
-            &figures.join(format!("{}-dt", st.name)),
-        )?;
-        let n_series = vec![
-            Series {
-                label: "exact bath".into(),
-                points: sizes.iter().map(|o| (o.particles as f64, o.ratio.value)).collect(),
-                style: Style::Points,
-            },
-            bars(sizes.iter().map(|o| (o.particles as f64, o.ratio)).collect()),
-        ];
-        write_chart(
-            &Chart {
-                title: format!("{}: T1/T2 against N (exact bath; bars: 1 s.e.)", st.name),
-                x_label: "N".into(),
-                y_label: "T1/T2".into(),
-                log_x: true,
-                log_y: false,
-                series: n_series,
-            },
-            &figures.join(format!("{}-n", st.name)),
-        )?;
+        print_kick_table(st.name, reference, &kicks);
+        print_size_table(st.name, &sizes);
+        write_charts(&figures, st.name, reference, &kicks, &sizes)?;
     }
     println!("\nCPU seconds in all: {:.0}", all.iter().map(|o| o.cpu).sum::<f64>());
     Ok(())

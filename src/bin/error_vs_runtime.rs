@@ -174,65 +174,85 @@ fn figures(_: &[Row], _: &[String]) -> String {
     "Figures need the `plot` feature; this build has none.\n".to_string()
 }
 
-fn main() -> std::process::ExitCode {
-    let quick = std::env::args().any(|a| a == "--quick");
-    let pool = rayon::ThreadPoolBuilder::new().num_threads(1).build().expect("a one-thread pool");
-    let p = params(3, [1.0, 2.5], [1.0, 1.3], 0.35, [1.3, 1.6, 1.4], [0.85, 0.75, 0.8]);
-    let chi1 = chi_for_ratio(&p, 1.0);
-    let lambda = [0.1, -0.05];
-    let t = Instant::now();
-    let closed_values = closed::at_chi1(&p, chi1).values();
-    let closed_seconds = t.elapsed().as_secs_f64();
-    // The exact engine, when built, is the reference; otherwise the closed form (right at theta1 = theta2).
-    let exact = exact_reference(&p, chi1);
-    let reference = exact.as_ref().map_or(closed_values, |e| e.0);
-    let closed_vs_reference =
-        closed_values.iter().zip(reference.iter()).map(|(c, r)| ((c - r) / r).abs()).fold(0.0, f64::max);
-    let mut rows: Vec<Row> = Vec::new();
+/// The reference point of the report and its reference values.
+struct Setup {
+    quick: bool,
+    p: CollisionParameters,
+    chi1: f64,
+    lambda: [f64; 2],
+    /// The twelve reference coefficients: the exact engine's when built, else the closed form's.
+    reference: [f64; 12],
+    /// Seconds of the closed form.
+    closed_seconds: f64,
+    /// Largest relative deviation of the closed form from the reference.
+    closed_vs_reference: f64,
+    /// The exact engine's coefficients and seconds, when built.
+    exact: Option<([f64; 12], f64)>,
+}
 
-    let mc_sizes: Vec<u64> = (13..=if quick { 18 } else { 23 }).step_by(1).map(|k| 1u64 << k).collect();
+impl Setup {
+    fn new(quick: bool) -> Setup {
+        let p = params(3, [1.0, 2.5], [1.0, 1.3], 0.35, [1.3, 1.6, 1.4], [0.85, 0.75, 0.8]);
+        let chi1 = chi_for_ratio(&p, 1.0);
+        let t = Instant::now();
+        let closed_values = closed::at_chi1(&p, chi1).values();
+        let closed_seconds = t.elapsed().as_secs_f64();
+        // The exact engine, when built, is the reference; otherwise the closed form (right at theta1 = theta2).
+        let exact = exact_reference(&p, chi1);
+        let reference = exact.as_ref().map_or(closed_values, |e| e.0);
+        let closed_vs_reference =
+            closed_values.iter().zip(reference.iter()).map(|(c, r)| ((c - r) / r).abs()).fold(0.0, f64::max);
+        Setup { quick, p, chi1, lambda: [0.1, -0.05], reference, closed_seconds, closed_vs_reference, exact }
+    }
+}
+
+/// Run `estimate` on the one-thread pool and measure it as `method`.
+fn timed(
+    pool: &rayon::ThreadPool,
+    setup: &Setup,
+    method: String,
+    estimate: impl FnOnce() -> enskog::Result<Quadrature> + Send,
+) -> Row {
+    let (t, c0) = (Instant::now(), cpu_seconds().unwrap_or(f64::NAN));
+    let r = pool.install(estimate).expect("valid input");
+    let s = t.elapsed().as_secs_f64();
+    let cpu = cpu_seconds().unwrap_or(f64::NAN) - c0;
+    eprintln!("{method} N={}: {s:.3} s", r.samples_per_pair);
+    measure(&method, &r, &setup.reference, s, cpu)
+}
+
+/// Every MC variant at N = 2^13 … 2^23 (2^18 with `--quick`), then the QMC variants at 16 × 2^8 … 16 × 2^16
+/// (16 × 2^12), seed 17.
+fn measure_all(pool: &rayon::ThreadPool, setup: &Setup) -> Vec<Row> {
+    let (p, chi1, lambda) = (&setup.p, setup.chi1, setup.lambda);
+    let mut rows: Vec<Row> = Vec::new();
+    let mc_sizes: Vec<u64> = (13..=if setup.quick { 18 } else { 23 }).step_by(1).map(|k| 1u64 << k).collect();
     for v in Variant::ALL {
         for &n in &mc_sizes {
             let cfg = monte_carlo::Config { samples: n, seed: 17, variant: v };
-            let (t, c0) = (Instant::now(), cpu_seconds().unwrap_or(f64::NAN));
-            let r = pool.install(|| monte_carlo::estimate(&p, chi1, lambda, &cfg)).expect("valid input");
-            let s = t.elapsed().as_secs_f64();
-            let cpu = cpu_seconds().unwrap_or(f64::NAN) - c0;
-            rows.push(measure(&format!("mc-{}", v.name()), &r, &reference, s, cpu));
-            eprintln!("mc-{} N={n}: {s:.3} s", v.name());
+            rows.push(timed(pool, setup, format!("mc-{}", v.name()), || monte_carlo::estimate(p, chi1, lambda, &cfg)));
         }
     }
-    let qmc_points: Vec<u64> = (8..=if quick { 12 } else { 16 }).map(|k| 1u64 << k).collect();
+    let qmc_points: Vec<u64> = (8..=if setup.quick { 12 } else { 16 }).map(|k| 1u64 << k).collect();
     for v in [Variant::Hemisphere, Variant::Importance, Variant::Antithetic, Variant::Widened] {
         for &n in &qmc_points {
             let cfg = qmc::Config { samples: 16 * n, randomisations: Some(16), seed: 17, variant: v };
-            let (t, c0) = (Instant::now(), cpu_seconds().unwrap_or(f64::NAN));
-            let r = pool.install(|| qmc::estimate(&p, chi1, lambda, &cfg)).expect("valid input");
-            let s = t.elapsed().as_secs_f64();
-            let cpu = cpu_seconds().unwrap_or(f64::NAN) - c0;
-            rows.push(measure(&format!("qmc-{}", v.name()), &r, &reference, s, cpu));
-            eprintln!("qmc-{} N={}: {s:.3} s", v.name(), 16 * n);
+            rows.push(timed(pool, setup, format!("qmc-{}", v.name()), || qmc::estimate(p, chi1, lambda, &cfg)));
         }
     }
+    rows
+}
 
-    let mut md = String::new();
-    let mut csv = Csv::new([
-        "method",
-        "samples_per_pair",
-        "wall_seconds",
-        "cpu_seconds",
-        "collision_samples_per_second",
-        "max_rel_se",
-        "rms_rel_deviation",
-        "max_rel_deviation",
-    ]);
+/// The introduction, the reference point and the table of every run (also as CSV rows).
+fn runs_table(md: &mut String, csv: &mut Csv, setup: &Setup, rows: &[Row]) {
+    let chi1 = setup.chi1;
     writeln!(md, "# Error of the collision-integral quadratures against run time").unwrap();
     writeln!(md).unwrap();
     writeln!(
         md,
         "Generated by `cargo run --release --bin error_vs_runtime` (src/bin/error_vs_runtime.rs){}. \
          One thread (rayon pool of 1), so seconds are per core; ratios below come from this one run.",
-        if quick { " with `--quick`" } else { "" }
+        if setup.quick { " with `--quick`" } else { "" }
     )
     .unwrap();
     writeln!(md).unwrap();
@@ -242,7 +262,7 @@ fn main() -> std::process::ExitCode {
          (alpha11, alpha22, alpha12) = (0.85, 0.75, 0.8), theta1 = theta2 (chi1 = {chi1:.6}), lambda = (0.1, -0.05). \
          Reference values: {}."
     ,
-        if exact.is_some() {
+        if setup.exact.is_some() {
             "the exact engine (`enskog::moments::exact`); the closed form at theta1 = theta2 agrees with it"
         } else {
             "the closed form (Appendix A) at theta1 = theta2, where the printed sums are known right; the exact engine is not built in"
@@ -267,12 +287,13 @@ fn main() -> std::process::ExitCode {
     )
     .unwrap();
     writeln!(md, "|---|---:|---:|---:|---:|---:|---:|---:|").unwrap();
+    let (closed_seconds, closed_vs_reference) = (setup.closed_seconds, setup.closed_vs_reference);
     writeln!(md, "| closed | - | {closed_seconds:.2e} | - | - | 0 | {closed_vs_reference:.1e} (max) | {closed_vs_reference:.1e} |")
         .unwrap();
-    if let Some((_, seconds)) = &exact {
+    if let Some((_, seconds)) = &setup.exact {
         writeln!(md, "| exact | - | {seconds:.2e} | - | - | 0 | 0 (reference) | 0 |").unwrap();
     }
-    for r in &rows {
+    for r in rows {
         let rate = 3.0 * r.samples as f64 / r.seconds;
         writeln!(
             md,
@@ -284,27 +305,35 @@ fn main() -> std::process::ExitCode {
         csv.row([r.method.clone(), r.samples.to_string()].into_iter().chain(numbers.iter().map(f64::to_string)));
     }
     writeln!(md).unwrap();
+}
 
-    // Slopes, throughput, extrapolated time to 1e-4 and efficiency relative to plain MC.
-    let methods: Vec<String> = {
-        let mut m: Vec<String> = rows.iter().map(|r| r.method.clone()).collect();
-        m.dedup();
-        m
-    };
-    let last = |m: &str| rows.iter().rfind(|r| r.method == m).expect("rows");
-    let plain = last("mc-plain");
+/// The methods of `rows`, in order of first appearance.
+fn methods_of(rows: &[Row]) -> Vec<String> {
+    let mut m: Vec<String> = rows.iter().map(|r| r.method.clone()).collect();
+    m.dedup();
+    m
+}
+
+/// The run of `method` with the largest N.
+fn last<'a>(rows: &'a [Row], method: &str) -> &'a Row {
+    rows.iter().rfind(|r| r.method == method).expect("rows")
+}
+
+/// Slopes, throughput, extrapolated time to 1e-4 and efficiency relative to plain MC, one row per method.
+fn slopes_table(md: &mut String, rows: &[Row], methods: &[String]) {
+    let plain = last(rows, "mc-plain");
     writeln!(md, "## Convergence slopes and cost").unwrap();
     writeln!(md).unwrap();
     writeln!(md, "Slopes are least-squares fits of log(error) against log(N) over all N above. Time to 1e-4 extrapolates the fitted max-rel-SE line to 1e-4 and scales the CPU time of the largest run linearly in N. Efficiency gain = (SE² × CPU time) of plain MC / (SE² × CPU time) of the method at the largest N (CPU time, not wall time, because the machine is shared), median and smallest over the twelve coefficients (zero-variance coefficients excluded from the minimum only if their SE is below 1e-12).").unwrap();
     writeln!(md).unwrap();
     writeln!(md, "| method | slope max rel SE | slope rms rel deviation | samples/s/core wall (largest N) | samples/s per CPU second (largest N) | one-core time to max rel SE 1e-4 | efficiency gain vs plain (median, min) |").unwrap();
     writeln!(md, "|---|---:|---:|---:|---:|---:|---|").unwrap();
-    for m in &methods {
+    for m in methods {
         let pts: Vec<&Row> = rows.iter().filter(|r| &r.method == m).collect();
         let (b_se, a_se) = fit(&pts.iter().map(|r| ((r.samples as f64).ln(), r.max_rel_se.ln())).collect::<Vec<_>>());
         let (b_err, _) =
             fit(&pts.iter().map(|r| ((r.samples as f64).ln(), r.rms_rel_deviation.ln())).collect::<Vec<_>>());
-        let l = last(m);
+        let l = last(rows, m);
         let n_target = ((1e-4f64).ln() - a_se) / b_se;
         let t_target = l.cpu * n_target.exp() / l.samples as f64;
         let mut gains: Vec<f64> = (0..12)
@@ -324,6 +353,10 @@ fn main() -> std::process::ExitCode {
         .unwrap();
     }
     writeln!(md).unwrap();
+}
+
+/// Per-coefficient slopes of the relative standard error, and the relative standard error at the largest N.
+fn coefficient_slopes_table(md: &mut String, rows: &[Row], methods: &[String]) {
     writeln!(
         md,
         "Per-coefficient slopes of the relative standard error, and the relative standard error at the largest N:"
@@ -336,9 +369,9 @@ fn main() -> std::process::ExitCode {
     }
     writeln!(md).unwrap();
     writeln!(md, "|---|{}", "---|".repeat(12)).unwrap();
-    for m in &methods {
+    for m in methods {
         let pts: Vec<&Row> = rows.iter().filter(|r| &r.method == m).collect();
-        let l = last(m);
+        let l = last(rows, m);
         write!(md, "| {m} |").unwrap();
         for k in 0..12 {
             if l.rel_se[k] <= 1e-12 {
@@ -351,8 +384,18 @@ fn main() -> std::process::ExitCode {
         writeln!(md).unwrap();
     }
     writeln!(md).unwrap();
+}
 
-    // Stiff and extreme cases.
+/// z-scores (MC − closed)/SE of every coefficient, with a rounding floor of 1e-12 relative.
+fn z_scores<'a>(r: &'a Quadrature, closed: &'a [f64; 12]) -> impl Iterator<Item = (&'static str, f64)> + 'a {
+    r.named_coefficients().into_iter().zip(closed.iter()).map(|((name, e), cv)| {
+        let floor = 1e-12 * cv.abs();
+        (name, (e.value - cv) / (e.err.powi(2) + floor * floor).sqrt())
+    })
+}
+
+/// Stiff and extreme cases: MC antithetic against the closed form, with the diagnostics.
+fn stiff_cases_table(md: &mut String, pool: &rayon::ThreadPool, quick: bool) {
     writeln!(md, "## Stiff and extreme cases").unwrap();
     writeln!(md).unwrap();
     writeln!(md, "MC, antithetic variant (its Maxwellian parts are exact, so any bias shows), 2^20 collision samples per pair, seed 5; z = (MC − closed)/SE for each coefficient (the closed form is the audited Appendix; away from theta1 = theta2 it is itself under audit). `flagged` lists coefficients whose error bar the diagnostics mark as unreliable; `worst precision` is the largest relative uncertainty of a variance estimate (limit 0.5).").unwrap();
@@ -386,9 +429,7 @@ fn main() -> std::process::ExitCode {
             .expect("valid input");
         let c = closed::at_chi1(q, c1).values();
         let (mut zmax, mut which) = (0.0f64, "");
-        for ((name, e), cv) in r.named_coefficients().iter().zip(c.iter()) {
-            let floor = 1e-12 * cv.abs();
-            let z = (e.value - cv) / (e.err.powi(2) + floor * floor).sqrt();
+        for (name, z) in z_scores(&r, &c) {
             if z.abs() > zmax.abs() {
                 zmax = z;
                 which = name;
@@ -405,11 +446,14 @@ fn main() -> std::process::ExitCode {
         .unwrap();
     }
     writeln!(md).unwrap();
+}
 
-    // Probe of the closed form away from theta1 = theta2 with many samples.
+/// Probe of the closed form away from theta1 = theta2 with many samples.
+fn closed_form_probe_table(md: &mut String, pool: &rayon::ThreadPool, setup: &Setup) {
+    let (p, lambda) = (&setup.p, setup.lambda);
     writeln!(md, "## Closed form away from theta1 = theta2").unwrap();
     writeln!(md).unwrap();
-    let probe = if quick { 1 << 18 } else { 1 << 22 };
+    let probe = if setup.quick { 1 << 18 } else { 1 << 22 };
     writeln!(md, "MC antithetic, {probe} collision samples per pair, seed 9, reference-point mixture; z-scores of MC − audited closed form for every coefficient.").unwrap();
     writeln!(md).unwrap();
     write!(md, "| theta1/theta2 |").unwrap();
@@ -419,26 +463,50 @@ fn main() -> std::process::ExitCode {
     writeln!(md).unwrap();
     writeln!(md, "|---|{}", "---:|".repeat(12)).unwrap();
     for ratio in [0.1, 0.3, 3.0, 10.0] {
-        let c1 = chi_for_ratio(&p, ratio);
+        let c1 = chi_for_ratio(p, ratio);
         let r = pool
             .install(|| {
                 monte_carlo::estimate(
-                    &p,
+                    p,
                     c1,
                     lambda,
                     &monte_carlo::Config { samples: probe, seed: 9, variant: Variant::Antithetic },
                 )
             })
             .expect("valid input");
-        let c = closed::at_chi1(&p, c1).values();
+        let c = closed::at_chi1(p, c1).values();
         write!(md, "| {ratio} |").unwrap();
-        for ((_, e), cv) in r.named_coefficients().iter().zip(c.iter()) {
-            let floor = 1e-12 * cv.abs();
-            write!(md, " {:.2} |", (e.value - cv) / (e.err.powi(2) + floor * floor).sqrt()).unwrap();
+        for (_, z) in z_scores(&r, &c) {
+            write!(md, " {z:.2} |").unwrap();
         }
         writeln!(md).unwrap();
     }
     writeln!(md).unwrap();
+}
+
+fn main() -> std::process::ExitCode {
+    let quick = std::env::args().any(|a| a == "--quick");
+    let pool = rayon::ThreadPoolBuilder::new().num_threads(1).build().expect("a one-thread pool");
+    let setup = Setup::new(quick);
+    let rows = measure_all(&pool, &setup);
+    let methods = methods_of(&rows);
+
+    let mut md = String::new();
+    let mut csv = Csv::new([
+        "method",
+        "samples_per_pair",
+        "wall_seconds",
+        "cpu_seconds",
+        "collision_samples_per_second",
+        "max_rel_se",
+        "rms_rel_deviation",
+        "max_rel_deviation",
+    ]);
+    runs_table(&mut md, &mut csv, &setup, &rows);
+    slopes_table(&mut md, &rows, &methods);
+    coefficient_slopes_table(&mut md, &rows, &methods);
+    stiff_cases_table(&mut md, &pool, quick);
+    closed_form_probe_table(&mut md, &pool, &setup);
     writeln!(md, "## Figures").unwrap();
     writeln!(md).unwrap();
     writeln!(md, "{}", figures(&rows, &methods)).unwrap();
