@@ -167,12 +167,6 @@ pub fn block_means(series: &[f64], blocks: usize) -> Vec<f64> {
     series.chunks_exact(per).take(blocks).map(|b| b.iter().sum::<f64>() / per as f64).collect()
 }
 
-/// Block-average estimate of the mean of a correlated series ([`block_means`], then Student-t with
-/// `blocks - 1` dof).
-pub fn block_estimate(series: &[f64], blocks: usize) -> Estimate {
-    Estimate::from_independent(&block_means(series, blocks))
-}
-
 /// Integrated autocorrelation time (in samples) by the initial-positive-sequence rule of Geyer: the sum of
 /// the autocorrelation ρ_k while pairs ρ_{2m} + ρ_{2m+1} stay positive; τ = 1 + 2 Σ ρ_k. The effective number
 /// of independent samples is n / τ.

@@ -18,8 +18,6 @@ pub mod field;
 mod poly;
 pub mod sixth;
 
-use num_rational::BigRational;
-
 pub use field::{Bounded, Field};
 use poly::{Moments as Gauss, Poly};
 
@@ -282,14 +280,6 @@ fn species_expansion<T: Field>(p: &ExactParameters<T>, theta: &[T; 2], i: usize,
     // zeta_i* = -(2/d) theta_i sum_j int c^2 J*_ij (eq. zetaired); Sigma_i = sum_j int c^4 J*_ij (eq. 29)
     let fz = T::ratio(-2, d as i64).mul(&theta[i]);
     SpeciesExpansion { zeta: build(&ps.c2, &pc.c2, &fz), sigma: build(&ps.c4, &pc.c4, &one) }
-}
-
-/// Exact expansion at a rational point, with BigRational inputs.
-pub fn expansion_rational(
-    p: &ExactParameters<BigRational>,
-    theta: &[BigRational; 2],
-) -> Result<[SpeciesExpansion<BigRational>; 2]> {
-    expansion(p, theta)
 }
 
 /// The f64 exact expansion at temperature ratio chi_1 (chi_2 from x1 chi1 + x2 chi2 = 1).
