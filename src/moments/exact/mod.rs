@@ -19,7 +19,7 @@ mod poly;
 pub mod sixth;
 
 pub use field::{Bounded, Field};
-use poly::{Moments as Gauss, Poly};
+use poly::{GaussianMoments, Poly};
 
 use super::{Coefficients, Moments, SpeciesCoefficients};
 use crate::error::{Error, Result};
@@ -177,7 +177,7 @@ pub fn pair_integrals_selected<T: Field>(
     let b = theta_i.div(&s);
     let big_a = s.clone();
     let big_b = theta_i.mul(theta_j).div(&s);
-    let gauss = Gauss::new(d, &big_a, &big_b);
+    let gauss = GaussianMoments::new(d, &big_a, &big_b);
     let m = |e: [u8; 5], c: T| Poly::monomial(e, c);
     // R^2, R.g, g^2 in the invariants (R1, g1, u, v, w).
     let r2 = m([2, 0, 0, 0, 0], T::one()).add(&m([0, 0, 1, 0, 0], T::one()));

@@ -70,7 +70,7 @@ const MAX_PERP_DEGREE: usize = 6;
 /// Gaussian moments for the weight exp(-A R^2 - B g^2) restricted to g1 > 0 and multiplied by g1:
 /// R normalised over R^d, g_perp normalised over R^{d-1}, and the g1 half-line left unnormalised
 /// (docs/exact.md, eq. (M1)-(M3)). Odd moments that vanish by symmetry are stored as zero.
-pub struct Moments<T> {
+pub struct GaussianMoments<T> {
     /// <R1^p g1^q u^al v^be w^c> at index [p/2][q/2][al][be][c/2], for velocity degree <= 12.
     table: Vec<T>,
 }
@@ -83,7 +83,7 @@ fn index(p: usize, q: usize, al: usize, be: usize, k: usize) -> usize {
     (((p * H + q) * H + al) * H + be) * K + k
 }
 
-impl<T: Field> Moments<T> {
+impl<T: Field> GaussianMoments<T> {
     /// Tables for dimension d and the Gaussian parameters A, B (> 0).
     pub fn new(d: usize, a: &T, b: &T) -> Self {
         let n = T::int(d as i64 - 1); // dimension of the perpendicular space
@@ -150,7 +150,7 @@ impl<T: Field> Moments<T> {
                 }
             }
         }
-        Moments { table }
+        GaussianMoments { table }
     }
 
     fn of(&self, e: &Exp) -> Option<&T> {

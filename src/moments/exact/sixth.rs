@@ -12,7 +12,7 @@
 //! (c^6: 6, S3: 6), the range of the moment table.
 
 use super::field::Field;
-use super::poly::{Moments as Gauss, Poly};
+use super::poly::{GaussianMoments, Poly};
 use super::{ExactParameters, Surd, check_theta};
 use crate::error::Result;
 
@@ -50,7 +50,7 @@ pub fn pair_integrals<T: Field>(d: usize, theta_i: &T, theta_j: &T, kappa: &T, w
     let a = theta_j.div(&s);
     let b = theta_i.div(&s);
     let big_b = theta_i.mul(theta_j).div(&s);
-    let gauss = Gauss::new(d, &s, &big_b);
+    let gauss = GaussianMoments::new(d, &s, &big_b);
     let m = |e: [u8; 5], c: T| Poly::monomial(e, c);
     // R^2, R.g, g^2 in the invariants (R1, g1, u = |R_perp|^2, v = |g_perp|^2, w = R_perp.g_perp)
     let r2 = m([2, 0, 0, 0, 0], T::one()).add(&m([0, 0, 1, 0, 0], T::one()));
