@@ -56,7 +56,7 @@ pub enum Variant {
     /// As [`Variant::Antithetic`] with a widened proposal: the (d+3)-dimensional deviate of the relative
     /// velocity scaled by [`WIDEN_G`], the centre-of-mass deviate by [`WIDEN_Z`], and the Gaussian likelihood
     /// ratios in the weight, so the tails that the degree-8 Sonine weights of the λ-coefficients reach are
-    /// sampled more often. (ζ_i0 is then no longer a zero-variance estimate.)
+    /// sampled more often. (ζ_i0 is then not a zero-variance estimate.)
     Widened,
 }
 

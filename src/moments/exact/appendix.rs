@@ -164,7 +164,7 @@ pub fn species_with_theta12<T: Field>(
 }
 
 /// Eq. (a19) in floating point, without the common factor, for an arbitrary reading of theta_12
-/// (used to show that readings other than theta_12 = theta fail).
+/// (it shows that readings other than theta_12 = theta fail).
 pub fn sigma_other_f64(p: &ExactParameters<f64>, theta: &[f64; 2], i: usize, theta12: f64) -> f64 {
     let j = 1 - i;
     let d = p.dimension as f64;
