@@ -4,7 +4,7 @@
 //!
 //! Three families of cases: random bytes, TOML-ish token soup (known keys, table headers and odd values), and
 //! mutations of the real scenes (`scenes/*.toml` and the embedded default): a line deleted, duplicated or swapped,
-//! a value replaced by NaN, infinities, -1, 0, 1e308, huge integers, strings or arrays, truncation, flipped bytes.
+//! a value swapped for NaN, infinities, -1, 0, 1e308, huge integers, strings or arrays, truncation, flipped bytes.
 //!
 //! Every case must return `Ok` or a typed `enskog::Error`, never panic (each case runs under
 //! `std::panic::catch_unwind`, and the failing input is printed), and an `Ok` model or run specification must
@@ -485,12 +485,12 @@ fn every_extreme_value_in_every_key_of_the_real_scenes() {
             }
             for v in VALUES {
                 let mut l = lines.clone();
-                let replaced = format!("{} = {v}", key.trim());
-                l[i] = &replaced;
+                let swapped = format!("{} = {v}", key.trim());
+                l[i] = &swapped;
                 let t = l.join("\n");
                 n += 1;
                 if let Some(what) = check(&t) {
-                    failures.push(format!("{name}: `{replaced}` (line {}): {what}", i + 1));
+                    failures.push(format!("{name}: `{swapped}` (line {}): {what}", i + 1));
                 }
             }
         }
