@@ -1,4 +1,4 @@
-//! Sampling code shared by [`super::monte_carlo`] and [`super::qmc`]: the per-collision integrand of the
+//! Sampling code shared by the Monte Carlo and quasi-Monte Carlo estimators: the per-collision integrand of the
 //! weak form of the reduced Enskog operator (eq. 17), its Sonine weights (eq. 23), the bookkeeping of the
 //! twelve Appendix coefficients, and streaming moment accumulators.
 //!
@@ -56,7 +56,7 @@ pub enum Variant {
     /// As [`Variant::Antithetic`] with a widened proposal: the (d+3)-dimensional deviate of the relative
     /// velocity scaled by [`WIDEN_G`], the centre-of-mass deviate by [`WIDEN_Z`], and the Gaussian likelihood
     /// ratios in the weight, so the tails that the degree-8 Sonine weights of the λ-coefficients reach are
-    /// sampled more often. (ζ_i0 is then no longer a zero-variance estimate.)
+    /// sampled more often. (ζ_i0 is then not a zero-variance estimate.)
     Widened,
 }
 
