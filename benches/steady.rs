@@ -1,5 +1,5 @@
 //! Closed forms in f64 and in the dual type, and cold-start steady solves (issue: Enskog theory core; the
-//! second-Sonine target of issue 12 is `steady_cold_start_sonine2` <= 20 us). Run: `cargo bench --bench steady`.
+//! second-Sonine target is `steady_cold_start_sonine2` <= 20 us). Run: `cargo bench --bench steady`.
 
 use std::hint::black_box;
 

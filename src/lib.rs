@@ -32,9 +32,6 @@ pub mod pair_correlation;
 pub mod report;
 #[cfg(all(feature = "md", feature = "dsmc", feature = "ode"))]
 pub mod reproduce;
-/// Kept for callers of `enskog::plot`: the charts live in the report layer.
-#[cfg(feature = "plot")]
-pub use report::plot;
 #[cfg(feature = "replicas")]
 pub mod run;
 pub mod scene;

@@ -1,4 +1,4 @@
-//! The second Sonine approximation against DSMC at the Fig. 1 mixture (issue 12, docs/beyond-sonine.md,
+//! The second Sonine approximation against DSMC at the Fig. 1 mixture (docs/beyond-sonine.md,
 //! Sec. 8): for the cumulant of the light species, lambda_2 (eq. (26) [eq:26]), DSMC of the kinetic equation
 //! is closer to the second Sonine than to the paper's first Sonine.
 //!

@@ -119,7 +119,7 @@ fn sweep_json_lists_points_and_rejects_bad_ranges() {
 #[test]
 fn a_scene_past_the_fluid_range_warns_on_stderr_and_keeps_stdout_json() {
     let dense = GOOD.replace("volume_fraction = 0.00785", "volume_fraction = 0.6");
-    assert_ne!(dense, GOOD, "the scene file changed: the test no longer sets phi");
+    assert_ne!(dense, GOOD, "the scene file changed: the test does not set phi");
     let out = with_scene(&dense, &["steady", "--json"]);
     assert!(out.status.success());
     let err = String::from_utf8(out.stderr).unwrap();

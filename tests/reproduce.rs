@@ -291,7 +291,7 @@ fn md_and_dsmc_agree_at_the_dilute_density_and_alpha_08_is_rejected() {
     md_against_dsmc(&p, 0.8);
 }
 
-/// The seed path component of every method is its declaration index (+1): the methods added for issue 12
+/// The seed path component of every method is its declaration index (+1): the methods beyond the first Sonine
 /// (`sonine-nonlinear`, `sonine2`) come after the five earlier ones, so no earlier job's seed, and hence no
 /// DSMC or MD number, changed when they were added.
 #[test]

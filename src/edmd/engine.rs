@@ -93,7 +93,7 @@ pub struct Simulation {
 /// φ = 0.00785 (one run each, ns per particle per window, N = 1000): kick windows (v_rms Δt ≈ 0.3 n^{-1/3})
 /// 570 at 0.5 particles per cell, 456 at 0.25, 410-420 at 0.15; windows of 2 τ without bath, 0.25 best
 /// (-10 % against 0.5), 0.15 no better than 0.5. At φ = 0.2 both give cells σ_max wide, 8-11 % faster
-/// (md-elastic) than the 1.09 σ of the former rule of 0.5 particles per cell.
+/// (md-elastic) than the 1.09 σ wide cells of 0.5 particles per cell.
 pub fn cell_occupancy(config: &Config) -> f64 {
     if config.bath.is_some() { 0.15 } else { 0.25 }
 }
@@ -465,8 +465,8 @@ impl Simulation {
 
     /// Bulk re-prediction of every particle and an O(N) rebuild of the calendar queue: from the Verlet list when it
     /// covers the window (see [`verlet`]; parallel over particles), else by the half-shell search of [`Snapshot`]
-    /// over all neighbouring cells (serial: it solves each pair once, half the work of the parallel per-particle
-    /// scan it replaced; replicas supply the parallelism).
+    /// over all neighbouring cells (serial: it solves each pair once, half the work of a parallel per-particle
+    /// scan; replicas supply the parallelism).
     fn rebuild(&mut self) {
         let window = self.config.window;
         let from_list = self.verlet.prepare(&self.state, &self.sigma, self.config.max_sigma(), window);

@@ -8,10 +8,10 @@
 //! about one per [`PER_BLOCK`] entries of the bulk rebuild): the entries of the current block sit in a small
 //! sorted vector (a few dozen entries, in L1; earliest last, so a pop is O(1) and a push is a binary search and a
 //! short move), those of later blocks in unsorted vectors, appended to in O(1); when the current block is
-//! exhausted the next block's vector is sorted. On md-elastic the sorted block is 4–5 % faster in total than the
-//! binary heap it replaced (whose unpredictable sift-down comparisons cost more than the moves). The order is the
-//! total order (time, then particle index) of the single binary heap of the first version, so the event
-//! sequence, and hence the trajectory, is the same bit for bit.
+//! exhausted the next block's vector is sorted. On md-elastic the sorted block is 4–5 % faster in total than a
+//! binary heap (whose unpredictable sift-down comparisons cost more than the moves). The order is the total
+//! order (time, then particle index) a single binary heap would give, so the event sequence, and hence the
+//! trajectory, does not depend on the queue's layout.
 
 use std::cmp::Ordering;
 
