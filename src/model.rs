@@ -70,7 +70,7 @@ impl Model {
     }
 
     /// The reduced kinetics of this model (eqs. (18) [eq:18], (28) [eq:28]) with a collision-moment closure.
-    pub fn kinetics(&self, closure: Closure) -> Kinetics {
+    pub fn kinetics<C: Closure>(&self, closure: C) -> Kinetics<C> {
         Kinetics::new(self.collision_parameters(), self.bath.as_ref().map(|b| (b, &self.mixture)), closure)
     }
 

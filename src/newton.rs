@@ -1,7 +1,85 @@
-//! A small globalised Newton solver over fixed-size vectors. It knows nothing of physics: the caller supplies
-//! the residual and its Jacobian (in this crate, from `num-dual`).
+//! A small globalised Newton solver. It knows nothing of physics: the caller supplies the residual, written
+//! once over any number type ([`Equations`]), and the Jacobian comes from `num-dual`.
+//!
+//! The unknowns are a run-time number of components ([`solve`]); the iteration itself runs on fixed-size
+//! vectors ([`solve_fixed`]), whose length [`with_const_len`] picks from the run-time one. Fixed sizes keep
+//! the dual numbers `Copy` (the kinetics is written over `Copy` numbers) and free of heap allocation, and they
+//! keep nalgebra's size-specialised arithmetic, so results do not depend on how the size was chosen.
 
 use nalgebra::{Const, DimMin, SMatrix, SVector};
+use num_dual::jacobian;
+
+use crate::kinetics::Number;
+
+/// The largest number of unknowns [`solve`] (and `transient`) accept: (ln T or ln ξ*, ln(T_1/T_2)) and up to six
+/// Sonine coefficients.
+pub const MAX_UNKNOWNS: usize = 8;
+
+/// `$body` with the constant `$n: usize` equal to the run-time length `$len` when 1 ≤ `$len` ≤
+/// [`MAX_UNKNOWNS`], else `$beyond`.
+macro_rules! with_const_len {
+    ($len:expr, $n:ident => $body:expr, beyond => $beyond:expr) => {
+        match $len {
+            1 => {
+                const $n: usize = 1;
+                $body
+            }
+            2 => {
+                const $n: usize = 2;
+                $body
+            }
+            3 => {
+                const $n: usize = 3;
+                $body
+            }
+            4 => {
+                const $n: usize = 4;
+                $body
+            }
+            5 => {
+                const $n: usize = 5;
+                $body
+            }
+            6 => {
+                const $n: usize = 6;
+                $body
+            }
+            7 => {
+                const $n: usize = 7;
+                $body
+            }
+            8 => {
+                const $n: usize = 8;
+                $body
+            }
+            _ => $beyond,
+        }
+    };
+}
+pub(crate) use with_const_len;
+
+/// A square system F(x) = 0, evaluable on any [`Number`] type (`f64`, dual numbers for the Jacobian).
+pub trait Equations {
+    /// The number of unknowns and of equations.
+    fn len(&self) -> usize;
+    /// F(x) into `f`; `x` and `f` have [`Equations::len`] components and every component of `f` is written.
+    fn residuals<D: Number>(&self, x: &[D], f: &mut [D]);
+}
+
+/// F(x) and its Jacobian at x, by forward-mode dual numbers.
+pub fn value_and_jacobian<const N: usize, E: Equations>(
+    equations: &E,
+    x: &SVector<f64, N>,
+) -> (SVector<f64, N>, SMatrix<f64, N, N>) {
+    jacobian(
+        |v| {
+            let mut f = v.clone();
+            equations.residuals(v.as_slice(), f.as_mut_slice());
+            f
+        },
+        x,
+    )
+}
 
 /// Solver settings.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -22,7 +100,7 @@ impl Default for NewtonOptions {
 
 /// What the solver did.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct NewtonReport<const N: usize> {
+pub struct FixedReport<const N: usize> {
     pub x: SVector<f64, N>,
     /// Max-norm of the residual at `x`.
     pub residual: f64,
@@ -36,11 +114,11 @@ pub struct NewtonReport<const N: usize> {
 
 /// Solve F(x) = 0 from `x0`. `eval` returns (F, dF/dx) or `None` where x is outside the domain.
 /// Globalised by a backtracking line search on |F|^2 and a cap on the step length.
-pub fn solve<const N: usize>(
+pub fn solve_fixed<const N: usize>(
     mut eval: impl FnMut(&SVector<f64, N>) -> Option<(SVector<f64, N>, SMatrix<f64, N, N>)>,
     x0: SVector<f64, N>,
     options: &NewtonOptions,
-) -> NewtonReport<N>
+) -> FixedReport<N>
 where
     Const<N>: DimMin<Const<N>, Output = Const<N>>,
 {
@@ -48,7 +126,7 @@ where
     let mut x = x0;
     let mut evaluations = 1;
     let Some((mut f, mut jac)) = eval(&x).filter(|(f, _)| finite(f)) else {
-        return NewtonReport {
+        return FixedReport {
             x,
             residual: f64::INFINITY,
             iterations: 0,
@@ -60,10 +138,10 @@ where
     let mut norm = f.amax();
     for iteration in 0..options.max_iterations {
         if norm < options.tolerance {
-            return NewtonReport { x, residual: norm, iterations: iteration, evaluations, converged: true, reason: "" };
+            return FixedReport { x, residual: norm, iterations: iteration, evaluations, converged: true, reason: "" };
         }
         let Some(mut step) = jac.lu().solve(&(-f)) else {
-            return NewtonReport {
+            return FixedReport {
                 x,
                 residual: norm,
                 iterations: iteration,
@@ -73,7 +151,7 @@ where
             };
         };
         if !finite(&step) {
-            return NewtonReport {
+            return FixedReport {
                 x,
                 residual: norm,
                 iterations: iteration,
@@ -115,7 +193,7 @@ where
                 } else {
                     "line search failed"
                 };
-                return NewtonReport {
+                return FixedReport {
                     x,
                     residual: norm,
                     iterations: iteration + 1,
@@ -127,7 +205,7 @@ where
         }
     }
     let converged = norm < options.tolerance;
-    NewtonReport {
+    FixedReport {
         x,
         residual: norm,
         iterations: options.max_iterations,
@@ -135,6 +213,50 @@ where
         converged,
         reason: if converged { "" } else { "iteration cap reached" },
     }
+}
+
+/// What the solver did.
+#[derive(Debug, Clone, PartialEq)]
+pub struct NewtonReport {
+    pub x: Vec<f64>,
+    /// Max-norm of the residual at `x`.
+    pub residual: f64,
+    pub iterations: usize,
+    /// Residual + Jacobian evaluations.
+    pub evaluations: usize,
+    pub converged: bool,
+    /// Why it stopped when not converged.
+    pub reason: &'static str,
+}
+
+impl<const N: usize> From<FixedReport<N>> for NewtonReport {
+    fn from(r: FixedReport<N>) -> NewtonReport {
+        NewtonReport {
+            x: r.x.as_slice().to_vec(),
+            residual: r.residual,
+            iterations: r.iterations,
+            evaluations: r.evaluations,
+            converged: r.converged,
+            reason: r.reason,
+        }
+    }
+}
+
+/// Solve `equations` = 0 from `x0` ([`solve_fixed`] with the num-dual Jacobian). More than [`MAX_UNKNOWNS`]
+/// unknowns (or none) is reported as not converged, at `x0`.
+pub fn solve<E: Equations>(equations: &E, x0: &[f64], options: &NewtonOptions) -> NewtonReport {
+    assert_eq!(x0.len(), equations.len(), "one start value per unknown");
+    with_const_len!(x0.len(), N => {
+        let eval = |x: &SVector<f64, N>| Some(value_and_jacobian(equations, x));
+        solve_fixed(eval, SVector::<f64, N>::from_column_slice(x0), options).into()
+    }, beyond => NewtonReport {
+        x: x0.to_vec(),
+        residual: f64::INFINITY,
+        iterations: 0,
+        evaluations: 0,
+        converged: false,
+        reason: "the number of unknowns is outside 1 ..= newton::MAX_UNKNOWNS",
+    })
 }
 
 #[cfg(test)]
@@ -149,7 +271,7 @@ mod tests {
             let (x, y) = (v[0], v[1]);
             Some((Vector2::new(10.0 * (y - x * x), 1.0 - x), Matrix2::new(-20.0 * x, 10.0, -1.0, 0.0)))
         };
-        let r = solve(eval, Vector2::new(-1.2, 1.0), &NewtonOptions::default());
+        let r = solve_fixed(eval, Vector2::new(-1.2, 1.0), &NewtonOptions::default());
         assert!(r.converged, "{r:?}");
         assert!((r.x - Vector2::new(1.0, 1.0)).amax() < 1e-12);
     }
@@ -160,7 +282,7 @@ mod tests {
         let eval = |v: &nalgebra::Vector1<f64>| {
             Some((nalgebra::Vector1::new(v[0] * v[0] + 1.0), nalgebra::Matrix1::new(2.0 * v[0])))
         };
-        let r = solve(eval, nalgebra::Vector1::new(0.5), &NewtonOptions::default());
+        let r = solve_fixed(eval, nalgebra::Vector1::new(0.5), &NewtonOptions::default());
         assert!(!r.converged);
         assert!(r.residual.is_finite() && r.x[0].is_finite());
     }

@@ -36,14 +36,13 @@ use differential_equations::prelude::{
     BackwardDifferentiationFormula, ExplicitRungeKutta, IVP, ImplicitRungeKutta, ODE,
 };
 use nalgebra::{SMatrix, SVector};
-use num_dual::{DualNum, jacobian};
+use num_dual::jacobian;
 use serde::Serialize;
 
 use crate::error::{Error, Result};
-use crate::kinetics::Closure;
-use crate::kinetics::Kinetics;
+use crate::kinetics::{AnyClosure, FirstSonineLinear, Kinetics, Number};
 use crate::model::Model;
-use crate::newton::{self, NewtonOptions};
+use crate::newton::{self, MAX_UNKNOWNS, NewtonOptions, with_const_len};
 use crate::steady::{self, Approximation};
 
 /// t/t_0 per code time unit: t_0 = σ_0 sqrt(m_0/(2T_0)), the code unit is σ_0 sqrt(m_0/T_0).
@@ -202,24 +201,29 @@ impl Transient {
     /// Set up the equations (the paper's closure); a scene without collisions (φ = 0) has no collision clock
     /// and is unsupported.
     pub fn new(model: &Model) -> Result<Transient> {
-        Transient::with_closure(model, Closure::FirstSonineLinear)
+        Transient::with_closure(model, AnyClosure::FirstSonineLinear(FirstSonineLinear))
     }
 
     /// [`Transient::new`] with the collision moments of another approximation: `maxwellian`, `sonine`,
-    /// `sonine-nonlinear`, `sonine2` (whose state has the two more components a3_i:
-    /// [`Transient::reduced_rhs_a3`]). The printed equations are steady-only (`Error::field("approximation")`).
+    /// `sonine-nonlinear`, `sonine2` (whose state has the two more components a3_i). The printed equations are
+    /// steady-only (`Error::field("approximation")`).
     pub fn with_approximation(model: &Model, approximation: Approximation) -> Result<Transient> {
-        if approximation == Approximation::Printed {
-            return Err(Error::field(
+        match approximation {
+            Approximation::Printed => Err(Error::field(
                 "approximation",
                 "`printed` is the paper's printed steady equations, which have no time map; use maxwellian | \
                  sonine | sonine-nonlinear | sonine2",
-            ));
+            )),
+            Approximation::Maxwellian
+            | Approximation::Sonine
+            | Approximation::SonineNonlinear
+            | Approximation::Sonine2 => {
+                Transient::with_closure(model, approximation.closure(&model.collision_parameters()))
+            }
         }
-        Transient::with_closure(model, approximation.closure())
     }
 
-    fn with_closure(model: &Model, closure: Closure) -> Result<Transient> {
+    fn with_closure(model: &Model, closure: AnyClosure) -> Result<Transient> {
         let m = &model.mixture;
         if m.number_density <= 0.0 {
             return Err(Error::Unsupported(
@@ -235,65 +239,74 @@ impl Transient {
 
     /// Whether the model is driven (has a bath).
     pub fn driven(&self) -> bool {
-        self.kinetics.drive.is_some()
+        self.kinetics.frame.drive.is_some()
     }
 
-    /// d y/dτ in collision time τ, y = (ln T, ln(T_1/T_2), λ_1, λ_2); the equations of the module docs.
-    pub fn reduced_rhs<D: DualNum<Primitive = f64> + Copy>(&self, y: [D; 4]) -> [D; 4] {
-        self.kinetics.time_map(y)
+    /// The number of components of the state y = (ln T, ln(T_1/T_2), the closure's Sonine coefficients).
+    pub fn state_len(&self) -> usize {
+        self.kinetics.state_len()
     }
 
-    /// d y/dt in code time: the collision clock n σ_12^{d−1} v_0 times [`Transient::reduced_rhs`].
-    pub fn rhs<D: DualNum<Primitive = f64> + Copy>(&self, y: [D; 4]) -> [D; 4] {
+    /// d y/dτ in collision time τ into `dy` (both of [`Transient::state_len`] components); the equations of the
+    /// module docs.
+    pub fn reduced_rhs<D: Number>(&self, y: &[D], dy: &mut [D]) {
+        self.kinetics.time_map(y, dy)
+    }
+
+    /// d y/dt in code time into `dy`: the collision clock n σ_12^{d−1} v_0 times [`Transient::reduced_rhs`].
+    pub fn rhs<D: Number>(&self, y: &[D], dy: &mut [D]) {
         let rate = (y[0] * 0.5).exp() * self.clock;
-        self.reduced_rhs(y).map(|v| v * rate)
+        self.reduced_rhs(y, dy);
+        for v in dy.iter_mut() {
+            *v = *v * rate;
+        }
     }
 
-    /// d y/dτ of the second Sonine, y = (ln T, ln(T_1/T_2), λ_1, λ_2, a3_1, a3_2)
-    /// ([`crate::kinetics::Kinetics::time_map_a3`]: da3_i/dτ from the sixth-degree moment equation).
-    pub fn reduced_rhs_a3<D: DualNum<Primitive = f64> + Copy>(&self, y: [D; 6]) -> [D; 6] {
-        self.kinetics.time_map_a3(y)
-    }
-
-    /// d y/dt in code time of the second Sonine (the collision clock times [`Transient::reduced_rhs_a3`]).
-    pub fn rhs_a3<D: DualNum<Primitive = f64> + Copy>(&self, y: [D; 6]) -> [D; 6] {
-        let rate = (y[0] * 0.5).exp() * self.clock;
-        self.reduced_rhs_a3(y).map(|v| v * rate)
-    }
-
-    /// Jacobian of [`Transient::rhs_a3`] by forward-mode dual numbers.
-    pub fn jacobian_a3(&self, y: &[f64; 6]) -> SMatrix<f64, 6, 6> {
+    /// Jacobian of d y/dt (code time) by forward-mode dual numbers; `N` is [`Transient::state_len`].
+    pub fn jacobian<const N: usize>(&self, y: &[f64; N]) -> SMatrix<f64, N, N> {
+        debug_assert_eq!(N, self.state_len());
         let (_, j) = jacobian(
-            |v: SVector<_, 6>| SVector::from(self.rhs_a3([v[0], v[1], v[2], v[3], v[4], v[5]])),
+            |v: SVector<_, N>| {
+                let mut dy = v.clone();
+                self.rhs(v.as_slice(), dy.as_mut_slice());
+                dy
+            },
             &SVector::from(*y),
         );
         j
     }
 
-    /// The state vector of an initial condition.
-    pub fn state(&self, initial: &Initial) -> [f64; 4] {
-        [initial.temperature.ln(), self.kinetics.ln_tau(initial.chi1), initial.lambda[0], initial.lambda[1]]
+    /// The state vector of an initial condition (the closure's higher Sonine coefficients zero).
+    pub fn state(&self, initial: &Initial) -> Vec<f64> {
+        let mut y = vec![0.0; self.state_len()];
+        y[..4].copy_from_slice(&[
+            initial.temperature.ln(),
+            self.kinetics.frame.ln_tau(initial.chi1),
+            initial.lambda[0],
+            initial.lambda[1],
+        ]);
+        y
     }
 
     /// The reported sample of a state at time t (in t_0).
-    pub fn sample(&self, t: f64, y: &[f64; 4]) -> Sample {
+    pub fn sample(&self, t: f64, y: &[f64]) -> Sample {
         let temperature = y[0].exp();
         Sample {
             t,
             temperature,
-            xi_star: self.kinetics.drive.map(|d| d.xi_unit * temperature.powf(-1.5)),
-            chi1: self.kinetics.chis(y[1])[0],
+            xi_star: self.kinetics.frame.drive.map(|d| d.xi_unit * temperature.powf(-1.5)),
+            chi1: self.kinetics.frame.chis(y[1])[0],
             lambda1: y[2],
             lambda2: y[3],
-            a3: None,
+            a3: y.get(4..).and_then(|a3| <[f64; 2]>::try_from(a3).ok()),
         }
     }
 
     /// A one-line description of a state for error messages.
-    fn describe(&self, t: f64, y: &[f64; 4]) -> String {
-        let chi = self.kinetics.chis(y[1]);
-        let p = &self.kinetics.params;
-        format!(
+    fn describe(&self, t: f64, y: &[f64]) -> String {
+        let chi = self.kinetics.frame.chis(y[1]);
+        let p = &self.kinetics.frame.params;
+        let mut text = format!(
             "t/t0 = {t:.6e}, T = {:.6e}, chi1 = {:.6e}, x1 chi1 = {:.6e}, theta = [{:.3e}, {:.3e}], lambda = [{:.3e}, {:.3e}]",
             y[0].exp(),
             chi[0],
@@ -302,64 +315,27 @@ impl Transient {
             p.big_m[1] / chi[1],
             y[2],
             y[3]
-        )
-    }
-
-    /// Jacobian of d y/dt (code time) by forward-mode dual numbers.
-    pub fn jacobian(&self, y: &[f64; 4]) -> SMatrix<f64, 4, 4> {
-        let (_, j) = jacobian(|v: SVector<_, 4>| SVector::from(self.rhs([v[0], v[1], v[2], v[3]])), &SVector::from(*y));
-        j
-    }
-}
-
-/// The ODE of one closure in code time: 4 components (first Sonine) or 6 (second Sonine, with a3_i).
-trait Field<const N: usize> {
-    fn rhs(&self, y: [f64; N]) -> [f64; N];
-    fn jacobian(&self, y: &[f64; N]) -> SMatrix<f64, N, N>;
-    fn describe(&self, t: f64, y: &[f64; N]) -> String;
-}
-
-/// The four-component system (ln T, ln(T_1/T_2), λ_1, λ_2).
-struct Four<'a>(&'a Transient);
-/// The six-component system of the second Sonine (…, a3_1, a3_2).
-struct Six<'a>(&'a Transient);
-
-impl Field<4> for Four<'_> {
-    fn rhs(&self, y: [f64; 4]) -> [f64; 4] {
-        self.0.rhs(y)
-    }
-    fn jacobian(&self, y: &[f64; 4]) -> SMatrix<f64, 4, 4> {
-        self.0.jacobian(y)
-    }
-    fn describe(&self, t: f64, y: &[f64; 4]) -> String {
-        self.0.describe(t, y)
-    }
-}
-
-impl Field<6> for Six<'_> {
-    fn rhs(&self, y: [f64; 6]) -> [f64; 6] {
-        self.0.rhs_a3(y)
-    }
-    fn jacobian(&self, y: &[f64; 6]) -> SMatrix<f64, 6, 6> {
-        self.0.jacobian_a3(y)
-    }
-    fn describe(&self, t: f64, y: &[f64; 6]) -> String {
-        format!("{}, a3 = [{:.3e}, {:.3e}]", self.0.describe(t, &[y[0], y[1], y[2], y[3]]), y[4], y[5])
+        );
+        if y.len() > 4 {
+            let higher: Vec<String> = y[4..].iter().map(|v| format!("{v:.3e}")).collect();
+            text += &format!(", a3 = [{}]", higher.join(", "));
+        }
+        text
     }
 }
 
 /// The system as the integrator sees it, counting its own right-hand-side and Jacobian evaluations (the
 /// counts do not depend on what the integrating crate chooses to report).
-struct Counted<'a, F> {
-    system: &'a F,
+struct Counted<'a> {
+    system: &'a Transient,
     functions: std::cell::Cell<usize>,
     jacobians: std::cell::Cell<usize>,
 }
 
-impl<const N: usize, F: Field<N>> ODE<f64, [f64; N]> for Counted<'_, F> {
+impl<const N: usize> ODE<f64, [f64; N]> for Counted<'_> {
     fn diff(&self, _t: f64, y: &[f64; N], dydt: &mut [f64; N]) {
         self.functions.set(self.functions.get() + 1);
-        *dydt = self.system.rhs(*y);
+        self.system.rhs(y, dydt);
     }
 
     fn jacobian(&self, _t: f64, y: &[f64; N], j: &mut Matrix<f64>) {
@@ -395,18 +371,14 @@ pub fn run_with(
     let system = Transient::with_approximation(model, approximation)?;
     check_times(times)?;
     let y0 = system.state(initial);
-    if approximation == Approximation::Sonine2 {
-        let y0 = [y0[0], y0[1], y0[2], y0[3], 0.0, 0.0];
-        let (states, statistics) = integrate(&Six(&system), y0, times, options)?;
-        let samples = states
-            .iter()
-            .map(|(t, y)| Sample { a3: Some([y[4], y[5]]), ..system.sample(*t, &[y[0], y[1], y[2], y[3]]) })
-            .collect();
-        Ok(Path { samples, statistics })
-    } else {
-        let (states, statistics) = integrate(&Four(&system), y0, times, options)?;
+    with_const_len!(y0.len(), N => {
+        let y0: [f64; N] = y0.as_slice().try_into().expect("the state has N components");
+        let (states, statistics) = integrate(&system, y0, times, options)?;
         Ok(Path { samples: states.iter().map(|(t, y)| system.sample(*t, y)).collect(), statistics })
-    }
+    }, beyond => Err(Error::Unsupported(format!(
+        "a state of {} components (at most {MAX_UNKNOWNS})",
+        y0.len()
+    ))))
 }
 
 fn check_times(times: &[f64]) -> Result<()> {
@@ -433,13 +405,14 @@ fn check_times(times: &[f64]) -> Result<()> {
 
 /// Integrate `system` from y0 at t = 0 through `times` (in t_0, checked); the state at each time.
 #[allow(clippy::type_complexity)]
-fn integrate<const N: usize, F: Field<N>>(
-    system: &F,
+fn integrate<const N: usize>(
+    system: &Transient,
     y0: [f64; N],
     times: &[f64],
     options: &Options,
 ) -> Result<(Vec<(f64, [f64; N])>, Statistics)> {
-    let f0 = system.rhs(y0);
+    let mut f0 = [0.0; N];
+    system.rhs(&y0, &mut f0);
     if !f0.iter().all(|v| v.is_finite()) {
         return Err(Error::Numerical {
             method: "transient",
@@ -516,14 +489,14 @@ fn method_name(m: Method) -> &'static str {
 
 /// First step: 1e-3 of the fastest local time scale, bounded by the infinity norm of the Jacobian (which is
 /// at least its spectral radius), and at most the segment.
-fn first_step<const N: usize, F: Field<N>>(system: &F, y0: &[f64; N], span: f64) -> f64 {
+fn first_step<const N: usize>(system: &Transient, y0: &[f64; N], span: f64) -> f64 {
     let norm = system.jacobian(y0).row_iter().map(|r| r.iter().map(|v| v.abs()).sum::<f64>()).fold(0.0, f64::max);
     if norm > 0.0 { (1e-3 / norm).min(span) } else { span * 1e-6 }
 }
 
 /// One integration from (t0, y0) to t1 (code time); returns the end state and the crate's step counts.
-fn segment<const N: usize, F: Field<N>>(
-    counted: &Counted<'_, F>,
+fn segment<const N: usize>(
+    counted: &Counted<'_>,
     t0: f64,
     t1: f64,
     y0: [f64; N],
@@ -650,18 +623,9 @@ pub fn hcs_fixed_point(model: &Model) -> Result<HcsFixedPoint> {
     }
     let system = Transient::new(model)?;
     let start = steady::solve(model, Approximation::Sonine)?;
-    let eval = |x: &SVector<f64, 3>| {
-        let (f, j) = jacobian(
-            |v: SVector<_, 3>| {
-                let r = system.reduced_rhs([v[0] * 0.0, v[0], v[1], v[2]]);
-                SVector::from([r[1], r[2], r[3]])
-            },
-            x,
-        );
-        Some((f, j))
-    };
-    let x0 = SVector::from([start.temperature_ratio.ln(), start.lambda[0], start.lambda[1]]);
-    let r = newton::solve(eval, x0, &NewtonOptions::default());
+    let map = HcsMap(&system);
+    let x0 = [start.temperature_ratio.ln(), start.lambda[0], start.lambda[1]];
+    let r = newton::solve(&map, &x0, &NewtonOptions::default());
     if !r.converged {
         return Err(Error::NoConvergence {
             solver: "Newton (transient HCS fixed point)",
@@ -670,16 +634,34 @@ pub fn hcs_fixed_point(model: &Model) -> Result<HcsFixedPoint> {
             reason: r.reason.to_string(),
         });
     }
-    let (_, j) = eval(&r.x).expect("evaluated");
+    let (_, j) = newton::value_and_jacobian(&map, &SVector::<f64, 3>::from_column_slice(&r.x));
     let rate = slowest_rate(&j)?;
     let y = [0.0, r.x[0], r.x[1], r.x[2]];
-    let cooling_rate = -system.reduced_rhs(y)[0];
+    let mut dy = [0.0; 4];
+    system.reduced_rhs(&y, &mut dy);
     Ok(HcsFixedPoint {
-        chi1: system.kinetics.chis(r.x[0])[0],
+        chi1: system.kinetics.frame.chis(r.x[0])[0],
         lambda: [r.x[1], r.x[2]],
-        cooling_rate,
+        cooling_rate: -dy[0],
         relaxation_rate: rate,
     })
+}
+
+/// The (χ_1, λ_1, λ_2) part of the time map of the paper's closure without a bath, as equations in
+/// (ln(T_1/T_2), λ_1, λ_2) (it does not depend on ln T).
+struct HcsMap<'a>(&'a Transient);
+
+impl newton::Equations for HcsMap<'_> {
+    fn len(&self) -> usize {
+        3
+    }
+
+    fn residuals<D: Number>(&self, x: &[D], f: &mut [D]) {
+        let y = [x[0] * 0.0, x[0], x[1], x[2]];
+        let mut dy = y;
+        self.0.reduced_rhs(&y, &mut dy);
+        f.copy_from_slice(&dy[1..]);
+    }
 }
 
 /// min |Re μ| over the eigenvalues μ of a Jacobian that must be stable (all Re μ < 0).

@@ -167,14 +167,16 @@ fn automatic_jacobian_matches_central_differences() {
     let m = common::model("fig1");
     let sys = System::new(&m, Approximation::Sonine).unwrap();
     let f = |v: &SVector<f64, 4>| {
-        let b = sys.balance(v[0], [v[1], v[2]], v[3]);
-        SVector::from([b.energy[0], b.energy[1], b.cumulant[0], b.cumulant[1]])
+        let mut b = SVector::<f64, 4>::zeros();
+        sys.residuals(v[0], &[v[1], v[2]], v[3], b.as_mut_slice());
+        b
     };
     let x = SVector::from([-0.3, 0.05, -0.02, -0.4]);
     let (_, jac) = num_dual::jacobian(
         |v| {
-            let b = sys.balance(v[0], [v[1], v[2]], v[3]);
-            SVector::from([b.energy[0], b.energy[1], b.cumulant[0], b.cumulant[1]])
+            let mut b = v.clone();
+            sys.residuals(v[0], &[v[1], v[2]], v[3], b.as_mut_slice());
+            b
         },
         &x,
     );
@@ -451,8 +453,9 @@ fn beyond_sonine_jacobians_match_central_differences() {
     let sys = System::new(&driven, Approximation::Sonine2).unwrap();
     check(
         |v: &[num_dual::Dual64; 6]| {
-            let (b, six) = sys.balance_a3(v[0], [v[1], v[2]], [v[4], v[5]], v[3]);
-            [b.energy[0], b.energy[1], b.cumulant[0], b.cumulant[1], six[0], six[1]]
+            let mut f = *v;
+            sys.residuals(v[0], &[v[1], v[2], v[4], v[5]], v[3], &mut f);
+            f
         },
         [-0.3, 0.05, -0.02, -0.4, 0.01, -0.03],
     );
@@ -462,16 +465,18 @@ fn beyond_sonine_jacobians_match_central_differences() {
     let sys = System::new(&hcs, Approximation::Sonine2).unwrap();
     check(
         |v: &[num_dual::Dual64; 5]| {
-            let (b, six) = sys.balance_a3(v[0], [v[1], v[2]], [v[3], v[4]], v[0] * 0.0);
-            [b.hcs, b.cumulant[0], b.cumulant[1], six[0], six[1]]
+            let mut f = *v;
+            sys.residuals(v[0], &[v[1], v[2], v[3], v[4]], v[0] * 0.0, &mut f);
+            f
         },
         [-0.3, 0.05, -0.02, 0.01, -0.03],
     );
     let sys = System::new(&driven, Approximation::SonineNonlinear).unwrap();
     check(
         |v: &[num_dual::Dual64; 4]| {
-            let b = sys.balance(v[0], [v[1], v[2]], v[3]);
-            [b.energy[0], b.energy[1], b.cumulant[0], b.cumulant[1]]
+            let mut f = *v;
+            sys.residuals(v[0], &[v[1], v[2]], v[3], &mut f);
+            f
         },
         [-0.3, 0.05, -0.02, -0.4],
     );

@@ -114,9 +114,9 @@ fn steady_state_is_a_fixed_point_of_the_rhs() {
     let s = steady::solve(&m, Approximation::Sonine).unwrap();
     let sys = Transient::new(&m).unwrap();
     let y = [s.temperature.unwrap().ln(), s.temperature_ratio.ln(), s.lambda[0], s.lambda[1]];
-    let r = sys.reduced_rhs(y);
+    let r = time_map(&sys, &y);
     println!("reduced rhs at the steady state: {}", sci(&r));
-    for v in r {
+    for &v in &r {
         assert!(v.abs() < 1e-13, "rhs at the steady state is {r:?}");
     }
 }
@@ -547,12 +547,8 @@ fn beyond_sonine_end_state_is_the_steady_state() {
             let sys = Transient::with_approximation(m, approximation).unwrap();
             let a3 = s.a3.unwrap_or([0.0; 2]);
             let y = [s.temperature.unwrap().ln(), s.temperature_ratio.ln(), s.lambda[0], s.lambda[1], a3[0], a3[1]];
-            // a3 is a state only for the second Sonine (Kinetics::time_map_a3).
-            let r = if approximation == Approximation::Sonine2 {
-                sys.reduced_rhs_a3(y).to_vec()
-            } else {
-                sys.reduced_rhs([y[0], y[1], y[2], y[3]]).to_vec()
-            };
+            // a3 is a state only for the second Sonine (the closure's Sonine unknowns).
+            let r = time_map(&sys, &y[..sys.state_len()]);
             for &v in &r {
                 assert!(v.abs() < 1e-12, "{name} {approximation:?}: time map at the steady state {r:?}");
             }
@@ -605,7 +601,7 @@ fn beyond_sonine_hcs_and_bad_approximation() {
     let m = sc.to_model().unwrap();
     let s = steady::solve(&m, Approximation::SonineNonlinear).unwrap();
     let sys = Transient::with_approximation(&m, Approximation::SonineNonlinear).unwrap();
-    let r = sys.reduced_rhs([0.0, s.temperature_ratio.ln(), s.lambda[0], s.lambda[1]]);
+    let r = time_map(&sys, &[0.0, s.temperature_ratio.ln(), s.lambda[0], s.lambda[1]]);
     for v in &r[1..] {
         assert!(v.abs() < 1e-12, "HCS time map at the non-linear steady HCS: {r:?}");
     }
@@ -626,4 +622,11 @@ fn beyond_sonine_hcs_and_bad_approximation() {
     }
     let bad = transient::run_with(&m, Approximation::Printed, &Initial::PAPER, &[0.0, 1.0], &Options::default());
     assert!(matches!(bad, Err(enskog::Error::InvalidField { .. })), "{bad:?}");
+}
+
+/// d y/dτ at y (the closure's state).
+fn time_map(sys: &Transient, y: &[f64]) -> Vec<f64> {
+    let mut dy = vec![0.0; y.len()];
+    sys.reduced_rhs(y, &mut dy);
+    dy
 }

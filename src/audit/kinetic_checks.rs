@@ -10,7 +10,7 @@ use super::Finding;
 use super::bath_checks::judge;
 use super::toolkit::{Sonine, Stream, radial_integral, relative};
 use crate::bath::{Bath, thermal_speed};
-use crate::kinetics::{self, Closure, Drive, Rates};
+use crate::kinetics::{self, Drive, FirstSonineLinear, Rates};
 use crate::mixture::{Composition, Mixture, Species, appendix_prefactor};
 use crate::model::Model;
 use crate::pair_correlation::{self, ContactModel};
@@ -536,26 +536,28 @@ pub fn steady_cumulant_equations(i: usize) -> Finding {
 /// (Fig. 1 scene). The printed drag term 2 omega* xi*^{1/3}/M_1^beta (`steady::printed::energy_rate`) lacks the
 /// factor chi_1 of eq. (18) [eq:18] (`kinetics::energy_rate`). The corrected statement also requires the steady state to
 /// be a fixed point of the transient time map (`kinetics::Kinetics::time_map`) and to zero the solver's own
-/// residuals (`steady::System::balance`).
+/// residuals (`steady::System::residuals`).
 pub fn steady_energy_condition() -> Finding {
     let scene = crate::scene::Scene::default_scene();
     let model = scene.to_model().expect("default scene");
     let s = steady::solve(&model, Approximation::Sonine).expect("default scene converges");
     let xi = s.xi_star.unwrap();
-    let k = model.kinetics(Closure::FirstSonineLinear);
+    let k = model.kinetics(FirstSonineLinear);
     let ln_tau = s.temperature_ratio.ln();
-    let r = k.rates(ln_tau, s.lambda, xi);
+    let r = k.rates(ln_tau, &s.lambda, xi);
     let (mut printed, mut corrected) = (0.0f64, 0.0f64);
     for i in 0..2 {
         let scale = r.noise[i]; // xi*/M_i^(lambda-1)
         printed = printed.max(steady::printed::energy_rate(&r, i).abs() / scale);
         corrected = corrected.max(r.energy_rate(i).abs() / scale);
     }
-    let map = k.time_map([s.temperature.unwrap().ln(), ln_tau, s.lambda[0], s.lambda[1]]);
+    let mut map = [0.0; 4];
+    k.time_map(&[s.temperature.unwrap().ln(), ln_tau, s.lambda[0], s.lambda[1]], &mut map);
     let fixed = map.iter().fold(0.0f64, |a, v| a.max(v.abs()));
     let system = steady::System::new(&model, Approximation::Sonine).expect("driven model");
-    let bal = system.balance(ln_tau, s.lambda, xi.ln());
-    let residual = bal.energy.iter().chain(&bal.cumulant).fold(0.0f64, |a, v| a.max(v.abs()));
+    let mut bal = [0.0; 4];
+    system.residuals(ln_tau, &s.lambda, xi.ln(), &mut bal);
+    let residual = bal.iter().fold(0.0f64, |a, v| a.max(v.abs()));
     judge(
         printed < 1e-12,
         corrected < 1e-12 && fixed < 1e-12 && residual < 1e-12,

@@ -35,17 +35,20 @@
 //! The closures beyond the first Sonine keep their κ- and d-only coefficient tables, built once per model,
 //! inside [`Kinetics`].
 
-use num_dual::DualNum;
-
 use crate::bath::Bath;
 use crate::mixture::Mixture;
 use crate::model::CollisionParameters;
-use crate::moments::nonlinear::Nonlinear;
-use crate::moments::sonine2::{self, Sonine2};
-use crate::moments::{Coefficients, closed};
+mod closure;
+mod sixth;
+
+pub use closure::{
+    AnyClosure, Closure, FirstSonineLinear, FirstSonineNonlinear, Maxwellian, Moments, Number, derived_equations,
+    first_sonine_residuals,
+};
+pub use sixth::{SecondSonine, Sixth};
 
 /// χ_1, χ_2 from ln(T_1/T_2): χ_1 = τ/(x_1τ + x_2), χ_2 = 1/(x_1τ + x_2) (eq. [temp]: x_1χ_1 + x_2χ_2 = 1).
-pub fn chis<D: DualNum<Primitive = f64> + Copy>(x: [f64; 2], ln_tau: D) -> [D; 2] {
+pub fn chis<D: Number>(x: [f64; 2], ln_tau: D) -> [D; 2] {
     let tau = ln_tau.exp();
     let denom = tau * x[0] + x[1];
     [tau / denom, denom.recip()]
@@ -58,49 +61,34 @@ pub fn ln_tau(x: [f64; 2], chi1: f64) -> f64 {
 }
 
 /// θ_i = M_i/χ_i, eq. (24) [eq:24].
-pub fn thetas<D: DualNum<Primitive = f64> + Copy>(big_m: [f64; 2], chi: [D; 2]) -> [D; 2] {
+pub fn thetas<D: Number>(big_m: [f64; 2], chi: [D; 2]) -> [D; 2] {
     [chi[0].recip() * big_m[0], chi[1].recip() * big_m[1]]
 }
 
 /// Λ_i* of eq. (18) [eq:18] from its three rates: the drag rate γ*/M_i^β, the noise rate ξ*/M_i^{λ−1} and the
 /// reduced partial cooling rate ζ_i* (eq. [zetaired]): Λ_i* = 2χ_i γ*/M_i^β − ξ*/M_i^{λ−1} + χ_i ζ_i*.
-pub fn energy_rate<D: DualNum<Primitive = f64> + Copy>(chi: D, drag: D, noise: D, zeta: D) -> D {
+pub fn energy_rate<D: Number>(chi: D, drag: D, noise: D, zeta: D) -> D {
     drag * chi * 2.0 - noise + chi * zeta
 }
 
 /// The collisional source of the fourth cumulant, ζ_i*(1 + λ_i/2) + 2θ_i²Σ_i/(d(d+2)): the right-hand side of
 /// eq. (28) [eq:28] without its bath terms. `zeta_product` is ζ_i*(1 + λ_i/2), whole or linearised
 /// ([`Product`]).
-fn cumulant_source<D: DualNum<Primitive = f64> + Copy>(dimension: usize, theta: D, zeta_product: D, sigma: D) -> D {
+fn cumulant_source<D: Number>(dimension: usize, theta: D, zeta_product: D, sigma: D) -> D {
     let dd = dimension as f64 * (dimension as f64 + 2.0);
     zeta_product + theta * theta * (2.0 / dd) * sigma
 }
 
 /// dλ_i/dτ of eq. (28) [eq:28] in collision time τ: 4[ζ_i*(1 + λ_i/2) + 2θ_i²Σ_i/(d(d+2))] − 2λ_i ξ*/(M_i^{λ−1}χ_i),
 /// for any collision moments ζ_i*, Σ_i (eq. (29) [eq:29]) and noise rate ξ*/M_i^{λ−1} (zero without a bath).
-pub fn cumulant_rate<D: DualNum<Primitive = f64> + Copy>(
-    dimension: usize,
-    chi: D,
-    theta: D,
-    lambda: D,
-    noise: D,
-    zeta: D,
-    sigma: D,
-) -> D {
+pub fn cumulant_rate<D: Number>(dimension: usize, chi: D, theta: D, lambda: D, noise: D, zeta: D, sigma: D) -> D {
     cumulant_source(dimension, theta, zeta * (lambda * 0.5 + 1.0), sigma) * 4.0 - noise * lambda * 2.0 / chi
 }
 
 /// The steady cumulant equation: eq. (28) [eq:28] on Λ_i* = 0 divided by 4,
 /// ζ_i* − λ_i γ*/M_i^β + 2θ_i²Σ_i/(d(d+2)) (derivation in `proofs/eq-lambda1.md`; the printed eqs. [lambda1]
 /// [lambda1], (lambda2) [lambda2] differ, see `steady::printed`).
-pub fn steady_cumulant<D: DualNum<Primitive = f64> + Copy>(
-    dimension: usize,
-    theta: D,
-    lambda: D,
-    drag: D,
-    zeta: D,
-    sigma: D,
-) -> D {
+pub fn steady_cumulant<D: Number>(dimension: usize, theta: D, lambda: D, drag: D, zeta: D, sigma: D) -> D {
     cumulant_source(dimension, theta, zeta - drag * lambda, sigma)
 }
 
@@ -134,220 +122,19 @@ impl Drive {
     }
 
     /// γ* = ω* ξ*^{1/3}, eq. [omega].
-    pub fn gamma_star<D: DualNum<Primitive = f64> + Copy>(&self, xi_star: D) -> D {
+    pub fn gamma_star<D: Number>(&self, xi_star: D) -> D {
         xi_star.cbrt() * self.omega_star
     }
 
     /// ξ* at temperature T given as ln T (eq. (15) [eq:15]: ξ* ∝ T^{−3/2}).
-    pub fn xi_star_at<D: DualNum<Primitive = f64> + Copy>(&self, ln_temperature: D) -> D {
+    pub fn xi_star_at<D: Number>(&self, ln_temperature: D) -> D {
         (ln_temperature * -1.5).exp() * self.xi_unit
     }
 
     /// (drag rate γ*/M_i^β, noise rate ξ*/M_i^{λ−1}) of both species at ξ*.
-    pub fn rates<D: DualNum<Primitive = f64> + Copy>(&self, xi_star: D) -> ([D; 2], [D; 2]) {
+    pub fn rates<D: Number>(&self, xi_star: D) -> ([D; 2], [D; 2]) {
         let gamma = self.gamma_star(xi_star);
         ([gamma / self.m_beta[0], gamma / self.m_beta[1]], [xi_star / self.m_lambda1[0], xi_star / self.m_lambda1[1]])
-    }
-}
-
-/// Where ζ_i* and Σ_i come from (module docs, "Closures").
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub enum Closure {
-    /// The moments of Maxwellians at the partial temperatures (λ_i = 0 in eqs. (31) [eq:31], (31.1) [eq:31.1]):
-    /// ζ_i* = ζ_i0, Σ_i = Σ_i0.
-    Maxwellian,
-    /// First Sonine approximation (eq. (23) [eq:23]) linear in λ: eqs. (31) [eq:31], (31.1) [eq:31.1] with the
-    /// Appendix A coefficients (`moments::closed`), as audited. The paper's closure.
-    #[default]
-    FirstSonineLinear,
-    /// First Sonine approximation (eq. (23) [eq:23]) without linearisation: ζ_i*, Σ_i exactly quadratic in λ
-    /// (`moments::nonlinear`, docs/beyond-sonine.md Sec. 1).
-    FirstSonineNonlinear,
-    /// Second Sonine approximation: eq. (23) [eq:23] plus a3_i S3(θ_i c²), moments to first order in (λ, a3)
-    /// (`moments::sonine2`); the a3_i are extra unknowns with the sixth-degree moment equations ([`Sixth`]).
-    SecondSonine,
-}
-
-/// The collision moments at one state and the Appendix coefficients they came from.
-#[derive(Debug, Clone, Copy)]
-pub struct Moments<D> {
-    /// ζ_i* (eq. [zetaired]).
-    pub zeta: [D; 2],
-    /// Σ_i (eq. (29) [eq:29]).
-    pub sigma: [D; 2],
-    /// The twelve coefficients at θ (the linear closures are built from them).
-    pub coefficients: Coefficients<D>,
-}
-
-impl Closure {
-    /// ζ_i*, Σ_i at (θ_1, θ_2) and cumulants λ (a3 = 0 for [`Closure::SecondSonine`]). One-off: the closures
-    /// beyond the first Sonine build their coefficient tables on each call; [`Kinetics`] keeps them.
-    pub fn moments<D: DualNum<Primitive = f64> + Copy>(
-        &self,
-        p: &CollisionParameters,
-        theta: [D; 2],
-        lambda: [D; 2],
-    ) -> Moments<D> {
-        Forms::new(*self, p).moments(*self, p, theta, lambda, [D::from(0.0); 2]).0
-    }
-
-    /// Whether the closure carries the sixth-degree coefficients a3_i as unknowns.
-    pub fn has_a3(&self) -> bool {
-        *self == Closure::SecondSonine
-    }
-
-    /// The treatment of the HCS product ζ_i*(1 + λ_i/2) that matches the order of the closure: linearised for
-    /// the closures linear in the Sonine coefficients (the paper's, and the "linear" second Sonine of Santos &
-    /// Montanero 2009), whole for the non-linear first Sonine (whose point is to keep the O(λ²) terms).
-    pub fn hcs_product(&self) -> Product {
-        match self {
-            Closure::FirstSonineNonlinear => Product::Full,
-            _ => Product::Linearised,
-        }
-    }
-}
-
-/// The coefficient tables of the closures beyond the first Sonine (κ- and d-only, built once per model).
-#[derive(Debug, Clone, PartialEq)]
-enum Forms {
-    Appendix,
-    Nonlinear(Box<Nonlinear>),
-    Sonine2(Box<Sonine2>),
-}
-
-impl Forms {
-    fn new(closure: Closure, p: &CollisionParameters) -> Forms {
-        match closure {
-            Closure::Maxwellian | Closure::FirstSonineLinear => Forms::Appendix,
-            Closure::FirstSonineNonlinear => Forms::Nonlinear(Box::new(Nonlinear::new(p))),
-            Closure::SecondSonine => Forms::Sonine2(Box::new(Sonine2::new(p))),
-        }
-    }
-
-    /// The moments of `closure` at (θ, λ, a3); a3 is read by the second Sonine only.
-    fn moments<D: DualNum<Primitive = f64> + Copy>(
-        &self,
-        closure: Closure,
-        p: &CollisionParameters,
-        theta: [D; 2],
-        lambda: [D; 2],
-        a3: [D; 2],
-    ) -> (Moments<D>, Sixth<D>) {
-        let c = closed::at_theta(p, theta);
-        let zero = [D::from(0.0); 2];
-        let none = Sixth { a3: zero, sixth: zero, zeta_a3: zero };
-        match (closure, self) {
-            (Closure::Maxwellian, _) => (
-                Moments {
-                    zeta: [c.species[0].zeta0, c.species[1].zeta0],
-                    sigma: [c.species[0].sigma0, c.species[1].sigma0],
-                    coefficients: c,
-                },
-                none,
-            ),
-            (Closure::FirstSonineNonlinear, Forms::Nonlinear(nl)) => {
-                let m = nl.moments_at_theta(&c, theta, lambda);
-                (Moments { zeta: m.zeta, sigma: m.sigma, coefficients: c }, none)
-            }
-            (Closure::SecondSonine, Forms::Sonine2(s2)) => {
-                let m = s2.moments_at_theta(&c, theta, lambda, a3);
-                let zeta_a3 = [m.zeta[0] - c.zeta(0, lambda), m.zeta[1] - c.zeta(1, lambda)];
-                (Moments { zeta: m.zeta, sigma: m.sigma, coefficients: c }, Sixth { a3, sixth: m.sixth, zeta_a3 })
-            }
-            // FirstSonineLinear (a Forms built for another closure never reaches here: Kinetics builds its own)
-            _ => (
-                Moments {
-                    zeta: [c.zeta(0, lambda), c.zeta(1, lambda)],
-                    sigma: [c.sigma(0, lambda), c.sigma(1, lambda)],
-                    coefficients: c,
-                },
-                none,
-            ),
-        }
-    }
-}
-
-/// The second-Sonine part of a state (zero for the other closures): a3_i, the sixth-degree collision moments
-/// Σ6_i = Σ_j ∫c⁶ J*_ij, and the a3 terms of ζ_i* (which the linearised HCS product keeps, being linear).
-#[derive(Debug, Clone, Copy)]
-pub struct Sixth<D> {
-    pub a3: [D; 2],
-    pub sixth: [D; 2],
-    pub zeta_a3: [D; 2],
-}
-
-impl<D: DualNum<Primitive = f64> + Copy> Sixth<D> {
-    /// da3_i/dτ from the sixth-degree moment equation in the form of eq. (28) [eq:28]
-    /// (`sonine2::sixth_degree_equation`) with (3/2)ξ*Λ* d/dξ* = d/dτ: given dλ_i/dτ,
-    /// da3_i/dτ = (3/2) dλ_i/dτ + 3ν_i(λ_i − a3_i) − 3ζ_i*(1 + 3λ_i/2 − a3_i) − 8θ_i³Σ6_i/(d(d+2)(d+4)),
-    /// ν_i = ξ*/(M_i^{λ−1}χ_i) (zero without a bath).
-    pub fn a3_rate(&self, r: &Rates<D>, i: usize, dlambda: D) -> D {
-        let nu = r.noise[i] / r.chi[i];
-        // Λ* = 2/3 makes the factor (3/2)Λ* of the rates one; da3/dτ enters with coefficient −1.
-        sonine2::sixth_degree_equation(
-            r.dimension,
-            r.theta[i],
-            r.lambda[i],
-            self.a3[i],
-            D::from(2.0 / 3.0),
-            dlambda,
-            D::from(0.0),
-            nu,
-            r.moments.zeta[i],
-            self.sixth[i],
-        )
-    }
-
-    /// The steady sixth-degree equation on Λ_i* = 0 (ν_i = 2γ*/M_i^β + ζ_i*):
-    /// 6γ_i(λ_i − a3_i) − 3ζ_i*(1 + λ_i/2) − 8θ_i³Σ6_i/(d(d+2)(d+4)), the fixed point of [`Sixth::a3_rate`].
-    pub fn steady_sixth(&self, r: &Rates<D>, i: usize) -> D {
-        let zero = D::from(0.0);
-        let nu = r.drag[i] * 2.0 + r.moments.zeta[i];
-        sonine2::sixth_degree_equation(
-            r.dimension,
-            r.theta[i],
-            r.lambda[i],
-            self.a3[i],
-            zero,
-            zero,
-            zero,
-            nu,
-            r.moments.zeta[i],
-            self.sixth[i],
-        )
-    }
-
-    /// The HCS sixth-degree condition (no bath, fixed point): −3ζ_i*(1 + 3λ_i/2 − a3_i) − 8θ_i³Σ6_i/(d(d+2)(d+4)),
-    /// with the product whole or linearised (ζ_i0(1 + 3λ_i/2 − a3_i) + (ζ_i* − ζ_i0), the "linear" second
-    /// Sonine).
-    pub fn hcs_sixth(&self, r: &Rates<D>, i: usize, product: Product) -> D {
-        let zero = D::from(0.0);
-        let zeta0 = r.moments.coefficients.species[i].zeta0;
-        let (z, rest) = match product {
-            Product::Full => (r.moments.zeta[i], zero),
-            Product::Linearised => (zeta0, (r.moments.zeta[i] - zeta0) * -3.0),
-        };
-        sonine2::sixth_degree_equation(
-            r.dimension,
-            r.theta[i],
-            r.lambda[i],
-            self.a3[i],
-            zero,
-            zero,
-            zero,
-            zero,
-            z,
-            self.sixth[i],
-        ) + rest
-    }
-
-    /// The HCS cumulant condition ([`Rates::hcs_cumulant`]) with the a3 terms of ζ_i* kept in the linearised
-    /// product (they are linear).
-    pub fn hcs_cumulant(&self, r: &Rates<D>, i: usize, product: Product) -> D {
-        match product {
-            Product::Full => r.hcs_cumulant(i, product),
-            Product::Linearised => r.hcs_cumulant(i, product) + self.zeta_a3[i],
-        }
     }
 }
 
@@ -359,16 +146,6 @@ pub enum Product {
     /// Linear in λ: ζ_i0(1 + λ_i/2) + ζ_ii λ_i + ζ_ij λ_j (the steady solver's HCS; it differs from the full
     /// product at O(λ²)). Defined for the linear closures, whose coefficients it reads.
     Linearised,
-}
-
-/// The reduced kinetics of one model.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Kinetics {
-    pub params: CollisionParameters,
-    /// The bath; `None` for the undriven (HCS) problem.
-    pub drive: Option<Drive>,
-    pub closure: Closure,
-    forms: Forms,
 }
 
 /// Every rate of eqs. (18) [eq:18], (28) [eq:28] at one state (χ_1, λ, ξ*), generic over the number type.
@@ -386,15 +163,17 @@ pub struct Rates<D> {
     pub noise: [D; 2],
 }
 
-impl Kinetics {
-    /// The kinetics of a model with a closure. A collisionless driven model (φ = 0) has ω* = ∞: the methods reject
-    /// it with a typed error before they build the kinetics (`steady::System::new`, `transient::Transient::new`).
-    pub fn new(params: CollisionParameters, bath: Option<(&Bath, &Mixture)>, closure: Closure) -> Kinetics {
-        Kinetics { params, drive: bath.map(|(b, m)| Drive::new(b, m)), closure, forms: Forms::new(closure, &params) }
-    }
+/// The closure-independent part of the reduced kinetics of one model: the collision parameters and the bath.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Frame {
+    pub params: CollisionParameters,
+    /// The bath; `None` for the undriven (HCS) problem.
+    pub drive: Option<Drive>,
+}
 
+impl Frame {
     /// χ_1, χ_2 from ln(T_1/T_2) ([`chis`]).
-    pub fn chis<D: DualNum<Primitive = f64> + Copy>(&self, ln_tau: D) -> [D; 2] {
+    pub fn chis<D: Number>(&self, ln_tau: D) -> [D; 2] {
         chis(self.params.x, ln_tau)
     }
 
@@ -403,55 +182,88 @@ impl Kinetics {
         ln_tau(self.params.x, chi1)
     }
 
-    /// All rates at (ln(T_1/T_2), λ, ξ*); `xi_star` is ignored without a bath (a3 = 0 for the second Sonine).
-    pub fn rates<D: DualNum<Primitive = f64> + Copy>(&self, ln_tau: D, lambda: [D; 2], xi_star: D) -> Rates<D> {
-        self.rates_a3(ln_tau, lambda, [D::from(0.0); 2], xi_star).0
+    /// ξ* at temperature T given as ln T (eq. (15) [eq:15]); without a bath zero, as ln T · 0.
+    pub fn xi_star_at<D: Number>(&self, ln_temperature: D) -> D {
+        match self.drive {
+            Some(dr) => dr.xi_star_at(ln_temperature),
+            None => ln_temperature * 0.0,
+        }
     }
 
-    /// All rates at (ln(T_1/T_2), λ, a3, ξ*) and the second-Sonine part of the state ([`Sixth`]; zero and
-    /// a3 ignored for the other closures).
-    pub fn rates_a3<D: DualNum<Primitive = f64> + Copy>(
+    /// The rates at (ln(T_1/T_2), λ, ξ*) with the collision moments `moments(θ)` returns, and what else it
+    /// returns with them (the higher-degree moments of a closure); `xi_star` is ignored without a bath.
+    pub fn rates_with<D: Number, E>(
         &self,
         ln_tau: D,
         lambda: [D; 2],
-        a3: [D; 2],
         xi_star: D,
-    ) -> (Rates<D>, Sixth<D>) {
+        moments: impl FnOnce([D; 2]) -> (Moments<D>, E),
+    ) -> (Rates<D>, E) {
         let chi = self.chis(ln_tau);
         let theta = thetas(self.params.big_m, chi);
-        let (moments, sixth) = self.forms.moments(self.closure, &self.params, theta, lambda, a3);
+        let (moments, extra) = moments(theta);
         let (drag, noise) = match self.drive {
             Some(dr) => dr.rates(xi_star),
             None => ([D::from(0.0); 2], [D::from(0.0); 2]),
         };
-        (Rates { dimension: self.params.dimension, x: self.params.x, chi, theta, lambda, moments, drag, noise }, sixth)
+        (Rates { dimension: self.params.dimension, x: self.params.x, chi, theta, lambda, moments, drag, noise }, extra)
     }
 
-    /// The time map d y/dτ, y = (ln T, ln(T_1/T_2), λ_1, λ_2), in collision time τ (module docs): the
-    /// right-hand side of the transient problem, whose fixed points are the steady states.
-    pub fn time_map<D: DualNum<Primitive = f64> + Copy>(&self, y: [D; 4]) -> [D; 4] {
-        let xi = match self.drive {
-            Some(dr) => dr.xi_star_at(y[0]),
-            None => y[0] * 0.0,
-        };
-        self.rates(y[1], [y[2], y[3]], xi).time_map()
+    /// ξ* from the steady unknown ln ξ* (driven); without a bath the unknown is a placeholder, passed on.
+    pub fn steady_xi_star<D: Number>(&self, ln_xi: D) -> D {
+        if self.drive.is_some() { ln_xi.exp() } else { ln_xi }
     }
 
-    /// The time map of the second Sonine, y = (ln T, ln(T_1/T_2), λ_1, λ_2, a3_1, a3_2): [`Kinetics::time_map`]
-    /// at a3 and da3_i/dτ from the sixth-degree equation ([`Sixth::a3_rate`]). For the other closures a3 is
-    /// carried along by the same equation with Σ6 = 0 and does not feed back; use [`Kinetics::time_map`].
-    pub fn time_map_a3<D: DualNum<Primitive = f64> + Copy>(&self, y: [D; 6]) -> [D; 6] {
-        let xi = match self.drive {
-            Some(dr) => dr.xi_star_at(y[0]),
-            None => y[0] * 0.0,
-        };
-        let (r, six) = self.rates_a3(y[1], [y[2], y[3]], [y[4], y[5]], xi);
-        let m = r.time_map();
-        [m[0], m[1], m[2], m[3], six.a3_rate(&r, 0, m[2]), six.a3_rate(&r, 1, m[3])]
+    /// A positive collision-frequency scale of species i at (θ_i, θ_j), used to make residuals relative.
+    pub fn frequency<D: Number>(&self, i: usize, theta: [D; 2]) -> D {
+        let p = &self.params;
+        let j = 1 - i;
+        let own = theta[i].sqrt().recip() * (p.x[i] * p.g[i][i] * p.size_factor[i][i]);
+        let cross = ((theta[i] + theta[j]) / (theta[i] * theta[j])).sqrt() * (p.x[j] * p.g[i][j] * p.size_factor[i][j]);
+        (own + cross) * p.prefactor
     }
 }
 
-impl<D: DualNum<Primitive = f64> + Copy> Rates<D> {
+/// The reduced kinetics of one model: its [`Frame`] and a collision-moment [`Closure`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct Kinetics<C = AnyClosure> {
+    pub frame: Frame,
+    pub closure: C,
+}
+
+impl<C: Closure> Kinetics<C> {
+    /// The kinetics of a model with a closure. A collisionless driven model (φ = 0) has ω* = ∞: the methods reject
+    /// it with a typed error before they build the kinetics (`steady::System::new`, `transient::Transient::new`).
+    pub fn new(params: CollisionParameters, bath: Option<(&Bath, &Mixture)>, closure: C) -> Kinetics<C> {
+        Kinetics { frame: Frame { params, drive: bath.map(|(b, m)| Drive::new(b, m)) }, closure }
+    }
+
+    /// Length of the time map's state y = (ln T, ln(T_1/T_2), the closure's Sonine coefficients).
+    pub fn state_len(&self) -> usize {
+        2 + self.closure.sonine_unknowns()
+    }
+
+    /// All rates at (ln(T_1/T_2), Sonine coefficients, ξ*); `xi_star` is ignored without a bath.
+    pub fn rates<D: Number>(&self, ln_tau: D, sonine: &[D], xi_star: D) -> Rates<D> {
+        let p = &self.frame.params;
+        self.frame
+            .rates_with(ln_tau, [sonine[0], sonine[1]], xi_star, |theta| (self.closure.moments(p, theta, sonine), ()))
+            .0
+    }
+
+    /// The time map d y/dτ in collision time τ (module docs) into `dy`: the right-hand side of the transient
+    /// problem, whose fixed points are the steady states. `y` and `dy` have [`Kinetics::state_len`] components.
+    pub fn time_map<D: Number>(&self, y: &[D], dy: &mut [D]) {
+        self.closure.time_map(&self.frame, y, dy)
+    }
+
+    /// The steady residuals at (ln(T_1/T_2), Sonine coefficients, ln ξ*) into `f` ([`Closure::steady_residuals`]).
+    pub fn steady_residuals<D: Number>(&self, ln_tau: D, sonine: &[D], ln_xi: D, f: &mut [D]) {
+        self.closure.steady_residuals(&self.frame, ln_tau, sonine, ln_xi, f)
+    }
+}
+
+impl<D: Number> Rates<D> {
     /// The time map at this state: (d ln T/dτ, d ln(T_1/T_2)/dτ, dλ_1/dτ, dλ_2/dτ) = (−Λ*, Λ_2*/χ_2 − Λ_1*/χ_1,
     /// eq. (28) [eq:28] for i = 1, 2), Λ* = x_1Λ_1* + x_2Λ_2* (eqs. (16) [eq:16], (18) [eq:18], (21) [eq:21]).
     pub fn time_map(&self) -> [D; 4] {
@@ -539,9 +351,9 @@ mod tests {
         let k = Kinetics::new(
             model.collision_parameters(),
             model.bath.as_ref().map(|b| (b, &model.mixture)),
-            Closure::FirstSonineLinear,
+            FirstSonineLinear,
         );
-        let r = k.rates(0.3f64, [0.05, -0.02], 0.4);
+        let r = k.rates(0.3f64, &[0.05, -0.02], 0.4);
         for i in 0..2 {
             // The noise rate that makes Λ_i* = 0: ξ*/M^{λ−1} = χ_i (2γ*/M^β + ζ_i*).
             let shell = Rates {
@@ -566,8 +378,8 @@ mod tests {
     #[test]
     fn steady_sixth_is_the_a3_rate_on_the_energy_shell() {
         let model = Scene::default_scene().to_model().unwrap();
-        let k = model.kinetics(Closure::SecondSonine);
-        let (r, six) = k.rates_a3(0.3f64, [0.05, -0.02], [0.01, -0.03], 0.4);
+        let k = model.kinetics(SecondSonine::new(&model.collision_parameters()));
+        let (r, six) = k.closure.rates(&k.frame, 0.3f64, &[0.05, -0.02, 0.01, -0.03], 0.4);
         let shell = Rates {
             noise: [r.chi[0] * (2.0 * r.drag[0] + r.moments.zeta[0]), r.chi[1] * (2.0 * r.drag[1] + r.moments.zeta[1])],
             ..r
@@ -579,7 +391,7 @@ mod tests {
             assert!(rhs.abs() > 1e-3, "not vacuous");
             assert!((six.a3_rate(&r, i, 0.0) - six.steady_sixth(&r, i)).abs() > 1e-3);
         }
-        let linear = model.kinetics(Closure::FirstSonineLinear).rates(0.3f64, [0.05, -0.02], 0.4);
+        let linear = model.kinetics(FirstSonineLinear).rates(0.3f64, &[0.05, -0.02], 0.4);
         assert!((linear.moments.zeta[1] - r.moments.zeta[1]).abs() > 1e-6);
         assert!((linear.moments.sigma[1] - r.moments.sigma[1]).abs() > 1e-6);
         assert_eq!(six.zeta_a3[1], r.moments.zeta[1] - linear.moments.zeta[1]);
@@ -592,9 +404,9 @@ mod tests {
         let mut scene = Scene::default_scene();
         scene.bath = None;
         let model = scene.to_model().unwrap();
-        let k = model.kinetics(Closure::FirstSonineLinear);
+        let k = model.kinetics(FirstSonineLinear);
         for lambda in [[0.1, -0.05], [0.01, -0.005]] {
-            let r = k.rates(0.2f64, lambda, 0.0);
+            let r = k.rates(0.2f64, &lambda, 0.0);
             for i in 0..2 {
                 let s = &r.moments.coefficients.species[i];
                 let dropped = (s.zeta_self * lambda[i] + s.zeta_other * lambda[1 - i]) * lambda[i] * 0.5;
@@ -603,8 +415,8 @@ mod tests {
                 assert!(dropped.abs() > 0.0);
             }
         }
-        let maxwellian = model.kinetics(Closure::Maxwellian).rates(0.2f64, [0.3, 0.3], 0.0);
-        let linear = k.rates(0.2f64, [0.0, 0.0], 0.0);
+        let maxwellian = model.kinetics(Maxwellian).rates(0.2f64, &[0.3, 0.3], 0.0);
+        let linear = k.rates(0.2f64, &[0.0, 0.0], 0.0);
         assert_eq!(maxwellian.moments.zeta, linear.moments.zeta);
         assert_eq!(maxwellian.moments.sigma, linear.moments.sigma);
     }

@@ -1,0 +1,196 @@
+//! Homogeneous steady state (Sec. III.B): chi_1, lambda_1, lambda_2 and xi* from Lambda_1* = Lambda_2* = 0
+//! (eq. (18) [eq:18]) and the steady cumulant equations derived from eq. (28) [eq:28], solved by Newton's method with the
+//! Jacobian from `num-dual`. Also the undriven homogeneous cooling state (HCS) and the pure-noise bath.
+//!
+//! The steady cumulant equation used here (derivation in `proofs/eq-lambda1.md`): with Lambda_i* = 0, eq. (28) [eq:28]
+//! reduces exactly to
+//! `zeta_i* - gamma* lambda_i / M_i^beta + 2 theta_i^2 Sigma_i / (d(d+2)) = 0`, which is linear in lambda once
+//! zeta_i* and Sigma_i are (eqs. (31) [eq:31], (31.1) [eq:31.1]). The printed eqs. [lambda1]-[lambda2] differ; they are reachable
+//! as [`Approximation::Printed`]. In the HCS (no bath), eq. (28) [eq:28] with xi* = gamma* = 0 linearised in lambda
+//! gives `zeta_i0 (1 + lambda_i/2) + zeta_ii lambda_i + zeta_ij lambda_j + 2 theta_i^2 Sigma_i / (d(d+2)) = 0`.
+//!
+//! Beyond the first Sonine approximation (docs/beyond-sonine.md): [`Approximation::SonineNonlinear`]
+//! solves the same equations with zeta_i*, Sigma_i quadratic in lambda (and the HCS product kept whole);
+//! [`Approximation::Sonine2`] adds the unknowns a3_1, a3_2 and the sixth-degree moment equations
+//! (`kinetics::Sixth::steady_sixth` on Lambda_i* = 0, `Sixth::hcs_sixth` without a bath).
+//!
+//! # Solver
+//! The equations and their unknowns come from the approximation's closure ([`crate::kinetics::Closure`]); the
+//! unknowns are (ln tau, the closure's Sonine coefficients, ln xi*) in the order of [`Layout`]. One staged solve
+//! serves every closure: Newton on the Maxwellian problem (ln tau and ln xi* driven, ln tau in the HCS, every
+//! Sonine coefficient zero), then Newton on the full system from there ([`System::solve_stage`]). The HCS has
+//! its own fallbacks (`hcs.rs`).
+
+use serde::Serialize;
+
+use crate::error::{Error, Result};
+use crate::kinetics::{AnyClosure, Closure, Drive, FirstSonineLinear, FirstSonineNonlinear, Maxwellian, SecondSonine};
+use crate::model::{CollisionParameters, Model};
+use crate::moments::Coefficients;
+use crate::newton::{NewtonOptions, NewtonReport};
+
+mod hcs;
+pub mod printed;
+mod system;
+
+pub use system::{Layout, System};
+
+/// Which approximation to the scaled distributions.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Approximation {
+    /// lambda_i = 0: Maxwellians at the partial temperatures.
+    Maxwellian,
+    /// First Sonine approximation, linear in lambda (eqs. (31) [eq:31], (31.1) [eq:31.1]), with the audited equations.
+    Sonine,
+    /// The paper's printed eqs. [lambda1], [lambda2], [Lambda1=0] (drag term without chi_i) with the printed
+    /// Appendix: kept to show the difference the audit makes.
+    Printed,
+    /// First Sonine without linearisation in lambda (`kinetics::Closure::FirstSonineNonlinear`): the same
+    /// equations with zeta_i*, Sigma_i quadratic in lambda; the HCS keeps the product zeta_i*(1 + lambda_i/2)
+    /// whole.
+    SonineNonlinear,
+    /// Second Sonine (`kinetics::Closure::SecondSonine`): unknowns a3_1, a3_2 in addition, with the
+    /// sixth-degree moment equations (`kinetics::Sixth::steady_sixth`, HCS: `Sixth::hcs_sixth` linearised).
+    Sonine2,
+}
+
+impl Approximation {
+    /// The collision-moment closure of the approximation for a model's collision parameters (the closures
+    /// beyond the first Sonine build their coefficient tables here).
+    pub fn closure(self, p: &CollisionParameters) -> AnyClosure {
+        match self {
+            Approximation::Maxwellian => AnyClosure::Maxwellian(Maxwellian),
+            Approximation::Sonine => AnyClosure::FirstSonineLinear(FirstSonineLinear),
+            Approximation::Printed => AnyClosure::Printed(printed::Printed),
+            Approximation::SonineNonlinear => AnyClosure::FirstSonineNonlinear(FirstSonineNonlinear::new(p)),
+            Approximation::Sonine2 => AnyClosure::SecondSonine(SecondSonine::new(p)),
+        }
+    }
+
+    /// The approximation whose system runs the Maxwellian stage of the solve: the same equations at zero Sonine
+    /// coefficients, on the Maxwellian closure where the closure's higher terms would be evaluated for nothing.
+    fn maxwellian_stage(self) -> Approximation {
+        match self {
+            Approximation::Maxwellian | Approximation::Sonine | Approximation::Printed => self,
+            Approximation::SonineNonlinear | Approximation::Sonine2 => Approximation::Maxwellian,
+        }
+    }
+
+    /// The name of the full Newton solve in errors.
+    fn solver(self, driven: bool) -> &'static str {
+        match (self, driven) {
+            (Approximation::Sonine2, true) => "Newton (second-Sonine steady state)",
+            (Approximation::Sonine2, false) => "Newton (second-Sonine HCS)",
+            (Approximation::Maxwellian, true) => "Newton (Maxwellian steady state)",
+            (Approximation::Maxwellian, false) => "Newton (Maxwellian HCS)",
+            (Approximation::Sonine | Approximation::Printed | Approximation::SonineNonlinear, true) => {
+                "Newton (Sonine steady state)"
+            }
+            (Approximation::Sonine | Approximation::Printed | Approximation::SonineNonlinear, false) => {
+                "Newton (Sonine HCS)"
+            }
+        }
+    }
+}
+
+impl std::str::FromStr for Approximation {
+    type Err = String;
+    fn from_str(s: &str) -> std::result::Result<Self, String> {
+        match s {
+            "maxwellian" => Ok(Approximation::Maxwellian),
+            "sonine" => Ok(Approximation::Sonine),
+            "printed" => Ok(Approximation::Printed),
+            "sonine-nonlinear" => Ok(Approximation::SonineNonlinear),
+            "sonine2" => Ok(Approximation::Sonine2),
+            other => Err(format!(
+                "unknown approximation `{other}` (maxwellian | sonine | printed | sonine-nonlinear | sonine2)"
+            )),
+        }
+    }
+}
+
+/// The steady (or HCS) state and how it was found.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SteadyState {
+    pub approximation: Approximation,
+    /// T1/T2.
+    pub temperature_ratio: f64,
+    /// chi_i = T_i / T.
+    pub chi: [f64; 2],
+    /// Fourth cumulants lambda_i (eq. (26) [eq:26]).
+    pub lambda: [f64; 2],
+    /// Sixth-degree Sonine coefficients a3_i (second Sonine only; `None` and absent from JSON otherwise).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub a3: Option<[f64; 2]>,
+    /// Reduced noise xi* (eq. (15) [eq:15]); `None` for the HCS.
+    pub xi_star: Option<f64>,
+    /// Reduced drag omega* (eq. omega); `None` for the HCS.
+    pub omega_star: Option<f64>,
+    /// Steady granular temperature T in T0; `None` for the HCS (it decays by Haff's law).
+    pub temperature: Option<f64>,
+    /// Reduced partial cooling rates zeta_i* (eq. [zetaired]) at the state, from the approximation's closure.
+    pub zeta: [f64; 2],
+    /// Total reduced cooling rate zeta* = sum_i x_i chi_i zeta_i* (eq. zeta).
+    pub cooling_rate: f64,
+    /// The twelve Appendix coefficients at the state.
+    #[serde(skip)]
+    pub coefficients: Coefficients<f64>,
+    pub iterations: usize,
+    pub evaluations: usize,
+    /// Max-norm of the (relative) residual at the solution.
+    pub residual: f64,
+}
+
+/// Solve the steady state of the model (the HCS when the model has no bath).
+pub fn solve(model: &Model, approximation: Approximation) -> Result<SteadyState> {
+    solve_with(model, approximation, &NewtonOptions::default())
+}
+
+/// [`solve`] with explicit solver settings: the Maxwellian stage, then the full system (module docs).
+pub fn solve_with(model: &Model, approximation: Approximation, options: &NewtonOptions) -> Result<SteadyState> {
+    let system = System::new(model, approximation)?;
+    let stage_approximation = approximation.maxwellian_stage();
+    let own_stage = stage_approximation == approximation;
+    let stage_system = if own_stage { None } else { Some(System::new(model, stage_approximation)?) };
+    let stage_system = stage_system.as_ref().unwrap_or(&system);
+    let driven = system.driving.is_some();
+    let solves_sonine = system.closure().steady_sonine();
+    // As a start for the full system the Maxwellian state need not be polished (driven).
+    let stage_options = match (driven, solves_sonine) {
+        (true, true) => NewtonOptions { tolerance: options.tolerance.max(1e-6), ..*options },
+        (true, false) | (false, _) => *options,
+    };
+    let (ln_tau, ln_xi) = system.maxwellian_start();
+    let start = if driven { vec![ln_tau, ln_xi] } else { vec![ln_tau] };
+    let max = check(stage_system.solve_stage(false, &start, &stage_options), Approximation::Maxwellian.solver(driven))?;
+    if !driven {
+        return hcs::solve(model, &system, &max, options);
+    }
+    if !solves_sonine {
+        return Ok(system.state(&system.layout(false), &max.x, max.iterations, max.evaluations, max.residual));
+    }
+    let layout = system.layout(true);
+    let mut x0 = vec![0.0; layout.len()];
+    x0[Layout::LN_TAU] = max.x[Layout::LN_TAU];
+    x0[layout.ln_xi().expect("driven")] = max.x[system.layout(false).ln_xi().expect("driven")];
+    let full = check(system.solve_stage(true, &x0, options), approximation.solver(true))?;
+    let (iterations, evaluations) = (max.iterations + full.iterations, max.evaluations + full.evaluations);
+    Ok(system.state(&layout, &full.x, iterations, evaluations, full.residual))
+}
+
+fn check(r: NewtonReport, solver: &'static str) -> Result<NewtonReport> {
+    if r.converged {
+        Ok(r)
+    } else {
+        Err(Error::NoConvergence {
+            solver,
+            iterations: r.iterations,
+            residual: r.residual,
+            reason: r.reason.to_string(),
+        })
+    }
+}
+
+/// Bath exponents and omega*, the fixed inputs of the driven problem (one struct with the transient's).
+pub type Driving = Drive;
