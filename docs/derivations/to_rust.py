@@ -1,4 +1,5 @@
-"""Transcribe the pair integrals of beyond_sonine.json into Rust (src/moments/nonlinear.rs, sonine2.rs).
+"""Transcribe the pair integrals of beyond_sonine.json into Rust (the generated src/moments/pair_integrals.rs,
+used by src/moments/nonlinear.rs and sonine2.rs).
 
 Each P(theta_i, theta_j, kappa, d) is homogeneous in (theta_i, theta_j); with t = theta_i/theta_j it is
 

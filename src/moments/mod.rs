@@ -11,6 +11,7 @@ pub mod exact;
 #[cfg(feature = "quadrature")]
 pub mod monte_carlo;
 pub mod nonlinear;
+mod pair_integrals;
 #[cfg(feature = "quadrature")]
 pub mod qmc;
 pub mod ring;

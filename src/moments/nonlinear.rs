@@ -11,8 +11,8 @@
 //! Route (docs/beyond-sonine.md): the pair integral of docs/exact.md, eq. (E),
 //!   int psi J*_ij |_(lambda_i lambda_j) = common sqrt(B_ij) w_ij P_psi(theta_i, theta_j, kappa_ij, d),
 //! with common = pi^{(d-1)/2}/Gamma(d/2), B_ij = theta_i theta_j/(theta_i+theta_j), kappa_ij = mu_ji (1 + alpha_ij),
-//! was evaluated symbolically in d (docs/derivations/beyond_sonine.py) and transcribed here
-//! (docs/derivations/to_rust.py). The lambda_i^2 term is the i-i pair at theta_j = theta_i,
+//! was evaluated symbolically in d (docs/derivations/beyond_sonine.py) and transcribed by
+//! docs/derivations/to_rust.py into the generated `pair_integrals.rs`. The lambda_i^2 term is the i-i pair at theta_j = theta_i,
 //! kappa_ii = (1 + alpha_ii)/2; the lambda_i lambda_j term is the i-j pair. In the Appendix's variables,
 //! t = theta_i/theta_j and k = kappa (1 + t), the cooling-rate term reads
 //!   zeta_ij^(2) = -(3/(128 d)) common w_ij kappa t^{3/2} theta_j^{-1/2} (1 + t)^{-7/2} (3k - 8t + 2),
@@ -23,6 +23,7 @@
 use num_dual::DualNum;
 use serde::Serialize;
 
+pub use super::pair_integrals::{pair_c2_l_l, pair_c4_l_l};
 use super::ring::{Lift, Pair, PairPoly, Parts, RingParameters, Scalar};
 use super::{Coefficients, closed};
 use crate::error::{Error, Result};
@@ -201,57 +202,4 @@ pub fn try_moments(p: &CollisionParameters, chi1: f64, lambda: [f64; 2]) -> Resu
         return Err(Error::field("lambda", format!("must be finite, got {lambda:?}")));
     }
     Ok(moments(p, chi1, lambda))
-}
-
-// The pair integrals below are transcribed from docs/derivations/beyond_sonine.json by
-// docs/derivations/to_rust.py. Gradings: "l" is the (lambda/4) S factor of eq. (23), "m" the Maxwellian
-// factor.
-
-/// Pair integral `2:l:l` (psi = c^2; gradings l x l), over common sqrt(B) w_ij.
-///
-/// P = 3*kappa*(3*kappa*ti + 3*kappa*tj - 8*ti + 2*tj)/(256*(ti + tj)^3)
-///
-/// = tj^-2 t^0 (1+t)^-3 sum_n c_n t^n, t = ti/tj.
-pub fn pair_c2_l_l<T: Scalar>(kappa: &T, d: &T) -> PairPoly<T> {
-    let _ = d;
-    let c = vec![
-        T::ratio(3, 256) * kappa.clone() * (T::int(3) * kappa.clone() + T::int(2)),
-        T::ratio(3, 256) * kappa.clone() * (T::int(3) * kappa.clone() - T::int(8)),
-    ];
-    PairPoly { c, h: -2, a: 0, b: 3 }
-}
-
-/// Pair integral `4:l:l` (psi = c^4; gradings l x l), over common sqrt(B) w_ij.
-///
-/// P = -kappa*(12*d*kappa*ti^3 + 27*d*kappa*ti^2*tj + 18*d*kappa*ti*tj^2 + 3*d*kappa*tj^3 - 16*d*ti^3 + 18*d*ti*tj^2 + 2*d*tj^3 + 30*kappa^3*ti^3 + 90*kappa^3*ti^2*tj + 90*kappa^3*ti*tj^2 + 30*kappa^3*tj^3 - 96*kappa^2*ti^3 - 216*kappa^2*ti^2*tj - 144*kappa^2*ti*tj^2 - 24*kappa^2*tj^3 + 96*kappa*ti^3 + 54*kappa*ti^2*tj - 45*kappa*ti*tj^2 - 3*kappa*tj^3 - 32*ti^3 + 144*ti^2*tj - 36*ti*tj^2 - 2*tj^3)/(256*ti*tj*(ti + tj)^4)
-///
-/// = tj^-3 t^-1 (1+t)^-4 sum_n c_n t^n, t = ti/tj.
-pub fn pair_c4_l_l<T: Scalar>(kappa: &T, d: &T) -> PairPoly<T> {
-    let c = vec![
-        T::ratio(-1, 256)
-            * kappa.clone()
-            * (T::int(3) * d.clone() * kappa.clone() + T::int(2) * d.clone() + T::int(30) * kappa.clone().pow(3)
-                - T::int(24) * kappa.clone().pow(2)
-                - T::int(3) * kappa.clone()
-                - T::int(2)),
-        T::ratio(-9, 256)
-            * kappa.clone()
-            * (T::int(2) * d.clone() * kappa.clone() + T::int(2) * d.clone() + T::int(10) * kappa.clone().pow(3)
-                - T::int(16) * kappa.clone().pow(2)
-                - T::int(5) * kappa.clone()
-                - T::int(4)),
-        T::ratio(-9, 256)
-            * kappa.clone()
-            * (T::int(3) * d.clone() * kappa.clone() + T::int(10) * kappa.clone().pow(3)
-                - T::int(24) * kappa.clone().pow(2)
-                + T::int(6) * kappa.clone()
-                + T::int(16)),
-        T::ratio(-1, 128)
-            * kappa.clone()
-            * (T::int(6) * d.clone() * kappa.clone() - T::int(8) * d.clone() + T::int(15) * kappa.clone().pow(3)
-                - T::int(48) * kappa.clone().pow(2)
-                + T::int(48) * kappa.clone()
-                - T::int(16)),
-    ];
-    PairPoly { c, h: -3, a: 1, b: 4 }
 }
