@@ -1,5 +1,5 @@
-//! Closed forms in f64 and in the dual type, and cold-start steady solves (issue: Enskog theory core; the
-//! second-Sonine target of issue 12 is `steady_cold_start_sonine2` <= 20 us). Run: `cargo bench --bench steady`.
+//! Closed forms in f64 and in the dual type, and cold-start steady solves (the second-Sonine target is
+//! `steady_cold_start_sonine2` <= 20 us). Run: `cargo bench --bench steady`.
 
 use std::hint::black_box;
 
@@ -18,7 +18,7 @@ fn benches(c: &mut Criterion) {
     c.bench_function("steady_cold_start_sonine", |b| {
         b.iter(|| steady::solve(black_box(&model), Approximation::Sonine).unwrap())
     });
-    // Issue 12: the closures beyond the first Sonine, cold start (System built, closure tables included).
+    // The closures beyond the first Sonine, cold start (System built, closure tables included).
     c.bench_function("steady_cold_start_sonine_nonlinear", |b| {
         b.iter(|| steady::solve(black_box(&model), Approximation::SonineNonlinear).unwrap())
     });

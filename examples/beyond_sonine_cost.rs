@@ -1,4 +1,4 @@
-//! Cost against accuracy of the steady solver with the closures beyond the first Sonine (issue 12): for each
+//! Cost against accuracy of the steady solver with the closures beyond the first Sonine: for each
 //! Newton tolerance, the error of (T1/T2, lambda_i, ln xi*, a3_i) against the default 1e-13 solve, the
 //! iterations and evaluations (Maxwellian stage included) and the median wall time of 2001 cold starts
 //! (`steady::solve_with`, System and closure tables built each time), for the paper's, the non-linear and the

@@ -1,4 +1,4 @@
-//! The theories beyond the first Sonine approximation measured against DSMC (issue 12, docs/beyond-sonine.md,
+//! The theories beyond the first Sonine approximation measured against DSMC (docs/beyond-sonine.md,
 //! Sec. 8). For the Fig. 1 mixture (`scenes/dsmc-fig1.toml`), the cases of docs/dsmc.md and docs/md.md
 //! (`scenes/dsmc-m4.toml`, `scenes/dsmc-dense.toml`) and one Fig. 3 sweep (case I: m1/m2 in {0.5, 2, 4, 10},
 //! sigma1 = sigma2, phi1 = phi2, alpha = 0.8, the bath of eq. (35) [eq:35]) at phi = 0.00785 and 0.2, it

@@ -27,7 +27,7 @@ pub enum PointOutcome {
     Failed(Error),
 }
 
-/// The grid of the issue: m1/m2 in 1e-3..1e3, sigma1/sigma2 in 0.1..10, alpha in 0.05..1, x1 in 1e-6..1-1e-6,
+/// The grid: m1/m2 in 1e-3..1e3, sigma1/sigma2 in 0.1..10, alpha in 0.05..1, x1 in 1e-6..1-1e-6,
 /// phi in 0..0.45, d = 2, 3, driven by the paper's MD bath (eq. (35) [eq:35]) and undriven.
 pub fn extreme_grid() -> Vec<GridPoint> {
     let mut points = Vec::new();

@@ -10,12 +10,17 @@
 //!   d ln(T_1/T_2)/dτ = −Λ_1*/χ_1 + Λ_2*/χ_2 is eq. (21) [eq:21];
 //! * dλ_i/dτ from eq. (28) [eq:28] with (3/2)ξ*Λ* dλ_i/dξ* = dλ_i/dτ;
 //! * ζ_i* and Σ_i linear in λ (eqs. (31) [eq:31], (31.1) [eq:31.1]) with the Appendix A coefficients
-//!   ([`Closure::FirstSonineLinear`]); [`run_with`] takes another approximation's closure, and for the second
-//!   Sonine the state grows by a3_1, a3_2 with da3_i/dτ from the sixth-degree moment equation
-//!   ([`crate::kinetics::Kinetics::time_map_a3`], docs/transient.md "Beyond first Sonine").
+//!   ([`crate::kinetics::FirstSonineLinear`]); [`run_with`] takes another approximation's closure, whose
+//!   Sonine coefficients make up the rest of the state: for the second Sonine it grows by a3_1, a3_2 with
+//!   da3_i/dτ from the sixth-degree moment equation ([`crate::kinetics::SecondSonine`], docs/transient.md
+//!   "Beyond first Sonine").
 //!
-//! The state is y = (ln T, ln(T_1/T_2), λ_1, λ_2), so T > 0 and χ_1 ∈ (0, 1/x_1) hold by construction. The
-//! solver's Jacobian is the exact derivative of the time map from `num_dual::jacobian`.
+//! The state is y = (ln T, ln(T_1/T_2), λ_1, λ_2, the closure's further Sonine coefficients), so T > 0 and
+//! χ_1 ∈ (0, 1/x_1) hold by construction. One right-hand side ([`Transient::rhs`]) and one Jacobian
+//! ([`Transient::jacobian`], the exact derivative of the time map from `num_dual::jacobian`) serve every state
+//! size. The integrating crate (`differential-equations`) takes the state as a fixed-size array `[f64; N]`
+//! (its `State::zeros()` has no run-time length), so [`run_with`] picks N from the closure's state size
+//! (`newton::with_const_len`).
 //!
 //! # Fixed points
 //! With a bath, the fixed point is the steady state of [`steady::solve`] with [`Approximation::Sonine`]

@@ -1,4 +1,4 @@
-//! Known limits of the steady-state theory (issue: Enskog theory core), as property tests.
+//! Known limits of the steady-state theory, as property tests.
 
 mod common;
 
@@ -252,7 +252,7 @@ fn printed_cumulant_equations_fail_the_white_noise_limit() {
     assert!((printed.lambda[0] - expected).abs() > 0.5, "printed lambda1 = {}", printed.lambda[0]);
 }
 
-// ---- The approximations beyond the first Sonine (issue 12): the same limits through `steady::solve`. ----
+// ---- The approximations beyond the first Sonine: the same limits through `steady::solve`. ----
 
 const BEYOND: [Approximation; 2] = [Approximation::SonineNonlinear, Approximation::Sonine2];
 

@@ -529,7 +529,7 @@ mod cli {
     }
 }
 
-/// The closures beyond the first Sonine (issue 12) in the transient problem (library entry point
+/// The closures beyond the first Sonine in the transient problem (library entry point
 /// `transient::run_with`; the CLI has no approximation flag for `transient`): with a bath the end state is the
 /// steady state of `steady::solve` with the same approximation (χ_1, λ_i, ξ* and, for the second Sonine, a3_i),
 /// with Radau5 and BDF; the time map vanishes there to rounding; and the end states of the three closures

@@ -24,16 +24,16 @@
 //! ([`Product::Full`]) and linearised in λ by the steady solver ([`Product::Linearised`]), an explicit option.
 //!
 //! # Closures
-//! ζ_i* and Σ_i as functions of (χ_1, λ) come from a [`Closure`]: [`Closure::FirstSonineLinear`] (the
+//! ζ_i* and Σ_i come from a [`Closure`] (`closure.rs`), which also owns the Sonine coefficients it adds to the
+//! state y = (ln T, ln(T_1/T_2), λ_1, λ_2, …) and the equations that close them: [`FirstSonineLinear`] (the
 //! paper's eqs. (31) [eq:31], (31.1) [eq:31.1] with the Appendix A coefficients of `moments::closed`),
-//! [`Closure::Maxwellian`] (λ_i = 0 in the moments), [`Closure::FirstSonineNonlinear`] (eq. (23) [eq:23]
-//! without linearisation in λ: `moments::nonlinear`) and [`Closure::SecondSonine`] (eq. (23) [eq:23] plus the
-//! third Sonine polynomial with coefficients a3_i, to first order in (λ, a3): `moments::sonine2`). The last
-//! adds two unknowns a3_i and, per species, the sixth-degree moment equation (eq. (16) [eq:16] times c⁶,
-//! `moments::sonine2::sixth_degree_equation`): [`Kinetics::rates_a3`] returns them as a [`Sixth`] next to
-//! the [`Rates`], [`Kinetics::time_map_a3`] is the six-component time map (docs/beyond-sonine.md).
-//! The closures beyond the first Sonine keep their κ- and d-only coefficient tables, built once per model,
-//! inside [`Kinetics`].
+//! [`Maxwellian`] (λ_i = 0 in the moments), [`FirstSonineNonlinear`] (eq. (23) [eq:23] without linearisation
+//! in λ: `moments::nonlinear`) and [`SecondSonine`] (`sixth.rs`: eq. (23) [eq:23] plus the third Sonine
+//! polynomial with coefficients a3_i, to first order in (λ, a3): `moments::sonine2`), which adds the unknowns
+//! a3_i and, per species, the sixth-degree moment equation (eq. (16) [eq:16] times c⁶,
+//! `moments::sonine2::sixth_degree_equation`, docs/beyond-sonine.md). The closures beyond the first Sonine
+//! keep their κ- and d-only coefficient tables, built once per model. [`AnyClosure`] is the closure chosen at
+//! run time; [`Kinetics`] is a model's [`Frame`] (collision parameters and bath) with a closure.
 
 use crate::bath::Bath;
 use crate::mixture::Mixture;

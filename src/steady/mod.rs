@@ -46,11 +46,11 @@ pub enum Approximation {
     /// The paper's printed eqs. [lambda1], [lambda2], [Lambda1=0] (drag term without chi_i) with the printed
     /// Appendix: kept to show the difference the audit makes.
     Printed,
-    /// First Sonine without linearisation in lambda (`kinetics::Closure::FirstSonineNonlinear`): the same
+    /// First Sonine without linearisation in lambda (`kinetics::FirstSonineNonlinear`): the same
     /// equations with zeta_i*, Sigma_i quadratic in lambda; the HCS keeps the product zeta_i*(1 + lambda_i/2)
     /// whole.
     SonineNonlinear,
-    /// Second Sonine (`kinetics::Closure::SecondSonine`): unknowns a3_1, a3_2 in addition, with the
+    /// Second Sonine (`kinetics::SecondSonine`): unknowns a3_1, a3_2 in addition, with the
     /// sixth-degree moment equations (`kinetics::Sixth::steady_sixth`, HCS: `Sixth::hcs_sixth` linearised).
     Sonine2,
 }
