@@ -6,7 +6,7 @@ use crate::kinetics::{AnyClosure, Closure, Kinetics, Number};
 use crate::mixture::Mixture;
 use crate::model::{CollisionParameters, Model};
 use crate::moments::closed;
-use crate::newton::{self, Equations, NewtonOptions, NewtonReport};
+use crate::newton::{self, Equations, MAX_UNKNOWNS, NewtonOptions, NewtonReport};
 
 use super::{Approximation, Driving, SteadyState};
 
@@ -72,12 +72,14 @@ impl Equations for Stage<'_> {
     fn residuals<D: Number>(&self, x: &[D], f: &mut [D]) {
         let full = self.system.layout(true);
         let zero = x[Layout::LN_TAU] * 0.0;
-        let sonine: Vec<D> = (0..full.sonine)
-            .map(|k| if k < self.layout.sonine { x[self.layout.sonine_index(k)] } else { zero })
-            .collect();
+        // On the stack: this runs once per Newton evaluation (the full system has at most MAX_UNKNOWNS).
+        let mut sonine = [zero; MAX_UNKNOWNS];
+        for (k, s) in sonine[..self.layout.sonine].iter_mut().enumerate() {
+            *s = x[self.layout.sonine_index(k)];
+        }
         let ln_xi = self.layout.ln_xi().map_or(zero, |i| x[i]);
-        let mut all = vec![zero; full.len()];
-        self.system.residuals(x[Layout::LN_TAU], &sonine, ln_xi, &mut all);
+        let mut all = [zero; MAX_UNKNOWNS];
+        self.system.residuals(x[Layout::LN_TAU], &sonine[..full.sonine], ln_xi, &mut all[..full.len()]);
         let n = self.layout.balance_equations();
         f[..n].copy_from_slice(&all[..n]);
         f[n..].copy_from_slice(&all[n..n + self.layout.sonine]);
@@ -96,7 +98,8 @@ impl System {
             )));
         }
         let params = model.collision_parameters();
-        let kinetics = model.kinetics(approximation.closure(&params));
+        let closure = approximation.closure(&params);
+        let kinetics = Kinetics::new(params, model.bath.as_ref().map(|b| (b, &model.mixture)), closure);
         Ok(System {
             params: kinetics.frame.params,
             driving: kinetics.frame.drive,
