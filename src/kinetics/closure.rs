@@ -70,7 +70,7 @@ pub trait Closure {
         let xi = k.steady_xi_star(ln_xi);
         let (r, ()) =
             k.rates_with(ln_tau, [sonine[0], sonine[1]], xi, |theta| (self.moments(&k.params, theta, sonine), ()));
-        first_sonine_residuals(k, &r, self.hcs_product(), derived_equations, f);
+        first_sonine_residuals(k, &r, k.frequencies(r.theta), self.hcs_product(), derived_equations, f);
     }
 }
 
@@ -83,16 +83,16 @@ pub fn derived_equations<D: Number>(r: &Rates<D>, i: usize) -> (D, D) {
 /// The first four (driven) or three (HCS) steady residuals of [`Closure::steady_residuals`] at the rates `r`:
 /// driven, Λ_i* over ξ*/M_i^{λ−1} + χ_i ν_i and the steady cumulant equation over ν_i + γ*/M_i^β; without a
 /// bath, (ζ_1* − ζ_2*)/(ν_1 + ν_2) and eq. (28) [eq:28] without the bath over ν_i, the product as `product`
-/// asks. ν_i is [`Frame::frequency`]. `equations(r, i)` gives the energy and cumulant equations of species i:
+/// asks. ν_i is [`Frame::frequencies`]. `equations(r, i)` gives the energy and cumulant equations of species i:
 /// [`derived_equations`], or the paper's printed ones (`steady::printed`).
 pub fn first_sonine_residuals<D: Number>(
     k: &Frame,
     r: &Rates<D>,
+    nu: [D; 2],
     product: Product,
     equations: impl Fn(&Rates<D>, usize) -> (D, D),
     f: &mut [D],
 ) {
-    let nu = [k.frequency(0, r.theta), k.frequency(1, r.theta)];
     match k.drive {
         Some(_) => {
             for i in 0..2 {

@@ -214,6 +214,11 @@ impl Frame {
         if self.drive.is_some() { ln_xi.exp() } else { ln_xi }
     }
 
+    /// [`Frame::frequency`] of both species.
+    pub fn frequencies<D: Number>(&self, theta: [D; 2]) -> [D; 2] {
+        [self.frequency(0, theta), self.frequency(1, theta)]
+    }
+
     /// A positive collision-frequency scale of species i at (θ_i, θ_j), used to make residuals relative.
     pub fn frequency<D: Number>(&self, i: usize, theta: [D; 2]) -> D {
         let p = &self.params;

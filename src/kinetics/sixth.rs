@@ -72,12 +72,13 @@ impl Closure for SecondSonine {
     fn steady_residuals<D: Number>(&self, k: &Frame, ln_tau: D, sonine: &[D], ln_xi: D, f: &mut [D]) {
         let (r, six) = self.rates(k, ln_tau, sonine, k.steady_xi_star(ln_xi));
         let product = self.hcs_product();
-        first_sonine_residuals(k, &r, product, derived_equations, f);
-        let nu = [k.frequency(0, r.theta), k.frequency(1, r.theta)];
+        let nu = k.frequencies(r.theta);
+        first_sonine_residuals(k, &r, nu, product, derived_equations, f);
         for i in 0..2 {
             match k.drive {
                 Some(_) => f[4 + i] = six.steady_sixth(&r, i) / (nu[i] + r.drag[i]),
                 None => {
+                    // The HCS cumulant equations again, with the a3 terms of the linearised product.
                     f[1 + i] = six.hcs_cumulant(&r, i, product) / nu[i];
                     f[3 + i] = six.hcs_sixth(&r, i, product) / nu[i];
                 }

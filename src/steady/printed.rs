@@ -43,6 +43,13 @@ impl Closure for Printed {
         let xi = k.steady_xi_star(ln_xi);
         let r =
             k.rates_with(ln_tau, [sonine[0], sonine[1]], xi, |theta| (self.moments(&k.params, theta, sonine), ())).0;
-        first_sonine_residuals(k, &r, self.hcs_product(), |r, i| (energy_rate(r, i), steady_cumulant(r, i)), f);
+        first_sonine_residuals(
+            k,
+            &r,
+            k.frequencies(r.theta),
+            self.hcs_product(),
+            |r, i| (energy_rate(r, i), steady_cumulant(r, i)),
+            f,
+        );
     }
 }
