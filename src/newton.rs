@@ -61,8 +61,8 @@ pub(crate) use with_const_len;
 /// A square system F(x) = 0, evaluable on any [`Number`] type (`f64`, dual numbers for the Jacobian).
 pub trait Equations {
     /// The number of unknowns and of equations.
-    fn len(&self) -> usize;
-    /// F(x) into `f`; `x` and `f` have [`Equations::len`] components and every component of `f` is written.
+    fn unknowns(&self) -> usize;
+    /// F(x) into `f`; `x` and `f` have [`Equations::unknowns`] components and every component of `f` is written.
     fn residuals<D: Number>(&self, x: &[D], f: &mut [D]);
 }
 
@@ -73,7 +73,7 @@ pub fn value_and_jacobian<const N: usize, E: Equations>(
 ) -> (SVector<f64, N>, SMatrix<f64, N, N>) {
     jacobian(
         |v| {
-            let mut f = v.clone();
+            let mut f = v;
             equations.residuals(v.as_slice(), f.as_mut_slice());
             f
         },
@@ -245,7 +245,7 @@ impl<const N: usize> From<FixedReport<N>> for NewtonReport {
 /// Solve `equations` = 0 from `x0` ([`solve_fixed`] with the num-dual Jacobian). More than [`MAX_UNKNOWNS`]
 /// unknowns (or none) is reported as not converged, at `x0`.
 pub fn solve<E: Equations>(equations: &E, x0: &[f64], options: &NewtonOptions) -> NewtonReport {
-    assert_eq!(x0.len(), equations.len(), "one start value per unknown");
+    assert_eq!(x0.len(), equations.unknowns(), "one start value per unknown");
     with_const_len!(x0.len(), N => {
         let eval = |x: &SVector<f64, N>| Some(value_and_jacobian(equations, x));
         solve_fixed(eval, SVector::<f64, N>::from_column_slice(x0), options).into()

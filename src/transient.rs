@@ -263,7 +263,7 @@ impl Transient {
         let rate = (y[0] * 0.5).exp() * self.clock;
         self.reduced_rhs(y, dy);
         for v in dy.iter_mut() {
-            *v = *v * rate;
+            *v *= rate;
         }
     }
 
@@ -272,7 +272,7 @@ impl Transient {
         debug_assert_eq!(N, self.state_len());
         let (_, j) = jacobian(
             |v: SVector<_, N>| {
-                let mut dy = v.clone();
+                let mut dy = v;
                 self.rhs(v.as_slice(), dy.as_mut_slice());
                 dy
             },
@@ -657,7 +657,7 @@ pub fn hcs_fixed_point(model: &Model) -> Result<HcsFixedPoint> {
 struct HcsMap<'a>(&'a Transient);
 
 impl newton::Equations for HcsMap<'_> {
-    fn len(&self) -> usize {
+    fn unknowns(&self) -> usize {
         3
     }
 

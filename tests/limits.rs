@@ -174,7 +174,7 @@ fn automatic_jacobian_matches_central_differences() {
     let x = SVector::from([-0.3, 0.05, -0.02, -0.4]);
     let (_, jac) = num_dual::jacobian(
         |v| {
-            let mut b = v.clone();
+            let mut b = v;
             sys.residuals(v[0], &[v[1], v[2]], v[3], b.as_mut_slice());
             b
         },

@@ -41,7 +41,7 @@ pub(super) fn solve(
     let layout = system.layout(true);
     let solver = system.approximation.solver(false);
     let from_maxwellian = || {
-        let mut x0 = vec![0.0; layout.len()];
+        let mut x0 = vec![0.0; layout.unknowns()];
         x0[Layout::LN_TAU] = max.x[Layout::LN_TAU];
         system.solve_stage(true, &x0, options)
     };
@@ -69,7 +69,7 @@ pub(super) fn solve(
 
 /// The unknowns of `layout` at the paper's HCS: its ln(T1/T2) and lambda_i, the higher Sonine coefficients zero.
 fn paper_start(paper: &SteadyState, layout: &Layout) -> Vec<f64> {
-    let mut x0 = vec![0.0; layout.len()];
+    let mut x0 = vec![0.0; layout.unknowns()];
     x0[Layout::LN_TAU] = paper.temperature_ratio.ln();
     x0[layout.sonine_index(0)] = paper.lambda[0];
     x0[layout.sonine_index(1)] = paper.lambda[1];

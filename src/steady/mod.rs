@@ -171,7 +171,7 @@ pub fn solve_with(model: &Model, approximation: Approximation, options: &NewtonO
         return Ok(system.state(&system.layout(false), &max.x, max.iterations, max.evaluations, max.residual));
     }
     let layout = system.layout(true);
-    let mut x0 = vec![0.0; layout.len()];
+    let mut x0 = vec![0.0; layout.unknowns()];
     x0[Layout::LN_TAU] = max.x[Layout::LN_TAU];
     x0[layout.ln_xi().expect("driven")] = max.x[system.layout(false).ln_xi().expect("driven")];
     let full = check(system.solve_stage(true, &x0, options), approximation.solver(true))?;

@@ -26,7 +26,7 @@ impl Layout {
     pub const LN_TAU: usize = 0;
 
     /// The number of unknowns (and of residuals).
-    pub fn len(&self) -> usize {
+    pub fn unknowns(&self) -> usize {
         1 + usize::from(self.driven) + self.sonine
     }
 
@@ -65,8 +65,8 @@ struct Stage<'a> {
 }
 
 impl Equations for Stage<'_> {
-    fn len(&self) -> usize {
-        self.layout.len()
+    fn unknowns(&self) -> usize {
+        self.layout.unknowns()
     }
 
     fn residuals<D: Number>(&self, x: &[D], f: &mut [D]) {
@@ -79,7 +79,7 @@ impl Equations for Stage<'_> {
         }
         let ln_xi = self.layout.ln_xi().map_or(zero, |i| x[i]);
         let mut all = [zero; MAX_UNKNOWNS];
-        self.system.residuals(x[Layout::LN_TAU], &sonine[..full.sonine], ln_xi, &mut all[..full.len()]);
+        self.system.residuals(x[Layout::LN_TAU], &sonine[..full.sonine], ln_xi, &mut all[..full.unknowns()]);
         let n = self.layout.balance_equations();
         f[..n].copy_from_slice(&all[..n]);
         f[n..].copy_from_slice(&all[n..n + self.layout.sonine]);
