@@ -31,11 +31,9 @@ pub struct Moments<D> {
     pub coefficients: Coefficients<D>,
 }
 
-/// A closure of the collision moments: its Sonine unknowns, its moments and its equations.
-///
-/// The default equations are those of the first-Sonine closures, whose Sonine coefficients are λ_1, λ_2: the
-/// time map of eqs. (18) [eq:18], (21) [eq:21], (28) [eq:28] ([`Rates::time_map`]) and the steady residuals
-/// ([`first_sonine_residuals`]). A closure with more unknowns overrides both.
+/// A closure of the collision moments: its Sonine unknowns, its moments and its equations. Every closure states
+/// its time map and steady residuals; those whose Sonine coefficients are λ_1, λ_2 use
+/// [`first_sonine_time_map`] and [`first_sonine_steady`].
 pub trait Closure {
     /// How many Sonine coefficients the closure adds to (ln T or ln ξ*, ln(T_1/T_2)).
     fn sonine_unknowns(&self) -> usize;
@@ -56,22 +54,38 @@ pub trait Closure {
     fn moments<D: Number>(&self, p: &CollisionParameters, theta: [D; 2], sonine: &[D]) -> Moments<D>;
 
     /// The time map d y/dτ at y = (ln T, ln(T_1/T_2), Sonine coefficients) into `dy`.
-    fn time_map<D: Number>(&self, k: &Frame, y: &[D], dy: &mut [D]) {
-        let xi = k.xi_star_at(y[0]);
-        let sonine = &y[2..];
-        let (r, ()) = k.rates_with(y[1], [y[2], y[3]], xi, |theta| (self.moments(&k.params, theta, sonine), ()));
-        dy[..4].copy_from_slice(&r.time_map());
-    }
+    fn time_map<D: Number>(&self, k: &Frame, y: &[D], dy: &mut [D]);
 
     /// The steady residuals at (ln(T_1/T_2), Sonine coefficients, ln ξ*) into `f`: with a bath
     /// (Λ_1*, Λ_2*, then one equation per Sonine coefficient), without one (ζ_1* − ζ_2*, then the same), each
     /// divided by a positive rate scale. `ln_xi` is a placeholder without a bath.
-    fn steady_residuals<D: Number>(&self, k: &Frame, ln_tau: D, sonine: &[D], ln_xi: D, f: &mut [D]) {
-        let xi = k.steady_xi_star(ln_xi);
-        let (r, ()) =
-            k.rates_with(ln_tau, [sonine[0], sonine[1]], xi, |theta| (self.moments(&k.params, theta, sonine), ()));
-        first_sonine_residuals(k, &r, k.frequencies(r.theta), self.hcs_product(), derived_equations, f);
-    }
+    fn steady_residuals<D: Number>(&self, k: &Frame, ln_tau: D, sonine: &[D], ln_xi: D, f: &mut [D]);
+}
+
+/// The time map of a closure whose Sonine coefficients are λ_1, λ_2: eqs. (18) [eq:18], (21) [eq:21],
+/// (28) [eq:28] ([`Rates::time_map`]) with the closure's moments.
+pub fn first_sonine_time_map<C: Closure, D: Number>(closure: &C, k: &Frame, y: &[D], dy: &mut [D]) {
+    debug_assert_eq!(closure.sonine_unknowns(), 2);
+    let xi = k.xi_star_at(y[0]);
+    let sonine = &y[2..];
+    let (r, ()) = k.rates_with(y[1], [y[2], y[3]], xi, |theta| (closure.moments(&k.params, theta, sonine), ()));
+    dy.copy_from_slice(&r.time_map());
+}
+
+/// The steady residuals of a closure whose Sonine coefficients are λ_1, λ_2 ([`first_sonine_residuals`] with
+/// the closure's moments and `equations`).
+pub fn first_sonine_steady<C: Closure, D: Number>(
+    closure: &C,
+    k: &Frame,
+    (ln_tau, sonine, ln_xi): (D, &[D], D),
+    equations: impl Fn(&Rates<D>, usize) -> (D, D),
+    f: &mut [D],
+) {
+    debug_assert_eq!(closure.sonine_unknowns(), 2);
+    let xi = k.steady_xi_star(ln_xi);
+    let (r, ()) =
+        k.rates_with(ln_tau, [sonine[0], sonine[1]], xi, |theta| (closure.moments(&k.params, theta, sonine), ()));
+    first_sonine_residuals(k, &r, k.frequencies(r.theta), closure.hcs_product(), equations, f);
 }
 
 /// The steady equations of species i derived from eqs. (18) [eq:18], (28) [eq:28]: Λ_i* = 0 and eq. (28) on
@@ -132,6 +146,14 @@ impl Closure for Maxwellian {
             coefficients: c,
         }
     }
+
+    fn time_map<D: Number>(&self, k: &Frame, y: &[D], dy: &mut [D]) {
+        first_sonine_time_map(self, k, y, dy)
+    }
+
+    fn steady_residuals<D: Number>(&self, k: &Frame, ln_tau: D, sonine: &[D], ln_xi: D, f: &mut [D]) {
+        first_sonine_steady(self, k, (ln_tau, sonine, ln_xi), derived_equations, f)
+    }
 }
 
 /// First Sonine approximation (eq. (23) [eq:23]) linear in λ: eqs. (31) [eq:31], (31.1) [eq:31.1] with the
@@ -152,6 +174,14 @@ impl Closure for FirstSonineLinear {
             sigma: [c.sigma(0, lambda), c.sigma(1, lambda)],
             coefficients: c,
         }
+    }
+
+    fn time_map<D: Number>(&self, k: &Frame, y: &[D], dy: &mut [D]) {
+        first_sonine_time_map(self, k, y, dy)
+    }
+
+    fn steady_residuals<D: Number>(&self, k: &Frame, ln_tau: D, sonine: &[D], ln_xi: D, f: &mut [D]) {
+        first_sonine_steady(self, k, (ln_tau, sonine, ln_xi), derived_equations, f)
     }
 }
 
@@ -181,6 +211,14 @@ impl Closure for FirstSonineNonlinear {
         let c = closed::at_theta(p, theta);
         let m = self.0.moments_at_theta(&c, theta, [sonine[0], sonine[1]]);
         Moments { zeta: m.zeta, sigma: m.sigma, coefficients: c }
+    }
+
+    fn time_map<D: Number>(&self, k: &Frame, y: &[D], dy: &mut [D]) {
+        first_sonine_time_map(self, k, y, dy)
+    }
+
+    fn steady_residuals<D: Number>(&self, k: &Frame, ln_tau: D, sonine: &[D], ln_xi: D, f: &mut [D]) {
+        first_sonine_steady(self, k, (ln_tau, sonine, ln_xi), derived_equations, f)
     }
 }
 

@@ -43,7 +43,7 @@ mod sixth;
 
 pub use closure::{
     AnyClosure, Closure, FirstSonineLinear, FirstSonineNonlinear, Maxwellian, Moments, Number, derived_equations,
-    first_sonine_residuals,
+    first_sonine_residuals, first_sonine_steady, first_sonine_time_map,
 };
 pub use sixth::{SecondSonine, Sixth};
 

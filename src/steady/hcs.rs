@@ -188,3 +188,25 @@ fn brackets(system: &System, ln_tau_max: f64) -> (Vec<Vec<f64>>, Vec<Vec<f64>>) 
     }
     (roots, poles)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::kinetics::Closure;
+    use crate::scene::Scene;
+
+    /// The HCS has a full system exactly where the closure solves for its Sonine coefficients (as driven).
+    #[test]
+    fn a_route_exactly_where_the_closure_has_steady_unknowns() {
+        let p = Scene::default_scene().to_model().unwrap().collision_parameters();
+        for a in [
+            Approximation::Maxwellian,
+            Approximation::Sonine,
+            Approximation::Printed,
+            Approximation::SonineNonlinear,
+            Approximation::Sonine2,
+        ] {
+            assert_eq!(a.hcs_route().is_some(), a.closure(&p).steady_sonine(), "{a:?}");
+        }
+    }
+}

@@ -3,8 +3,8 @@
 
 use num_dual::DualNum;
 
-use crate::kinetics::first_sonine_residuals;
 use crate::kinetics::{Closure, FirstSonineLinear, Frame, Moments, Number, Rates};
+use crate::kinetics::{first_sonine_steady, first_sonine_time_map};
 use crate::model::CollisionParameters;
 
 /// Eq. [Lambda1=0] as printed: 2 omega* xi*^{1/3}/M_i^beta - xi*/M_i^{lambda-1} + chi_i zeta_i*, the
@@ -39,17 +39,11 @@ impl Closure for Printed {
         FirstSonineLinear.moments(p, theta, sonine)
     }
 
+    fn time_map<D: Number>(&self, k: &Frame, y: &[D], dy: &mut [D]) {
+        first_sonine_time_map(self, k, y, dy)
+    }
+
     fn steady_residuals<D: Number>(&self, k: &Frame, ln_tau: D, sonine: &[D], ln_xi: D, f: &mut [D]) {
-        let xi = k.steady_xi_star(ln_xi);
-        let r =
-            k.rates_with(ln_tau, [sonine[0], sonine[1]], xi, |theta| (self.moments(&k.params, theta, sonine), ())).0;
-        first_sonine_residuals(
-            k,
-            &r,
-            k.frequencies(r.theta),
-            self.hcs_product(),
-            |r, i| (energy_rate(r, i), steady_cumulant(r, i)),
-            f,
-        );
+        first_sonine_steady(self, k, (ln_tau, sonine, ln_xi), |r, i| (energy_rate(r, i), steady_cumulant(r, i)), f)
     }
 }
