@@ -9,7 +9,7 @@ use criterion::{Criterion, criterion_group, criterion_main};
 mod cpu_time;
 use cpu_time::CpuTime;
 use enskog::mixture::appendix_prefactor;
-use enskog::model::CollisionParameters;
+use enskog::mixture::CollisionParameters;
 use enskog::moments::exact::{self, sample};
 
 fn parameters(d: usize) -> CollisionParameters {

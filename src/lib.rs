@@ -27,6 +27,7 @@ pub mod mixture;
 pub mod model;
 pub mod moments;
 pub mod newton;
+pub mod number;
 pub mod observe;
 pub mod pair_correlation;
 pub mod report;

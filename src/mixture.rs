@@ -165,6 +165,57 @@ impl Mixture {
     }
 }
 
+/// State-independent inputs of the reduced collision integrals J*_ij (eq. (17) [eq:17]), computed once.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CollisionParameters {
+    pub dimension: usize,
+    /// pi^{(d-1)/2} / Gamma(d/2).
+    pub prefactor: f64,
+    /// Mole fractions x_i.
+    pub x: [f64; 2],
+    /// M_i = m_i / m̄.
+    pub big_m: [f64; 2],
+    /// mu_ij = m_i / (m_i + m_j).
+    pub mu: [[f64; 2]; 2],
+    /// Contact values g_ij.
+    pub g: [[f64; 2]; 2],
+    /// (sigma_ij / sigma_12)^{d-1}.
+    pub size_factor: [[f64; 2]; 2],
+    /// Coefficients of restitution alpha_ij.
+    pub alpha: [[f64; 2]; 2],
+}
+
+impl CollisionParameters {
+    /// From a mixture and its contact values.
+    pub fn new(mixture: &Mixture, g: [[f64; 2]; 2]) -> Self {
+        let d = mixture.dimension;
+        let s12 = mixture.sigma(0, 1);
+        let mut mu = [[0.0; 2]; 2];
+        let mut size_factor = [[0.0; 2]; 2];
+        for i in 0..2 {
+            for j in 0..2 {
+                mu[i][j] = mixture.mu(i, j);
+                size_factor[i][j] = (mixture.sigma(i, j) / s12).powi(d as i32 - 1);
+            }
+        }
+        CollisionParameters {
+            dimension: d,
+            prefactor: appendix_prefactor(d),
+            x: mixture.mole_fraction,
+            big_m: [mixture.reduced_mass_ratio(0), mixture.reduced_mass_ratio(1)],
+            mu,
+            g,
+            size_factor,
+            alpha: mixture.alpha,
+        }
+    }
+
+    /// chi_2 = (1 - x1 chi_1) / x2, from x1 chi1 + x2 chi2 = 1 (eq. temp).
+    pub fn chi2(&self, chi1: f64) -> f64 {
+        (1.0 - self.x[0] * chi1) / self.x[1]
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -9,7 +9,7 @@
 use nalgebra::{Const, DimMin, SMatrix, SVector};
 use num_dual::jacobian;
 
-use crate::kinetics::Number;
+use crate::number::Number;
 
 /// The largest number of unknowns [`solve`] (and `transient`) accept: (ln T or ln ξ*, ln(T_1/T_2)) and up to six
 /// Sonine coefficients.

@@ -4,13 +4,13 @@
 //! fourth cumulants of the first-Sonine distributions (eq. [eq:26]); θ_i = M_i/χ_i are the reduced
 //! inverse temperatures that enter the Appendix (eqs. [a11]-[a19]) and every collision integral. A [`StatePoint`]
 //! exists only with χ_1 ∈ (0, 1/x_1), finite λ and finite positive θ, so the moment sources
-//! ([`crate::moments::source`]) need no checks of their own. Errors name the field: `chi1`, `lambda1`,
+//! (`moments::source`) need no checks of their own. Errors name the field: `chi1`, `lambda1`,
 //! `lambda2` (or `theta1`, `theta2` for [`StatePoint::from_theta`]); the CLI maps them to its flags.
 
 use serde::Serialize;
 
 use crate::error::{Error, Result};
-use crate::model::CollisionParameters;
+use crate::mixture::CollisionParameters;
 
 /// A validated state point: χ_1, χ_2, λ_1, λ_2 and θ_i = M_i/χ_i.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]

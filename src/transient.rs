@@ -45,7 +45,8 @@ use num_dual::jacobian;
 use serde::Serialize;
 
 use crate::error::{Error, Result};
-use crate::kinetics::{AnyClosure, FirstSonineLinear, Kinetics, Number};
+use crate::kinetics::{FirstSonineLinear, Kinetics, Number};
+use crate::steady::AnyClosure;
 use crate::model::Model;
 use crate::newton::{self, MAX_UNKNOWNS, NewtonOptions, with_const_len};
 use crate::steady::{self, Approximation};
@@ -197,7 +198,7 @@ pub struct Path {
 /// kinetics ([`crate::kinetics::Kinetics::time_map`]) on the collision clock.
 #[derive(Debug, Clone)]
 pub struct Transient {
-    kinetics: Kinetics,
+    kinetics: Kinetics<AnyClosure>,
     /// n σ_12^{d−1} sqrt(2/m̄): the collision clock is dτ/dt_code = clock · T^{1/2}.
     clock: f64,
 }

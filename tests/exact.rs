@@ -6,7 +6,7 @@ use num_rational::BigRational;
 
 use enskog::audit::{self, Verdict};
 use enskog::mixture::appendix_prefactor;
-use enskog::model::CollisionParameters;
+use enskog::mixture::CollisionParameters;
 use enskog::moments::closed;
 use enskog::moments::exact::{self, ExactParameters, Field, Surd, appendix, sample};
 

@@ -12,7 +12,7 @@
 use num_dual::Dual64;
 use num_rational::BigRational;
 
-use enskog::model::CollisionParameters;
+use enskog::mixture::CollisionParameters;
 use enskog::moments::exact::{self, ExactParameters, Field, Surd, sample};
 use enskog::moments::nonlinear;
 use enskog::moments::ring::{Exact, Parts, RingParameters};

@@ -3,7 +3,7 @@
 #![cfg(feature = "quadrature")]
 
 use enskog::Error;
-use enskog::model::CollisionParameters;
+use enskog::mixture::CollisionParameters;
 use enskog::moments::monte_carlo::{self, Config, Variant};
 use enskog::moments::quadrature::Quadrature;
 use enskog::moments::sampling::inverse_normal_cdf;

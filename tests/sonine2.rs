@@ -14,7 +14,7 @@ mod common;
 use num_rational::BigRational;
 
 use enskog::mixture::appendix_prefactor;
-use enskog::model::CollisionParameters;
+use enskog::mixture::CollisionParameters;
 use enskog::moments::exact::{self, ExactParameters, Field, Surd, sample, sixth};
 use enskog::moments::ring::{Exact, Parts, RingParameters};
 use enskog::moments::{closed, sonine2};

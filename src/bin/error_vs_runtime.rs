@@ -13,7 +13,7 @@
 use std::fmt::Write as _;
 use std::time::Instant;
 
-use enskog::model::CollisionParameters;
+use enskog::mixture::CollisionParameters;
 use enskog::moments::monte_carlo::{self, Variant};
 use enskog::moments::quadrature::Quadrature;
 use enskog::moments::{closed, qmc};

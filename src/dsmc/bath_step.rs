@@ -20,7 +20,7 @@ use rand_chacha::ChaCha8Rng;
 use super::gaussian::Ziggurat;
 use super::state::{State, norm2};
 use crate::bath::Bath;
-use crate::scene::NoiseKind;
+use crate::bath::NoiseKind;
 
 /// Per-species factors (a_s, s_s): v -> a v + s w, w of the given noise kind.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -11,7 +11,7 @@ use crate::bath::Bath;
 use crate::error::{Error, Result};
 use crate::mixture::gamma_half;
 use crate::model::Model;
-use crate::scene::NoiseKind;
+use crate::bath::NoiseKind;
 
 /// t/t0 per code time unit (t0 = sigma0 (m0/(2 T0))^{1/2}).
 pub const T0_PER_CODE_TIME: f64 = std::f64::consts::SQRT_2;

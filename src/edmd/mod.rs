@@ -28,7 +28,7 @@
 //! list build), [`collision`] (pair kernel and the collision rule), [`kick`] (thermostats), [`engine`] (setup,
 //! propagation, finish), [`predict`] (next collision and crossing of a particle), [`streams`] (random streams), [`verlet`] (neighbour list for the bulk re-prediction), [`observables`] (samples, observers,
 //! statistics), [`replica`] (one replica's segment loop), [`driver`] (the run on `run::drive_saved`), [`checkpoint`] (bit-exact serialisation).
-//! The JSON and table of `enskog md` are `crate::report::md`.
+//! The JSON and table of `enskog md` are `report::md` (in the report layer).
 
 pub mod cells;
 pub mod checkpoint;

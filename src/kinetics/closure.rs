@@ -7,18 +7,13 @@
 //! state, the steady residuals and the time map, generic over the number type; the solvers are written once
 //! over any state size. [`AnyClosure`] is the closure chosen at run time.
 
-use num_dual::DualNum;
 
-use super::sixth::SecondSonine;
 use super::{Frame, Product, Rates};
-use crate::model::CollisionParameters;
+use crate::mixture::CollisionParameters;
 use crate::moments::nonlinear::Nonlinear;
 use crate::moments::{Coefficients, closed};
 
-/// The number types the kinetics is written over: `f64` and the `num_dual` dual numbers.
-pub trait Number: DualNum<Primitive = f64> + Copy {}
-
-impl<T: DualNum<Primitive = f64> + Copy> Number for T {}
+pub use crate::number::Number;
 
 /// The collision moments at one state and the Appendix coefficients they came from.
 #[derive(Debug, Clone, Copy)]
@@ -219,56 +214,5 @@ impl Closure for FirstSonineNonlinear {
 
     fn steady_residuals<D: Number>(&self, k: &Frame, ln_tau: D, sonine: &[D], ln_xi: D, f: &mut [D]) {
         first_sonine_steady(self, k, (ln_tau, sonine, ln_xi), derived_equations, f)
-    }
-}
-
-/// One of the closures, chosen at run time (`steady::Approximation::closure`). Every method dispatches by an
-/// exhaustive match, so a new closure does not compile until it is handled here.
-#[derive(Debug, Clone, PartialEq)]
-pub enum AnyClosure {
-    Maxwellian(Maxwellian),
-    FirstSonineLinear(FirstSonineLinear),
-    FirstSonineNonlinear(FirstSonineNonlinear),
-    SecondSonine(SecondSonine),
-    /// The first-Sonine closure with the paper's printed steady equations (`steady::printed`).
-    Printed(crate::steady::printed::Printed),
-}
-
-/// `$body` with `$c` bound to the closure inside an [`AnyClosure`].
-macro_rules! each {
-    ($any:expr, $c:ident => $body:expr) => {
-        match $any {
-            AnyClosure::Maxwellian($c) => $body,
-            AnyClosure::FirstSonineLinear($c) => $body,
-            AnyClosure::FirstSonineNonlinear($c) => $body,
-            AnyClosure::SecondSonine($c) => $body,
-            AnyClosure::Printed($c) => $body,
-        }
-    };
-}
-
-impl Closure for AnyClosure {
-    fn sonine_unknowns(&self) -> usize {
-        each!(self, c => c.sonine_unknowns())
-    }
-
-    fn steady_sonine(&self) -> bool {
-        each!(self, c => c.steady_sonine())
-    }
-
-    fn hcs_product(&self) -> Product {
-        each!(self, c => c.hcs_product())
-    }
-
-    fn moments<D: Number>(&self, p: &CollisionParameters, theta: [D; 2], sonine: &[D]) -> Moments<D> {
-        each!(self, c => c.moments(p, theta, sonine))
-    }
-
-    fn time_map<D: Number>(&self, k: &Frame, y: &[D], dy: &mut [D]) {
-        each!(self, c => c.time_map(k, y, dy))
-    }
-
-    fn steady_residuals<D: Number>(&self, k: &Frame, ln_tau: D, sonine: &[D], ln_xi: D, f: &mut [D]) {
-        each!(self, c => c.steady_residuals(k, ln_tau, sonine, ln_xi, f))
     }
 }

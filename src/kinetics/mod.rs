@@ -32,17 +32,17 @@
 //! polynomial with coefficients a3_i, to first order in (λ, a3): `moments::sonine2`), which adds the unknowns
 //! a3_i and, per species, the sixth-degree moment equation (eq. (16) [eq:16] times c⁶,
 //! `moments::sonine2::sixth_degree_equation`, docs/beyond-sonine.md). The closures beyond the first Sonine
-//! keep their κ- and d-only coefficient tables, built once per model. [`AnyClosure`] is the closure chosen at
+//! keep their κ- and d-only coefficient tables, built once per model. `steady::AnyClosure` is the closure chosen at
 //! run time; [`Kinetics`] is a model's [`Frame`] (collision parameters and bath) with a closure.
 
 use crate::bath::Bath;
 use crate::mixture::Mixture;
-use crate::model::CollisionParameters;
+use crate::mixture::CollisionParameters;
 mod closure;
 mod sixth;
 
 pub use closure::{
-    AnyClosure, Closure, FirstSonineLinear, FirstSonineNonlinear, Maxwellian, Moments, Number, derived_equations,
+    Closure, FirstSonineLinear, FirstSonineNonlinear, Maxwellian, Moments, Number, derived_equations,
     first_sonine_residuals, first_sonine_steady, first_sonine_time_map,
 };
 pub use sixth::{SecondSonine, Sixth};
@@ -231,7 +231,7 @@ impl Frame {
 
 /// The reduced kinetics of one model: its [`Frame`] and a collision-moment [`Closure`].
 #[derive(Debug, Clone, PartialEq)]
-pub struct Kinetics<C = AnyClosure> {
+pub struct Kinetics<C> {
     pub frame: Frame,
     pub closure: C,
 }

@@ -5,7 +5,7 @@
 
 use super::closure::{Closure, Moments, Number, derived_equations, first_sonine_residuals};
 use super::{Frame, Product, Rates};
-use crate::model::CollisionParameters;
+use crate::mixture::CollisionParameters;
 use crate::moments::closed;
 use crate::moments::sonine2::{self, Sonine2};
 

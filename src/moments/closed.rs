@@ -15,12 +15,12 @@ use std::f64::consts::SQRT_2;
 use num_dual::DualNum;
 
 use super::{Coefficients, SpeciesCoefficients};
-use crate::model::CollisionParameters;
+use crate::mixture::CollisionParameters;
 
 /// theta_i = M_i / chi_i for both species (eq. (24) [eq:24]), with chi_2 = (1 - x1 chi1) / x2.
 pub fn thetas<D: DualNum<Primitive = f64> + Copy>(p: &CollisionParameters, chi1: D) -> [D; 2] {
     let chi2 = (-chi1 * p.x[0] + 1.0) / p.x[1];
-    crate::kinetics::thetas(p.big_m, [chi1, chi2])
+    [chi1.recip() * p.big_m[0], chi2.recip() * p.big_m[1]]
 }
 
 /// The twelve coefficients at temperature ratio chi_1 (eqs. [a11]-[a13], [a17]-[a19]

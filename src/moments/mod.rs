@@ -3,7 +3,7 @@
 //!
 //! Sources of the coefficients: [`closed`] (the Appendix, generic over dual numbers) and, behind features,
 //! Monte Carlo / quasi-Monte Carlo quadrature and exact rational evaluation; [`source::MomentSource`] is the
-//! one interface over all four, at a validated [`crate::state_point::StatePoint`].
+//! one interface over all four, at a validated `StatePoint` (`state_point.rs`).
 
 pub mod closed;
 #[cfg(feature = "exact")]

@@ -20,7 +20,7 @@ use rayon::prelude::*;
 use super::quadrature::{Quadrature, finish, kernels, validate_samples};
 use super::sampling::{self, Central, PairKernel, PowerSums, Q, QuantityStat};
 use crate::error::Result;
-use crate::model::CollisionParameters;
+use crate::mixture::CollisionParameters;
 use crate::state_point::StatePoint;
 
 pub use super::sampling::Variant;

@@ -27,7 +27,7 @@ pub use super::pair_integrals::{pair_c2_l_l, pair_c4_l_l};
 use super::ring::{Lift, Pair, PairPoly, Parts, RingParameters, Scalar};
 use super::{Coefficients, closed};
 use crate::error::{Error, Result};
-use crate::model::CollisionParameters;
+use crate::mixture::CollisionParameters;
 
 /// The quadratic terms of species i in surd form (each value is
 /// common (self_part sqrt(theta_i/2) + cross_part sqrt(B_ij))).

@@ -19,7 +19,7 @@ use rayon::prelude::*;
 use super::quadrature::{Quadrature, finish, kernels, validate_samples};
 use super::sampling::{self, Central, PairKernel, PowerSums, Q, QuantityStat, Variant, inverse_normal_cdf};
 use crate::error::{Error, Result};
-use crate::model::CollisionParameters;
+use crate::mixture::CollisionParameters;
 use crate::state_point::StatePoint;
 
 /// Most points in one scrambled Sobol sequence (a limit of `sobol_burley`).

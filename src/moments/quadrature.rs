@@ -11,7 +11,7 @@ use serde::Serialize;
 use super::sampling::{self, Assembled, PAIRS, PairKernel, Q, QuantityStat, Variant};
 use super::{Coefficients, SpeciesCoefficients};
 use crate::error::{Error, Result};
-use crate::model::CollisionParameters;
+use crate::mixture::CollisionParameters;
 use crate::stats::Estimate;
 
 /// Most collision samples per pair accepted (2^40; beyond, a run takes days).

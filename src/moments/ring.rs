@@ -138,7 +138,7 @@ pub struct RingParameters<T> {
 
 impl RingParameters<f64> {
     /// From the model's collision parameters.
-    pub fn from_collision(p: &crate::model::CollisionParameters) -> Self {
+    pub fn from_collision(p: &crate::mixture::CollisionParameters) -> Self {
         let w = |i: usize, j: usize| p.g[i][j] * p.x[j] * p.size_factor[i][j];
         let k =
             |i: usize, j: usize| if i == j { 0.5 * (1.0 + p.alpha[i][i]) } else { p.mu[j][i] * (1.0 + p.alpha[i][j]) };

@@ -10,7 +10,7 @@
 //! same collision samples, together with the full (non-linearised) product at the requested λ.
 
 use crate::mixture::gamma_half;
-use crate::model::CollisionParameters;
+use crate::mixture::CollisionParameters;
 
 /// Number of tallied quantities per pair: 2 slots (the species of particle 1 and 2) × 2 test functions
 /// (ψ = c², c⁴) × 5 factors.

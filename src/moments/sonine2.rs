@@ -41,7 +41,7 @@ pub use super::pair_integrals::{
 use super::ring::{Lift, Pair, PairPoly, Parts, RingParameters, Scalar};
 use super::{Coefficients, closed};
 use crate::error::{Error, Result};
-use crate::model::CollisionParameters;
+use crate::mixture::CollisionParameters;
 
 /// The second-Sonine terms of species i beyond Appendix A, in surd form.
 #[derive(Debug, Clone, PartialEq)]

@@ -12,7 +12,7 @@ use serde::Serialize;
 
 use super::{Coefficients, SpeciesCoefficients, closed};
 use crate::error::Result;
-use crate::model::CollisionParameters;
+use crate::mixture::CollisionParameters;
 use crate::state_point::StatePoint;
 use crate::stats::Estimate;
 

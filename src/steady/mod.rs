@@ -24,15 +24,18 @@
 use serde::Serialize;
 
 use crate::error::{Error, Result};
-use crate::kinetics::{AnyClosure, Closure, Drive, FirstSonineLinear, FirstSonineNonlinear, Maxwellian, SecondSonine};
-use crate::model::{CollisionParameters, Model};
+use crate::kinetics::{Closure, Drive, FirstSonineLinear, FirstSonineNonlinear, Maxwellian, SecondSonine};
+use crate::model::Model;
+use crate::mixture::CollisionParameters;
 use crate::moments::Coefficients;
 use crate::newton::{NewtonOptions, NewtonReport};
 
+mod closures;
 mod hcs;
 pub mod printed;
 mod system;
 
+pub use closures::AnyClosure;
 pub use system::{Layout, System};
 
 /// Which approximation to the scaled distributions.

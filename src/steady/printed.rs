@@ -5,7 +5,7 @@ use num_dual::DualNum;
 
 use crate::kinetics::{Closure, FirstSonineLinear, Frame, Moments, Number, Rates};
 use crate::kinetics::{first_sonine_steady, first_sonine_time_map};
-use crate::model::CollisionParameters;
+use crate::mixture::CollisionParameters;
 
 /// Eq. [Lambda1=0] as printed: 2 omega* xi*^{1/3}/M_i^beta - xi*/M_i^{lambda-1} + chi_i zeta_i*, the
 /// drag term without the factor chi_i of eq. (18) [eq:18].

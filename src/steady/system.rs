@@ -2,9 +2,12 @@
 
 use crate::bath::Bath;
 use crate::error::{Error, Result};
-use crate::kinetics::{AnyClosure, Closure, Kinetics, Number};
+use crate::kinetics::{Closure, Kinetics, Number};
+
+use super::AnyClosure;
 use crate::mixture::Mixture;
-use crate::model::{CollisionParameters, Model};
+use crate::model::Model;
+use crate::mixture::CollisionParameters;
 use crate::moments::closed;
 use crate::newton::{self, Equations, MAX_UNKNOWNS, NewtonOptions, NewtonReport};
 

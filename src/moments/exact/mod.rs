@@ -23,7 +23,7 @@ use poly::{GaussianMoments, Poly};
 
 use super::{Coefficients, Moments, SpeciesCoefficients};
 use crate::error::{Error, Result};
-use crate::model::CollisionParameters;
+use crate::mixture::CollisionParameters;
 use crate::state_point::StatePoint;
 
 /// A value common * (self_part * sqrt(theta_i / 2) + cross_part * sqrt(theta_i theta_j / (theta_i + theta_j))),
