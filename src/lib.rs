@@ -26,6 +26,7 @@ pub mod kinetics;
 pub mod mixture;
 pub mod model;
 pub mod moments;
+mod named;
 pub mod newton;
 pub mod observe;
 pub mod pair_correlation;

@@ -3,38 +3,23 @@
 use serde::Serialize;
 
 use crate::error::{Error, Result};
+use crate::named::named_enum;
 use crate::scene::Scene;
 use crate::steady::{self, Approximation};
 
-/// The swept quantity (the five dimensionless parameters of Sec. IV.C).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum Parameter {
-    /// m1/m2 at fixed m2 (case I, Fig. 3).
-    MassRatio,
-    /// sigma1/sigma2 at fixed sigma2 (case II, Fig. 4).
-    SizeRatio,
-    /// phi1/phi2 (case III, Fig. 5); the scene must give `volume_share`.
-    Composition,
-    /// Total solid fraction phi.
-    VolumeFraction,
-    /// Common coefficient of restitution alpha.
-    Alpha,
-}
-
-impl std::str::FromStr for Parameter {
-    type Err = String;
-    fn from_str(s: &str) -> std::result::Result<Self, String> {
-        match s {
-            "mass-ratio" => Ok(Parameter::MassRatio),
-            "size-ratio" => Ok(Parameter::SizeRatio),
-            "composition" => Ok(Parameter::Composition),
-            "volume-fraction" => Ok(Parameter::VolumeFraction),
-            "alpha" => Ok(Parameter::Alpha),
-            other => Err(format!(
-                "unknown parameter `{other}` (mass-ratio | size-ratio | composition | volume-fraction | alpha)"
-            )),
-        }
+named_enum! {
+    /// The swept quantity (the five dimensionless parameters of Sec. IV.C).
+    pub enum Parameter {
+        /// m1/m2 at fixed m2 (case I, Fig. 3).
+        MassRatio = 1 => "mass-ratio",
+        /// sigma1/sigma2 at fixed sigma2 (case II, Fig. 4).
+        SizeRatio = 2 => "size-ratio",
+        /// phi1/phi2 (case III, Fig. 5); the scene must give `volume_share`.
+        Composition = 3 => "composition",
+        /// Total solid fraction phi.
+        VolumeFraction = 4 => "volume-fraction",
+        /// Common coefficient of restitution alpha.
+        Alpha = 5 => "alpha",
     }
 }
 
@@ -63,8 +48,10 @@ impl Parameter {
                 if s.species.iter().any(|sp| sp.volume_share.is_none()) {
                     return Err(Error::field("species[].volume_share", "a composition sweep needs `volume_share`"));
                 }
-                s.species[0].volume_share = Some(value / (1.0 + value));
-                s.species[1].volume_share = Some(1.0 / (1.0 + value));
+                // share2 = 1 - share1 (not 1/(1 + value)): the shares sum to 1 to the rounding of one subtraction.
+                let share1 = value / (1.0 + value);
+                s.species[0].volume_share = Some(share1);
+                s.species[1].volume_share = Some(1.0 - share1);
             }
             Parameter::VolumeFraction => s.volume_fraction = value,
             Parameter::Alpha => {

@@ -291,16 +291,19 @@ fn md_and_dsmc_agree_at_the_dilute_density_and_alpha_08_is_rejected() {
     md_against_dsmc(&p, 0.8);
 }
 
-/// The seed path component of every method is its declaration index (+1): the methods added for issue 12
-/// (`sonine-nonlinear`, `sonine2`) come after the five earlier ones, so no earlier job's seed, and hence no
-/// DSMC or MD number, changed when they were added.
+/// The seed path components are the explicit discriminants of `Figure` and `Method`, fixed to the values
+/// every earlier point file was computed with (the methods added for issue 12, `sonine-nonlinear` and
+/// `sonine2`, took 6 and 7), so no job's seed, and hence no DSMC or MD number, depends on the declaration
+/// order.
 #[test]
 fn beyond_sonine_methods_keep_the_earlier_seeds() {
-    let numbers: Vec<(&str, u64)> = Method::ALL.iter().map(|m| (m.name(), m.number())).collect();
+    let numbers: Vec<(&str, u64)> = Method::ALL.iter().map(|m| (m.name(), m.seed_component())).collect();
     for (name, n) in [("theory", 1), ("maxwellian", 2), ("dsmc", 3), ("md", 4), ("dsmc-exact", 5)] {
         assert!(numbers.contains(&(name, n)), "{name} must keep seed component {n}: {numbers:?}");
     }
     assert!(numbers.contains(&("sonine-nonlinear", 6)) && numbers.contains(&("sonine2", 7)), "{numbers:?}");
+    let figures: Vec<u64> = Figure::ALL.iter().map(Figure::seed_component).collect();
+    assert_eq!(figures, [1, 2, 3, 4, 5]);
     let preset = Preset::named("quick").unwrap();
     let dsmc = fig1_steady(0.9, Method::Dsmc);
     assert_eq!(dsmc.seed(&preset), enskog::run::replica_seed(preset.seed, &[3, 0, 3]));
@@ -342,7 +345,7 @@ fn beyond_sonine_rows_equal_enskog_steady_at_the_same_point() {
                 })
                 .expect("the row's point");
             let scene = dir.join(format!("scene-{:04}.toml", p.index));
-            std::fs::write(&scene, enskog::reproduce::figure::scene_toml(p, &preset)).unwrap();
+            std::fs::write(&scene, enskog::reproduce::figure::scene_toml(p, &preset).unwrap()).unwrap();
             let o = enskog(&["steady", scene.to_str().unwrap(), "--approximation", approximation, "--json"]);
             ok(&o);
             let s: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
@@ -369,7 +372,7 @@ fn beyond_sonine_rows_equal_enskog_steady_at_the_same_point() {
     let r = rows.iter().find(|r| r["method"] == "sonine2").unwrap();
     let p = points.iter().find(|p| r["x"].as_f64() == Some(p.x) && r["phi"].as_f64() == Some(p.phi)).unwrap();
     let scene = dir.join("control.toml");
-    std::fs::write(&scene, enskog::reproduce::figure::scene_toml(p, &preset)).unwrap();
+    std::fs::write(&scene, enskog::reproduce::figure::scene_toml(p, &preset).unwrap()).unwrap();
     let o = enskog(&["steady", scene.to_str().unwrap(), "--approximation", "sonine", "--json"]);
     let s: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     assert_ne!(r["lambda2"], s["lambda2"], "the comparison would not see a wrong approximation");

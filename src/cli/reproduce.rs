@@ -7,7 +7,7 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use clap::Args;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 
-use enskog::reproduce::figure::{self, Figure, Method, Preset, parse_shard};
+use enskog::reproduce::figure::{self, Figure, Method, Preset, PresetName, parse_shard};
 use enskog::reproduce::store::{self, PointFile};
 
 #[derive(Debug, Args)]
@@ -15,13 +15,13 @@ pub struct ReproduceArgs {
     /// fig1 | fig2 | fig3 | fig4 | fig5 | all.
     pub figure: String,
     /// Named settings: quick (all figures in minutes), paper (N = 8000, long runs), tiny (tests).
-    #[arg(long, default_value = "quick")]
-    pub preset: String,
-    /// Comma-separated: theory,maxwellian,sonine-nonlinear,sonine2,dsmc,dsmc-exact,md (theory: the paper's
-    /// first Sonine; sonine-nonlinear, sonine2: docs/beyond-sonine.md, microseconds per steady point, so in
-    /// the default; dsmc: the MD kick; dsmc-exact: the exact Fokker-Planck step).
-    #[arg(long, default_value = "theory,maxwellian,sonine-nonlinear,sonine2,dsmc,dsmc-exact,md")]
-    pub methods: String,
+    #[arg(long, default_value_t = PresetName::Quick)]
+    pub preset: PresetName,
+    /// Comma-separated (theory: the paper's first Sonine; sonine-nonlinear, sonine2: docs/beyond-sonine.md,
+    /// microseconds per steady point, so in the default; dsmc: the MD kick; dsmc-exact: the exact
+    /// Fokker-Planck step).
+    #[arg(long, value_delimiter = ',', default_values_t = Method::ALL)]
+    pub methods: Vec<Method>,
     /// Directory of the point files (and, unsharded, of the merged report). Default: reproduce-PRESET.
     #[arg(long)]
     pub out: Option<PathBuf>,
@@ -47,8 +47,8 @@ static INTERRUPTED: AtomicBool = AtomicBool::new(false);
 
 pub fn run(args: &ReproduceArgs) -> enskog::Result<()> {
     let figures = Figure::parse_list(&args.figure)?;
-    let preset = Preset::named(&args.preset)?;
-    let methods = Method::parse_list(&args.methods)?;
+    let preset = Preset::of(args.preset);
+    let methods = Method::request(&args.methods);
     let shard = parse_shard(&args.shard)?;
     let dir = args.out.clone().unwrap_or_else(|| PathBuf::from(format!("reproduce-{}", preset.name)));
     let jobs = enskog::reproduce::shard(figure::jobs(&figures, &methods, &preset), shard);
@@ -96,7 +96,7 @@ pub fn run(args: &ReproduceArgs) -> enskog::Result<()> {
             &dir,
             &PointFile {
                 fingerprint: preset.fingerprint(),
-                preset: preset.name.clone(),
+                preset: preset.name,
                 job: job.clone(),
                 request: store::Request { figures: figures.clone(), methods: methods.clone() },
                 rows,

@@ -13,10 +13,10 @@ use serde::Serialize;
 
 use crate::error::{Error, Result};
 use crate::report::Csv;
-#[cfg(feature = "plot")]
-use crate::reproduce::Figure;
+use crate::reproduce::compute::case_or_dash;
+use crate::reproduce::figure::PresetName;
 use crate::reproduce::store::MergedFigure;
-use crate::reproduce::{Preset, Row};
+use crate::reproduce::{Figure, Method, Preset, Row};
 use crate::stats::Estimate;
 
 /// The CSV columns, in order.
@@ -51,13 +51,13 @@ pub fn csv(rows: &[Row]) -> String {
     let mut c = Csv::new(COLUMNS);
     for r in rows {
         c.row([
-            r.figure.clone(),
-            r.case.clone(),
+            r.figure.name().to_string(),
+            case_or_dash::name(r.case).to_string(),
             num(r.phi),
             num(r.alpha),
             r.parameter.clone(),
             num(r.x),
-            r.method.clone(),
+            r.method.name().to_string(),
             num(r.temperature_ratio),
             num(r.temperature_ratio_err),
             num(r.lambda1),
@@ -77,8 +77,8 @@ pub fn csv(rows: &[Row]) -> String {
 /// The JSON of a figure.
 #[derive(Debug, Serialize)]
 pub struct FigureJson<'a> {
-    pub figure: &'static str,
-    pub preset: &'a str,
+    pub figure: Figure,
+    pub preset: PresetName,
     pub fingerprint: String,
     pub error: &'static str,
     pub rows: &'a [Row],
@@ -106,20 +106,22 @@ pub struct Decomposition {
     pub lambda2: Split,
 }
 
-fn find<'a>(rows: &'a [Row], method: &str, phi: f64, alpha: f64, x: f64) -> Option<&'a Row> {
+/// The row of `method` at the point (phi, alpha, x).
+fn find<'a>(rows: &'a [Row], method: Method, phi: f64, alpha: f64, x: f64) -> Option<&'a Row> {
     rows.iter().find(|r| r.method == method && r.phi == phi && r.alpha == alpha && r.x == x)
 }
 
 /// The decomposition at every steady point that has theory, DSMC and MD rows.
 pub fn decomposition(rows: &[Row]) -> Vec<Decomposition> {
     let mut out = Vec::new();
-    for d in rows.iter().filter(|r| r.method == "dsmc" && r.case != "-") {
-        let (Some(t), Some(m)) = (find(rows, "theory", d.phi, d.alpha, d.x), find(rows, "md", d.phi, d.alpha, d.x))
+    for d in rows.iter().filter(|r| r.method == Method::Dsmc && r.case.is_some()) {
+        let (Some(t), Some(m)) =
+            (find(rows, Method::Theory, d.phi, d.alpha, d.x), find(rows, Method::Md, d.phi, d.alpha, d.x))
         else {
             continue;
         };
         // The Sonine error against the exact-bath DSMC when there is one (no kick bias), else the kick DSMC.
-        let e = find(rows, "dsmc-exact", d.phi, d.alpha, d.x).unwrap_or(d);
+        let e = find(rows, Method::DsmcExact, d.phi, d.alpha, d.x).unwrap_or(d);
         let split = |f: &dyn Fn(&Row) -> Estimate| Split {
             sonine: f(t).minus(&f(e)),
             enskog: f(d).minus(&f(m)),
@@ -157,7 +159,7 @@ pub fn markdown(fig: &MergedFigure) -> String {
     );
     let _ = writeln!(s, "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|");
     let val = |r: Option<&Row>, f: &dyn Fn(&Row) -> Estimate| r.map_or("-".to_string(), |r| pm(&f(r)));
-    for d in rows.iter().filter(|r| r.method == "dsmc") {
+    for d in rows.iter().filter(|r| r.method == Method::Dsmc) {
         let g = |m| find(rows, m, d.phi, d.alpha, d.x);
         let _ = writeln!(
             s,
@@ -165,19 +167,19 @@ pub fn markdown(fig: &MergedFigure) -> String {
             d.phi,
             d.alpha,
             d.x,
-            val(g("theory"), &|r| r.temperature_ratio()),
-            val(g("maxwellian"), &|r| r.temperature_ratio()),
-            val(g("dsmc-exact"), &|r| r.temperature_ratio()),
-            val(g("dsmc"), &|r| r.temperature_ratio()),
-            val(g("md"), &|r| r.temperature_ratio()),
-            val(g("theory"), &|r| r.lambda(0)),
-            val(g("dsmc-exact"), &|r| r.lambda(0)),
-            val(g("dsmc"), &|r| r.lambda(0)),
-            val(g("md"), &|r| r.lambda(0)),
-            val(g("theory"), &|r| r.lambda(1)),
-            val(g("dsmc-exact"), &|r| r.lambda(1)),
-            val(g("dsmc"), &|r| r.lambda(1)),
-            val(g("md"), &|r| r.lambda(1)),
+            val(g(Method::Theory), &|r| r.temperature_ratio()),
+            val(g(Method::Maxwellian), &|r| r.temperature_ratio()),
+            val(g(Method::DsmcExact), &|r| r.temperature_ratio()),
+            val(g(Method::Dsmc), &|r| r.temperature_ratio()),
+            val(g(Method::Md), &|r| r.temperature_ratio()),
+            val(g(Method::Theory), &|r| r.lambda(0)),
+            val(g(Method::DsmcExact), &|r| r.lambda(0)),
+            val(g(Method::Dsmc), &|r| r.lambda(0)),
+            val(g(Method::Md), &|r| r.lambda(0)),
+            val(g(Method::Theory), &|r| r.lambda(1)),
+            val(g(Method::DsmcExact), &|r| r.lambda(1)),
+            val(g(Method::Dsmc), &|r| r.lambda(1)),
+            val(g(Method::Md), &|r| r.lambda(1)),
         );
     }
     s.push_str(&beyond_first_sonine(rows));
@@ -223,15 +225,16 @@ pub fn markdown(fig: &MergedFigure) -> String {
 /// `sonine2` row is there.
 fn beyond_first_sonine(rows: &[Row]) -> String {
     let mut s = String::new();
-    if !rows.iter().any(|r| r.case != "-" && (r.method == "sonine-nonlinear" || r.method == "sonine2")) {
+    if !rows.iter().any(|r| r.case.is_some() && matches!(r.method, Method::SonineNonlinear | Method::Sonine2)) {
         return s;
     }
     // One reference row per simulated steady point: the exact-bath DSMC when run there, else the kick DSMC.
     let sims: Vec<&Row> = rows
         .iter()
-        .filter(|r| r.case != "-")
+        .filter(|r| r.case.is_some())
         .filter(|r| {
-            r.method == "dsmc-exact" || (r.method == "dsmc" && find(rows, "dsmc-exact", r.phi, r.alpha, r.x).is_none())
+            r.method == Method::DsmcExact
+                || (r.method == Method::Dsmc && find(rows, Method::DsmcExact, r.phi, r.alpha, r.x).is_none())
         })
         .collect();
     if sims.is_empty() {
@@ -261,9 +264,9 @@ fn beyond_first_sonine(rows: &[Row]) -> String {
             // The first Sonine (linear or not) has a3 = 0 by construction.
             let first: &dyn Fn(&Row) -> Estimate = &|r| if k < 3 { f(r) } else { Estimate::exact(0.0) };
             let diffs = [
-                g("theory").map(|r| first(r).minus(&f(dsmc))),
-                g("sonine-nonlinear").map(|r| first(r).minus(&f(dsmc))),
-                g("sonine2").map(|r| f(r).minus(&f(dsmc))),
+                g(Method::Theory).map(|r| first(r).minus(&f(dsmc))),
+                g(Method::SonineNonlinear).map(|r| first(r).minus(&f(dsmc))),
+                g(Method::Sonine2).map(|r| f(r).minus(&f(dsmc))),
             ];
             for (acc, d) in summary[k].iter_mut().zip(diffs) {
                 if let Some(d) = d.filter(|d| d.value.is_finite() && d.err.is_finite() && d.err > 0.0) {
@@ -276,9 +279,9 @@ fn beyond_first_sonine(rows: &[Row]) -> String {
                 dsmc.phi,
                 dsmc.alpha,
                 dsmc.x,
-                cell(g("theory").map(first)),
-                cell(g("sonine-nonlinear").map(first)),
-                cell(g("sonine2").map(f)),
+                cell(g(Method::Theory).map(first)),
+                cell(g(Method::SonineNonlinear).map(first)),
+                cell(g(Method::Sonine2).map(f)),
                 cell(Some(f(dsmc))),
                 cell(diffs[0]),
                 cell(diffs[2]),
@@ -320,8 +323,8 @@ pub fn write_figure(fig: &MergedFigure, preset: &Preset, dir: &Path) -> Result<V
     out.push(csv_path);
     let json_path = dir.join(format!("{name}.json"));
     let json = crate::report::json(&FigureJson {
-        figure: name,
-        preset: &preset.name,
+        figure: fig.figure,
+        preset: preset.name,
         fingerprint: preset.fingerprint(),
         error: "one standard error",
         rows: &fig.rows,
@@ -393,17 +396,24 @@ mod figure_chart {
     fn panels(fig: &MergedFigure, preset: &Preset) -> Result<(usize, usize, Vec<Panel>)> {
         let rows = &fig.rows;
         if fig.figure.case().is_none() {
-            let style = |m: &str| match m {
-                "theory" => (Kind::Solid, BLUE),
-                "sonine-nonlinear" => (Kind::Dashed, PURPLE),
-                "sonine2" => (Kind::Solid, GREEN),
-                "dsmc" => (Kind::Dashed, ORANGE),
-                "dsmc-exact" => (Kind::Dashed, GREY),
-                _ => (Kind::Square, GREY),
+            let style = |m: Method| match m {
+                Method::Theory => (Kind::Solid, BLUE),
+                Method::SonineNonlinear => (Kind::Dashed, PURPLE),
+                Method::Sonine2 => (Kind::Solid, GREEN),
+                Method::Dsmc => (Kind::Dashed, ORANGE),
+                Method::DsmcExact => (Kind::Dashed, GREY),
+                Method::Md | Method::Maxwellian => (Kind::Square, GREY),
             };
             // The approximations beyond the first Sonine first and wider, the theory on top of them.
-            let methods = ["sonine-nonlinear", "sonine2", "theory", "dsmc", "dsmc-exact", "md"];
-            let layer = |m: &str, q: usize, xi: bool| -> Result<Layer> {
+            let methods = [
+                Method::SonineNonlinear,
+                Method::Sonine2,
+                Method::Theory,
+                Method::Dsmc,
+                Method::DsmcExact,
+                Method::Md,
+            ];
+            let layer = |m: Method, q: usize, xi: bool| -> Result<Layer> {
                 let (kind, color) = style(m);
                 let mut points = Vec::new();
                 for r in rows.iter().filter(|r| r.method == m) {
@@ -412,8 +422,8 @@ mod figure_chart {
                     points.push((x, y, e));
                 }
                 let width = match m {
-                    "sonine-nonlinear" => 5,
-                    "sonine2" => 3,
+                    Method::SonineNonlinear => 5,
+                    Method::Sonine2 => 3,
                     _ => 2,
                 };
                 Ok(Layer { label: m.to_string(), kind, color, width, points })
@@ -421,12 +431,12 @@ mod figure_chart {
             if fig.figure == Figure::Fig1 {
                 let mut out = Vec::new();
                 for (q, name) in NAMES.iter().enumerate().take(3) {
-                    let layers = methods.iter().map(|m| layer(m, q, true)).collect::<Result<Vec<_>>>()?;
+                    let layers = methods.iter().map(|&m| layer(m, q, true)).collect::<Result<Vec<_>>>()?;
                     out.push(("xi*".to_string(), name.to_string(), layers));
                 }
                 return Ok((1, 3, out));
             }
-            let layers = methods.iter().map(|m| layer(m, 3, false)).collect::<Result<Vec<_>>>()?;
+            let layers = methods.iter().map(|&m| layer(m, 3, false)).collect::<Result<Vec<_>>>()?;
             return Ok((1, 1, vec![("t/t0".to_string(), NAMES[3].to_string(), layers)]));
         }
         let param = rows.first().map_or("x".to_string(), |r| r.parameter.clone());
@@ -436,7 +446,7 @@ mod figure_chart {
                 let mut layers = Vec::new();
                 for &alpha in &preset.alphas {
                     let dashed = alpha > 0.85;
-                    let pick = |m: &str| -> Vec<(f64, f64, f64)> {
+                    let pick = |m: Method| -> Vec<(f64, f64, f64)> {
                         rows.iter()
                             .filter(|r| r.method == m && r.phi == phi && r.alpha == alpha)
                             .map(|r| {
@@ -449,7 +459,8 @@ mod figure_chart {
                     // Beyond the first Sonine: own colours, solid/dashed by alpha as the theory, drawn
                     // first; the non-linear one wide, so the theory line stays visible on top where the two
                     // coincide (they differ by ~1e-5 here, docs/beyond-sonine.md).
-                    for (m, short, color, width) in [("sonine-nonlinear", "nl", PURPLE, 5), ("sonine2", "s2", GREEN, 3)]
+                    for (m, short, color, width) in
+                        [(Method::SonineNonlinear, "nl", PURPLE, 5), (Method::Sonine2, "s2", GREEN, 3)]
                     {
                         layers.push(Layer {
                             label: format!("{short} a={alpha}"),
@@ -464,28 +475,28 @@ mod figure_chart {
                         kind: if dashed { Kind::Dashed } else { Kind::Solid },
                         color,
                         width: 2,
-                        points: pick("theory"),
+                        points: pick(Method::Theory),
                     });
                     layers.push(Layer {
                         label: format!("maxw. a={alpha}"),
                         width: 2,
                         kind: Kind::Dashed,
                         color: GREY,
-                        points: if q == 0 { pick("maxwellian") } else { Vec::new() },
+                        points: if q == 0 { pick(Method::Maxwellian) } else { Vec::new() },
                     });
                     layers.push(Layer {
                         label: format!("DSMC a={alpha}"),
                         width: 2,
                         kind: Kind::Circle,
                         color,
-                        points: pick("dsmc"),
+                        points: pick(Method::Dsmc),
                     });
                     layers.push(Layer {
                         label: format!("MD a={alpha}"),
                         width: 2,
                         kind: Kind::Square,
                         color,
-                        points: pick("md"),
+                        points: pick(Method::Md),
                     });
                 }
                 out.push((format!("{param} (phi = {phi})"), name.to_string(), layers));

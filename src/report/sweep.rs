@@ -51,8 +51,7 @@ pub fn figures(
         style: Style::Line,
     };
     let x = parameter.label().to_string();
-    let name = serde_json::to_value(parameter).ok().and_then(|v| v.as_str().map(str::to_string));
-    let stem = format!("sweep-{}", name.as_deref().unwrap_or("parameter"));
+    let stem = format!("sweep-{}", parameter.name());
     let charts = [
         (
             format!("{stem}-temperature-ratio"),

@@ -3,7 +3,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::figure::{Job, Method, Preset, RunSize, scene};
+use super::figure::{Case, Figure, Job, Method, Preset, RunSize, scene};
 use crate::error::{Error, Result};
 use crate::scene::{BathStepKind, DsmcRecord, KickIntervalRecord, MdRecord, Scene};
 use crate::stats::Estimate;
@@ -12,13 +12,15 @@ use crate::steady::{self, Approximation};
 /// One row of a reproduction (the CSV columns; `_err` = one standard error, 0 for theory).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Row {
-    pub figure: String,
-    pub case: String,
+    pub figure: Figure,
+    /// `-` in CSV and JSON for the transient Figs. 1-2.
+    #[serde(with = "case_or_dash")]
+    pub case: Option<Case>,
     pub phi: f64,
     pub alpha: f64,
     pub parameter: String,
     pub x: f64,
-    pub method: String,
+    pub method: Method,
     pub temperature_ratio: f64,
     #[serde(deserialize_with = "nan_or")]
     pub temperature_ratio_err: f64,
@@ -49,6 +51,30 @@ pub struct Row {
     pub a3_2_err: f64,
 }
 
+/// A case in CSV and JSON: its name, `-` for none (the transient).
+pub mod case_or_dash {
+    use serde::{Deserialize, Deserializer, Serializer};
+
+    use crate::reproduce::figure::Case;
+
+    /// The text of a case column.
+    pub fn name(case: Option<Case>) -> &'static str {
+        case.map_or("-", Case::name)
+    }
+    pub fn serialize<S: Serializer>(case: &Option<Case>, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(name(*case))
+    }
+    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<Option<Case>, D::Error> {
+        let text = std::borrow::Cow::<str>::deserialize(d)?;
+        if text == "-" {
+            return Ok(None);
+        }
+        Case::from_name(&text).map(Some).ok_or_else(|| {
+            serde::de::Error::unknown_variant(&text, &["-", Case::NAMES[0], Case::NAMES[1], Case::NAMES[2]])
+        })
+    }
+}
+
 fn nan() -> f64 {
     f64::NAN
 }
@@ -64,12 +90,12 @@ impl Row {
     /// series point over the R replicas; `None` (no statistical error) for theory.
     pub fn dof(&self) -> Option<usize> {
         let r = self.replicas;
-        match self.method.as_str() {
-            "md" if r >= 2 => Some(r - 1),
-            "md" => Some(9),
-            "dsmc" | "dsmc-exact" if self.case == "-" => Some(r.saturating_sub(1)),
-            "dsmc" | "dsmc-exact" => Some((r * crate::dsmc::BLOCKS).saturating_sub(1)),
-            _ => None,
+        match self.method {
+            Method::Md if r >= 2 => Some(r - 1),
+            Method::Md => Some(9),
+            Method::Dsmc | Method::DsmcExact if self.case.is_none() => Some(r.saturating_sub(1)),
+            Method::Dsmc | Method::DsmcExact => Some((r * crate::dsmc::BLOCKS).saturating_sub(1)),
+            Method::Theory | Method::Maxwellian | Method::SonineNonlinear | Method::Sonine2 => None,
         }
     }
     fn estimate(&self, value: f64, err: f64) -> Estimate {
@@ -139,21 +165,16 @@ pub fn compute(job: &Job, preset: &Preset, interrupted: &(dyn Fn() -> bool + Syn
             (theory_transient(&scene, preset, theory_approximation(job.method)?)?, 0)
         }
         (Method::Dsmc | Method::DsmcExact, _) => {
-            let size = if transient { &preset.transient_dsmc } else { &preset.dsmc };
-            let (size, step) = if job.method == Method::Dsmc {
-                (at_md_particles(size, if transient { &preset.transient_md } else { &preset.md }), BathStepKind::Kick)
-            } else {
-                (*size, BathStepKind::Exact)
-            };
-            let size = &size;
-            match dsmc(&scene, preset, size, seed, step, transient, interrupted)? {
+            let size = run_size(job, preset).ok_or_else(|| Error::Unsupported("a DSMC job has a size".into()))?;
+            let step = if job.method == Method::Dsmc { BathStepKind::Kick } else { BathStepKind::Exact };
+            match dsmc(&scene, preset, &size, seed, step, transient, interrupted)? {
                 Some(v) => (v, size.replicas),
                 None => return Ok(None),
             }
         }
         (Method::Md, _) => {
-            let size = if transient { &preset.transient_md } else { &preset.md };
-            match md(&scene, preset, size, seed, transient, interrupted)? {
+            let size = run_size(job, preset).ok_or_else(|| Error::Unsupported("an MD job has a size".into()))?;
+            match md(&scene, preset, &size, seed, transient, interrupted)? {
                 Some(v) => (v, size.replicas),
                 None => return Ok(None),
             }
@@ -164,13 +185,13 @@ pub fn compute(job: &Job, preset: &Preset, interrupted: &(dyn Fn() -> bool + Syn
         values
             .into_iter()
             .map(|v| Row {
-                figure: p.figure.name().into(),
-                case: p.case.map_or("-", |c| c.name()).into(),
+                figure: p.figure,
+                case: p.case,
                 phi: p.phi,
                 alpha: p.alpha,
                 parameter: p.parameter.clone(),
                 x: if transient { v.x } else { p.x },
-                method: job.method.name().into(),
+                method: job.method,
                 temperature_ratio: v.ratio.value,
                 temperature_ratio_err: v.ratio.err,
                 lambda1: v.lambda[0].value,
@@ -191,6 +212,22 @@ pub fn compute(job: &Job, preset: &Preset, interrupted: &(dyn Fn() -> bool + Syn
     ))
 }
 
+/// The run size of a simulation job (`None` for a theory method): its preset's steady or transient size;
+/// `dsmc` (the kick) at MD's particle number ([`at_md_particles`]).
+pub fn run_size(job: &Job, preset: &Preset) -> Option<RunSize> {
+    let (md, dsmc) = if job.point.case.is_none() {
+        (&preset.transient_md, &preset.transient_dsmc)
+    } else {
+        (&preset.md, &preset.dsmc)
+    };
+    match job.method {
+        Method::Dsmc => Some(at_md_particles(dsmc, md)),
+        Method::DsmcExact => Some(*dsmc),
+        Method::Md => Some(*md),
+        Method::Theory | Method::Maxwellian | Method::SonineNonlinear | Method::Sonine2 => None,
+    }
+}
+
 /// Sample times of a transient, in t0.
 fn times(size: &RunSize) -> Vec<f64> {
     let n = (size.duration / size.sample_every).round() as usize;
@@ -199,7 +236,7 @@ fn times(size: &RunSize) -> Vec<f64> {
 
 /// The approximation of a theory method.
 fn theory_approximation(method: Method) -> Result<Approximation> {
-    method.approximation().ok_or_else(|| Error::Unsupported(format!("`{}` is not a theory method", method.name())))
+    method.approximation().ok_or_else(|| Error::Unsupported(format!("`{method}` is not a theory method")))
 }
 
 /// The transient eqs. (21) [eq:21], (28) [eq:28] with the collision moments of `approximation` (first Sonine

@@ -9,37 +9,27 @@
 use serde::Serialize;
 
 use crate::error::{Error, Result};
-use crate::scene::{NoiseKind, Scene};
+use crate::named::named_enum;
+use crate::pair_correlation::ContactModel;
+use crate::scene::{BathRecord, ContactRecord, NoiseKind, RestitutionRecord, Scene, SpeciesRecord};
 use crate::steady::Approximation;
 use crate::sweep::Parameter;
 
-/// A figure of the paper.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, serde::Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum Figure {
-    Fig1,
-    Fig2,
-    Fig3,
-    Fig4,
-    Fig5,
+named_enum! {
+    /// A figure of the paper. The discriminant is the figure's component of every seed path.
+    pub enum Figure {
+        Fig1 = 1 => "fig1",
+        Fig2 = 2 => "fig2",
+        Fig3 = 3 => "fig3",
+        Fig4 = 4 => "fig4",
+        Fig5 = 5 => "fig5",
+    }
 }
 
 impl Figure {
-    pub const ALL: [Figure; 5] = [Figure::Fig1, Figure::Fig2, Figure::Fig3, Figure::Fig4, Figure::Fig5];
-
-    pub fn name(&self) -> &'static str {
-        match self {
-            Figure::Fig1 => "fig1",
-            Figure::Fig2 => "fig2",
-            Figure::Fig3 => "fig3",
-            Figure::Fig4 => "fig4",
-            Figure::Fig5 => "fig5",
-        }
-    }
-
     /// 1..5, the figure's component of every seed path.
-    pub fn number(&self) -> u64 {
-        *self as u64 + 1
+    pub fn seed_component(&self) -> u64 {
+        self.discriminant()
     }
 
     /// `fig1`..`fig5`, or `all`.
@@ -47,8 +37,8 @@ impl Figure {
         if s == "all" {
             return Ok(Figure::ALL.to_vec());
         }
-        Figure::ALL.iter().copied().find(|f| f.name() == s).map(|f| vec![f]).ok_or_else(|| {
-            Error::field("FIG", format!("unknown figure `{s}` (fig1 | fig2 | fig3 | fig4 | fig5 | all)"))
+        Figure::from_name(s).map(|f| vec![f]).ok_or_else(|| {
+            Error::field("FIG", format!("unknown figure `{s}` ({} | all)", Figure::NAMES.join(" | ")))
         })
     }
 
@@ -58,24 +48,27 @@ impl Figure {
             Figure::Fig3 => Some(Case::I),
             Figure::Fig4 => Some(Case::II),
             Figure::Fig5 => Some(Case::III),
-            _ => None,
+            Figure::Fig1 | Figure::Fig2 => None,
         }
     }
 }
 
-/// The three steady-state cases of Sec. IV.C.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, serde::Deserialize)]
-pub enum Case {
-    /// x = m1/m2 at sigma1/sigma2 = phi1/phi2 = 1 (Fig. 3).
-    I,
-    /// x = sigma1/sigma2 at m1/m2 = phi1/phi2 = 1 (Fig. 4).
-    II,
-    /// x = phi1/phi2 at m1/m2 = sigma1/sigma2 = 1 (Fig. 5). With both ratios 1 the two species are
-    /// mechanically identical: T1/T2 = 1 and lambda1 = lambda2 for every composition (a finding, docs/reproduction.md).
-    III,
+named_enum! {
+    /// The three steady-state cases of Sec. IV.C.
+    pub enum Case {
+        /// x = m1/m2 at sigma1/sigma2 = phi1/phi2 = 1 (Fig. 3).
+        I = 1 => "I",
+        /// x = sigma1/sigma2 at m1/m2 = phi1/phi2 = 1 (Fig. 4).
+        II = 2 => "II",
+        /// x = phi1/phi2 at m1/m2 = sigma1/sigma2 = 1 (Fig. 5). With both ratios 1 the two species are
+        /// mechanically identical: T1/T2 = 1 and lambda1 = lambda2 for every composition (a finding,
+        /// docs/reproduction.md).
+        III = 3 => "III",
+    }
 }
 
 impl Case {
+    /// The swept parameter of the case.
     pub fn parameter(&self) -> Parameter {
         match self {
             Case::I => Parameter::MassRatio,
@@ -83,62 +76,37 @@ impl Case {
             Case::III => Parameter::Composition,
         }
     }
-    pub fn name(&self) -> &'static str {
-        match self {
-            Case::I => "I",
-            Case::II => "II",
-            Case::III => "III",
-        }
-    }
 }
 
-/// How a point is computed.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, serde::Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum Method {
-    /// First Sonine approximation (eqs. (31) [eq:31], (31.1) [eq:31.1]); for Figs. 1-2 the transient eqs. (21)
-    /// [eq:21], (28) [eq:28].
-    Theory,
-    /// lambda_i = 0 (steady state only).
-    Maxwellian,
-    /// DSMC of the Enskog-Fokker-Planck equation with the MD kick (same Delta t as MD).
-    Dsmc,
-    /// Event-driven MD.
-    Md,
-    /// DSMC with the exact Ornstein-Uhlenbeck step of eq. (10) [eq:10] (no kick bias): the reference of the
-    /// Sonine error. `dsmc` - `dsmc-exact` is the kick-interval effect.
-    DsmcExact,
-    // New variants go at the END: `number()` (the seed path component) is the declaration index, so
-    // appending keeps every existing seed, and therefore every DSMC/MD number, unchanged.
-    /// First Sonine without linearisation in lambda_i (`steady::Approximation::SonineNonlinear`,
-    /// docs/beyond-sonine.md, Sec. 1); for Figs. 1-2 the same closure in the transient (`transient::run_with`).
-    SonineNonlinear,
-    /// Second Sonine, unknowns a3_1, a3_2 in addition (`steady::Approximation::Sonine2`,
-    /// docs/beyond-sonine.md); for Figs. 1-2 the transient with a3_i(0) = 0.
-    Sonine2,
+named_enum! {
+    /// How a point is computed. The discriminant is the method's component of every seed path; the derived
+    /// order (by discriminant) is the order of the jobs of a point and of the rows of a merged figure.
+    /// Point files before the names were unified spelled `dsmc-exact` and `sonine-nonlinear` without the
+    /// hyphen in their job and request; those still read.
+    pub enum Method {
+        /// First Sonine approximation (eqs. (31) [eq:31], (31.1) [eq:31.1]); for Figs. 1-2 the transient eqs.
+        /// (21) [eq:21], (28) [eq:28].
+        Theory = 1 => "theory",
+        /// lambda_i = 0 (steady state only).
+        Maxwellian = 2 => "maxwellian",
+        /// DSMC of the Enskog-Fokker-Planck equation with the MD kick (same Delta t as MD).
+        Dsmc = 3 => "dsmc",
+        /// Event-driven MD.
+        Md = 4 => "md",
+        /// DSMC with the exact Ornstein-Uhlenbeck step of eq. (10) [eq:10] (no kick bias): the reference of
+        /// the Sonine error. `dsmc` - `dsmc-exact` is the kick-interval effect.
+        DsmcExact = 5 => "dsmc-exact" or legacy "dsmcexact",
+        /// First Sonine without linearisation in lambda_i (`steady::Approximation::SonineNonlinear`,
+        /// docs/beyond-sonine.md, Sec. 1); for Figs. 1-2 the same closure in the transient
+        /// (`transient::run_with`).
+        SonineNonlinear = 6 => "sonine-nonlinear" or legacy "soninenonlinear",
+        /// Second Sonine, unknowns a3_1, a3_2 in addition (`steady::Approximation::Sonine2`,
+        /// docs/beyond-sonine.md); for Figs. 1-2 the transient with a3_i(0) = 0.
+        Sonine2 = 7 => "sonine2",
+    }
 }
 
 impl Method {
-    pub const ALL: [Method; 7] = [
-        Method::Theory,
-        Method::Maxwellian,
-        Method::SonineNonlinear,
-        Method::Sonine2,
-        Method::Dsmc,
-        Method::DsmcExact,
-        Method::Md,
-    ];
-    pub fn name(&self) -> &'static str {
-        match self {
-            Method::Theory => "theory",
-            Method::Maxwellian => "maxwellian",
-            Method::Dsmc => "dsmc",
-            Method::Md => "md",
-            Method::DsmcExact => "dsmc-exact",
-            Method::SonineNonlinear => "sonine-nonlinear",
-            Method::Sonine2 => "sonine2",
-        }
-    }
     /// The approximation of a theory method (`None` for the simulations).
     pub fn approximation(&self) -> Option<Approximation> {
         match self {
@@ -149,31 +117,31 @@ impl Method {
             Method::Dsmc | Method::DsmcExact | Method::Md => None,
         }
     }
-    pub fn number(&self) -> u64 {
-        *self as u64 + 1
+    /// The method's component of every seed path (its discriminant).
+    pub fn seed_component(&self) -> u64 {
+        self.discriminant()
     }
     pub fn is_simulation(&self) -> bool {
         matches!(self, Method::Dsmc | Method::DsmcExact | Method::Md)
     }
-    /// A comma-separated list (`theory,maxwellian,dsmc,md`).
-    pub fn parse_list(s: &str) -> Result<Vec<Method>> {
-        let mut out = Vec::new();
-        for part in s.split(',').map(str::trim) {
-            let m = Method::ALL.iter().copied().find(|m| m.name() == part).ok_or_else(|| {
-                Error::field(
-                    "--methods",
-                    format!(
-                        "unknown method `{part}` (theory | maxwellian | sonine-nonlinear | sonine2 | dsmc | \
-                         dsmc-exact | md)"
-                    ),
-                )
-            })?;
-            if !out.contains(&m) {
-                out.push(m);
-            }
-        }
+    /// The methods of a request: sorted, each once.
+    pub fn request(methods: &[Method]) -> Vec<Method> {
+        let mut out = methods.to_vec();
         out.sort();
-        Ok(out)
+        out.dedup();
+        out
+    }
+}
+
+named_enum! {
+    /// The named settings of [`Preset::of`].
+    pub enum PresetName {
+        /// All figures in minutes.
+        Quick = 1 => "quick",
+        /// The paper's precision: N = 8000, long runs.
+        Paper = 2 => "paper",
+        /// For the tests: seconds, not minutes; the same code paths.
+        Tiny = 3 => "tiny",
     }
 }
 
@@ -210,7 +178,7 @@ pub struct Abscissa {
 /// Every setting of a reproduction; its fingerprint is stored in every point file.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Preset {
-    pub name: String,
+    pub name: PresetName,
     /// Base of every seed: point seed = `run::replica_seed(seed, [figure, point, method])`.
     pub seed: u64,
     /// sigma_i (in sigma0) at phi = 0.00785: the paper's 0.01 (caption of Fig. 1).
@@ -235,7 +203,15 @@ pub struct Preset {
 }
 
 impl Preset {
+    /// The preset of a name (`quick`, `paper`, `tiny`), or an error naming `--preset`.
     pub fn named(name: &str) -> Result<Preset> {
+        PresetName::from_name(name).map(Preset::of).ok_or_else(|| {
+            Error::field("--preset", format!("unknown preset `{name}` ({})", PresetName::NAMES.join(" | ")))
+        })
+    }
+
+    /// The settings of a named preset.
+    pub fn of(name: PresetName) -> Preset {
         let cases = |sim: [Vec<f64>; 3], line: usize| {
             let [a, b, c] = sim;
             [
@@ -244,8 +220,8 @@ impl Preset {
                 Abscissa { from: 0.25, to: 4.0, line_points: line, simulated: c },
             ]
         };
-        let base = |name: &str, abscissae, md, dsmc, tmd, tdsmc| Preset {
-            name: name.to_string(),
+        let base = |name, abscissae, md, dsmc, tmd, tdsmc| Preset {
+            name,
             seed: 2014,
             sigma_dilute: 0.01,
             sigma_dense: 1.0,
@@ -268,17 +244,17 @@ impl Preset {
             sample_every,
         };
         match name {
-            "quick" => Ok(base(
-                "quick",
+            PresetName::Quick => base(
+                name,
                 cases([vec![2.0, 5.0, 10.0], vec![1.25, 1.5, 2.0], vec![0.5, 2.0]], 19),
                 size(500, 4, 50.0, 100.0, 1.0),
                 size(2000, 2, 50.0, 300.0, 1.0),
                 size(500, 4, 0.0, 100.0, 1.0),
                 size(4000, 4, 0.0, 100.0, 1.0),
             )
-            .with_kick_dt(0.05)),
-            "paper" => Ok(base(
-                "paper",
+            .with_kick_dt(0.05),
+            PresetName::Paper => base(
+                name,
                 cases(
                     [
                         vec![1.5, 2.0, 3.0, 4.0, 6.0, 8.0, 10.0],
@@ -298,11 +274,10 @@ impl Preset {
             // -0.0002 +- 0.0005 at 0.05 t0 (docs/observables.md); the preset's dense states (sigma = 1) have
             // weaker kicks than Fig. 1 (T closer to T_bath). 0.02 t0 keeps the bound KICK_RATIO_BIAS x epsilon
             // (7e-4) below the preset's error bars at half the kicks of 0.01 t0.
-            .with_kick_dt(0.02)),
-            // For the tests: seconds, not minutes; the same code paths.
-            "tiny" => {
+            .with_kick_dt(0.02),
+            PresetName::Tiny => {
                 let mut p = base(
-                    "tiny",
+                    name,
                     cases([vec![4.0], vec![2.0], vec![2.0]], 3),
                     size(100, 2, 5.0, 10.0, 1.0),
                     size(200, 2, 5.0, 10.0, 1.0),
@@ -312,9 +287,8 @@ impl Preset {
                 p.volume_fractions = vec![0.00785, 0.2];
                 p.alphas = vec![0.9];
                 p.kick_dt = 0.05;
-                Ok(p)
+                p
             }
-            other => Err(Error::field("--preset", format!("unknown preset `{other}` (quick | paper | tiny)"))),
         }
     }
 
@@ -331,9 +305,18 @@ impl Preset {
         format!("{h:016x}")
     }
 
+    /// The abscissa of a case.
+    pub fn abscissa(&self, case: Case) -> &Abscissa {
+        match case {
+            Case::I => &self.abscissae[0],
+            Case::II => &self.abscissae[1],
+            Case::III => &self.abscissae[2],
+        }
+    }
+
     /// The theory line of a case joined with its simulated values, sorted.
     pub fn line(&self, case: Case) -> Vec<f64> {
-        let a = &self.abscissae[case as usize];
+        let a = self.abscissa(case);
         let n = a.line_points.max(2);
         let mut v: Vec<f64> = (0..n)
             .map(|k| a.from + (a.to - a.from) * k as f64 / (n - 1) as f64)
@@ -375,7 +358,7 @@ impl Job {
     pub fn seed(&self, preset: &Preset) -> u64 {
         crate::run::replica_seed(
             preset.seed,
-            &[self.point.figure.number(), self.point.index as u64, self.method.number()],
+            &[self.point.figure.seed_component(), self.point.index as u64, self.method.seed_component()],
         )
     }
     /// File stem of the point file.
@@ -398,7 +381,7 @@ pub fn points(figure: Figure, preset: &Preset) -> Vec<Point> {
             simulated: true,
         }],
         Some(case) => {
-            let sim = &preset.abscissae[case as usize].simulated;
+            let sim = &preset.abscissa(case).simulated;
             let mut out = Vec::new();
             for &phi in &preset.volume_fractions {
                 for &alpha in &preset.alphas {
@@ -446,30 +429,33 @@ pub fn jobs(figures: &[Figure], methods: &[Method], preset: &Preset) -> Vec<Job>
     out
 }
 
-/// The scene of a point (without `[md]`/`[dsmc]` tables).
+/// The scene of a point (without `[md]`/`[dsmc]` tables): two species of mass 1 and diameter sigma (sigma
+/// of the preset's dilute or dense states) with equal volume shares, the preset's bath, the point's phi and
+/// alpha; Figs. 1-2 set m1 = 10, Figs. 3-5 set their case's parameter to x with `sweep::Parameter::apply`.
 pub fn scene(point: &Point, preset: &Preset) -> Result<Scene> {
-    Scene::from_toml(&scene_toml(point, preset))
+    let dilute = point.phi < 0.05;
+    let sigma = if dilute { preset.sigma_dilute } else { preset.sigma_dense };
+    let [gamma_b, xi_b2, beta, lambda] = preset.bath;
+    let species = |mass| SpeciesRecord { mass, diameter: sigma, volume_share: Some(0.5), mole_fraction: None };
+    let base = Scene {
+        dimension: 3,
+        volume_fraction: point.phi,
+        species: vec![species(if point.case.is_none() { 10.0 } else { 1.0 }), species(1.0)],
+        restitution: RestitutionRecord { alpha: Some(point.alpha), a11: None, a22: None, a12: None },
+        bath: Some(BathRecord { gamma_b, xi_b2, beta, lambda }),
+        contact: Some(ContactRecord { model: ContactModel::Bmcsl }),
+        md: None,
+        dsmc: None,
+    };
+    match point.case {
+        None => Ok(base),
+        Some(case) => case.parameter().apply(&base, point.x),
+    }
 }
 
 /// The scene file (TOML) of a point: what `enskog steady FILE` reads to give the theory rows of this point.
-pub fn scene_toml(point: &Point, preset: &Preset) -> String {
-    let dilute = point.phi < 0.05;
-    let sigma = if dilute { preset.sigma_dilute } else { preset.sigma_dense };
-    let [g, xi, beta, lambda] = preset.bath;
-    let (m1, s1, share1) = match (point.case, point.figure) {
-        (None, _) => (10.0, sigma, 0.5),
-        (Some(Case::I), _) => (point.x, sigma, 0.5),
-        (Some(Case::II), _) => (1.0, point.x * sigma, 0.5),
-        (Some(Case::III), _) => (1.0, sigma, point.x / (1.0 + point.x)),
-    };
-    format!(
-        "dimension = 3\nvolume_fraction = {phi:?}\n\n[[species]]\nmass = {m1:?}\ndiameter = {s1:?}\nvolume_share = {share1:?}\n\n\
-         [[species]]\nmass = 1.0\ndiameter = {sigma:?}\nvolume_share = {share2:?}\n\n[restitution]\nalpha = {alpha:?}\n\n\
-         [bath]\ngamma_b = {g:?}\nxi_b2 = {xi:?}\nbeta = {beta:?}\nlambda = {lambda:?}\n\n[contact]\nmodel = \"bmcsl\"\n",
-        phi = point.phi,
-        share2 = 1.0 - share1,
-        alpha = point.alpha,
-    )
+pub fn scene_toml(point: &Point, preset: &Preset) -> Result<String> {
+    toml::to_string(&scene(point, preset)?).map_err(|e| Error::Unsupported(format!("scene of a point: {e}")))
 }
 
 /// `I/N` with 1 <= I <= N.

@@ -9,7 +9,7 @@ use std::path::{Path, PathBuf};
 use serde::{Deserialize, Serialize};
 
 use super::compute::Row;
-use super::figure::{Figure, Job, Method, Preset, applies, jobs, points};
+use super::figure::{Figure, Job, Method, Preset, PresetName, applies, jobs, points};
 use crate::error::{Error, Result};
 
 /// The content of one point file.
@@ -17,7 +17,7 @@ use crate::error::{Error, Result};
 pub struct PointFile {
     /// `Preset::fingerprint` of the settings that produced it.
     pub fingerprint: String,
-    pub preset: String,
+    pub preset: PresetName,
     pub job: Job,
     /// The request the job belongs to (`enskog reproduce FIG --methods ...`): merge demands every job of
     /// every request it sees, so a lone shard is incomplete.
@@ -126,7 +126,7 @@ pub fn merge(dirs: &[PathBuf]) -> Result<Merged> {
         return Err(Error::field("DIR", "holds no point file (fig*-NNNN-METHOD.json)"));
     };
     let fingerprint = first.fingerprint.clone();
-    let preset = Preset::named(&first.preset)?;
+    let preset = Preset::of(first.preset);
     if preset.fingerprint() != fingerprint {
         return Err(Error::field(
             "DIR",
