@@ -458,3 +458,37 @@ fn beyond_sonine_table_in_the_merged_markdown() {
         let _ = std::fs::remove_dir_all(d);
     }
 }
+
+/// Point files of earlier versions spelled `dsmcexact` and `soninenonlinear` in their job and request: they
+/// still merge, to the same numbers.
+#[test]
+fn point_files_with_the_old_method_spellings_still_merge() {
+    let dir = scratch("spellings");
+    let d = dir.to_str().unwrap();
+    ok(&enskog(&[
+        "reproduce",
+        "fig3",
+        "--preset",
+        "tiny",
+        "--methods",
+        "theory,sonine-nonlinear,dsmc-exact",
+        "--out",
+        d,
+    ]));
+    let before = numbers(&dir, "fig3");
+    let mut changed = 0;
+    for e in std::fs::read_dir(&dir).unwrap() {
+        let p = e.unwrap().path();
+        if p.file_name().unwrap().to_str().unwrap().matches('-').count() >= 2 && p.extension().unwrap() == "json" {
+            let text = std::fs::read_to_string(&p).unwrap();
+            let old =
+                text.replace("\"dsmc-exact\"", "\"dsmcexact\"").replace("\"sonine-nonlinear\"", "\"soninenonlinear\"");
+            changed += usize::from(old != text);
+            std::fs::write(&p, old).unwrap();
+        }
+    }
+    assert!(changed > 2);
+    ok(&enskog(&["merge", d]));
+    assert_eq!(numbers(&dir, "fig3"), before);
+    let _ = std::fs::remove_dir_all(dir);
+}

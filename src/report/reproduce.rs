@@ -405,14 +405,8 @@ mod figure_chart {
                 Method::Md | Method::Maxwellian => (Kind::Square, GREY),
             };
             // The approximations beyond the first Sonine first and wider, the theory on top of them.
-            let methods = [
-                Method::SonineNonlinear,
-                Method::Sonine2,
-                Method::Theory,
-                Method::Dsmc,
-                Method::DsmcExact,
-                Method::Md,
-            ];
+            let methods =
+                [Method::SonineNonlinear, Method::Sonine2, Method::Theory, Method::Dsmc, Method::DsmcExact, Method::Md];
             let layer = |m: Method, q: usize, xi: bool| -> Result<Layer> {
                 let (kind, color) = style(m);
                 let mut points = Vec::new();

@@ -11,6 +11,7 @@ use crate::steady::{self, Approximation};
 
 /// One row of a reproduction (the CSV columns; `_err` = one standard error, 0 for theory).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Row {
     pub figure: Figure,
     /// `-` in CSV and JSON for the transient Figs. 1-2.

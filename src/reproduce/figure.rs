@@ -37,9 +37,9 @@ impl Figure {
         if s == "all" {
             return Ok(Figure::ALL.to_vec());
         }
-        Figure::from_name(s).map(|f| vec![f]).ok_or_else(|| {
-            Error::field("FIG", format!("unknown figure `{s}` ({} | all)", Figure::NAMES.join(" | ")))
-        })
+        Figure::from_name(s)
+            .map(|f| vec![f])
+            .ok_or_else(|| Error::field("FIG", format!("unknown figure `{s}` ({} | all)", Figure::NAMES.join(" | "))))
     }
 
     /// The steady-state case of Figs. 3-5 (`None` for the transient Figs. 1-2).
@@ -331,6 +331,7 @@ impl Preset {
 /// One point of a figure: (figure, case, phi, alpha, parameter, x); `index` is its position in the figure's
 /// list (the seed path component), independent of the methods asked for.
 #[derive(Debug, Clone, PartialEq, Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Point {
     pub figure: Figure,
     pub index: usize,
@@ -347,6 +348,7 @@ pub struct Point {
 
 /// One job: a point and a method.
 #[derive(Debug, Clone, PartialEq, Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Job {
     pub point: Point,
     pub method: Method,
