@@ -1,8 +1,9 @@
 //! Fieldless enums with one text name per variant, written once: [`named_enum!`] gives the enum explicit
-//! discriminants, `name()`, `ALL`, `Display`, serde (a string both ways) and, with the `cli` feature,
-//! `clap::ValueEnum`, all from the same table.
+//! discriminants, `name()`, `ALL`, `Display`, `FromStr`, serde (a string both ways) and, with the `cli`
+//! feature, `clap::ValueEnum`, all from the same table.
 
-/// Declares `enum NAME { Variant = discriminant => "text" [or legacy "old-text" ...], ... }`.
+/// Declares `enum NAME as "what" { Variant = discriminant => "text" [or legacy "old-text" ...], ... }`
+/// ("what" names the kind of word in `FromStr` errors: "unknown what `x` (a | b)").
 ///
 /// The discriminants are explicit, so numbers derived from them (seed path components) do not depend on the
 /// declaration order; the derived `Ord` follows the discriminants. Reading also accepts the `legacy`
@@ -10,7 +11,7 @@
 macro_rules! named_enum {
     (
         $(#[$meta:meta])*
-        $vis:vis enum $name:ident {
+        $vis:vis enum $name:ident as $what:literal {
             $(
                 $(#[$vmeta:meta])*
                 $variant:ident = $value:literal => $text:literal $(or legacy $legacy:literal)*
@@ -56,6 +57,16 @@ macro_rules! named_enum {
             }
         }
 
+        /// The name only (the command line and bindings); legacy spellings are for reading files.
+        impl std::str::FromStr for $name {
+            type Err = String;
+            fn from_str(s: &str) -> std::result::Result<$name, String> {
+                $name::ALL.iter().copied().find(|v| v.name() == s).ok_or_else(|| {
+                    format!("unknown {} `{s}` ({})", $what, $name::NAMES.join(" | "))
+                })
+            }
+        }
+
         impl serde::Serialize for $name {
             fn serialize<S: serde::Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
                 s.serialize_str(self.name())
@@ -96,7 +107,7 @@ pub(crate) use named_enum;
 mod tests {
     named_enum! {
         /// A test enum.
-        enum Colour {
+        enum Colour as "colour" {
             Red = 3 => "red",
             DarkBlue = 1 => "dark-blue" or legacy "darkblue",
         }
@@ -118,5 +129,7 @@ mod tests {
         let err = serde_json::from_str::<Colour>("\"green\"").unwrap_err().to_string();
         assert!(err.contains("green") && err.contains("dark-blue"), "{err}");
         assert!(serde_json::from_str::<Colour>("3").is_err());
+        assert_eq!("dark-blue".parse::<Colour>(), Ok(Colour::DarkBlue));
+        assert_eq!("darkblue".parse::<Colour>(), Err("unknown colour `darkblue` (red | dark-blue)".to_string()));
     }
 }

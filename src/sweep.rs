@@ -9,7 +9,7 @@ use crate::steady::{self, Approximation};
 
 named_enum! {
     /// The swept quantity (the five dimensionless parameters of Sec. IV.C).
-    pub enum Parameter {
+    pub enum Parameter as "parameter" {
         /// m1/m2 at fixed m2 (case I, Fig. 3).
         MassRatio = 1 => "mass-ratio",
         /// sigma1/sigma2 at fixed sigma2 (case II, Fig. 4).

@@ -17,7 +17,7 @@ use crate::sweep::Parameter;
 
 named_enum! {
     /// A figure of the paper. The discriminant is the figure's component of every seed path.
-    pub enum Figure {
+    pub enum Figure as "figure" {
         Fig1 = 1 => "fig1",
         Fig2 = 2 => "fig2",
         Fig3 = 3 => "fig3",
@@ -55,7 +55,7 @@ impl Figure {
 
 named_enum! {
     /// The three steady-state cases of Sec. IV.C.
-    pub enum Case {
+    pub enum Case as "case" {
         /// x = m1/m2 at sigma1/sigma2 = phi1/phi2 = 1 (Fig. 3).
         I = 1 => "I",
         /// x = sigma1/sigma2 at m1/m2 = phi1/phi2 = 1 (Fig. 4).
@@ -83,7 +83,7 @@ named_enum! {
     /// order (by discriminant) is the order of the jobs of a point and of the rows of a merged figure.
     /// Point files before the names were unified spelled `dsmc-exact` and `sonine-nonlinear` without the
     /// hyphen in their job and request; those still read.
-    pub enum Method {
+    pub enum Method as "method" {
         /// First Sonine approximation (eqs. (31) [eq:31], (31.1) [eq:31.1]); for Figs. 1-2 the transient eqs.
         /// (21) [eq:21], (28) [eq:28].
         Theory = 1 => "theory",
@@ -135,7 +135,7 @@ impl Method {
 
 named_enum! {
     /// The named settings of [`Preset::of`].
-    pub enum PresetName {
+    pub enum PresetName as "preset" {
         /// All figures in minutes.
         Quick = 1 => "quick",
         /// The paper's precision: N = 8000, long runs.
@@ -205,9 +205,7 @@ pub struct Preset {
 impl Preset {
     /// The preset of a name (`quick`, `paper`, `tiny`), or an error naming `--preset`.
     pub fn named(name: &str) -> Result<Preset> {
-        PresetName::from_name(name).map(Preset::of).ok_or_else(|| {
-            Error::field("--preset", format!("unknown preset `{name}` ({})", PresetName::NAMES.join(" | ")))
-        })
+        name.parse().map(Preset::of).map_err(|e: String| Error::field("--preset", e))
     }
 
     /// The settings of a named preset.
