@@ -244,8 +244,7 @@ fn draw<DB: DrawingBackend>(
                     } else {
                         let hollow = ShapeStyle { filled: false, stroke_width: 2, ..shape };
                         ctx.draw_series(
-                            pts.into_iter()
-                                .map(|p| EmptyElement::at(p) + Rectangle::new([(-4, -4), (4, 4)], hollow)),
+                            pts.into_iter().map(|p| EmptyElement::at(p) + Rectangle::new([(-4, -4), (4, 4)], hollow)),
                         )
                         .map_err(fail)?
                     }
