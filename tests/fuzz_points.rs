@@ -12,7 +12,7 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
 use enskog::Error;
-use enskog::reproduce::compute::{Row, case_or_dash, compute};
+use enskog::reproduce::compute::{Row, case_or_dash, compute, cpu_seconds_of};
 use enskog::reproduce::figure::{Figure, Job, Method, Preset, PresetName, points};
 use enskog::reproduce::store::{self, Merged, PointFile, Request};
 
@@ -56,7 +56,10 @@ fn determined(f: &PointFile) -> Determined {
     }
 }
 
-fn merged_view(m: &Merged) -> Vec<(Figure, Vec<Method>, Vec<RowKey>, Vec<String>)> {
+/// What a merged figure's settings determine: figure, methods, row keys, stems of the failed jobs.
+type FigureKey = (Figure, Vec<Method>, Vec<RowKey>, Vec<String>);
+
+fn merged_view(m: &Merged) -> Vec<FigureKey> {
     m.figures
         .iter()
         .map(|f| {
@@ -452,4 +455,34 @@ fn merge_refuses_or_merges_the_same_rows() {
     for d in [good, dir] {
         let _ = std::fs::remove_dir_all(d);
     }
+}
+
+/// The reader of /proc/self/stat (the rows' `cpu_seconds`): a real line gives its value; mutated lines and
+/// random text give `None` or a finite, non-negative number, never a panic.
+#[test]
+fn cpu_seconds_reader_never_panics() {
+    let line = "4242 (enskog (test) x) R 1 4242 1 0 -1 4194304 2375 0 0 0 1234 56 0 0 20 0 3 0 9101 0 0";
+    assert_eq!(cpu_seconds_of(line), Some(12.9));
+    assert_eq!(cpu_seconds_of("4242 enskog R 1"), None);
+    let mut rng = Mutator(ChaCha8Rng::seed_from_u64(100));
+    let mut some = 0;
+    for case in 0..4000 {
+        let b: Vec<u8> = if case % 4 == 0 {
+            (0..rng.below(200)).map(|_| rng.byte()).collect()
+        } else {
+            let mut b = line.as_bytes().to_vec();
+            for _ in 0..1 + rng.below(3) {
+                rng.once(&mut b);
+            }
+            b
+        };
+        let text = String::from_utf8_lossy(&b);
+        let got =
+            catch_unwind(|| cpu_seconds_of(&text)).unwrap_or_else(|_| panic!("case {case}: panicked on {text:?}"));
+        if let Some(v) = got {
+            assert!(v.is_finite() && v >= 0.0, "case {case}: {v} from {text:?}");
+            some += 1;
+        }
+    }
+    assert!(some > 100, "{some}");
 }

@@ -107,7 +107,7 @@ pub struct Decomposition {
 }
 
 /// The row of `method` at the point (phi, alpha, x).
-fn find<'a>(rows: &'a [Row], method: Method, phi: f64, alpha: f64, x: f64) -> Option<&'a Row> {
+fn find(rows: &[Row], method: Method, phi: f64, alpha: f64, x: f64) -> Option<&Row> {
     rows.iter().find(|r| r.method == method && r.phi == phi && r.alpha == alpha && r.x == x)
 }
 

@@ -381,13 +381,18 @@ fn md(
     }))
 }
 
-/// CPU time (user + system) of this process from /proc/self/stat, in seconds (USER_HZ = 100, the Linux ABI
-/// value); `None` elsewhere.
+/// CPU time (user + system) of this process from /proc/self/stat, in seconds; `None` where it cannot be read.
 pub fn cpu_seconds() -> Option<f64> {
-    let stat = std::fs::read_to_string("/proc/self/stat").ok()?;
+    cpu_seconds_of(&std::fs::read_to_string("/proc/self/stat").ok()?)
+}
+
+/// CPU seconds from the text of a /proc/PID/stat file: fields 14 and 15 (utime, stime, clock ticks of
+/// USER_HZ = 100, the Linux ABI value), counted after the parenthesised command name; `None` for text not
+/// of that form.
+pub fn cpu_seconds_of(stat: &str) -> Option<f64> {
     let after = stat.rsplit_once(')')?.1;
     let fields: Vec<&str> = after.split_whitespace().collect();
-    let utime: f64 = fields.get(11)?.parse().ok()?;
-    let stime: f64 = fields.get(12)?.parse().ok()?;
-    Some((utime + stime) / 100.0)
+    let utime: u64 = fields.get(11)?.parse().ok()?;
+    let stime: u64 = fields.get(12)?.parse().ok()?;
+    Some((utime as f64 + stime as f64) / 100.0)
 }

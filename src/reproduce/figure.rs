@@ -81,8 +81,8 @@ impl Case {
 named_enum! {
     /// How a point is computed. The discriminant is the method's component of every seed path; the derived
     /// order (by discriminant) is the order of the jobs of a point and of the rows of a merged figure.
-    /// Point files before the names were unified spelled `dsmc-exact` and `sonine-nonlinear` without the
-    /// hyphen in their job and request; those still read.
+    /// Reading also accepts `dsmcexact` and `soninenonlinear`, the spellings of the job and request in point
+    /// files of earlier versions.
     pub enum Method as "method" {
         /// First Sonine approximation (eqs. (31) [eq:31], (31.1) [eq:31.1]); for Figs. 1-2 the transient eqs.
         /// (21) [eq:21], (28) [eq:28].
