@@ -13,10 +13,10 @@ use serde::Serialize;
 
 use crate::error::{Error, Result};
 use crate::report::Csv;
-#[cfg(feature = "plot")]
-use crate::reproduce::Figure;
+use crate::reproduce::compute::case_or_dash;
+use crate::reproduce::figure::PresetName;
 use crate::reproduce::store::MergedFigure;
-use crate::reproduce::{Preset, Row};
+use crate::reproduce::{Figure, Method, Preset, Row};
 use crate::stats::Estimate;
 
 /// The CSV columns, in order.
@@ -51,13 +51,13 @@ pub fn csv(rows: &[Row]) -> String {
     let mut c = Csv::new(COLUMNS);
     for r in rows {
         c.row([
-            r.figure.clone(),
-            r.case.clone(),
+            r.figure.name().to_string(),
+            case_or_dash::name(r.case).to_string(),
             num(r.phi),
             num(r.alpha),
             r.parameter.clone(),
             num(r.x),
-            r.method.clone(),
+            r.method.name().to_string(),
             num(r.temperature_ratio),
             num(r.temperature_ratio_err),
             num(r.lambda1),
@@ -77,8 +77,8 @@ pub fn csv(rows: &[Row]) -> String {
 /// The JSON of a figure.
 #[derive(Debug, Serialize)]
 pub struct FigureJson<'a> {
-    pub figure: &'static str,
-    pub preset: &'a str,
+    pub figure: Figure,
+    pub preset: PresetName,
     pub fingerprint: String,
     pub error: &'static str,
     pub rows: &'a [Row],
@@ -106,20 +106,22 @@ pub struct Decomposition {
     pub lambda2: Split,
 }
 
-fn find<'a>(rows: &'a [Row], method: &str, phi: f64, alpha: f64, x: f64) -> Option<&'a Row> {
+/// The row of `method` at the point (phi, alpha, x).
+fn find(rows: &[Row], method: Method, phi: f64, alpha: f64, x: f64) -> Option<&Row> {
     rows.iter().find(|r| r.method == method && r.phi == phi && r.alpha == alpha && r.x == x)
 }
 
 /// The decomposition at every steady point that has theory, DSMC and MD rows.
 pub fn decomposition(rows: &[Row]) -> Vec<Decomposition> {
     let mut out = Vec::new();
-    for d in rows.iter().filter(|r| r.method == "dsmc" && r.case != "-") {
-        let (Some(t), Some(m)) = (find(rows, "theory", d.phi, d.alpha, d.x), find(rows, "md", d.phi, d.alpha, d.x))
+    for d in rows.iter().filter(|r| r.method == Method::Dsmc && r.case.is_some()) {
+        let (Some(t), Some(m)) =
+            (find(rows, Method::Theory, d.phi, d.alpha, d.x), find(rows, Method::Md, d.phi, d.alpha, d.x))
         else {
             continue;
         };
         // The Sonine error against the exact-bath DSMC when there is one (no kick bias), else the kick DSMC.
-        let e = find(rows, "dsmc-exact", d.phi, d.alpha, d.x).unwrap_or(d);
+        let e = find(rows, Method::DsmcExact, d.phi, d.alpha, d.x).unwrap_or(d);
         let split = |f: &dyn Fn(&Row) -> Estimate| Split {
             sonine: f(t).minus(&f(e)),
             enskog: f(d).minus(&f(m)),
@@ -157,7 +159,7 @@ pub fn markdown(fig: &MergedFigure) -> String {
     );
     let _ = writeln!(s, "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|");
     let val = |r: Option<&Row>, f: &dyn Fn(&Row) -> Estimate| r.map_or("-".to_string(), |r| pm(&f(r)));
-    for d in rows.iter().filter(|r| r.method == "dsmc") {
+    for d in rows.iter().filter(|r| r.method == Method::Dsmc) {
         let g = |m| find(rows, m, d.phi, d.alpha, d.x);
         let _ = writeln!(
             s,
@@ -165,19 +167,19 @@ pub fn markdown(fig: &MergedFigure) -> String {
             d.phi,
             d.alpha,
             d.x,
-            val(g("theory"), &|r| r.temperature_ratio()),
-            val(g("maxwellian"), &|r| r.temperature_ratio()),
-            val(g("dsmc-exact"), &|r| r.temperature_ratio()),
-            val(g("dsmc"), &|r| r.temperature_ratio()),
-            val(g("md"), &|r| r.temperature_ratio()),
-            val(g("theory"), &|r| r.lambda(0)),
-            val(g("dsmc-exact"), &|r| r.lambda(0)),
-            val(g("dsmc"), &|r| r.lambda(0)),
-            val(g("md"), &|r| r.lambda(0)),
-            val(g("theory"), &|r| r.lambda(1)),
-            val(g("dsmc-exact"), &|r| r.lambda(1)),
-            val(g("dsmc"), &|r| r.lambda(1)),
-            val(g("md"), &|r| r.lambda(1)),
+            val(g(Method::Theory), &|r| r.temperature_ratio()),
+            val(g(Method::Maxwellian), &|r| r.temperature_ratio()),
+            val(g(Method::DsmcExact), &|r| r.temperature_ratio()),
+            val(g(Method::Dsmc), &|r| r.temperature_ratio()),
+            val(g(Method::Md), &|r| r.temperature_ratio()),
+            val(g(Method::Theory), &|r| r.lambda(0)),
+            val(g(Method::DsmcExact), &|r| r.lambda(0)),
+            val(g(Method::Dsmc), &|r| r.lambda(0)),
+            val(g(Method::Md), &|r| r.lambda(0)),
+            val(g(Method::Theory), &|r| r.lambda(1)),
+            val(g(Method::DsmcExact), &|r| r.lambda(1)),
+            val(g(Method::Dsmc), &|r| r.lambda(1)),
+            val(g(Method::Md), &|r| r.lambda(1)),
         );
     }
     s.push_str(&beyond_first_sonine(rows));
@@ -223,15 +225,16 @@ pub fn markdown(fig: &MergedFigure) -> String {
 /// `sonine2` row is there.
 fn beyond_first_sonine(rows: &[Row]) -> String {
     let mut s = String::new();
-    if !rows.iter().any(|r| r.case != "-" && (r.method == "sonine-nonlinear" || r.method == "sonine2")) {
+    if !rows.iter().any(|r| r.case.is_some() && matches!(r.method, Method::SonineNonlinear | Method::Sonine2)) {
         return s;
     }
     // One reference row per simulated steady point: the exact-bath DSMC when run there, else the kick DSMC.
     let sims: Vec<&Row> = rows
         .iter()
-        .filter(|r| r.case != "-")
+        .filter(|r| r.case.is_some())
         .filter(|r| {
-            r.method == "dsmc-exact" || (r.method == "dsmc" && find(rows, "dsmc-exact", r.phi, r.alpha, r.x).is_none())
+            r.method == Method::DsmcExact
+                || (r.method == Method::Dsmc && find(rows, Method::DsmcExact, r.phi, r.alpha, r.x).is_none())
         })
         .collect();
     if sims.is_empty() {
@@ -261,9 +264,9 @@ fn beyond_first_sonine(rows: &[Row]) -> String {
             // The first Sonine (linear or not) has a3 = 0 by construction.
             let first: &dyn Fn(&Row) -> Estimate = &|r| if k < 3 { f(r) } else { Estimate::exact(0.0) };
             let diffs = [
-                g("theory").map(|r| first(r).minus(&f(dsmc))),
-                g("sonine-nonlinear").map(|r| first(r).minus(&f(dsmc))),
-                g("sonine2").map(|r| f(r).minus(&f(dsmc))),
+                g(Method::Theory).map(|r| first(r).minus(&f(dsmc))),
+                g(Method::SonineNonlinear).map(|r| first(r).minus(&f(dsmc))),
+                g(Method::Sonine2).map(|r| f(r).minus(&f(dsmc))),
             ];
             for (acc, d) in summary[k].iter_mut().zip(diffs) {
                 if let Some(d) = d.filter(|d| d.value.is_finite() && d.err.is_finite() && d.err > 0.0) {
@@ -276,9 +279,9 @@ fn beyond_first_sonine(rows: &[Row]) -> String {
                 dsmc.phi,
                 dsmc.alpha,
                 dsmc.x,
-                cell(g("theory").map(first)),
-                cell(g("sonine-nonlinear").map(first)),
-                cell(g("sonine2").map(f)),
+                cell(g(Method::Theory).map(first)),
+                cell(g(Method::SonineNonlinear).map(first)),
+                cell(g(Method::Sonine2).map(f)),
                 cell(Some(f(dsmc))),
                 cell(diffs[0]),
                 cell(diffs[2]),
@@ -320,8 +323,8 @@ pub fn write_figure(fig: &MergedFigure, preset: &Preset, dir: &Path) -> Result<V
     out.push(csv_path);
     let json_path = dir.join(format!("{name}.json"));
     let json = crate::report::json(&FigureJson {
-        figure: name,
-        preset: &preset.name,
+        figure: fig.figure,
+        preset: preset.name,
         fingerprint: preset.fingerprint(),
         error: "one standard error",
         rows: &fig.rows,
@@ -332,285 +335,9 @@ pub fn write_figure(fig: &MergedFigure, preset: &Preset, dir: &Path) -> Result<V
     std::fs::write(&md_path, markdown(fig)).map_err(|e| io(&md_path, e))?;
     out.push(md_path);
     #[cfg(feature = "plot")]
-    out.extend(figure_chart::write(fig, preset, &dir.join(name))?);
+    out.extend(chart::write(fig, preset, &dir.join(name))?);
     Ok(out)
 }
 
 #[cfg(feature = "plot")]
-mod figure_chart {
-    //! The paper's layout: Figs. 3-5 three columns (phi) by three rows (T1/T2, lambda1, lambda2), lines for
-    //! the theory (solid alpha = 0.8, dashed alpha = 0.9, as the paper), symbols with 1-s.e. error bars for
-    //! DSMC (circles) and MD (squares); Figs. 1-2 the transient paths (T1/T2, lambda_i against xi*; T/T0
-    //! against t/t0).
-
-    use std::path::{Path, PathBuf};
-
-    use plotters::coord::Shift;
-    use plotters::prelude::*;
-
-    use super::*;
-    use crate::report::plot::{FAMILY, register_font};
-
-    type Panel = (String, String, Vec<Layer>);
-
-    /// One layer of a panel.
-    struct Layer {
-        label: String,
-        kind: Kind,
-        color: RGBColor,
-        /// Line width in pixels (symbols: their outline).
-        width: u32,
-        /// (x, y, err) with err NaN when not estimated.
-        points: Vec<(f64, f64, f64)>,
-    }
-
-    #[derive(Clone, Copy, PartialEq)]
-    enum Kind {
-        Solid,
-        Dashed,
-        Circle,
-        Square,
-    }
-
-    const BLUE: RGBColor = RGBColor(0, 114, 178);
-    const ORANGE: RGBColor = RGBColor(213, 94, 0);
-    const GREY: RGBColor = RGBColor(120, 120, 120);
-    /// The approximations beyond the first Sonine (docs/beyond-sonine.md).
-    const GREEN: RGBColor = RGBColor(0, 158, 115);
-    const PURPLE: RGBColor = RGBColor(204, 121, 167);
-
-    fn quantity(r: &Row, q: usize) -> (f64, f64) {
-        match q {
-            0 => (r.temperature_ratio, r.temperature_ratio_err),
-            1 => (r.lambda1, r.lambda1_err),
-            2 => (r.lambda2, r.lambda2_err),
-            _ => (r.temperature, r.temperature_err),
-        }
-    }
-
-    const NAMES: [&str; 4] = ["T1/T2", "lambda1", "lambda2", "T/T0"];
-
-    fn panels(fig: &MergedFigure, preset: &Preset) -> Result<(usize, usize, Vec<Panel>)> {
-        let rows = &fig.rows;
-        if fig.figure.case().is_none() {
-            let style = |m: &str| match m {
-                "theory" => (Kind::Solid, BLUE),
-                "sonine-nonlinear" => (Kind::Dashed, PURPLE),
-                "sonine2" => (Kind::Solid, GREEN),
-                "dsmc" => (Kind::Dashed, ORANGE),
-                "dsmc-exact" => (Kind::Dashed, GREY),
-                _ => (Kind::Square, GREY),
-            };
-            // The approximations beyond the first Sonine first and wider, the theory on top of them.
-            let methods = ["sonine-nonlinear", "sonine2", "theory", "dsmc", "dsmc-exact", "md"];
-            let layer = |m: &str, q: usize, xi: bool| -> Result<Layer> {
-                let (kind, color) = style(m);
-                let mut points = Vec::new();
-                for r in rows.iter().filter(|r| r.method == m) {
-                    let (y, e) = quantity(r, q);
-                    let x = if xi { crate::reproduce::transient_xi_star(preset, r.temperature)? } else { r.x };
-                    points.push((x, y, e));
-                }
-                let width = match m {
-                    "sonine-nonlinear" => 5,
-                    "sonine2" => 3,
-                    _ => 2,
-                };
-                Ok(Layer { label: m.to_string(), kind, color, width, points })
-            };
-            if fig.figure == Figure::Fig1 {
-                let mut out = Vec::new();
-                for (q, name) in NAMES.iter().enumerate().take(3) {
-                    let layers = methods.iter().map(|m| layer(m, q, true)).collect::<Result<Vec<_>>>()?;
-                    out.push(("xi*".to_string(), name.to_string(), layers));
-                }
-                return Ok((1, 3, out));
-            }
-            let layers = methods.iter().map(|m| layer(m, 3, false)).collect::<Result<Vec<_>>>()?;
-            return Ok((1, 1, vec![("t/t0".to_string(), NAMES[3].to_string(), layers)]));
-        }
-        let param = rows.first().map_or("x".to_string(), |r| r.parameter.clone());
-        let mut out = Vec::new();
-        for (q, name) in NAMES.iter().enumerate().take(3) {
-            for &phi in &preset.volume_fractions {
-                let mut layers = Vec::new();
-                for &alpha in &preset.alphas {
-                    let dashed = alpha > 0.85;
-                    let pick = |m: &str| -> Vec<(f64, f64, f64)> {
-                        rows.iter()
-                            .filter(|r| r.method == m && r.phi == phi && r.alpha == alpha)
-                            .map(|r| {
-                                let (y, e) = quantity(r, q);
-                                (r.x, y, e)
-                            })
-                            .collect()
-                    };
-                    let color = if dashed { BLUE } else { ORANGE };
-                    // Beyond the first Sonine: own colours, solid/dashed by alpha as the theory, drawn
-                    // first; the non-linear one wide, so the theory line stays visible on top where the two
-                    // coincide (they differ by ~1e-5 here, docs/beyond-sonine.md).
-                    for (m, short, color, width) in [("sonine-nonlinear", "nl", PURPLE, 5), ("sonine2", "s2", GREEN, 3)]
-                    {
-                        layers.push(Layer {
-                            label: format!("{short} a={alpha}"),
-                            kind: if dashed { Kind::Dashed } else { Kind::Solid },
-                            color,
-                            width,
-                            points: pick(m),
-                        });
-                    }
-                    layers.push(Layer {
-                        label: format!("theory a={alpha}"),
-                        kind: if dashed { Kind::Dashed } else { Kind::Solid },
-                        color,
-                        width: 2,
-                        points: pick("theory"),
-                    });
-                    layers.push(Layer {
-                        label: format!("maxw. a={alpha}"),
-                        width: 2,
-                        kind: Kind::Dashed,
-                        color: GREY,
-                        points: if q == 0 { pick("maxwellian") } else { Vec::new() },
-                    });
-                    layers.push(Layer {
-                        label: format!("DSMC a={alpha}"),
-                        width: 2,
-                        kind: Kind::Circle,
-                        color,
-                        points: pick("dsmc"),
-                    });
-                    layers.push(Layer {
-                        label: format!("MD a={alpha}"),
-                        width: 2,
-                        kind: Kind::Square,
-                        color,
-                        points: pick("md"),
-                    });
-                }
-                out.push((format!("{param} (phi = {phi})"), name.to_string(), layers));
-            }
-        }
-        Ok((3, preset.volume_fractions.len(), out))
-    }
-
-    pub fn write(fig: &MergedFigure, preset: &Preset, stem: &Path) -> Result<Vec<PathBuf>> {
-        register_font();
-        let (rows, cols, panels) = panels(fig, preset)?;
-        let size = (420 * cols as u32, 330 * rows as u32);
-        let svg = stem.with_extension("svg");
-        let png = stem.with_extension("png");
-        let fail = |p: &Path, e: String| Error::Io { path: p.display().to_string(), source: std::io::Error::other(e) };
-        {
-            let root = SVGBackend::new(&svg, size).into_drawing_area();
-            draw(&root, fig.figure, rows, cols, &panels).map_err(|e| fail(&svg, e))?;
-            root.present().map_err(|e| fail(&svg, e.to_string()))?;
-        }
-        {
-            let root = BitMapBackend::new(&png, size).into_drawing_area();
-            draw(&root, fig.figure, rows, cols, &panels).map_err(|e| fail(&png, e))?;
-            root.present().map_err(|e| fail(&png, e.to_string()))?;
-        }
-        Ok(vec![svg, png])
-    }
-
-    fn draw<DB: DrawingBackend>(
-        root: &DrawingArea<DB, Shift>,
-        figure: Figure,
-        rows: usize,
-        cols: usize,
-        panels: &[Panel],
-    ) -> std::result::Result<(), String> {
-        let fail = |e: DrawingAreaErrorKind<DB::ErrorType>| e.to_string();
-        root.fill(&WHITE).map_err(fail)?;
-        let root = root.titled(figure.name(), (FAMILY, 22)).map_err(fail)?;
-        let areas = root.split_evenly((rows, cols));
-        for (k, (area, (xl, yl, layers))) in areas.iter().zip(panels).enumerate() {
-            let all: Vec<(f64, f64)> = layers
-                .iter()
-                .flat_map(|l| {
-                    l.points.iter().flat_map(|&(x, y, e)| {
-                        let e = if e.is_finite() { e } else { 0.0 };
-                        [(x, y - e), (x, y + e)]
-                    })
-                })
-                .filter(|(x, y)| x.is_finite() && y.is_finite())
-                .collect();
-            if all.is_empty() {
-                continue;
-            }
-            let range = |v: &mut dyn Iterator<Item = f64>| {
-                let (lo, hi) = v.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| (a.min(x), b.max(x)));
-                let pad = if hi > lo { 0.06 * (hi - lo) } else { 0.05 * lo.abs().max(1e-3) };
-                (lo - pad)..(hi + pad)
-            };
-            let xr = range(&mut all.iter().map(|p| p.0));
-            let yr = range(&mut all.iter().map(|p| p.1));
-            let mut ctx = ChartBuilder::on(area)
-                .margin(8)
-                .x_label_area_size(36)
-                .y_label_area_size(56)
-                .build_cartesian_2d(xr, yr)
-                .map_err(fail)?;
-            ctx.configure_mesh()
-                .x_desc(xl.as_str())
-                .y_desc(yl.as_str())
-                .label_style((FAMILY, 12))
-                .axis_desc_style((FAMILY, 14))
-                .light_line_style(RGBColor(235, 235, 235))
-                .draw()
-                .map_err(fail)?;
-            for l in layers {
-                let shape = ShapeStyle { color: l.color.to_rgba(), filled: true, stroke_width: l.width };
-                let pts: Vec<(f64, f64)> = l.points.iter().map(|&(x, y, _)| (x, y)).collect();
-                if pts.is_empty() {
-                    continue;
-                }
-                let anno = match l.kind {
-                    Kind::Solid => ctx.draw_series(LineSeries::new(pts, shape)).map_err(fail)?,
-                    Kind::Dashed => ctx.draw_series(DashedLineSeries::new(pts, 8, 5, shape)).map_err(fail)?,
-                    Kind::Circle | Kind::Square => {
-                        let bar = ShapeStyle { stroke_width: 1, ..shape };
-                        let bars = l
-                            .points
-                            .iter()
-                            .filter(|p| p.2.is_finite() && p.2 > 0.0)
-                            .map(|&(x, y, e)| PathElement::new(vec![(x, y - e), (x, y + e)], bar));
-                        ctx.draw_series(bars).map_err(fail)?;
-                        if l.kind == Kind::Circle {
-                            ctx.draw_series(pts.into_iter().map(|p| Circle::new(p, 4, shape))).map_err(fail)?
-                        } else {
-                            let hollow = ShapeStyle { filled: false, stroke_width: 2, ..shape };
-                            ctx.draw_series(
-                                pts.into_iter()
-                                    .map(|p| EmptyElement::at(p) + Rectangle::new([(-4, -4), (4, 4)], hollow)),
-                            )
-                            .map_err(fail)?
-                        }
-                    }
-                };
-                if k == 0 {
-                    let (kind, color, width) = (l.kind, l.color.to_rgba(), l.width);
-                    anno.label(l.label.clone()).legend(move |(x, y)| {
-                        let s = ShapeStyle { color, filled: true, stroke_width: width };
-                        match kind {
-                            Kind::Circle => Circle::new((x + 10, y), 4, s).into_dyn(),
-                            Kind::Square => Rectangle::new([(x + 6, y - 4), (x + 14, y + 4)], s).into_dyn(),
-                            _ => PathElement::new(vec![(x, y), (x + 20, y)], s).into_dyn(),
-                        }
-                    });
-                }
-            }
-            if k == 0 {
-                ctx.configure_series_labels()
-                    .background_style(WHITE.mix(0.85))
-                    .border_style(BLACK)
-                    .label_font((FAMILY, 10))
-                    .position(SeriesLabelPosition::UpperRight)
-                    .draw()
-                    .map_err(fail)?;
-            }
-        }
-        Ok(())
-    }
-}
+mod chart;
