@@ -128,7 +128,7 @@ fn pm(e: &Estimate) -> String {
 /// The outcomes of an earlier scan, read back from its CSV (`--replot`).
 fn read_csv(path: &Path) -> Result<Vec<Outcome>> {
     let text =
-        std::fs::read_to_string(path).map_err(|e| enskog::Error::Io { path: path.display().to_string(), source: e })?;
+        std::fs::read_to_string(path).map_err(|e| enskog::Error::Read { path: path.display().to_string(), source: e })?;
     let bad = |what: &str| enskog::Error::field("observables.csv", what.to_string());
     let mut out = Vec::new();
     for line in text.lines().skip(1) {
@@ -205,7 +205,7 @@ fn write_csv(path: &Path, all: &[Outcome]) -> Result<()> {
         ));
     }
     let name = path.file_name().map_or(String::new(), |n| n.to_string_lossy().into_owned());
-    std::fs::write(path, csv).map_err(|e| enskog::Error::Io { path: format!("docs/{name}"), source: e })
+    std::fs::write(path, csv).map_err(|e| enskog::Error::Write { path: format!("docs/{name}"), source: e })
 }
 
 /// The Markdown table of the kick-interval scan of one state.
@@ -331,7 +331,7 @@ fn main() -> Result<()> {
     write_csv(&docs.join(format!("{stem}.csv")), &all)?;
     let figures = docs.join("figures").join(stem);
     std::fs::create_dir_all(&figures)
-        .map_err(|e| enskog::Error::Io { path: figures.display().to_string(), source: e })?;
+        .map_err(|e| enskog::Error::Write { path: figures.display().to_string(), source: e })?;
     for st in &states {
         let reference = all.iter().find(|o| o.state == st.name && o.scan == "dt" && o.bath == "exact").expect("ref");
         let kicks: Vec<&Outcome> = all.iter().filter(|o| o.state == st.name && o.bath == "kick").collect();

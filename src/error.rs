@@ -7,7 +7,7 @@ use thiserror::Error;
 pub enum Error {
     /// A file (scene, checkpoint, point file) could not be read.
     #[error("cannot read `{path}`: {source}")]
-    Io {
+    Read {
         path: String,
         #[source]
         source: std::io::Error,
@@ -49,7 +49,7 @@ impl Error {
     /// exit code 1). The one classification the CLI and the Python package share.
     pub fn is_bad_input(&self) -> bool {
         match self {
-            Error::Io { .. } | Error::Corrupt { .. } | Error::Parse(_) | Error::InvalidField { .. } => true,
+            Error::Read { .. } | Error::Corrupt { .. } | Error::Parse(_) | Error::InvalidField { .. } => true,
             Error::Write { .. } | Error::NoConvergence { .. } | Error::Unsupported(_) | Error::Numerical { .. } => {
                 false
             }

@@ -313,7 +313,7 @@ impl Scene {
     /// Read and parse a scene file.
     pub fn from_path(path: &std::path::Path) -> Result<Scene> {
         let text =
-            std::fs::read_to_string(path).map_err(|source| Error::Io { path: path.display().to_string(), source })?;
+            std::fs::read_to_string(path).map_err(|source| Error::Read { path: path.display().to_string(), source })?;
         Self::from_toml(&text)
     }
 

@@ -439,7 +439,7 @@ fn merge_refuses_or_merges_the_same_rows() {
         match got {
             Err(e) => {
                 assert!(
-                    matches!(e, Error::Parse(_) | Error::InvalidField { .. } | Error::Io { .. }),
+                    matches!(e, Error::Parse(_) | Error::InvalidField { .. } | Error::Read { .. }),
                     "{what}: untyped error {e:?}"
                 );
                 tally.refused += 1;

@@ -80,7 +80,7 @@ fn shards_and_reruns_give_the_same_numbers_bit_for_bit() {
         }
     }
     assert!(removed > 5);
-    std::fs::write(whole.join("fig3-0001-dsmc.json.tmp"), "{\"truncated").unwrap();
+    std::fs::write(whole.join("fig3-0001-dsmc.json.partial"), "{\"truncated").unwrap();
     let o = enskog(&["merge", w]);
     assert_eq!(o.status.code(), Some(2), "merge must refuse the damaged directory");
     let o = enskog(&["reproduce", "all", "--preset", "tiny", "--out", w]);

@@ -68,7 +68,7 @@ impl Source {
         let mut table = match self {
             Source::Default => parse_table(DEFAULT_SCENE)?,
             Source::Path(p) => parse_table(
-                &std::fs::read_to_string(p).map_err(|source| Error::Io { path: p.display().to_string(), source })?,
+                &std::fs::read_to_string(p).map_err(|source| Error::Read { path: p.display().to_string(), source })?,
             )?,
             Source::Table(t) => t.clone(),
         };

@@ -141,7 +141,7 @@ fn with_extension(stem: &Path, ext: &str) -> PathBuf {
 }
 
 fn io_error(path: &Path, source: std::io::Error) -> Error {
-    Error::Io { path: path.display().to_string(), source }
+    Error::Write { path: path.display().to_string(), source }
 }
 
 fn draw_error(path: &Path, message: String) -> Error {

@@ -314,7 +314,7 @@ fn cell(e: Option<Estimate>) -> String {
 
 /// Write `DIR/FIG.csv`, `DIR/FIG.json`, `DIR/FIG.md`, `DIR/FIG.svg`, `DIR/FIG.png`; returns the paths.
 pub fn write_figure(fig: &MergedFigure, preset: &Preset, dir: &Path) -> Result<Vec<PathBuf>> {
-    let io = |p: &Path, e: std::io::Error| Error::Io { path: p.display().to_string(), source: e };
+    let io = |p: &Path, e: std::io::Error| Error::Write { path: p.display().to_string(), source: e };
     std::fs::create_dir_all(dir).map_err(|e| io(dir, e))?;
     let name = fig.figure.name();
     let mut out = Vec::new();

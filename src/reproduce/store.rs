@@ -35,8 +35,8 @@ pub struct PointFile {
     pub failure: Option<String>,
 }
 
-fn io(path: &Path, e: std::io::Error) -> Error {
-    Error::Io { path: path.display().to_string(), source: e }
+fn read_error(path: &Path, e: std::io::Error) -> Error {
+    Error::Read { path: path.display().to_string(), source: e }
 }
 
 /// The figures and methods a run was asked for.
@@ -80,20 +80,18 @@ pub fn is_done(dir: &Path, job: &Job, preset: &Preset) -> Result<bool> {
     Ok(true)
 }
 
-/// Write atomically: `NAME.json.tmp`, then rename (a kill leaves either nothing or the whole file).
+/// Write atomically (`codec::write_atomic`: a kill leaves either the old state or the whole file).
 pub fn write(dir: &Path, file: &PointFile) -> Result<PathBuf> {
-    std::fs::create_dir_all(dir).map_err(|e| io(dir, e))?;
+    std::fs::create_dir_all(dir).map_err(|source| Error::Write { path: dir.display().to_string(), source })?;
     let path = path_of(dir, &file.job);
-    let tmp = path.with_extension("json.tmp");
     let text = serde_json::to_string_pretty(file).map_err(|e| Error::Unsupported(format!("point file: {e}")))?;
-    std::fs::write(&tmp, text).map_err(|e| io(&tmp, e))?;
-    std::fs::rename(&tmp, &path).map_err(|e| io(&path, e))?;
+    crate::codec::write_atomic(&path, text.as_bytes())?;
     Ok(path)
 }
 
 /// Read a point file (parsed, not yet checked against a preset: [`PointFile::check`]).
 pub fn read(path: &Path) -> Result<PointFile> {
-    let bytes = std::fs::read(path).map_err(|e| io(path, e))?;
+    let bytes = std::fs::read(path).map_err(|e| read_error(path, e))?;
     parse(&bytes, path)
 }
 
@@ -236,7 +234,7 @@ pub fn merge(dirs: &[PathBuf]) -> Result<Merged> {
 fn read_dirs(dirs: &[PathBuf]) -> Result<BTreeMap<String, (PathBuf, PointFile)>> {
     let mut files = BTreeMap::new();
     for dir in dirs {
-        let entries = std::fs::read_dir(dir).map_err(|e| io(dir, e))?;
+        let entries = std::fs::read_dir(dir).map_err(|e| read_error(dir, e))?;
         let mut names: Vec<PathBuf> = entries.filter_map(|e| e.ok().map(|e| e.path())).collect();
         names.sort();
         for p in names {

@@ -162,7 +162,7 @@ pub fn write(fig: &MergedFigure, preset: &Preset, stem: &Path) -> Result<Vec<Pat
     let size = (420 * cols as u32, 330 * rows as u32);
     let svg = stem.with_extension("svg");
     let png = stem.with_extension("png");
-    let fail = |p: &Path, e: String| Error::Io { path: p.display().to_string(), source: std::io::Error::other(e) };
+    let fail = |p: &Path, e: String| Error::Write { path: p.display().to_string(), source: std::io::Error::other(e) };
     {
         let root = SVGBackend::new(&svg, size).into_drawing_area();
         draw(&root, fig.figure, rows, cols, &panels).map_err(|e| fail(&svg, e))?;
