@@ -5,7 +5,7 @@
 use criterion::{Criterion, criterion_group, criterion_main};
 use enskog::scene::Scene;
 use enskog::steady::{self, Approximation};
-use enskog::transient::{self, Initial, Method, Options};
+use enskog::transient::{self, Initial, Integrator, Options};
 
 const TRACER: &str = "dimension = 3\nvolume_fraction = 0.00785\n[[species]]\nmass = 1000.0\ndiameter = 0.01\n\
 mole_fraction = 1e-6\n[[species]]\nmass = 1.0\ndiameter = 0.01\nmole_fraction = 0.999999\n[restitution]\nalpha = 0.05\n\
@@ -16,7 +16,7 @@ fn bench(c: &mut Criterion) {
     let until = transient::default_until(&fig1, &Initial::PAPER).unwrap();
     let times = transient::log_times(until, 25, 6.0);
     let mut group = c.benchmark_group("transient_fig1");
-    for method in [Method::Radau5, Method::Bdf, Method::Dop853] {
+    for method in [Integrator::Radau5, Integrator::Bdf, Integrator::Dop853] {
         for tol in [1e-6, 1e-10] {
             let options = Options { method, rtol: tol, atol: tol * 1e-2, ..Options::default() };
             group.bench_function(format!("{method:?}/rtol={tol:e}"), |b| {
@@ -31,7 +31,7 @@ fn bench(c: &mut Criterion) {
     let start = Initial { temperature: 1e-4 * t_s, ..Initial::PAPER };
     let times = transient::log_times(transient::default_until(&tracer, &start).unwrap(), 25, 6.0);
     let mut group = c.benchmark_group("transient_stiff_tracer");
-    for method in [Method::Radau5, Method::Bdf] {
+    for method in [Integrator::Radau5, Integrator::Bdf] {
         let options = Options { method, ..Options::default() };
         group.bench_function(format!("{method:?}/rtol=1e-10"), |b| {
             b.iter(|| transient::run(&tracer, &start, &times, &options).unwrap())

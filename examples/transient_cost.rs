@@ -8,7 +8,7 @@ use std::time::{Duration, Instant};
 use enskog::model::Model;
 use enskog::scene::Scene;
 use enskog::steady::{self, Approximation};
-use enskog::transient::{self, Initial, Method, Options, Path};
+use enskog::transient::{self, Initial, Integrator, Options, Path};
 
 const TRACER: &str = "dimension = 3\nvolume_fraction = 0.00785\n[[species]]\nmass = 1000.0\ndiameter = 0.01\n\
 mole_fraction = 1e-6\n[[species]]\nmass = 1.0\ndiameter = 0.01\nmole_fraction = 0.999999\n[restitution]\nalpha = 0.05\n\
@@ -43,7 +43,7 @@ fn time(f: impl Fn() -> Option<Path>) -> Duration {
     runs[runs.len() / 2]
 }
 
-fn table(name: &str, model: &Model, start: &Initial, reference: (Method, f64), methods: &[Method]) {
+fn table(name: &str, model: &Model, start: &Initial, reference: (Integrator, f64), methods: &[Integrator]) {
     let until = transient::default_until(model, start).unwrap();
     let times = transient::log_times(until, 25, 6.0);
     let options = |method, tol: f64| Options { method, rtol: tol, atol: tol * 1e-2, max_steps: 2_000_000 };
@@ -88,14 +88,14 @@ fn main() {
         )
         .unwrap()
     };
-    let (dop, bdf) = (tight(Method::Dop853), tight(Method::Bdf));
+    let (dop, bdf) = (tight(Integrator::Dop853), tight(Integrator::Bdf));
     println!("references at rtol 1e-14 on Fig. 1: DOP853 vs BDF max path difference {:.2e}", error(&dop, &bdf));
     table(
         "Fig. 1 scene, paper start (T = T0, chi1 = 1, lambda_i = 0.3)",
         &fig1,
         &Initial::PAPER,
-        (Method::Dop853, 1e-14),
-        &[Method::Radau5, Method::Bdf, Method::Dop853],
+        (Integrator::Dop853, 1e-14),
+        &[Integrator::Radau5, Integrator::Bdf, Integrator::Dop853],
     );
     let tracer = Scene::from_toml(TRACER).unwrap().to_model().unwrap();
     let t_s = steady::solve(&tracer, Approximation::Sonine).unwrap().temperature.unwrap();
@@ -103,7 +103,7 @@ fn main() {
         "stiff tracer: m1/m2 = 1e3, alpha = 0.05, x1 = 1e-6, T(0) = 1e-4 T_s",
         &tracer,
         &Initial { temperature: 1e-4 * t_s, ..Initial::PAPER },
-        (Method::Bdf, 1e-13),
-        &[Method::Radau5, Method::Bdf, Method::Dop853],
+        (Integrator::Bdf, 1e-13),
+        &[Integrator::Radau5, Integrator::Bdf, Integrator::Dop853],
     );
 }

@@ -82,13 +82,13 @@ pub struct SweepPoint {
 /// `points` values from `from` to `to`, log-spaced when `log` (both ends included).
 pub fn values(from: f64, to: f64, points: usize, log: bool) -> Result<Vec<f64>> {
     if !(from.is_finite() && to.is_finite()) {
-        return Err(Error::field("--from/--to", "must be finite"));
+        return Err(Error::field("from/to", "must be finite"));
     }
     if points < 2 {
-        return Err(Error::field("--points", format!("must be >= 2, got {points}")));
+        return Err(Error::field("points", format!("must be >= 2, got {points}")));
     }
     if log && !(from > 0.0 && to > 0.0) {
-        return Err(Error::field("--log", "a log-spaced sweep needs positive --from and --to"));
+        return Err(Error::field("log", "a log-spaced sweep needs positive ends"));
     }
     Ok((0..points)
         .map(|k| {

@@ -95,36 +95,24 @@ impl Initial {
     }
 }
 
-/// The integrator (all three from the `differential-equations` crate, pure Rust).
-///
-/// Measured (docs/transient.md, tests/transient.rs): Radau5 completes every scene tried, stiff and extreme
-/// ones included, but has an error floor of ~1e-8 (paths differ from a converged reference by 2e-7 at rtol
-/// 1e-10 and still by 6e-8 at rtol 1e-13). BDF converges with its tolerance (1e-12 agreement with DOP853) where
-/// it runs, but its Newton rate test (as in SciPy's BDF) fails when the right-hand side's rounding noise is not
-/// small against atol, e.g. at an elastic fixed point with atol = 1e-12: then it stops with a typed error.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum Method {
-    /// Radau IIA, 3 stages, order 5 (Hairer–Wanner RADAU5): implicit, L-stable, adaptive, error-controlled,
-    /// Newton on the num-dual Jacobian. The default.
-    Radau5,
-    /// Variable-order (1–5), variable-step backward differentiation formulae with a Newton corrector on the
-    /// num-dual Jacobian: the second, independent stiff method.
-    Bdf,
-    /// Dormand–Prince 8(5,3), explicit and adaptive: a high-accuracy reference on non-stiff scenes only (on
-    /// stiff ones it needs very many steps and may hit the step cap).
-    Dop853,
-}
-
-impl std::str::FromStr for Method {
-    type Err = String;
-    fn from_str(s: &str) -> std::result::Result<Self, String> {
-        match s {
-            "bdf" => Ok(Method::Bdf),
-            "radau5" => Ok(Method::Radau5),
-            "dop853" => Ok(Method::Dop853),
-            other => Err(format!("unknown method `{other}` (bdf | radau5 | dop853)")),
-        }
+crate::named::named_enum! {
+    /// The integrator (all three from the `differential-equations` crate, pure Rust).
+    ///
+    /// Measured (docs/transient.md, tests/transient.rs): Radau5 completes every scene tried, stiff and extreme
+    /// ones included, but has an error floor of ~1e-8 (paths differ from a converged reference by 2e-7 at rtol
+    /// 1e-10 and still by 6e-8 at rtol 1e-13). BDF converges with its tolerance (1e-12 agreement with DOP853) where
+    /// it runs, but its Newton rate test (as in SciPy's BDF) fails when the right-hand side's rounding noise is not
+    /// small against atol, e.g. at an elastic fixed point with atol = 1e-12: then it stops with a typed error.
+    pub enum Integrator as "method" {
+        /// Radau IIA, 3 stages, order 5 (Hairer–Wanner RADAU5): implicit, L-stable, adaptive, error-controlled,
+        /// Newton on the num-dual Jacobian. The default.
+        Radau5 = 0 => "radau5",
+        /// Variable-order (1–5), variable-step backward differentiation formulae with a Newton corrector on the
+        /// num-dual Jacobian: the second, independent stiff method.
+        Bdf = 1 => "bdf",
+        /// Dormand–Prince 8(5,3), explicit and adaptive: a high-accuracy reference on non-stiff scenes only (on
+        /// stiff ones it needs very many steps and may hit the step cap).
+        Dop853 = 2 => "dop853",
     }
 }
 
@@ -132,7 +120,7 @@ impl std::str::FromStr for Method {
 /// ε in ln T is a relative error ε in T.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Options {
-    pub method: Method,
+    pub method: Integrator,
     pub rtol: f64,
     pub atol: f64,
     /// Step cap; reaching it is an error, not a silent stop.
@@ -141,7 +129,7 @@ pub struct Options {
 
 impl Default for Options {
     fn default() -> Self {
-        Options { method: Method::Radau5, rtol: 1e-10, atol: 1e-12, max_steps: 200_000 }
+        Options { method: Integrator::Radau5, rtol: 1e-10, atol: 1e-12, max_steps: 200_000 }
     }
 }
 
@@ -173,7 +161,7 @@ pub struct Sample {
 /// What the integrator did.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 pub struct Statistics {
-    pub method: Method,
+    pub method: Integrator,
     /// Accepted steps.
     pub steps: usize,
     pub rejected_steps: usize,
@@ -485,11 +473,11 @@ fn integrate<const N: usize>(
     Ok((samples, statistics))
 }
 
-fn method_name(m: Method) -> &'static str {
+fn method_name(m: Integrator) -> &'static str {
     match m {
-        Method::Bdf => "BDF (transient)",
-        Method::Radau5 => "Radau5 (transient)",
-        Method::Dop853 => "DOP853 (transient)",
+        Integrator::Bdf => "BDF (transient)",
+        Integrator::Radau5 => "Radau5 (transient)",
+        Integrator::Dop853 => "DOP853 (transient)",
     }
 }
 
@@ -511,7 +499,7 @@ fn segment<const N: usize>(
 ) -> Result<([f64; N], Statistics)> {
     let ivp = IVP::ode(counted, t0, t1, y0);
     let outcome = match options.method {
-        Method::Radau5 => ivp
+        Integrator::Radau5 => ivp
             .method(
                 ImplicitRungeKutta::radau5()
                     .rtol(options.rtol)
@@ -520,7 +508,7 @@ fn segment<const N: usize>(
                     .max_steps(max_steps),
             )
             .solve(),
-        Method::Bdf => {
+        Integrator::Bdf => {
             // The crate's automatic first step for BDF fails ("step size too small" at t = 0) on the stiff starts
             // of the tests (e.g. T(0) = 1e±4 T_steady); start instead at 1e-3 of the fastest local time scale,
             // bounded by the infinity norm of the Jacobian (>= its spectral radius).
@@ -534,7 +522,7 @@ fn segment<const N: usize>(
             )
             .solve()
         }
-        Method::Dop853 => ivp
+        Integrator::Dop853 => ivp
             .method(
                 ExplicitRungeKutta::dop853()
                     .rtol(options.rtol)

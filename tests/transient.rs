@@ -7,7 +7,7 @@ mod common;
 use common::{Composition, SceneSpec};
 use enskog::model::Model;
 use enskog::steady::{self, Approximation};
-use enskog::transient::{self, Initial, Method, Options, Path, T0_PER_CODE_TIME, Transient};
+use enskog::transient::{self, Initial, Integrator, Options, Path, T0_PER_CODE_TIME, Transient};
 
 fn model(toml: &str) -> Model {
     common::model_from_toml(toml)
@@ -91,7 +91,7 @@ fn driven_end_state_is_the_steady_state() {
         ("beta=0.5 lambda=1", model(&scene(3, 0.05, 5.0, 0.01, "volume_share", 0.5, 0.85, Some((0.3, 0.5, 0.5, 1.0))))),
     ];
     for (name, m) in &scenes {
-        for method in [Method::Radau5, Method::Bdf] {
+        for method in [Integrator::Radau5, Integrator::Bdf] {
             let until = transient::default_until(m, &Initial::PAPER).unwrap();
             let p = run(m, &Initial::PAPER, until, 30, &Options { method, ..Options::default() });
             let err = end_vs_steady(m, &p);
@@ -256,15 +256,15 @@ fn integrators_and_tolerances_agree() {
     let at = |method, tol: f64| {
         run(&m, &Initial::PAPER, until, 60, &Options { method, rtol: tol, atol: tol * 1e-2, ..Options::default() })
     };
-    let reference = at(Method::Bdf, 1e-13);
+    let reference = at(Integrator::Bdf, 1e-13);
     print_stats("bdf 1e-13 (reference)", &reference);
     for (method, tol, effective) in [
-        (Method::Bdf, 1e-10, 1e-10),
-        (Method::Bdf, 1e-12, 1e-12),
-        (Method::Dop853, 1e-10, 1e-10),
-        (Method::Dop853, 1e-13, 1e-13),
-        (Method::Radau5, 1e-8, 0.1 * 1e-8f64.powf(2.0 / 3.0)),
-        (Method::Radau5, 1e-10, 0.1 * 1e-10f64.powf(2.0 / 3.0)),
+        (Integrator::Bdf, 1e-10, 1e-10),
+        (Integrator::Bdf, 1e-12, 1e-12),
+        (Integrator::Dop853, 1e-10, 1e-10),
+        (Integrator::Dop853, 1e-13, 1e-13),
+        (Integrator::Radau5, 1e-8, 0.1 * 1e-8f64.powf(2.0 / 3.0)),
+        (Integrator::Radau5, 1e-10, 0.1 * 1e-10f64.powf(2.0 / 3.0)),
     ] {
         let p = at(method, tol);
         let d = path_difference(&p, &reference);
@@ -281,15 +281,15 @@ fn integrators_and_tolerances_agree() {
 fn radau5_has_an_error_floor_near_1e_8() {
     // A finding, pinned so that a fixed crate shows up: differential-equations 0.7.0's Radau5 does not converge
     // below ~1e-8 on the Fig. 1 path, while BDF and DOP853 (independent methods) agree with each other to 1e-11.
-    // If this fails because Radau5 got better, update docs/transient.md and the Method docs.
+    // If this fails because Radau5 got better, update docs/transient.md and the Integrator docs.
     let m = common::model("fig1");
     let until = transient::default_until(&m, &Initial::PAPER).unwrap();
     let at = |method, tol: f64| {
         run(&m, &Initial::PAPER, until, 60, &Options { method, rtol: tol, atol: tol * 1e-2, ..Options::default() })
     };
-    let bdf = at(Method::Bdf, 1e-13);
-    let dop = at(Method::Dop853, 1e-13);
-    let radau = at(Method::Radau5, 1e-13);
+    let bdf = at(Integrator::Bdf, 1e-13);
+    let dop = at(Integrator::Dop853, 1e-13);
+    let radau = at(Integrator::Radau5, 1e-13);
     let (d_ref, d_radau) = (path_difference(&bdf, &dop), path_difference(&radau, &bdf));
     println!("rtol 1e-13: BDF vs DOP853 {d_ref:.3e}, Radau5 vs BDF {d_radau:.3e}");
     assert!(d_ref < 1e-11, "the two reference methods disagree: {d_ref}");
@@ -370,7 +370,7 @@ fn stiff_and_extreme_starts_stay_finite() {
     for factor in [1e-4, 1e4] {
         let start = Initial { temperature: factor * t_s, ..Initial::PAPER };
         let until = transient::default_until(&m, &start).unwrap();
-        for method in [Method::Radau5, Method::Bdf] {
+        for method in [Integrator::Radau5, Integrator::Bdf] {
             match transient::run(
                 &m,
                 &start,
@@ -392,7 +392,7 @@ fn stiff_and_extreme_starts_stay_finite() {
                 }
                 Err(e) => {
                     println!("extreme T(0) = {factor:e} T_s, {method:?}: typed error: {e}");
-                    assert!(method != Method::Radau5, "the default method failed: {e}");
+                    assert!(method != Integrator::Radau5, "the default method failed: {e}");
                     assert!(matches!(e, enskog::Error::Numerical { .. }), "{e:?}");
                 }
             }
@@ -404,7 +404,7 @@ fn stiff_and_extreme_starts_stay_finite() {
     // sampled state, never return NaN samples.
     let hcs = model(&scene(3, 0.00785, 1000.0, 0.01, "mole_fraction", 1e-6, 0.05, None));
     assert!(steady::solve(&hcs, Approximation::Sonine).is_err(), "the steady solver now finds an HCS: update docs");
-    for method in [Method::Radau5, Method::Bdf] {
+    for method in [Integrator::Radau5, Integrator::Bdf] {
         let r = transient::run(
             &hcs,
             &Initial::PAPER,
@@ -432,7 +432,7 @@ fn explicit_method_hitting_its_step_cap_is_a_typed_error() {
         &m,
         &start,
         &[0.0, 1e4],
-        &Options { method: Method::Dop853, max_steps: 50, ..Options::default() },
+        &Options { method: Integrator::Dop853, max_steps: 50, ..Options::default() },
     );
     let e = r.expect_err("50 explicit steps cannot cover the stiff start");
     println!("DOP853 with a 50-step cap: {e}");
@@ -552,7 +552,7 @@ fn beyond_sonine_end_state_is_the_steady_state() {
             for &v in &r {
                 assert!(v.abs() < 1e-12, "{name} {approximation:?}: time map at the steady state {r:?}");
             }
-            for method in [Method::Radau5, Method::Bdf] {
+            for method in [Integrator::Radau5, Integrator::Bdf] {
                 // The paper's closure gives the relaxation time; twice its default length covers the others.
                 let until = 2.0 * transient::default_until(m, &Initial::PAPER).unwrap();
                 let times = transient::log_times(until, 30, 6.0);

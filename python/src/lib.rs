@@ -25,7 +25,7 @@ use enskog_core::report::steady::SteadyRecord;
 use enskog_core::state_point::StatePoint;
 use enskog_core::steady::{self, Approximation};
 use enskog_core::sweep::{self, Parameter};
-use enskog_core::transient::{self, Initial, Method, Options};
+use enskog_core::transient::{self, Initial, Integrator, Options};
 use enskog_core::{Error, audit, dsmc};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
@@ -122,7 +122,7 @@ fn py_sweep<'py>(
     let parameter: Parameter = word("parameter", parameter)?;
     let approximation: Approximation = word("approximation", approximation)?;
     let (scene, _) = scene_of(scene)?;
-    const ARGS: &[(&str, &str)] = &[("--from/--to", "start/stop"), ("--points", "points"), ("--log", "log")];
+    const ARGS: &[(&str, &str)] = &[("from/to", "start/stop")];
     let values = sweep::values(start, stop, points, log).map_err(|e| to_py(rename(e, ARGS)))?;
     let points = py.detach(|| sweep::run(&scene, parameter, &values, approximation)).map_err(to_py)?;
     convert::columns(py, &value(&points)?)
@@ -171,7 +171,7 @@ fn py_transient<'py>(
     ];
     /// Decades spanned by the log-spaced samples (as the CLI).
     const DECADES: f64 = 6.0;
-    let method: Method = word("method", method)?;
+    let method: Integrator = word("method", method)?;
     let approximation: Approximation = word("approximation", approximation)?;
     let (scene, _) = scene_of(scene)?;
     let model = model_of(py, &scene)?;

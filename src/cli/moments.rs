@@ -6,15 +6,16 @@ use std::path::PathBuf;
 use std::time::Instant;
 
 use clap::{Args, ValueEnum};
+use enskog::moments::Variant;
 use enskog::moments::source::{Closed, MomentSource};
 use enskog::report::{self, moments::MomentsRecord};
 use enskog::state_point::StatePoint;
 
 use super::{flag_names, load_scene, print};
 
-/// How the collision integrals are evaluated.
+/// How the collision integrals are evaluated (`--method`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum Method {
+pub enum MomentMethod {
     /// Appendix A closed forms (linear in λ), audited form.
     Closed,
     /// Monte Carlo quadrature (full first-Sonine moments, not linearised).
@@ -23,23 +24,6 @@ pub enum Method {
     Qmc,
     /// Exact rational evaluation.
     Exact,
-}
-
-/// Sampling variant of the quadrature methods.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum VariantArg {
-    /// c1, c2 Maxwellian, σ̂ sampled on the hemisphere.
-    Plain,
-    /// σ̂-integral analytic.
-    Hemisphere,
-    /// σ̂ analytic + importance sampling of the relative speed.
-    Importance,
-    /// As importance, with antithetic centre-of-mass deviates.
-    Antithetic,
-    /// As antithetic, with control variates fitted on a pilot run.
-    Control,
-    /// As antithetic, with a widened proposal (best for the lambda-coefficients).
-    Widened,
 }
 
 #[derive(Debug, Args)]
@@ -57,7 +41,7 @@ pub struct MomentsArgs {
     pub lambda2: f64,
     /// closed | mc | qmc | exact.
     #[arg(long, value_enum, default_value = "closed")]
-    pub method: Method,
+    pub method: MomentMethod,
     /// Collision samples per pair (11, 22, 12) for mc and qmc (at least 4096).
     #[arg(long, default_value_t = 1 << 20)]
     pub samples: u64,
@@ -66,7 +50,7 @@ pub struct MomentsArgs {
     pub seed: u64,
     /// Sampling variant for mc and qmc.
     #[arg(long, value_enum, default_value = "antithetic")]
-    pub variant: VariantArg,
+    pub variant: Variant,
     /// Print one JSON object instead of the table.
     #[arg(long)]
     pub json: bool,
@@ -99,9 +83,9 @@ pub fn run(args: &MomentsArgs) -> enskog::Result<()> {
 /// The source the flags select.
 fn source(args: &MomentsArgs) -> enskog::Result<Box<dyn MomentSource>> {
     Ok(match args.method {
-        Method::Closed => Box::new(Closed),
-        Method::Mc | Method::Qmc => quadrature(args)?,
-        Method::Exact => exact()?,
+        MomentMethod::Closed => Box::new(Closed),
+        MomentMethod::Mc | MomentMethod::Qmc => quadrature(args)?,
+        MomentMethod::Exact => exact()?,
     })
 }
 
@@ -117,18 +101,11 @@ fn exact() -> enskog::Result<Box<dyn MomentSource>> {
 
 #[cfg(feature = "quadrature")]
 fn quadrature(args: &MomentsArgs) -> enskog::Result<Box<dyn MomentSource>> {
-    use enskog::moments::monte_carlo::{self, Variant};
+    use enskog::moments::monte_carlo;
     use enskog::moments::qmc;
     use enskog::moments::source::{MonteCarlo, Qmc};
-    let variant = match args.variant {
-        VariantArg::Plain => Variant::Plain,
-        VariantArg::Hemisphere => Variant::Hemisphere,
-        VariantArg::Importance => Variant::Importance,
-        VariantArg::Antithetic => Variant::Antithetic,
-        VariantArg::Control => Variant::Control,
-        VariantArg::Widened => Variant::Widened,
-    };
-    Ok(if args.method == Method::Mc {
+    let variant = args.variant;
+    Ok(if args.method == MomentMethod::Mc {
         Box::new(MonteCarlo(monte_carlo::Config { samples: args.samples, seed: args.seed, variant }))
     } else {
         Box::new(Qmc(qmc::Config { samples: args.samples, randomisations: None, seed: args.seed, variant }))

@@ -49,12 +49,12 @@ pub fn run(args: &ReproduceArgs) -> enskog::Result<()> {
     let figures = Figure::parse_list(&args.figure)?;
     let preset = Preset::of(args.preset);
     let methods = Method::request(&args.methods);
-    let shard = parse_shard(&args.shard)?;
+    let shard = parse_shard(&args.shard).map_err(|e| super::flag_names(e, &[("shard", "--shard")]))?;
     let dir = args.out.clone().unwrap_or_else(|| PathBuf::from(format!("reproduce-{}", preset.name)));
     let jobs = enskog::reproduce::shard(figure::jobs(&figures, &methods, &preset), shard);
     let mut todo = Vec::new();
     for job in jobs.iter() {
-        if !store::is_done(&dir, job, &preset)? {
+        if !store::is_done(&dir, job, &preset).map_err(|e| super::flag_names(e, &[("out", "--out")]))? {
             todo.push(job.clone());
         }
     }

@@ -42,7 +42,8 @@ pub struct SweepArgs {
 
 pub fn run(args: &SweepArgs) -> enskog::Result<()> {
     let scene = load_scene(args.scene.as_ref())?;
-    let values = sweep::values(args.from, args.to, args.points, args.log)?;
+    let values = sweep::values(args.from, args.to, args.points, args.log)
+        .map_err(|e| super::flag_names(e, &[("from/to", "--from/--to"), ("points", "--points"), ("log", "--log")]))?;
     let points = sweep::run(&scene, args.parameter, &values, args.approximation)?;
     if let Some(dir) = &args.plot {
         for path in report::sweep::figures(args.parameter, args.approximation, args.log, &points, dir)? {

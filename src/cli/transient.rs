@@ -6,7 +6,7 @@ use clap::Args;
 use enskog::Error;
 use enskog::report;
 use enskog::steady::Approximation;
-use enskog::transient::{self, Initial, Method, Options};
+use enskog::transient::{self, Initial, Integrator, Options};
 
 use super::{flag_names, load_scene, print};
 
@@ -35,7 +35,7 @@ pub struct TransientArgs {
     pub samples: usize,
     /// radau5 (default, stiff) | bdf (stiff, second method) | dop853 (explicit, non-stiff scenes only).
     #[arg(long, default_value = "radau5")]
-    pub method: Method,
+    pub method: Integrator,
     /// Collision moments: sonine (the paper, linear in lambda) | maxwellian | sonine-nonlinear | sonine2 (adds
     /// a3_1, a3_2, zero at t = 0).
     #[arg(long, default_value = "sonine")]

@@ -19,6 +19,8 @@ pub mod quadrature;
 pub mod ring;
 #[cfg(feature = "quadrature")]
 pub mod sampling;
+pub mod variant;
+pub use variant::Variant;
 pub mod sonine2;
 pub mod source;
 

@@ -36,29 +36,7 @@ pub(crate) const fn qi(slot: usize, psi: usize, factor: usize) -> usize {
 /// The three collision integrals: (1,1), (2,2) and (1,2); the last feeds both species.
 pub(crate) const PAIRS: [(usize, usize); 3] = [(0, 0), (1, 1), (0, 1)];
 
-/// How a collision sample is drawn and the σ̂-integral treated.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum Variant {
-    /// c1, c2 Maxwellian, σ̂ uniform on the hemisphere σ̂·g > 0 (3d normal deviates per sample).
-    Plain,
-    /// c1, c2 Maxwellian, the σ̂-integral done analytically (2d deviates per sample).
-    Hemisphere,
-    /// σ̂ analytic, and the relative velocity drawn with density ∝ g³ × Maxwellian (importance sampling
-    /// of the collision rate), c1 | g from its conditional Gaussian (2d+3 deviates).
-    Importance,
-    /// As [`Variant::Importance`] with the antithetic pair (g, z) and (g, −z) of the centre-of-mass deviate.
-    Antithetic,
-    /// As [`Variant::Antithetic`] with control variates of known mean zero: w·S_i, w·S_j, w·S_iS_j,
-    /// w·[(1+λ_iS_i)(1+λ_jS_j) − 1] and w − 1 (w the importance weight; E_M[S_i] = 0 by eq. 23), one fixed
-    /// regression coefficient per tallied quantity fitted on an independent pilot run.
-    Control,
-    /// As [`Variant::Antithetic`] with a widened proposal: the (d+3)-dimensional deviate of the relative
-    /// velocity scaled by [`WIDEN_G`], the centre-of-mass deviate by [`WIDEN_Z`], and the Gaussian likelihood
-    /// ratios in the weight, so the tails that the degree-8 Sonine weights of the λ-coefficients reach are
-    /// sampled more often. (ζ_i0 is then not a zero-variance estimate.)
-    Widened,
-}
+pub use super::variant::Variant;
 
 /// Scale of the relative-velocity deviate in [`Variant::Widened`] (tuned on the report's reference point).
 pub const WIDEN_G: f64 = 1.15;
@@ -66,16 +44,6 @@ pub const WIDEN_G: f64 = 1.15;
 pub const WIDEN_Z: f64 = 1.2;
 
 impl Variant {
-    /// All variants, in the order of the reports.
-    pub const ALL: [Variant; 6] = [
-        Variant::Plain,
-        Variant::Hemisphere,
-        Variant::Importance,
-        Variant::Antithetic,
-        Variant::Control,
-        Variant::Widened,
-    ];
-
     /// Standard normal deviates consumed per collision sample in d dimensions.
     pub fn normals(self, d: usize) -> usize {
         match self {
@@ -88,18 +56,6 @@ impl Variant {
     /// Integrand evaluations per collision sample (2 for the antithetic pair).
     pub fn evaluations(self) -> usize {
         if matches!(self, Variant::Antithetic | Variant::Control | Variant::Widened) { 2 } else { 1 }
-    }
-
-    /// Short name used in reports and on the command line.
-    pub fn name(self) -> &'static str {
-        match self {
-            Variant::Plain => "plain",
-            Variant::Hemisphere => "hemisphere",
-            Variant::Importance => "importance",
-            Variant::Antithetic => "antithetic",
-            Variant::Control => "control",
-            Variant::Widened => "widened",
-        }
     }
 }
 

@@ -86,5 +86,5 @@ pub fn figures(
 /// Without the `plot` feature there are no figures.
 #[cfg(not(feature = "plot"))]
 pub fn figures(_: Parameter, _: Approximation, _: bool, _: &[SweepPoint], _: &Path) -> Result<Vec<PathBuf>> {
-    Err(crate::error::Error::Unsupported("--plot needs the `plot` feature".into()))
+    Err(crate::error::Error::Unsupported("figures need the `plot` feature".into()))
 }

@@ -205,7 +205,7 @@ pub struct Preset {
 impl Preset {
     /// The preset of a name (`quick`, `paper`, `tiny`), or an error naming `--preset`.
     pub fn named(name: &str) -> Result<Preset> {
-        name.parse().map(Preset::of).map_err(|e: String| Error::field("--preset", e))
+        name.parse().map(Preset::of).map_err(|e: String| Error::field("preset", e))
     }
 
     /// The settings of a named preset.
@@ -460,7 +460,7 @@ pub fn scene_toml(point: &Point, preset: &Preset) -> Result<String> {
 
 /// `I/N` with 1 <= I <= N.
 pub fn parse_shard(s: &str) -> Result<(usize, usize)> {
-    let bad = || Error::field("--shard", format!("must be I/N with 1 <= I <= N, got `{s}`"));
+    let bad = || Error::field("shard", format!("must be I/N with 1 <= I <= N, got `{s}`"));
     let (i, n) = s.split_once('/').ok_or_else(bad)?;
     let i: usize = i.trim().parse().map_err(|_| bad())?;
     let n: usize = n.trim().parse().map_err(|_| bad())?;

@@ -62,7 +62,7 @@ pub fn is_done(dir: &Path, job: &Job, preset: &Preset) -> Result<bool> {
     let file = read(&path)?;
     if file.fingerprint != preset.fingerprint() {
         return Err(Error::field(
-            "--out",
+            "out",
             format!(
                 "{} holds a point of other settings (fingerprint {}, preset `{}`; these are {}, `{}`)",
                 path.display(),

@@ -38,24 +38,25 @@ mod system;
 pub use closures::AnyClosure;
 pub use system::{Layout, System};
 
-/// Which approximation to the scaled distributions.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum Approximation {
-    /// lambda_i = 0: Maxwellians at the partial temperatures.
-    Maxwellian,
-    /// First Sonine approximation, linear in lambda (eqs. (31) [eq:31], (31.1) [eq:31.1]), with the audited equations.
-    Sonine,
-    /// The paper's printed eqs. [lambda1], [lambda2], [Lambda1=0] (drag term without chi_i) with the printed
-    /// Appendix: kept to show the difference the audit makes.
-    Printed,
-    /// First Sonine without linearisation in lambda (`kinetics::FirstSonineNonlinear`): the same
-    /// equations with zeta_i*, Sigma_i quadratic in lambda; the HCS keeps the product zeta_i*(1 + lambda_i/2)
-    /// whole.
-    SonineNonlinear,
-    /// Second Sonine (`kinetics::SecondSonine`): unknowns a3_1, a3_2 in addition, with the
-    /// sixth-degree moment equations (`kinetics::Sixth::steady_sixth`, HCS: `Sixth::hcs_sixth` linearised).
-    Sonine2,
+crate::named::named_enum! {
+    /// Which approximation to the scaled distributions (the names of `--approximation`, JSON and Python).
+    pub enum Approximation as "approximation" {
+        /// lambda_i = 0: Maxwellians at the partial temperatures.
+        Maxwellian = 0 => "maxwellian",
+        /// First Sonine approximation, linear in lambda (eqs. (31) [eq:31], (31.1) [eq:31.1]), with the audited
+        /// equations.
+        Sonine = 1 => "sonine",
+        /// The paper's printed eqs. [lambda1], [lambda2], [Lambda1=0] (drag term without chi_i) with the printed
+        /// Appendix: kept to show the difference the audit makes.
+        Printed = 2 => "printed",
+        /// First Sonine without linearisation in lambda (`kinetics::FirstSonineNonlinear`): the same
+        /// equations with zeta_i*, Sigma_i quadratic in lambda; the HCS keeps the product zeta_i*(1 + lambda_i/2)
+        /// whole.
+        SonineNonlinear = 3 => "sonine-nonlinear",
+        /// Second Sonine (`kinetics::SecondSonine`): unknowns a3_1, a3_2 in addition, with the
+        /// sixth-degree moment equations (`kinetics::Sixth::steady_sixth`, HCS: `Sixth::hcs_sixth` linearised).
+        Sonine2 = 4 => "sonine2",
+    }
 }
 
 impl Approximation {
@@ -93,22 +94,6 @@ impl Approximation {
             (Approximation::Sonine | Approximation::Printed | Approximation::SonineNonlinear, false) => {
                 "Newton (Sonine HCS)"
             }
-        }
-    }
-}
-
-impl std::str::FromStr for Approximation {
-    type Err = String;
-    fn from_str(s: &str) -> std::result::Result<Self, String> {
-        match s {
-            "maxwellian" => Ok(Approximation::Maxwellian),
-            "sonine" => Ok(Approximation::Sonine),
-            "printed" => Ok(Approximation::Printed),
-            "sonine-nonlinear" => Ok(Approximation::SonineNonlinear),
-            "sonine2" => Ok(Approximation::Sonine2),
-            other => Err(format!(
-                "unknown approximation `{other}` (maxwellian | sonine | printed | sonine-nonlinear | sonine2)"
-            )),
         }
     }
 }
