@@ -564,7 +564,7 @@ pub fn steady_energy_condition() -> Finding {
         format!(
             "Fig. 1 steady state (chi1 = {:.6}): printed form leaves |Lambda_i*|/(xi*/M_i^(lambda-1)) = {printed:.1e}; with \
              the factor chi_i of eq. (18) on the drag term: {corrected:.1e}; max |time map| there {fixed:.1e}, max \
-             |steady::System::balance| {residual:.1e}",
+             |steady::System::residuals| {residual:.1e}",
             s.chi[0]
         ),
     )
