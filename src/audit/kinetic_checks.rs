@@ -114,7 +114,7 @@ fn core_rates(model: &Model, t_i: [f64; 2], lambda: [f64; 2], zeta_star: [f64; 2
         chi,
         theta: kinetics::thetas(big_m, chi),
         lambda,
-        moments: kinetics::Moments { zeta: zeta_star, sigma, coefficients: Default::default() },
+        moments: kinetics::ClosureMoments { zeta: zeta_star, sigma, coefficients: Default::default() },
         drag,
         noise,
     }

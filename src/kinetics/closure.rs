@@ -17,7 +17,7 @@ pub use crate::number::Number;
 
 /// The collision moments at one state and the Appendix coefficients they came from.
 #[derive(Debug, Clone, Copy)]
-pub struct Moments<D> {
+pub struct ClosureMoments<D> {
     /// ζ_i* (eq. [zetaired]).
     pub zeta: [D; 2],
     /// Σ_i (eq. (29) [eq:29]).
@@ -46,7 +46,7 @@ pub trait Closure {
     }
 
     /// ζ_i*, Σ_i at (θ_1, θ_2) and the Sonine coefficients `sonine` ([`Closure::sonine_unknowns`] of them).
-    fn moments<D: Number>(&self, p: &CollisionParameters, theta: [D; 2], sonine: &[D]) -> Moments<D>;
+    fn moments<D: Number>(&self, p: &CollisionParameters, theta: [D; 2], sonine: &[D]) -> ClosureMoments<D>;
 
     /// The time map d y/dτ at y = (ln T, ln(T_1/T_2), Sonine coefficients) into `dy`.
     fn time_map<D: Number>(&self, k: &Frame, y: &[D], dy: &mut [D]);
@@ -133,9 +133,9 @@ impl Closure for Maxwellian {
         false
     }
 
-    fn moments<D: Number>(&self, p: &CollisionParameters, theta: [D; 2], _: &[D]) -> Moments<D> {
+    fn moments<D: Number>(&self, p: &CollisionParameters, theta: [D; 2], _: &[D]) -> ClosureMoments<D> {
         let c = closed::at_theta(p, theta);
-        Moments {
+        ClosureMoments {
             zeta: [c.species[0].zeta0, c.species[1].zeta0],
             sigma: [c.species[0].sigma0, c.species[1].sigma0],
             coefficients: c,
@@ -161,10 +161,10 @@ impl Closure for FirstSonineLinear {
         2
     }
 
-    fn moments<D: Number>(&self, p: &CollisionParameters, theta: [D; 2], sonine: &[D]) -> Moments<D> {
+    fn moments<D: Number>(&self, p: &CollisionParameters, theta: [D; 2], sonine: &[D]) -> ClosureMoments<D> {
         let c = closed::at_theta(p, theta);
         let lambda = [sonine[0], sonine[1]];
-        Moments {
+        ClosureMoments {
             zeta: [c.zeta(0, lambda), c.zeta(1, lambda)],
             sigma: [c.sigma(0, lambda), c.sigma(1, lambda)],
             coefficients: c,
@@ -202,10 +202,10 @@ impl Closure for FirstSonineNonlinear {
         Product::Full
     }
 
-    fn moments<D: Number>(&self, p: &CollisionParameters, theta: [D; 2], sonine: &[D]) -> Moments<D> {
+    fn moments<D: Number>(&self, p: &CollisionParameters, theta: [D; 2], sonine: &[D]) -> ClosureMoments<D> {
         let c = closed::at_theta(p, theta);
         let m = self.0.moments_at_theta(&c, theta, [sonine[0], sonine[1]]);
-        Moments { zeta: m.zeta, sigma: m.sigma, coefficients: c }
+        ClosureMoments { zeta: m.zeta, sigma: m.sigma, coefficients: c }
     }
 
     fn time_map<D: Number>(&self, k: &Frame, y: &[D], dy: &mut [D]) {

@@ -42,7 +42,7 @@ mod closure;
 mod sixth;
 
 pub use closure::{
-    Closure, FirstSonineLinear, FirstSonineNonlinear, Maxwellian, Moments, Number, derived_equations,
+    Closure, FirstSonineLinear, FirstSonineNonlinear, Maxwellian, ClosureMoments, Number, derived_equations,
     first_sonine_residuals, first_sonine_steady, first_sonine_time_map,
 };
 pub use sixth::{SecondSonine, Sixth};
@@ -156,7 +156,7 @@ pub struct Rates<D> {
     pub chi: [D; 2],
     pub theta: [D; 2],
     pub lambda: [D; 2],
-    pub moments: Moments<D>,
+    pub moments: ClosureMoments<D>,
     /// γ*/M_i^β (zero without a bath).
     pub drag: [D; 2],
     /// ξ*/M_i^{λ−1} (zero without a bath).
@@ -197,7 +197,7 @@ impl Frame {
         ln_tau: D,
         lambda: [D; 2],
         xi_star: D,
-        moments: impl FnOnce([D; 2]) -> (Moments<D>, E),
+        moments: impl FnOnce([D; 2]) -> (ClosureMoments<D>, E),
     ) -> (Rates<D>, E) {
         let chi = self.chis(ln_tau);
         let theta = thetas(self.params.big_m, chi);

@@ -3,7 +3,7 @@
 //! the sixth-degree moment equation (eq. (16) [eq:16] times c⁶, `moments::sonine2::sixth_degree_equation`,
 //! docs/beyond-sonine.md).
 
-use super::closure::{Closure, Moments, Number, derived_equations, first_sonine_residuals};
+use super::closure::{Closure, ClosureMoments, Number, derived_equations, first_sonine_residuals};
 use super::{Frame, Product, Rates};
 use crate::mixture::CollisionParameters;
 use crate::moments::closed;
@@ -34,12 +34,12 @@ impl SecondSonine {
         p: &CollisionParameters,
         theta: [D; 2],
         sonine: &[D],
-    ) -> (Moments<D>, Sixth<D>) {
+    ) -> (ClosureMoments<D>, Sixth<D>) {
         let c = closed::at_theta(p, theta);
         let (lambda, a3) = ([sonine[0], sonine[1]], [sonine[2], sonine[3]]);
         let m = self.0.moments_at_theta(&c, theta, lambda, a3);
         let zeta_a3 = [m.zeta[0] - c.zeta(0, lambda), m.zeta[1] - c.zeta(1, lambda)];
-        (Moments { zeta: m.zeta, sigma: m.sigma, coefficients: c }, Sixth { a3, sixth: m.sixth, zeta_a3 })
+        (ClosureMoments { zeta: m.zeta, sigma: m.sigma, coefficients: c }, Sixth { a3, sixth: m.sixth, zeta_a3 })
     }
 
     /// All rates and the sixth-degree part at (ln(T_1/T_2), Sonine coefficients, ξ*).
@@ -53,7 +53,7 @@ impl Closure for SecondSonine {
         4
     }
 
-    fn moments<D: Number>(&self, p: &CollisionParameters, theta: [D; 2], sonine: &[D]) -> Moments<D> {
+    fn moments<D: Number>(&self, p: &CollisionParameters, theta: [D; 2], sonine: &[D]) -> ClosureMoments<D> {
         self.moments_sixth(p, theta, sonine).0
     }
 

@@ -2,7 +2,7 @@
 //! method dispatched by an exhaustive match, so a new closure does not compile until it is handled here.
 
 use crate::kinetics::{
-    Closure, FirstSonineLinear, FirstSonineNonlinear, Frame, Maxwellian, Moments, Number, Product, SecondSonine,
+    Closure, FirstSonineLinear, FirstSonineNonlinear, Frame, Maxwellian, ClosureMoments, Number, Product, SecondSonine,
 };
 use crate::mixture::CollisionParameters;
 
@@ -46,7 +46,7 @@ impl Closure for AnyClosure {
         each!(self, c => c.hcs_product())
     }
 
-    fn moments<D: Number>(&self, p: &CollisionParameters, theta: [D; 2], sonine: &[D]) -> Moments<D> {
+    fn moments<D: Number>(&self, p: &CollisionParameters, theta: [D; 2], sonine: &[D]) -> ClosureMoments<D> {
         each!(self, c => c.moments(p, theta, sonine))
     }
 

@@ -3,7 +3,7 @@
 
 use num_dual::DualNum;
 
-use crate::kinetics::{Closure, FirstSonineLinear, Frame, Moments, Number, Rates};
+use crate::kinetics::{Closure, FirstSonineLinear, Frame, ClosureMoments, Number, Rates};
 use crate::kinetics::{first_sonine_steady, first_sonine_time_map};
 use crate::mixture::CollisionParameters;
 
@@ -35,7 +35,7 @@ impl Closure for Printed {
         FirstSonineLinear.sonine_unknowns()
     }
 
-    fn moments<D: Number>(&self, p: &CollisionParameters, theta: [D; 2], sonine: &[D]) -> Moments<D> {
+    fn moments<D: Number>(&self, p: &CollisionParameters, theta: [D; 2], sonine: &[D]) -> ClosureMoments<D> {
         FirstSonineLinear.moments(p, theta, sonine)
     }
 
