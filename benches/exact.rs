@@ -8,8 +8,8 @@ use criterion::{Criterion, criterion_group, criterion_main};
 #[path = "common/cpu_time.rs"]
 mod cpu_time;
 use cpu_time::CpuTime;
-use enskog::mixture::appendix_prefactor;
 use enskog::mixture::CollisionParameters;
+use enskog::mixture::appendix_prefactor;
 use enskog::moments::exact::{self, sample};
 
 fn parameters(d: usize) -> CollisionParameters {

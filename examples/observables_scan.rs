@@ -127,8 +127,8 @@ fn pm(e: &Estimate) -> String {
 
 /// The outcomes of an earlier scan, read back from its CSV (`--replot`).
 fn read_csv(path: &Path) -> Result<Vec<Outcome>> {
-    let text =
-        std::fs::read_to_string(path).map_err(|e| enskog::Error::Read { path: path.display().to_string(), source: e })?;
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| enskog::Error::Read { path: path.display().to_string(), source: e })?;
     let bad = |what: &str| enskog::Error::field("observables.csv", what.to_string());
     let mut out = Vec::new();
     for line in text.lines().skip(1) {

@@ -69,7 +69,11 @@ impl<'a> Reader<'a> {
     /// left (a corrupt length must not allocate).
     pub fn len(&mut self, max: u64) -> Result<usize> {
         let n = self.u64()?;
-        if n > max || n > (self.bytes.len() - self.at) as u64 { Err(self.bad("implausible length")) } else { Ok(n as usize) }
+        if n > max || n > (self.bytes.len() - self.at) as u64 {
+            Err(self.bad("implausible length"))
+        } else {
+            Ok(n as usize)
+        }
     }
     /// What [`Writer::f64s`] wrote (at most 2^32 values).
     pub fn f64s(&mut self) -> Result<Vec<f64>> {
@@ -115,7 +119,9 @@ pub fn open<'a>(bytes: &'a [u8], magic: &[u8; 8], kind: &str, fingerprint: u64, 
     let mut r = Reader::new(body, path);
     r.at = 8;
     if r.u64()? != fingerprint {
-        return Err(corrupt(format!("written by a run with another scene or {kind} settings; resume with the original scene")));
+        return Err(corrupt(format!(
+            "written by a run with another scene or {kind} settings; resume with the original scene"
+        )));
     }
     let n = r.len(1 << 24)?;
     let mut parts = Vec::with_capacity(n);
@@ -174,7 +180,9 @@ mod tests {
     fn a_sealed_file_opens_and_any_flipped_byte_or_cut_is_an_error() {
         let parts = vec![vec![1u8, 2, 3], vec![], vec![9; 17]];
         let bytes = seal(b"TESTFMT1", 42, &parts);
-        let open_ok = |b: &[u8]| open(b, b"TESTFMT1", "test file", 42, "x").map(|v| v.iter().map(|r| r.bytes.to_vec()).collect::<Vec<_>>());
+        let open_ok = |b: &[u8]| {
+            open(b, b"TESTFMT1", "test file", 42, "x").map(|v| v.iter().map(|r| r.bytes.to_vec()).collect::<Vec<_>>())
+        };
         assert_eq!(open_ok(&bytes).unwrap(), parts);
         for k in 0..bytes.len() {
             let mut b = bytes.clone();

@@ -170,7 +170,11 @@ pub struct CheckpointFrame {
 /// Drive the stopped replicas of `slots` (finished ones are kept) until they finish or `control` interrupts
 /// them, writing checkpoints as `control` asks: periodically and at the end with `control.periodic`, and
 /// always when interrupted. Returns every slot in replica order; a resumed run continues bit for bit.
-pub fn drive_saved<R: Saved>(slots: Vec<Slot<R>>, control: &Control<'_>, frame: CheckpointFrame) -> Result<Vec<Slot<R>>> {
+pub fn drive_saved<R: Saved>(
+    slots: Vec<Slot<R>>,
+    control: &Control<'_>,
+    frame: CheckpointFrame,
+) -> Result<Vec<Slot<R>>> {
     let latest: Mutex<Vec<Vec<u8>>> =
         Mutex::new(if control.periodic { slots.iter().map(encode_slot).collect() } else { Vec::new() });
     let write = |parts: &[Vec<u8>]| match control.checkpoint {

@@ -46,9 +46,9 @@ use serde::Serialize;
 
 use crate::error::{Error, Result};
 use crate::kinetics::{FirstSonineLinear, Kinetics, Number};
-use crate::steady::AnyClosure;
 use crate::model::Model;
 use crate::newton::{self, MAX_UNKNOWNS, NewtonOptions, with_const_len};
+use crate::steady::AnyClosure;
 use crate::steady::{self, Approximation};
 
 /// t/t_0 per code time unit: t_0 = σ_0 sqrt(m_0/(2T_0)), the code unit is σ_0 sqrt(m_0/T_0).

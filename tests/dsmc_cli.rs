@@ -73,8 +73,20 @@ fn md_and_dsmc_reports_share_their_field_names() {
     for k in keys(&md).iter().filter(|k| !md_only.contains(&k.as_str())) {
         assert!(dsmc.get(k).is_some(), "DSMC lacks MD's key `{k}`");
         assert_eq!(md[k].is_number(), dsmc[k].is_number(), "key `{k}`: {} vs {}", md[k], dsmc[k]);
-        if md[k].is_number() && !["collisions", "collisions_per_second", "wall_seconds", "particles", "replicas",
-            "dimension", "steady_samples_per_replica", "xi_star"].contains(&k.as_str()) && !k.ends_with("_err") {
+        if md[k].is_number()
+            && ![
+                "collisions",
+                "collisions_per_second",
+                "wall_seconds",
+                "particles",
+                "replicas",
+                "dimension",
+                "steady_samples_per_replica",
+                "xi_star",
+            ]
+            .contains(&k.as_str())
+            && !k.ends_with("_err")
+        {
             assert!(md.get(format!("{k}_err")).is_some(), "estimate `{k}` without `{k}_err`");
         }
     }

@@ -5,8 +5,8 @@
 use num_rational::BigRational;
 
 use enskog::audit::{self, Verdict};
-use enskog::mixture::appendix_prefactor;
 use enskog::mixture::CollisionParameters;
+use enskog::mixture::appendix_prefactor;
 use enskog::moments::closed;
 use enskog::moments::exact::{self, ExactParameters, Field, Surd, appendix, sample};
 

@@ -13,8 +13,8 @@ mod common;
 
 use num_rational::BigRational;
 
-use enskog::mixture::appendix_prefactor;
 use enskog::mixture::CollisionParameters;
+use enskog::mixture::appendix_prefactor;
 use enskog::moments::exact::{self, ExactParameters, Field, Surd, sample, sixth};
 use enskog::moments::ring::{Exact, Parts, RingParameters};
 use enskog::moments::{closed, sonine2};

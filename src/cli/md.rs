@@ -40,7 +40,8 @@ pub fn run(args: &MdArgs) -> enskog::Result<()> {
     };
     let windows = spec.plan.total_windows;
     let base = resume.as_ref().map_or(0, |s| s.iter().filter(|s| matches!(s, Slot::Done(_))).count() as u64 * windows);
-    let watch = Watch::new(&args.run, windows * spec.replicas as u64, base, "windows", args.scene.with_extension("ckpt"));
+    let watch =
+        Watch::new(&args.run, windows * spec.replicas as u64, base, "windows", args.scene.with_extension("ckpt"));
     let started = Instant::now();
     let outcome = watch.control(|control| edmd::run(&spec, resume, control))?;
     let Some(report) = outcome else {

@@ -57,9 +57,11 @@ impl Watch {
     pub fn new(flags: &RunFlags, total: u64, base: u64, unit: &str, default_checkpoint: PathBuf) -> Watch {
         let bar = ProgressBar::with_draw_target(Some(total), ProgressDrawTarget::stderr());
         bar.set_style(
-            ProgressStyle::with_template(&format!("{{elapsed_precise}} [{{bar:40}}] {{pos}}/{{len}} {unit}, eta {{eta}}"))
-                .expect("valid template")
-                .progress_chars("=> "),
+            ProgressStyle::with_template(&format!(
+                "{{elapsed_precise}} [{{bar:40}}] {{pos}}/{{len}} {unit}, eta {{eta}}"
+            ))
+            .expect("valid template")
+            .progress_chars("=> "),
         );
         bar.set_position(base);
         let _ = ctrlc::set_handler(|| INTERRUPTED.store(true, Ordering::SeqCst));
@@ -128,7 +130,10 @@ impl Watch {
     pub fn stopped_message(&self, command: &str, scene: &Path, unit: &str) -> String {
         let file = self.checkpoint.display();
         if ctrl_c() {
-            format!("interrupted: the run is saved in `{file}`; continue it with `enskog {command} {} --resume {file}`", scene.display())
+            format!(
+                "interrupted: the run is saved in `{file}`; continue it with `enskog {command} {} --resume {file}`",
+                scene.display()
+            )
         } else {
             format!("stopped after {} {unit}; checkpoint in `{file}`: continue with --resume {file}", self.done())
         }

@@ -7,7 +7,6 @@
 //! state, the steady residuals and the time map, generic over the number type; the solvers are written once
 //! over any state size. [`AnyClosure`] is the closure chosen at run time.
 
-
 use super::{Frame, Product, Rates};
 use crate::mixture::CollisionParameters;
 use crate::moments::nonlinear::Nonlinear;

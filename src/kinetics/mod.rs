@@ -36,13 +36,13 @@
 //! run time; [`Kinetics`] is a model's [`Frame`] (collision parameters and bath) with a closure.
 
 use crate::bath::Bath;
-use crate::mixture::Mixture;
 use crate::mixture::CollisionParameters;
+use crate::mixture::Mixture;
 mod closure;
 mod sixth;
 
 pub use closure::{
-    Closure, FirstSonineLinear, FirstSonineNonlinear, Maxwellian, ClosureMoments, Number, derived_equations,
+    Closure, ClosureMoments, FirstSonineLinear, FirstSonineNonlinear, Maxwellian, Number, derived_equations,
     first_sonine_residuals, first_sonine_steady, first_sonine_time_map,
 };
 pub use sixth::{SecondSonine, Sixth};

@@ -9,8 +9,8 @@
 //! integrals of `1, S_i, S_j, S_i S_j`: the constant, λ_i, λ_j and λ_iλ_j parts, all estimated from the
 //! same collision samples, together with the full (non-linearised) product at the requested λ.
 
-use crate::mixture::gamma_half;
 use crate::mixture::CollisionParameters;
+use crate::mixture::gamma_half;
 
 /// Number of tallied quantities per pair: 2 slots (the species of particle 1 and 2) × 2 test functions
 /// (ψ = c², c⁴) × 5 factors.

@@ -78,7 +78,11 @@ impl MdSummary {
             tc_events: r.tc_events,
             throughput: Throughput::new(r.collisions, wall_seconds),
             kick_interval: spec.kick_interval,
-            series: r.series.iter().map(|p| SeriesRow::new(p.time, &p.temperature, &p.chi1, &p.lambda, model)).collect(),
+            series: r
+                .series
+                .iter()
+                .map(|p| SeriesRow::new(p.time, &p.temperature, &p.chi1, &p.lambda, model))
+                .collect(),
             theory,
         }
     }

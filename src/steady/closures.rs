@@ -2,7 +2,7 @@
 //! method dispatched by an exhaustive match, so a new closure does not compile until it is handled here.
 
 use crate::kinetics::{
-    Closure, FirstSonineLinear, FirstSonineNonlinear, Frame, Maxwellian, ClosureMoments, Number, Product, SecondSonine,
+    Closure, ClosureMoments, FirstSonineLinear, FirstSonineNonlinear, Frame, Maxwellian, Number, Product, SecondSonine,
 };
 use crate::mixture::CollisionParameters;
 

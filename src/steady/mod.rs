@@ -25,8 +25,8 @@ use serde::Serialize;
 
 use crate::error::{Error, Result};
 use crate::kinetics::{Closure, Drive, FirstSonineLinear, FirstSonineNonlinear, Maxwellian, SecondSonine};
-use crate::model::Model;
 use crate::mixture::CollisionParameters;
+use crate::model::Model;
 use crate::moments::Coefficients;
 use crate::newton::{NewtonOptions, NewtonReport};
 

@@ -3,7 +3,7 @@
 
 use num_dual::DualNum;
 
-use crate::kinetics::{Closure, FirstSonineLinear, Frame, ClosureMoments, Number, Rates};
+use crate::kinetics::{Closure, ClosureMoments, FirstSonineLinear, Frame, Number, Rates};
 use crate::kinetics::{first_sonine_steady, first_sonine_time_map};
 use crate::mixture::CollisionParameters;
 

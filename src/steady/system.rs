@@ -5,9 +5,9 @@ use crate::error::{Error, Result};
 use crate::kinetics::{Closure, Kinetics, Number};
 
 use super::AnyClosure;
+use crate::mixture::CollisionParameters;
 use crate::mixture::Mixture;
 use crate::model::Model;
-use crate::mixture::CollisionParameters;
 use crate::moments::closed;
 use crate::newton::{self, Equations, MAX_UNKNOWNS, NewtonOptions, NewtonReport};
 
