@@ -2,7 +2,6 @@
 //! window, then synchronisation, the bath kick and a bulk rebuild of the queue), and the finish of a window.
 
 use rand_distr::{Distribution, StandardNormal};
-use rayon::prelude::*;
 
 use crate::error::{Error, Result};
 use crate::observe::{CycleIntegral, Phases, Sums, powers};
@@ -12,12 +11,14 @@ use super::collision::resolve;
 use super::config::Config;
 use super::events::{Event, Queue};
 use super::kick::{self, Thermostat};
-use super::predict::{NONE, Offsets, Prediction, cell_shift, crossing, dot, listed_pair_time, predict, scan_offsets};
-use super::snapshot::{Snapshot, better};
+use super::predict::{NONE, Offsets, Prediction, crossing, dot, predict, scan_offsets};
+use super::snapshot::Snapshot;
 use super::start;
 use super::state::State;
 use super::streams::replica_rng;
 use super::verlet::{self, Verlet};
+
+mod list_pass;
 
 /// With a bath the particles are renumbered in cell order at every this many window ends (at the window count,
 /// which a checkpoint carries, so a resumed run renumbers where the uninterrupted one does). In one kick window
@@ -25,10 +26,6 @@ use super::verlet::{self, Verlet};
 /// about a tenth of a dense kicked run. Without a bath windows last several collision times and the particles
 /// are renumbered at every window end.
 pub const RENUMBER_EVERY: u64 = 8;
-
-/// Blocks of the list pass for 8192 or more pairs on more than one thread (see `predict_from_list`): enough for two
-/// cores, few enough that the per-block running bests (N entries each) stay cheap to merge.
-const PAIR_BLOCKS: usize = 2;
 
 /// Particles are filed afresh under their cells at every window start where the cell margin exceeds this
 /// fraction of σ_max (see [`Simulation::finish`]).
@@ -530,113 +527,6 @@ impl Simulation {
         let vmax = s2.iter().zip(&count).map(|(&s2, &c)| (s2 / c.max(1) as f64).sqrt()).fold(0.0, f64::max);
         let smin = self.config.species.iter().map(|s| s.diameter).fold(f64::INFINITY, f64::min);
         self.event_cap = (10_000.0 + 100.0 * n * (1.0 + 4.0 * window * vmax / smin)).min(9e18) as u64;
-    }
-
-    /// The bulk re-prediction from the Verlet list: a cold particle against its listed neighbours that sit in
-    /// adjacent cells, a hot one against all neighbouring cells, and every pair a hot particle meets there is
-    /// offered to its cold partner too. Every pair that can collide in the window is solved with the arithmetic
-    /// of [`scan_offsets`] (once per pair), so the predictions equal those of the full cell scan.
-    fn predict_from_list(&mut self) {
-        let window = self.config.window;
-        let ns = self.config.species.len();
-        let (st, cells, sigma, vl) = (&self.state, &self.cells, &self.sigma, &self.verlet);
-        let z = if st.dimension == 2 { Offsets::ZERO } else { Offsets::ALL };
-        // Each hot particle's own scan, keeping every partner it meets in the window: the pair (h, j) solved
-        // from j's side has the separation and relative velocity negated exactly ((x_h − x_j) − shift against
-        // (x_j − x_h) + shift), hence the same contact time, so the hot scan's times are j's offers.
-        let hot: Vec<(Prediction, Vec<(u32, f64)>)> = vl
-            .hot
-            .par_iter()
-            .with_min_len(64)
-            .map(|&h| {
-                let (mut p, mut met) = (Prediction::EMPTY, Vec::new());
-                scan_offsets::<true>(
-                    st,
-                    cells,
-                    sigma,
-                    ns,
-                    h as usize,
-                    0.0,
-                    window,
-                    [Offsets::ALL, Offsets::ALL, z],
-                    &mut p,
-                    &mut met,
-                );
-                (p, met)
-            })
-            .collect();
-        // Each listed pair of cold particles that may meet in the window, once (the list holds each pair once),
-        // offered to both: the separation (x_j − x_i) + shift is antisymmetric, so both get the contact time their
-        // own scan would give. With more than one thread the pairs go in PAIR_BLOCKS blocks, each with its own
-        // running bests, merged after: every pair's time is computed the same way in any block, and the (time,
-        // index) minimum does not depend on the order of the offers, so neither the blocks nor the thread count
-        // change the result.
-        let pairs = vl.in_reach();
-        let blocks = if pairs >= 8192 && rayon::current_num_threads() > 1 { PAIR_BLOCKS } else { 1 };
-        let solve_pairs = |range: std::ops::Range<usize>, best: &mut [(f64, u32)]| {
-            for (&[i, j], &gap) in vl.pairs[range.clone()].iter().zip(&vl.gap[range]) {
-                let (i, j) = (i as usize, j as usize);
-                // Too far apart to meet in this window, or one of the two is hot.
-                if !vl.may_meet(gap, vl.reach[i], vl.reach[j]) {
-                    continue;
-                }
-                let pi = [st.x[0][i], st.x[1][i], st.x[2][i]];
-                let si = st.species[i] as usize * ns;
-                if let Some(shift) = cell_shift(st, cells, i, j)
-                    && let Some(t) = listed_pair_time(st, sigma, si, pi, st.velocity(i), j, shift, window)
-                {
-                    if better(t, j as u32, best[i].0, best[i].1, window) {
-                        best[i] = (t, j as u32);
-                    }
-                    if better(t, i as u32, best[j].0, best[j].1, window) {
-                        best[j] = (t, i as u32);
-                    }
-                }
-            }
-        };
-        let n = st.len();
-        let best = &mut self.pair_best;
-        best.clear();
-        best.resize(n, (window, NONE));
-        if blocks == 1 {
-            solve_pairs(0..pairs, best);
-        } else {
-            let per = pairs.div_ceil(blocks);
-            let parts: Vec<Vec<(f64, u32)>> = (0..blocks)
-                .into_par_iter()
-                .map(|b| {
-                    let mut local = vec![(window, NONE); n];
-                    solve_pairs(b * per..((b + 1) * per).min(pairs), &mut local);
-                    local
-                })
-                .collect();
-            for part in &parts {
-                for (b, &(t, j)) in best.iter_mut().zip(part) {
-                    if better(t, j, b.0, b.1, window) {
-                        *b = (t, j);
-                    }
-                }
-            }
-        }
-        for (&h, (_, met)) in vl.hot.iter().zip(&hot) {
-            for &(j, t) in met {
-                let b = &mut best[j as usize];
-                if !vl.is_hot(j as usize) && better(t, h, b.0, b.1, window) {
-                    *b = (t, h);
-                }
-            }
-        }
-        for (p, &(t, j)) in self.predictions.iter_mut().zip(best.iter()) {
-            *p = Prediction::EMPTY;
-            if j != NONE {
-                p.t_collision = t;
-                p.partner = j;
-                p.partner_collisions = st.collisions[j as usize];
-            }
-        }
-        for (&h, (p, _)) in vl.hot.iter().zip(hot) {
-            self.predictions[h as usize] = p;
-        }
     }
 
     /// Re-predict particle i at window time `now` (after it collided or its partner changed).
