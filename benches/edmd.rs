@@ -137,7 +137,8 @@ fn kick_pass<M: Measurement>(c: &mut Criterion<M>, name: &str, threads: &[usize]
 /// The path of `enskog md SCENE`: the run specification the scene layer builds, advanced segment by segment
 /// by the replica driver's [`MdReplica`] (samples read between events, windows chosen by the spec); throughput
 /// = collisions of the measured segments. `cli_path/elastic` is `scenes/md-elastic.toml` (N = 8788, phi = 0.2,
-/// elastic, no bath), `cli_path/kicked` is `scenes/md-kicked.toml` (one segment = 10 kicks = 0.1 time units).
+/// elastic, no bath), `cli_path/kicked` is `scenes/md-kicked.toml` (one segment = 10 kicks = 0.1 time units),
+/// `cli_path/dilute` is `scenes/md-dilute.toml` (N = 8000, phi = 0.00785, one segment = 20 kicks = 0.2 t0).
 fn cli_path(c: &mut Criterion<CpuTime>) {
     use enskog::edmd::MdReplica;
     use enskog::run::Replica;
@@ -145,7 +146,11 @@ fn cli_path(c: &mut Criterion<CpuTime>) {
     let mut g = c.benchmark_group("cli_path");
     g.sample_size(10);
     for (name, file, warm, segments) in
-        [("elastic", "scenes/md-elastic.toml", 20, 2), ("kicked", "scenes/md-kicked.toml", 100, 10)]
+        [
+            ("elastic", "scenes/md-elastic.toml", 20, 2),
+            ("kicked", "scenes/md-kicked.toml", 100, 10),
+            ("dilute", "scenes/md-dilute.toml", 100, 5),
+        ]
     {
         let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(file);
         let scene = enskog::scene::Scene::from_path(&path).unwrap();
