@@ -145,13 +145,11 @@ fn cli_path(c: &mut Criterion<CpuTime>) {
     let one = pool(1);
     let mut g = c.benchmark_group("cli_path");
     g.sample_size(10);
-    for (name, file, warm, segments) in
-        [
-            ("elastic", "scenes/md-elastic.toml", 20, 2),
-            ("kicked", "scenes/md-kicked.toml", 100, 10),
-            ("dilute", "scenes/md-dilute.toml", 100, 5),
-        ]
-    {
+    for (name, file, warm, segments) in [
+        ("elastic", "scenes/md-elastic.toml", 20, 2),
+        ("kicked", "scenes/md-kicked.toml", 100, 10),
+        ("dilute", "scenes/md-dilute.toml", 100, 5),
+    ] {
         let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(file);
         let scene = enskog::scene::Scene::from_path(&path).unwrap();
         let spec = scene.md.as_ref().unwrap().to_run(&scene.to_model().unwrap()).unwrap();

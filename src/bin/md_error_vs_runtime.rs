@@ -42,10 +42,11 @@ fn cpu_seconds() -> Option<f64> {
 /// The first line of `/proc/cpuinfo` naming the model, and the load average.
 fn machine() -> (String, String) {
     let info = std::fs::read_to_string("/proc/cpuinfo").unwrap_or_default();
-    let model = info.lines().find(|l| l.starts_with("model name")).and_then(|l| l.split_once(':')).map_or(
-        "unknown".to_string(),
-        |(_, m)| m.trim().to_string(),
-    );
+    let model = info
+        .lines()
+        .find(|l| l.starts_with("model name"))
+        .and_then(|l| l.split_once(':'))
+        .map_or("unknown".to_string(), |(_, m)| m.trim().to_string());
     let load = std::fs::read_to_string("/proc/loadavg").unwrap_or_default().trim().to_string();
     (model, load)
 }
