@@ -31,7 +31,6 @@ pub const RENUMBER_EVERY: u64 = 8;
 /// fraction of σ_max (see [`Simulation::finish`]).
 pub const REFILE_MARGIN: f64 = 0.1;
 
-
 /// Event and guard counters of a run (all windows so far).
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct Counters {
@@ -721,7 +720,6 @@ impl Simulation {
         &self.mass
     }
 }
-
 
 #[cfg(test)]
 mod tests {
