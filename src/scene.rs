@@ -143,10 +143,16 @@ fn default_tc() -> f64 {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum BathStepKind {
-    /// The exact Ornstein-Uhlenbeck step of the Fokker-Planck operator eq. (10), Strang-split with collisions.
+    /// The exact Ornstein-Uhlenbeck transition of the Fokker-Planck operator eq. (10), applied to each particle
+    /// over its own elapsed time (no splitting, no time step; `dt` is bookkeeping only).
     Exact,
-    /// The paper's MD kick rule, eqs. (v1)-(v2), every `dt`, with the noise kind `noise` (as `enskog md`).
+    /// The paper's MD kick rule, eqs. (v1)-(v2), at the times j `dt`, with the noise kind `noise` (as
+    /// `enskog md`); the kicks a particle missed are composed exactly when it is touched.
     Kick,
+    /// The earlier engine: the exact Ornstein-Uhlenbeck step every `dt`, Strang-split with collisions.
+    Split,
+    /// The earlier engine for the kick: a collision step of `dt`, then the kick.
+    KickStep,
 }
 
 /// The `[dsmc]` table. Every key is optional; a missing key takes the value of [`DsmcRecord::default`].
@@ -156,7 +162,8 @@ pub struct DsmcRecord {
     /// Simulated particles per replica, split by the composition (a statistical parameter only).
     #[serde(default = "dsmc_default::particles")]
     pub particles: usize,
-    /// Time step, in t0: the bath step (exact) or kick interval (kick); without a bath, the rescaling interval.
+    /// In t0: the kick interval (kick, kick-step), the bath step (split), the bookkeeping window of the
+    /// speed bounds (exact: no effect on accuracy); without a bath, the rescaling interval.
     #[serde(default = "dsmc_default::dt")]
     pub dt: f64,
     /// How the bath is applied.
@@ -469,6 +476,8 @@ impl Scene {
         let bath_step = match record.bath_step {
             BathStepKind::Exact => crate::dsmc::BathStep::Exact,
             BathStepKind::Kick => crate::dsmc::BathStep::Kick(record.noise),
+            BathStepKind::Split => crate::dsmc::BathStep::Split,
+            BathStepKind::KickStep => crate::dsmc::BathStep::KickStep(record.noise),
         };
         crate::dsmc::Spec::new(
             &model,

@@ -17,8 +17,8 @@ use crate::codec::{self, Reader, Writer, fnv1a};
 use crate::error::Result;
 use crate::run::{CheckpointFrame, Replica, SAVED_DONE, SAVED_RUNNING, Saved, Slot};
 
-/// Format 3: the frame of `codec::seal` (checksummed).
-const MAGIC: &[u8; 8] = b"ENSKDSM3";
+/// Format 4: the frame of `codec::seal` (checksummed); format 4 adds the lazy engine's bound counters.
+const MAGIC: &[u8; 8] = b"ENSKDSM4";
 
 /// FNV-1a hash of the specification's debug form: a checkpoint continues only the run it was taken from.
 pub fn fingerprint(spec: &Spec) -> u64 {
@@ -48,6 +48,8 @@ fn write_output(w: &mut Writer, o: &ReplicaOutput) {
     w.u64(o.candidates);
     o.energy.iter().for_each(|x| w.f64(*x));
     o.initial.iter().flatten().for_each(|x| w.f64(*x));
+    w.u64(o.bounds_stated);
+    w.u64(o.bound_violations);
 }
 
 fn write_running(w: &mut Writer, run: &Running) {
@@ -97,7 +99,8 @@ fn read_output(r: &mut Reader<'_>, spec: &Spec) -> Result<ReplicaOutput> {
     let (collisions, candidates) = (r.u64()?, r.u64()?);
     let energy = [r.f64()?, r.f64()?];
     let initial = sums(r)?;
-    Ok(ReplicaOutput { records, histogram, collisions, candidates, energy, initial })
+    let (bounds_stated, bound_violations) = (r.u64()?, r.u64()?);
+    Ok(ReplicaOutput { records, histogram, collisions, candidates, energy, initial, bounds_stated, bound_violations })
 }
 
 fn read_running(r: &mut Reader<'_>, spec: &Spec) -> Result<Running> {

@@ -38,16 +38,16 @@ const TYPES: [(usize, usize); 3] = [(0, 0), (1, 1), (0, 1)];
 /// The collision step: state-independent constants and the speed-class scratch of each species.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Collider {
-    counts: [usize; 2],
+    pub(super) counts: [usize; 2],
     /// P_t w_t per pair type: the candidate rate per unit majorant speed.
-    pair_rate: [f64; 3],
+    pub(super) pair_rate: [f64; 3],
     /// Candidate rate per unit of S_i of the four sub-processes (weighted species i = p / 2, partner like
     /// for even p, unlike for odd p): 2 P_ii w_ii / N_i and P_12 w_12 / N_i.
-    coef: [f64; 4],
+    pub(super) coef: [f64; 4],
     /// (1 + alpha_ij) mu_ji, (1 + alpha_ij) mu_ij per type (factors for a and b).
-    factor: [(f64, f64); 3],
+    pub(super) factor: [(f64, f64); 3],
     /// 2/(d-1), the exponent of y = 1 - (s.g_hat)^2 = u^{2/(d-1)}.
-    exponent: f64,
+    pub(super) exponent: f64,
     classes: [Classes; 2],
 }
 
@@ -436,7 +436,7 @@ impl Classes {
 
 /// Uniform in [0, 1) from the top 53 bits.
 #[inline(always)]
-fn unit(x: u64) -> f64 {
+pub(super) fn unit(x: u64) -> f64 {
     (x >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
 }
 
@@ -451,7 +451,7 @@ fn lemire(x: u64, n: u64) -> Option<usize> {
 
 /// Uniform integer in 0..n (0 < n < 2^32), unbiased.
 #[inline(always)]
-fn uniform(rng: &mut ChaCha8Rng, n: usize) -> usize {
+pub(super) fn uniform(rng: &mut ChaCha8Rng, n: usize) -> usize {
     loop {
         if let Some(k) = lemire(rng.next_u64() >> 32, n as u64) {
             return k;
@@ -461,7 +461,7 @@ fn uniform(rng: &mut ChaCha8Rng, n: usize) -> usize {
 
 /// A uniform unit vector perpendicular to g (|g| = gn > 0): a Gaussian vector with its g-component removed.
 #[inline]
-fn perpendicular<const D: usize>(g: &[f64; D], gn: f64, rng: &mut ChaCha8Rng) -> [f64; D] {
+pub(super) fn perpendicular<const D: usize>(g: &[f64; D], gn: f64, rng: &mut ChaCha8Rng) -> [f64; D] {
     loop {
         let mut z = [0.0; D];
         for c in z.iter_mut() {

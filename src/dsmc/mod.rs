@@ -18,6 +18,7 @@ pub mod bath_step;
 pub mod checkpoint;
 pub mod collide;
 pub mod gaussian;
+pub mod lazy;
 pub mod observables;
 pub mod replica;
 pub mod spec;

@@ -68,6 +68,10 @@ pub struct ReplicaOutput {
     pub energy: [f64; 2],
     /// Centre-of-mass power sums of the initial state (t = 0, the first point of the time series).
     pub initial: [[f64; 3]; 2],
+    /// Lazy engine: speed bounds stated (each may fail with probability <= `lazy::EPSILON`), and touches
+    /// that found a speed above its bound (0 for the split engines).
+    pub bounds_stated: u64,
+    pub bound_violations: u64,
 }
 
 /// Histogram bins of the scaled speed x = |v| (m_s / (2 T_s))^{1/2} (T_s of the sample).
@@ -279,6 +283,11 @@ pub struct Report {
     pub autocorrelation_samples: [f64; 3],
     pub collisions: u64,
     pub candidates: u64,
+    /// Exact-in-time engine: an upper bound on the probability that any speed bound of the run failed
+    /// (bounds stated times `lazy::EPSILON`; 0 for the split engines), and the touches that found a speed
+    /// above its bound (a detected failure; 0 expected).
+    pub majorant_miss_probability: f64,
+    pub bound_violations: u64,
     pub series: Vec<SeriesPoint>,
     pub speed: SpeedDistribution,
 }
@@ -363,7 +372,7 @@ pub fn summarise(spec: &Spec, outputs: &[ReplicaOutput]) -> crate::Result<Report
             lambda: vec![e(&|m| m.species[0].lambda), e(&|m| m.species[1].lambda)],
         }
     };
-    let kick_phases = matches!(spec.bath_step, super::spec::BathStep::Kick(_))
+    let kick_phases = spec.bath_step.is_kick()
         .then(|| KickPhases { pre_kick: phase(Phase::PreKick), post_kick: phase(Phase::PostKick) });
     let speed = speed_distribution(spec, outputs, [pooled.lambda[0], pooled.lambda[1]]);
     Ok(Report {
@@ -392,6 +401,8 @@ pub fn summarise(spec: &Spec, outputs: &[ReplicaOutput]) -> crate::Result<Report
         autocorrelation_samples: autocorrelation,
         collisions: outputs.iter().map(|o| o.collisions).sum(),
         candidates: outputs.iter().map(|o| o.candidates).sum(),
+        majorant_miss_probability: outputs.iter().map(|o| o.bounds_stated as f64).sum::<f64>() * super::lazy::EPSILON,
+        bound_violations: outputs.iter().map(|o| o.bound_violations).sum(),
         series,
         speed,
     })

@@ -6,6 +6,7 @@ use rand_chacha::ChaCha8Rng;
 
 use super::bath_step::{Linear, rescale};
 use super::collide::{Collider, Tally};
+use super::lazy::{Lazy, Transition};
 use super::observables::{Histogram, ReplicaOutput, SampleRecord};
 use super::spec::{BathStep, Spec};
 use super::state::{State, norm2};
@@ -22,6 +23,9 @@ enum Driver {
     Kick(Linear),
     /// No bath: rescale to this temperature after every collision step.
     Rescale(f64),
+    /// The exact-in-time engine (`super::lazy`): the bath applied to each particle over its own elapsed
+    /// time; `dt` is a bookkeeping window (exact bath) or the kick interval.
+    Lazy,
 }
 
 /// The state of a running replica besides its output: velocities, speed bounds and its generator.
@@ -45,6 +49,8 @@ pub struct Engine<const D: usize> {
     histogram: Histogram,
     tally: Tally,
     initial: [[f64; 3]; 2],
+    /// The per-particle clocks and bounds of the lazy engine.
+    lazy: Option<Lazy>,
 }
 
 impl<const D: usize> Engine<D> {
@@ -56,12 +62,14 @@ impl<const D: usize> Engine<D> {
         let initial = state.peculiar_sums(spec.mass);
         let driver = match (spec.bath, spec.bath_step) {
             (None, _) => Driver::Rescale(spec.initial_temperature),
-            (Some(b), BathStep::Exact) => Driver::Exact {
+            (Some(b), BathStep::Split) => Driver::Exact {
                 half: Linear::ornstein_uhlenbeck(&b, spec.mass, 0.5 * spec.dt),
                 full: Linear::ornstein_uhlenbeck(&b, spec.mass, spec.dt),
             },
-            (Some(b), BathStep::Kick(noise)) => Driver::Kick(Linear::kick(&b, spec.mass, spec.dt, noise)),
+            (Some(b), BathStep::KickStep(noise)) => Driver::Kick(Linear::kick(&b, spec.mass, spec.dt, noise)),
+            (Some(_), BathStep::Exact | BathStep::Kick(_)) => Driver::Lazy,
         };
+        let lazy = Transition::of(spec).map(|tr| Lazy::new(spec, tr, &state, 0.0, 0));
         // Strang splitting starts with B(dt/2); every later bath step is a full one (two merged halves).
         if let Driver::Exact { half, .. } = driver {
             half.apply(&mut state, &mut rng);
@@ -76,6 +84,7 @@ impl<const D: usize> Engine<D> {
             histogram: Histogram::new(),
             tally: Tally::default(),
             initial,
+            lazy,
         }
     }
 
@@ -93,6 +102,8 @@ impl<const D: usize> Engine<D> {
             candidates: self.tally.candidates,
             energy: self.tally.energy,
             initial: self.initial,
+            bounds_stated: self.lazy.as_ref().map_or(0, |l| l.statements),
+            bound_violations: self.lazy.as_ref().map_or(0, |l| l.violations),
         }
     }
 
@@ -123,6 +134,15 @@ impl<const D: usize> Engine<D> {
         e.state = State { v: [unpack(first), unpack(second)], vmax2: running.vmax2 };
         e.rng = running.rng;
         e.tally = Tally { collisions: out.collisions, candidates: out.candidates, energy: out.energy };
+        let done = out.records.len() as u64;
+        if let Some(tr) = Transition::of(spec) {
+            // At a sample boundary every particle is at the sample time with the kicks before it.
+            let kicks = (done * spec.steps_per_sample).saturating_sub(1);
+            let mut lazy = Lazy::new(spec, tr, &e.state, done as f64 * spec.sample_time(), kicks);
+            lazy.statements = out.bounds_stated;
+            lazy.violations = out.bound_violations;
+            e.lazy = Some(lazy);
+        }
         e.records = out.records;
         e.histogram = out.histogram;
         Ok(e)
@@ -176,6 +196,39 @@ impl<const D: usize> Engine<D> {
                 let pre = self.state.peculiar_sums(mass);
                 (Phases::trapezoid(post.to_vec(), pre.to_vec()), pre, 0.5 * dt)
             }
+            Driver::Lazy => {
+                let lazy = self.lazy.as_mut().expect("the lazy engine has its bookkeeping");
+                let index = self.records.len() as u64;
+                let start = index as f64 * self.spec.sample_time();
+                let end = (index + 1) as f64 * self.spec.sample_time();
+                let window = |w: u64| if w == k { end } else { start + w as f64 * dt };
+                // Kicks are at the times j dt, j >= 1; window w of this interval starts at kick index
+                // index k + w (the kick at the interval's start is the one after the last sample).
+                let kick0 = index * k;
+                match lazy.transition {
+                    Transition::OrnsteinUhlenbeck { .. } => {
+                        for w in 0..k {
+                            seg.add(&lazy.collide(&self.collider, &mut self.state, &mut self.rng, window(w), window(w + 1), 0));
+                        }
+                        lazy.sweep(&mut self.state, end, 0, &mut self.rng);
+                        let now = self.state.peculiar_sums(mass);
+                        (Phases::instant(now.to_vec()), now, 0.0)
+                    }
+                    Transition::Kick { .. } => {
+                        for w in 0..k - 1 {
+                            seg.add(&lazy.collide(&self.collider, &mut self.state, &mut self.rng, window(w), window(w + 1), kick0 + w));
+                        }
+                        // Just after the kick that opens the interval's last kick cycle, and just before the
+                        // one that closes it (that kick is applied lazily after the sample).
+                        lazy.sweep(&mut self.state, window(k - 1), kick0 + k - 1, &mut self.rng);
+                        let post = self.state.peculiar_sums(mass);
+                        seg.add(&lazy.collide(&self.collider, &mut self.state, &mut self.rng, window(k - 1), end, kick0 + k - 1));
+                        lazy.sweep(&mut self.state, end, kick0 + k - 1, &mut self.rng);
+                        let pre = self.state.peculiar_sums(mass);
+                        (Phases::trapezoid(post.to_vec(), pre.to_vec()), pre, 0.5 * dt)
+                    }
+                }
+            }
             Driver::Rescale(target) => {
                 for _ in 0..k {
                     let before = [sum_v2(&self.state.v[0]), sum_v2(&self.state.v[1])];
@@ -226,7 +279,7 @@ impl<const D: usize> Engine<D> {
             Driver::Kick(kick) => kick.apply(&mut self.state, &mut self.rng),
             // The second half of the interval's last bath step.
             Driver::Exact { half, .. } => half.apply(&mut self.state, &mut self.rng),
-            Driver::Rescale(_) => {}
+            Driver::Rescale(_) | Driver::Lazy => {}
         }
         Ok(())
     }

@@ -23,10 +23,24 @@ pub const MAX_DIMENSION: usize = 8;
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum BathStep {
-    /// Exact Ornstein-Uhlenbeck step of eq. (10), Strang-split with the collision step.
+    /// The exact Ornstein-Uhlenbeck transition of eq. (10), applied lazily to each particle over its own
+    /// elapsed time (`super::lazy`): no splitting, no time step; `dt` is the bookkeeping window only.
     Exact,
-    /// The MD kick of eqs. (v1)-(v2) every dt with this distribution of w (Lie splitting, as `enskog md`).
+    /// The MD kick of eqs. (v1)-(v2) at the times j dt with this distribution of w, the kicks a particle
+    /// missed composed exactly when it is touched (`super::lazy`), as `enskog md` applies them.
     Kick(NoiseKind),
+    /// The earlier engine: exact Ornstein-Uhlenbeck step of eq. (10) every dt, Strang-split with a collision
+    /// step of length dt (O(dt^2) splitting error; kept for comparison).
+    Split,
+    /// The earlier engine for the kick: a collision step of length dt, then the kick (Lie splitting).
+    KickStep(NoiseKind),
+}
+
+impl BathStep {
+    /// Whether the bath is the kick of eqs. (v1)-(v2) (either engine).
+    pub fn is_kick(self) -> bool {
+        matches!(self, BathStep::Kick(_) | BathStep::KickStep(_))
+    }
 }
 
 /// The scene-independent settings (times in t0), as the `[dsmc]` table gives them.
@@ -132,7 +146,7 @@ impl Spec {
             return Err(Error::field("dsmc.duration", "gives no sample: it must be >= sample_every"));
         }
         let equilibration_samples = (s.equilibration / sample_time).ceil() as u64;
-        if model.bath.is_none() && matches!(s.bath_step, BathStep::Kick(_)) {
+        if model.bath.is_none() && s.bath_step.is_kick() {
             return Err(Error::field("dsmc.bath_step", "\"kick\" needs a [bath] table"));
         }
         Ok(Spec {
@@ -180,8 +194,8 @@ impl Spec {
     /// The bath of eq. (10) [eq:10] the run approximates: the scene's, with xi_b^2 <w^2> for a kick.
     pub fn fokker_planck_bath(&self) -> Option<Bath> {
         self.bath.map(|b| match self.bath_step {
-            BathStep::Exact => b,
-            BathStep::Kick(kind) => b.fokker_planck_equivalent(kind),
+            BathStep::Exact | BathStep::Split => b,
+            BathStep::Kick(kind) | BathStep::KickStep(kind) => b.fokker_planck_equivalent(kind),
         })
     }
 }
