@@ -325,6 +325,9 @@ fn a_run_continued_from_a_checkpoint_equals_the_uninterrupted_run() {
     for (k, (bath, table)) in [
         (Some((0.1, 0.2, 1.0, 2.0)), "bath_step = \"exact\""),
         (Some((0.1, 0.2, 1.0, 2.0)), "bath_step = \"kick\"\nnoise = \"uniform\""),
+        (Some((0.1, 0.2, 1.0, 2.0)), "bath_step = \"kick\""),
+        (Some((0.1, 0.2, 1.0, 2.0)), "bath_step = \"split\""),
+        (Some((0.1, 0.2, 1.0, 2.0)), "bath_step = \"kick-step\"\nnoise = \"uniform\""),
         (None, "bath_step = \"exact\""),
     ]
     .into_iter()
@@ -361,7 +364,7 @@ fn a_run_continued_from_a_checkpoint_equals_the_uninterrupted_run() {
         assert!(restored.iter().any(|s| matches!(s, Slot::Stopped(_))), "case {k}: no replica was saved running");
         // The file round trip: the loaded replicas encode to the bytes of the file's parts.
         let bytes = std::fs::read(&path).unwrap();
-        let parts = enskog::codec::open(&bytes, b"ENSKDSM3", "DSMC checkpoint", checkpoint::fingerprint(&spec), "f")
+        let parts = enskog::codec::open(&bytes, b"ENSKDSM4", "DSMC checkpoint", checkpoint::fingerprint(&spec), "f")
             .unwrap();
         for (slot, part) in restored.iter().zip(&parts) {
             assert_eq!(encode_slot(slot), part.bytes, "case {k}: the file round trip");
@@ -467,4 +470,42 @@ fn md_and_dsmc_agree_at_phi_0_00785() {
         r.lambda[1].value,
         r.lambda[1].err
     );
+}
+
+/// The exact-in-time engine (`bath_step = "exact"`, no dt given) at the Fig. 1 state against the time-step
+/// free value of the split engine measured in docs/dsmc.md (A(0) = 0.92459 ± 0.00022 on T1/T2, from the dt²
+/// fit; λ1 = −0.0122, λ2 = −0.0453 ± 0.0003 from its dt ≤ 0.1 runs), and its bookkeeping window: `dt` = 0.05
+/// and 0.5 t0 agree within their combined errors. Effects it must see: against the reference, the splitting
+/// error of the old engine at dt = 0.4 t0 (−0.0042 on T1/T2); between the windows, the −0.0069 that the same
+/// change of dt makes in the split engine (c dt², c = −0.0277 t0⁻²). λ_i are resolved to 0.006 (a guard
+/// against gross errors only: their splitting errors are below what runs of this length resolve).
+#[test]
+fn exact_in_time_engine_agrees_with_the_split_engine_without_a_time_step() {
+    let record = |dt: f64, seed: u64| enskog::scene::DsmcRecord {
+        particles: 6000,
+        dt,
+        equilibration: 30.0,
+        duration: 800.0,
+        sample_every: 0.5,
+        replicas: 2,
+        seed,
+        ..Default::default()
+    };
+    let mut s = Scene::default_scene();
+    s.dsmc = Some(enskog::scene::DsmcRecord { ..record(0.05, 31) });
+    let fine = run(&s);
+    s.dsmc = Some(record(0.5, 32));
+    let coarse = run(&s);
+    let t = bonferroni_threshold(1e-3, 6);
+    let with_ref = |e: &Estimate, ref_err: f64| Estimate { err: e.err.hypot(ref_err), ..*e };
+    within("T1/T2 (dt 0.05)", &with_ref(&fine.temperature_ratio, 0.00022), 0.92459, t, 0.0042);
+    within("lambda1 (dt 0.05)", &with_ref(&fine.lambda[0], 0.0003), -0.0122, t, 0.006);
+    within("lambda2 (dt 0.05)", &with_ref(&fine.lambda[1], 0.0003), -0.0453, t, 0.006);
+    within("T1/T2 window 0.05 - 0.5", &fine.temperature_ratio.minus(&coarse.temperature_ratio), 0.0, t, 0.0069);
+    within("lambda1 window 0.05 - 0.5", &fine.lambda[0].minus(&coarse.lambda[0]), 0.0, t, 0.006);
+    within("lambda2 window 0.05 - 0.5", &fine.lambda[1].minus(&coarse.lambda[1]), 0.0, t, 0.006);
+    for r in [&fine, &coarse] {
+        assert_eq!(r.bound_violations, 0);
+        assert!(r.majorant_miss_probability < 1e-6, "{}", r.majorant_miss_probability);
+    }
 }

@@ -373,7 +373,8 @@ impl Lazy {
             }
             let g2 = norm2(&g);
             let (mut ea, mut eb) = (norm2(&va), norm2(&vb));
-            if ea.sqrt() > self.bound[i][a] || eb.sqrt() > self.bound[j][b] {
+            let (ba, bb) = (self.bound[i][a], self.bound[j][b]);
+            if ea > ba * ba || eb > bb * bb {
                 self.violations += 1;
             }
             let w = unit(rng.next_u64()) * bound;
@@ -418,6 +419,76 @@ impl Lazy {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use rand::SeedableRng;
+
+    /// Sample mean, variance and fourth cumulant of `x` with their standard errors (i.i.d. draws).
+    fn moments(x: &[f64]) -> [(f64, f64); 3] {
+        let n = x.len() as f64;
+        let m = x.iter().sum::<f64>() / n;
+        let c = |p: i32| x.iter().map(|v| (v - m).powi(p)).sum::<f64>() / n;
+        let (m2, m4, m6, m8) = (c(2), c(4), c(6), c(8));
+        let k4 = m4 - 3.0 * m2 * m2;
+        // Delta-method errors: var(m2) = (m4 - m2^2)/n; var(k4) ~ (m8 - m4^2 - 8 m6 m2 + ... )/n, bounded here
+        // by the variance of (x - m)^4 - 6 m2 (x - m)^2 (the leading terms).
+        let e4 = x.iter().map(|v| (v - m).powi(4) - 6.0 * m2 * (v - m).powi(2)).collect::<Vec<_>>();
+        let me4 = e4.iter().sum::<f64>() / n;
+        let ve4 = e4.iter().map(|v| (v - me4).powi(2)).sum::<f64>() / n;
+        let _ = (m6, m8);
+        [(m, (m2 / n).sqrt()), (m2, ((m4 - m2 * m2) / n).sqrt()), (k4, (ve4 / n).sqrt())]
+    }
+
+    /// The lazy composition of n kicks equals n explicit kicks v -> A v + s w in distribution: from a fixed v
+    /// the composed transition has mean A^n v, variance s^2 <w^2> sum_{l<n} A^{2l} and fourth cumulant
+    /// s^4 k4(w) sum_{l<n} A^{4l} (k4 = 0 Gaussian, -6/5 <w^2>^2 uniform) per component. 2 * 10^5 draws,
+    /// A = 0.8, n = 7, threshold 5 s.e.: the variance is resolved to 1.6 % relative, far below the 62 % by
+    /// which s^2 n (kicks without their decay) would differ; the uniform fourth cumulant (-0.43 s^4) is
+    /// resolved to ~0.03 s^4, so replacing the uniform sum by one Gaussian draw (k4 = 0) fails.
+    #[test]
+    fn composed_kicks_have_the_moments_of_explicit_kicks() {
+        let (n, draws) = (7u64, 200_000);
+        let x = 0.8f64.ln().abs();
+        let (a, s) = (0.8f64, 0.3f64);
+        let v0 = [1.0, -0.5, 0.2];
+        for noise in [NoiseKind::Gaussian, NoiseKind::Uniform, NoiseKind::PaperUniform] {
+            let mut rng = ChaCha8Rng::seed_from_u64(77);
+            let mut comp = Vec::with_capacity(draws);
+            for _ in 0..draws {
+                let mut v = v0;
+                compose_kicks(&mut v, n, a, x, s, noise, &mut rng);
+                comp.push(v[0]);
+            }
+            let var_w = noise.variance();
+            let k4_w = match noise {
+                NoiseKind::Gaussian => 0.0,
+                _ => -1.2 * var_w * var_w,
+            };
+            let sum2: f64 = (0..n).map(|l| a.powi(2 * l as i32)).sum();
+            let sum4: f64 = (0..n).map(|l| a.powi(4 * l as i32)).sum();
+            let exact = [a.powi(n as i32) * v0[0], s * s * var_w * sum2, s.powi(4) * k4_w * sum4];
+            let got = moments(&comp);
+            for k in 0..3 {
+                let z = (got[k].0 - exact[k]) / got[k].1;
+                assert!(z.abs() < 5.0, "{noise:?} moment {k}: {:?} vs {}", got[k], exact[k]);
+            }
+            // Negative controls: the undecayed variance s^2 n is 5 s.e. off; for the uniform noises a
+            // Gaussian composition (k4 = 0) is too.
+            assert!(((got[1].0 - s * s * var_w * n as f64) / got[1].1).abs() > 5.0);
+            if noise != NoiseKind::Gaussian {
+                assert!((got[2].0 / got[2].1).abs() > 5.0, "{noise:?}: k4 not resolved");
+            }
+            // The uniform noises are composed as the explicit kicks themselves: n kicks at once equal n
+            // single kicks bit for bit, from the same stream.
+            if noise != NoiseKind::Gaussian {
+                let (mut r1, mut r2) = (ChaCha8Rng::seed_from_u64(5), ChaCha8Rng::seed_from_u64(5));
+                let (mut v1, mut v2) = (v0, v0);
+                compose_kicks(&mut v1, n, a, x, s, noise, &mut r1);
+                for _ in 0..n {
+                    compose_kicks(&mut v2, 1, a, x, s, noise, &mut r2);
+                }
+                assert_eq!(v1, v2);
+            }
+        }
+    }
 
     /// The quantile solves its equation, and the Doob bound it inverts is not below the exact Gaussian tail
     /// of |M(h)|^2 / phi ~ chi^2_d at the end point alone (d = 3: P(chi^2_3 > u) = erfc(sqrt(u/2)) +

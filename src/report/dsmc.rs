@@ -94,6 +94,10 @@ pub struct DsmcSummary {
     /// The main errors again from the R replica values alone (R − 1 dof): a check of the block errors.
     pub replica_errors: crate::dsmc::observables::ReplicaErrors,
     pub candidates: u64,
+    /// Exact-in-time engine: an upper bound on the probability that any speed bound of the run failed, and
+    /// the touches that found a speed above its bound (docs/dsmc.md; 0 for the split engines).
+    pub majorant_miss_probability: f64,
+    pub bound_violations: u64,
     #[serde(flatten)]
     pub throughput: Throughput,
     pub series: Vec<DsmcSeriesRow>,
@@ -155,6 +159,8 @@ impl DsmcSummary {
             appendix_zeta0_at_measured_chi1: th.zeta0_at_measured,
             replica_errors: r.replica_errors,
             candidates: r.candidates,
+            majorant_miss_probability: r.majorant_miss_probability,
+            bound_violations: r.bound_violations,
             throughput: Throughput::new(r.collisions, wall_seconds),
             series: r
                 .series
@@ -247,6 +253,13 @@ pub fn table(scene: &str, spec: &Spec, r: &Report, th: &Theory, wall: f64) -> St
         r.collisions as f64 / wall,
         wall
     );
+    if matches!(spec.bath_step, BathStep::Exact | BathStep::Kick(_)) && spec.bath.is_some() {
+        let _ = writeln!(
+            s,
+            "  exact in time: speed bounds fail with probability <= {:.1e} over the run; {} detected failures",
+            r.majorant_miss_probability, r.bound_violations
+        );
+    }
     s
 }
 
