@@ -175,7 +175,7 @@ fn dsmc_checkpoint_reader_refuses_every_corruption_and_never_panics() {
     for case in 0..CASES {
         let bad = mutate(&mut rng, &good);
         assert!(no_panic(case, "dsmc mutation", || decode(&bad, &spec, "bad")).is_err(), "dsmc mutation {case} accepted");
-        let garbage = reseal(&mut rng, b"ENSKDSM3", fingerprint(&spec), &good, "DSMC checkpoint");
+        let garbage = reseal(&mut rng, b"ENSKDSM4", fingerprint(&spec), &good, "DSMC checkpoint");
         let _ = no_panic(case, "dsmc re-sealed", || decode(&garbage, &spec, "garbage"));
     }
 }
