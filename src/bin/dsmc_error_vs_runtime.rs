@@ -39,6 +39,16 @@ struct Point {
     load: String,
 }
 
+/// The constant K of the 1/sqrt(t) line err = K / cpu^{1/2} for quantity q: the geometric mean of
+/// err sqrt(cpu) over the runs of at least 4 `start` t0 (shorter runs carry the fixed equilibration cost).
+fn line_constant(pts: &[&Point], q: usize, start: f64) -> f64 {
+    let long: Vec<f64> =
+        pts.iter().filter(|p| p.duration >= 4.0 * start).map(|p| (p.err[q] * p.cpu.sqrt()).ln()).collect();
+    let all: Vec<f64> = pts.iter().map(|p| (p.err[q] * p.cpu.sqrt()).ln()).collect();
+    let use_ = if long.is_empty() { &all } else { &long };
+    (use_.iter().sum::<f64>() / use_.len() as f64).exp()
+}
+
 /// Least-squares slope of log y against log x.
 fn slope(x: &[f64], y: &[f64]) -> f64 {
     let lx: Vec<f64> = x.iter().map(|v| v.ln()).collect();
@@ -101,17 +111,18 @@ fn main() {
          `split`: the earlier engine (Strang-split OU step, dt = 0.05 t0, per-step conditional sampling, \
          time-step error −7·10⁻⁵ on T1/T2), run in the same session for the ratio. \
          Errors are one standard error (blocks). CPU seconds from /proc/self/stat; the load average is that \
-         of the shared machine at the start of each run. `1/√t line` is the error of the longest run scaled \
-         by (t_longest/t)^{{1/2}}: a Monte Carlo error follows it (log–log slope −1/2).\n",
+         of the shared machine at the start of each run. `1/√t line` is K/√(CPU-s) with K the geometric mean of \
+         err·√(CPU-s) over the runs of ≥ 4× the shortest length: a Monte Carlo error follows it (log–log \
+         slope −1/2); one error estimate from 20 block values scatters by ≈ 16 %.\n",
         if quick { " --quick" } else { "" }
     );
     let _ = writeln!(md, "| engine | t0 | CPU-s | collisions | err T1/T2 | err λ1 | err λ2 | 1/√t line (T1/T2) | load |");
     let _ = writeln!(md, "|---|---|---|---|---|---|---|---|---|");
     for engine in ["exact", "kick", "split"] {
         let pts: Vec<&Point> = points.iter().filter(|p| p.engine == engine).collect();
-        let last = pts.last().expect("at least one run");
+        let k = line_constant(&pts, 0, start);
         for p in &pts {
-            let line = last.err[0] * (last.cpu / p.cpu).sqrt();
+            let line = k / p.cpu.sqrt();
             let _ = writeln!(
                 md,
                 "| {engine} | {} | {:.2} | {:.3e} | {:.2e} | {:.2e} | {:.2e} | {:.2e} | {} |",
@@ -131,13 +142,13 @@ fn main() {
         let last = pts.last().expect("at least one run");
         let target = [3e-4, 5e-4, 5e-4];
         let need: Vec<String> =
-            (0..3).map(|q| format!("{:.0}", last.cpu * (last.err[q] / target[q]).powi(2))).collect();
+            (0..3).map(|q| format!("{:.0}", (line_constant(&pts, q, start) / target[q]).powi(2))).collect();
         let slopes: Vec<String> =
             (0..3).map(|q| format!("{:.2}", slope(&cpu, &pts.iter().map(|p| p.err[q]).collect::<Vec<_>>()))).collect();
         let _ = writeln!(
             md,
             "* {engine}: log–log slopes (T1/T2, λ1, λ2) {}; {:.2e} collisions per CPU-s in the longest run; CPU-s \
-             the 1/√t line needs for 3·10⁻⁴ on T1/T2 and 5·10⁻⁴ on λ1, λ2: {} (target ≤ 10).",
+             the 1/√t line (K²/target²) needs for 3·10⁻⁴ on T1/T2 and 5·10⁻⁴ on λ1, λ2: {} (target ≤ 10).",
             slopes.join(", "),
             last.collisions as f64 / last.cpu,
             need.join(", ")

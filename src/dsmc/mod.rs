@@ -10,7 +10,9 @@
 //!
 //! Modules: [`spec`] (run specification, units, collision kernels), [`state`] (velocities, speed bounds),
 //! [`collide`] (the collision operator eq. (2) as an exact majorant jump process), [`bath_step`] (exact
-//! Ornstein-Uhlenbeck step of eq. (10), the MD kick eqs. (v1)-(v2), HCS rescaling), [`replica`] (the segment
+//! Ornstein-Uhlenbeck step of eq. (10), the MD kick eqs. (v1)-(v2), HCS rescaling: the split engines),
+//! [`lazy`] (the exact-in-time engine of `bath_step = "exact"` and `"kick"`: every particle on its own
+//! clock, the bath of eq. (10) or the kicks of eqs. (v1)-(v2) applied exactly when it is touched), [`replica`] (the segment
 //! loop), [`observables`] (moments, cumulants, cooling rates, speed distribution, error bars).
 //! The method, its derivation and its checks: docs/dsmc.md.
 
