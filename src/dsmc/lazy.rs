@@ -327,7 +327,7 @@ impl Lazy {
         let mut t = start;
         loop {
             let total = coef[0] * self.sum[0] + coef[1] * self.sum[0] + coef[2] * self.sum[1] + coef[3] * self.sum[1];
-            if !(total > 0.0) {
+            if total.is_nan() || total <= 0.0 {
                 break;
             }
             let e: f64 = Exp1.sample(rng);
