@@ -364,8 +364,8 @@ fn a_run_continued_from_a_checkpoint_equals_the_uninterrupted_run() {
         assert!(restored.iter().any(|s| matches!(s, Slot::Stopped(_))), "case {k}: no replica was saved running");
         // The file round trip: the loaded replicas encode to the bytes of the file's parts.
         let bytes = std::fs::read(&path).unwrap();
-        let parts = enskog::codec::open(&bytes, b"ENSKDSM4", "DSMC checkpoint", checkpoint::fingerprint(&spec), "f")
-            .unwrap();
+        let parts =
+            enskog::codec::open(&bytes, b"ENSKDSM4", "DSMC checkpoint", checkpoint::fingerprint(&spec), "f").unwrap();
         for (slot, part) in restored.iter().zip(&parts) {
             assert_eq!(encode_slot(slot), part.bytes, "case {k}: the file round trip");
         }

@@ -3,9 +3,9 @@
 use enskog::bath::{Bath, NoiseKind};
 use enskog::edmd::collision::{contact_time, resolve};
 use enskog::edmd::{Config, Simulation};
-use enskog::run::Control;
 use enskog::mixture::Species;
 use enskog::pair_correlation::{carnahan_starling, henderson};
+use enskog::run::Control;
 use enskog::stats::Estimate;
 
 fn mono(d: usize, n: usize, phi: f64, alpha: f64, window: f64) -> Config {
@@ -681,8 +681,8 @@ fn species_of(cfg: &Config) -> Vec<u16> {
 /// run from it conserves energy and keeps every pair apart.
 #[test]
 fn random_start_places_large_size_ratios_without_overlap() {
-    use enskog::edmd::streams::replica_rng;
     use enskog::edmd::start::{GAP, Start, positions};
+    use enskog::edmd::streams::replica_rng;
     for d in [2, 3] {
         for ratio in [2.0, 3.0, 5.0] {
             // N2 = 2000 at sigma1/sigma2 = 5 in d = 3: the box must hold 3 cells of sigma1.
@@ -721,8 +721,8 @@ fn random_start_places_large_size_ratios_without_overlap() {
 /// beyond the fluid (0.6, equal spheres) is refused naming `volume_fraction`, never placed with an overlap.
 #[test]
 fn growth_start_reaches_dense_fluids_and_refuses_jammed_ones() {
-    use enskog::edmd::streams::replica_rng;
     use enskog::edmd::start::{GAP, Start, positions};
+    use enskog::edmd::streams::replica_rng;
     for (cfg, growth) in [(mono(3, 250, 0.45, 1.0, 0.5), true), (case_ii(3, 3.0, 400, 0.42), false)] {
         let species = species_of(&cfg);
         let (x, start) = positions(&cfg, &species, &mut replica_rng(cfg.seed, 0, 0)).unwrap();

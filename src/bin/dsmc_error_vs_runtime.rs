@@ -26,7 +26,9 @@ fn cpu_seconds() -> Option<f64> {
 }
 
 fn load() -> String {
-    std::fs::read_to_string("/proc/loadavg").map(|s| s.split_whitespace().take(3).collect::<Vec<_>>().join(" ")).unwrap_or_default()
+    std::fs::read_to_string("/proc/loadavg")
+        .map(|s| s.split_whitespace().take(3).collect::<Vec<_>>().join(" "))
+        .unwrap_or_default()
 }
 
 struct Point {
@@ -101,7 +103,9 @@ fn main() {
         }
     }
     let mut md = String::new();
-    let mut csv = String::from("engine,duration_t0,cpu_seconds,collisions,t1_t2,t1_t2_err,lambda1,lambda1_err,lambda2,lambda2_err,load\n");
+    let mut csv = String::from(
+        "engine,duration_t0,cpu_seconds,collisions,t1_t2,t1_t2_err,lambda1,lambda1_err,lambda2,lambda2_err,load\n",
+    );
     let _ = writeln!(md, "# DSMC: error against CPU time at the Fig. 1 state (generated)\n");
     let _ = writeln!(
         md,
@@ -116,7 +120,8 @@ fn main() {
          slope −1/2); one error estimate from 20 block values scatters by ≈ 16 %.\n",
         if quick { " --quick" } else { "" }
     );
-    let _ = writeln!(md, "| engine | t0 | CPU-s | collisions | err T1/T2 | err λ1 | err λ2 | 1/√t line (T1/T2) | load |");
+    let _ =
+        writeln!(md, "| engine | t0 | CPU-s | collisions | err T1/T2 | err λ1 | err λ2 | 1/√t line (T1/T2) | load |");
     let _ = writeln!(md, "|---|---|---|---|---|---|---|---|---|");
     for engine in ["exact", "kick", "split"] {
         let pts: Vec<&Point> = points.iter().filter(|p| p.engine == engine).collect();
@@ -131,7 +136,16 @@ fn main() {
             let _ = writeln!(
                 csv,
                 "{engine},{},{:.3},{},{},{},{},{},{},{},{}",
-                p.duration, p.cpu, p.collisions, p.value[0], p.err[0], p.value[1], p.err[1], p.value[2], p.err[2], p.load
+                p.duration,
+                p.cpu,
+                p.collisions,
+                p.value[0],
+                p.err[0],
+                p.value[1],
+                p.err[1],
+                p.value[2],
+                p.err[2],
+                p.load
             );
         }
     }

@@ -235,7 +235,15 @@ impl Lazy {
 
     /// Advance particle k of species s to time t with `kick_to` kicks (kick bath) received.
     #[inline(always)]
-    fn advance<const D: usize>(&mut self, s: usize, k: usize, v: &mut [f64; D], t: f64, kick_to: u64, rng: &mut ChaCha8Rng) {
+    fn advance<const D: usize>(
+        &mut self,
+        s: usize,
+        k: usize,
+        v: &mut [f64; D],
+        t: f64,
+        kick_to: u64,
+        rng: &mut ChaCha8Rng,
+    ) {
         match self.transition {
             Transition::OrnsteinUhlenbeck { rate, diffusion } => {
                 let tau = t - self.clock[s][k];
@@ -243,7 +251,11 @@ impl Lazy {
                     let r = rate[s];
                     // a - 1 = expm1(-r tau); 1 - a^2 = -(a - 1)(2 + (a - 1)).
                     let em = (-r * tau).exp_m1();
-                    let var = if r * tau > 1e-300 { diffusion[s] * (-em) * (2.0 + em) / (2.0 * r) } else { diffusion[s] * tau };
+                    let var = if r * tau > 1e-300 {
+                        diffusion[s] * (-em) * (2.0 + em) / (2.0 * r)
+                    } else {
+                        diffusion[s] * tau
+                    };
                     let a = 1.0 + em;
                     let sd = var.sqrt();
                     let z = Ziggurat::get();
@@ -393,7 +405,8 @@ impl Lazy {
                 let sin = y.sqrt();
                 let perp = perpendicular(&g, gn, rng);
                 let ty = if i == j { i } else { 2 };
-                let (fa, fb) = if i <= j { collider.factor[ty] } else { (collider.factor[ty].1, collider.factor[ty].0) };
+                let (fa, fb) =
+                    if i <= j { collider.factor[ty] } else { (collider.factor[ty].1, collider.factor[ty].0) };
                 for k in 0..D {
                     let s = cos * g[k] / gn + sin * perp[k];
                     let dv = cos * gn * s;
@@ -504,7 +517,8 @@ mod tests {
             }
         }
         let u = miss_quantile(3, 1e-6);
-        let tail = statrs::function::erf::erfc((u / 2.0).sqrt()) + (2.0 * u / std::f64::consts::PI).sqrt() * (-u / 2.0).exp();
+        let tail =
+            statrs::function::erf::erfc((u / 2.0).sqrt()) + (2.0 * u / std::f64::consts::PI).sqrt() * (-u / 2.0).exp();
         assert!(tail < 1e-6 && tail > 1e-8, "{tail}");
     }
 }

@@ -27,7 +27,7 @@ pub mod spec;
 pub mod state;
 pub mod theory;
 
-pub use observables::{BLOCKS, Report, ReplicaOutput, SeriesPoint, SpeedDistribution};
+pub use observables::{BLOCKS, ReplicaOutput, Report, SeriesPoint, SpeedDistribution};
 pub use replica::AnyEngine;
 pub use spec::{BathStep, Settings, Spec, T0_PER_CODE_TIME};
 
@@ -77,7 +77,9 @@ pub fn summarise_slots(spec: &Spec, slots: Vec<Slot<AnyEngine>>) -> Result<(Repo
     }
     match observables::summarise(spec, &outputs) {
         Ok(report) => Ok((report, interrupted)),
-        Err(e) if interrupted => Err(crate::Error::Unsupported(format!("stopped before the report could be made ({e})"))),
+        Err(e) if interrupted => {
+            Err(crate::Error::Unsupported(format!("stopped before the report could be made ({e})")))
+        }
         Err(e) => Err(e),
     }
 }

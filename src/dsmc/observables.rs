@@ -372,7 +372,9 @@ pub fn summarise(spec: &Spec, outputs: &[ReplicaOutput]) -> crate::Result<Report
             lambda: vec![e(&|m| m.species[0].lambda), e(&|m| m.species[1].lambda)],
         }
     };
-    let kick_phases = spec.bath_step.is_kick()
+    let kick_phases = spec
+        .bath_step
+        .is_kick()
         .then(|| KickPhases { pre_kick: phase(Phase::PreKick), post_kick: phase(Phase::PostKick) });
     let speed = speed_distribution(spec, outputs, [pooled.lambda[0], pooled.lambda[1]]);
     Ok(Report {

@@ -208,7 +208,14 @@ impl<const D: usize> Engine<D> {
                 match lazy.transition {
                     Transition::OrnsteinUhlenbeck { .. } => {
                         for w in 0..k {
-                            seg.add(&lazy.collide(&self.collider, &mut self.state, &mut self.rng, window(w), window(w + 1), 0));
+                            seg.add(&lazy.collide(
+                                &self.collider,
+                                &mut self.state,
+                                &mut self.rng,
+                                window(w),
+                                window(w + 1),
+                                0,
+                            ));
                         }
                         lazy.sweep(&mut self.state, end, 0, &mut self.rng);
                         let now = self.state.peculiar_sums(mass);
@@ -216,13 +223,27 @@ impl<const D: usize> Engine<D> {
                     }
                     Transition::Kick { .. } => {
                         for w in 0..k - 1 {
-                            seg.add(&lazy.collide(&self.collider, &mut self.state, &mut self.rng, window(w), window(w + 1), kick0 + w));
+                            seg.add(&lazy.collide(
+                                &self.collider,
+                                &mut self.state,
+                                &mut self.rng,
+                                window(w),
+                                window(w + 1),
+                                kick0 + w,
+                            ));
                         }
                         // Just after the kick that opens the interval's last kick cycle, and just before the
                         // one that closes it (that kick is applied lazily after the sample).
                         lazy.sweep(&mut self.state, window(k - 1), kick0 + k - 1, &mut self.rng);
                         let post = self.state.peculiar_sums(mass);
-                        seg.add(&lazy.collide(&self.collider, &mut self.state, &mut self.rng, window(k - 1), end, kick0 + k - 1));
+                        seg.add(&lazy.collide(
+                            &self.collider,
+                            &mut self.state,
+                            &mut self.rng,
+                            window(k - 1),
+                            end,
+                            kick0 + k - 1,
+                        ));
                         lazy.sweep(&mut self.state, end, kick0 + k - 1, &mut self.rng);
                         let pre = self.state.peculiar_sums(mass);
                         (Phases::trapezoid(post.to_vec(), pre.to_vec()), pre, 0.5 * dt)

@@ -8,10 +8,10 @@
 use std::f64::consts::PI;
 
 use crate::bath::Bath;
+use crate::bath::NoiseKind;
 use crate::error::{Error, Result};
 use crate::mixture::gamma_half;
 use crate::model::Model;
-use crate::bath::NoiseKind;
 
 /// t/t0 per code time unit (t0 = sigma0 (m0/(2 T0))^{1/2}).
 pub const T0_PER_CODE_TIME: f64 = std::f64::consts::SQRT_2;

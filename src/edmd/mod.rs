@@ -50,9 +50,9 @@ pub mod streams;
 pub mod verlet;
 
 pub use config::{Config, Plan, RunSpec};
+pub use driver::run;
 pub use engine::{Counters, Simulation};
 pub use observables::{MdReport, Observer, ReplicaSeries, Sample};
-pub use driver::run;
 pub use replica::MdReplica;
 
 /// t/t0 = √2 · t/τ: paper time units per code time unit.

@@ -46,7 +46,15 @@ pub(super) fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
 /// Full prediction for particle i at window time `now`: earliest collision with any particle of the adjacent
 /// cells (ties to the lower index) and earliest cell crossing; events at or after `window` are dropped.
 #[allow(clippy::too_many_arguments)]
-pub(super) fn predict(st: &State, cells: &Cells, sigma: &[f64], ns: usize, i: usize, now: f64, window: f64) -> Prediction {
+pub(super) fn predict(
+    st: &State,
+    cells: &Cells,
+    sigma: &[f64],
+    ns: usize,
+    i: usize,
+    now: f64,
+    window: f64,
+) -> Prediction {
     let mut p = Prediction::EMPTY;
     let z = if st.dimension == 2 { Offsets::ZERO } else { Offsets::ALL };
     scan_offsets::<false>(
