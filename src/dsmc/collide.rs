@@ -167,33 +167,8 @@ impl Collider {
             if ag * ag >= g2 {
                 continue;
             }
-            // Accepted: the apse line s with density (s.g_hat) on the hemisphere.
-            let gn = g2.sqrt();
-            let y = match D {
-                2 => {
-                    let w = unit(rng.next_u64());
-                    w * w
-                }
-                3 => unit(rng.next_u64()),
-                _ => unit(rng.next_u64()).powf(self.exponent),
-            };
-            let cos = (1.0 - y).sqrt();
-            let sin = y.sqrt();
-            let perp = perpendicular(&g, gn, rng);
-            // s = cos g_hat + sin e_perp; (s.g) = cos |g|; impulse (s.g) s = cos |g| s.
-            let mut dv = [0.0; D];
-            for k in 0..D {
-                let s = cos * g[k] / gn + sin * perp[k];
-                dv[k] = cos * gn * s;
-            }
-            let ty = if i == j { i } else { 2 };
-            let (fa, fb) = if i <= j { self.factor[ty] } else { (self.factor[ty].1, self.factor[ty].0) };
-            let mut na = va;
-            let mut nb = vb;
-            for k in 0..D {
-                na[k] -= fa * dv[k];
-                nb[k] += fb * dv[k];
-            }
+            let (mut na, mut nb) = (va, vb);
+            self.scatter(i, j, &g, g2, &mut na, &mut nb, rng);
             let (ea0, eb0) = (norm2(&va), norm2(&vb));
             let (ea1, eb1) = (norm2(&na), norm2(&nb));
             tally.energy[i] += ea1 - ea0;
@@ -447,6 +422,46 @@ fn lemire(x: u64, n: u64) -> Option<usize> {
     let m = x * n;
     let low = m & 0xffff_ffff;
     if low >= n || low >= ((1u64 << 32) - n) % n { Some((m >> 32) as usize) } else { None }
+}
+
+impl Collider {
+    /// The collision of an accepted pair (species i, j; velocities `va`, `vb`, relative velocity g = va − vb,
+    /// g2 = |g|²), in place: the apse line s drawn with density (s·ĝ) on the hemisphere, then the rule inverse
+    /// to eq. (3) [eq:3] with the pair's factors μ(1 + α). The one collision rule of every DSMC engine.
+    #[allow(clippy::too_many_arguments)]
+    #[inline]
+    pub(super) fn scatter<const D: usize>(
+        &self,
+        i: usize,
+        j: usize,
+        g: &[f64; D],
+        g2: f64,
+        va: &mut [f64; D],
+        vb: &mut [f64; D],
+        rng: &mut ChaCha8Rng,
+    ) {
+        let gn = g2.sqrt();
+        let y = match D {
+            2 => {
+                let w = unit(rng.next_u64());
+                w * w
+            }
+            3 => unit(rng.next_u64()),
+            _ => unit(rng.next_u64()).powf(self.exponent),
+        };
+        let cos = (1.0 - y).sqrt();
+        let sin = y.sqrt();
+        let perp = perpendicular(g, gn, rng);
+        let ty = if i == j { i } else { 2 };
+        let (fa, fb) = if i <= j { self.factor[ty] } else { (self.factor[ty].1, self.factor[ty].0) };
+        // s = cos ĝ + sin e_perp; (s·g) = cos |g|; impulse (s·g) s = cos |g| s.
+        for k in 0..D {
+            let s = cos * g[k] / gn + sin * perp[k];
+            let dv = cos * gn * s;
+            va[k] -= fa * dv;
+            vb[k] += fb * dv;
+        }
+    }
 }
 
 /// Uniform integer in 0..n (0 < n < 2^32), unbiased.

@@ -38,7 +38,7 @@ use rand::{Rng, RngExt};
 use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, Exp1};
 
-use super::collide::{Collider, Tally, perpendicular, uniform, unit};
+use super::collide::{Collider, Tally, uniform, unit};
 use super::gaussian::Ziggurat;
 use super::spec::{BathStep, Spec};
 use super::state::{State, norm2};
@@ -391,28 +391,7 @@ impl Lazy {
             }
             let w = unit(rng.next_u64()) * bound;
             if w * w < g2 {
-                // Accepted: the apse line s with density (s.g_hat) on the hemisphere (as `Collider::advance`).
-                let gn = g2.sqrt();
-                let y = match D {
-                    2 => {
-                        let w = unit(rng.next_u64());
-                        w * w
-                    }
-                    3 => unit(rng.next_u64()),
-                    _ => unit(rng.next_u64()).powf(collider.exponent),
-                };
-                let cos = (1.0 - y).sqrt();
-                let sin = y.sqrt();
-                let perp = perpendicular(&g, gn, rng);
-                let ty = if i == j { i } else { 2 };
-                let (fa, fb) =
-                    if i <= j { collider.factor[ty] } else { (collider.factor[ty].1, collider.factor[ty].0) };
-                for k in 0..D {
-                    let s = cos * g[k] / gn + sin * perp[k];
-                    let dv = cos * gn * s;
-                    va[k] -= fa * dv;
-                    vb[k] += fb * dv;
-                }
+                collider.scatter(i, j, &g, g2, &mut va, &mut vb, rng);
                 let (na, nb) = (norm2(&va), norm2(&vb));
                 tally.energy[i] += na - ea;
                 tally.energy[j] += nb - eb;
