@@ -14,6 +14,10 @@ use crate::error::{Error, Result};
 use crate::observe::{Phases, add_scaled};
 use crate::run::{Replica, replica_seed};
 
+/// What one sampling interval hands the sample: its phases, the power sums the speed histogram scales by, and
+/// how far before the interval's end its average belongs.
+type Interval = (Phases, [[f64; 3]; 2], f64);
+
 /// How the velocities are driven between collision steps.
 #[derive(Debug, Clone, Copy, PartialEq)]
 enum Driver {
@@ -152,126 +156,140 @@ impl<const D: usize> Engine<D> {
     /// with the kick, the cycle average of the interval's last kick interval; with the exact bath, the mean
     /// over the interval's steps at their symmetric points). The sample is labelled with the time its average
     /// belongs to.
-    fn segment(&mut self) -> Result<()> {
+    /// The exact bath, Strang-split: the mean over the steps at their symmetric points.
+    fn strang_interval(&mut self, half: Linear, full: Linear, seg: &mut Tally) -> Interval {
         let k = self.spec.steps_per_sample;
         let dt = self.spec.dt;
         let mass = self.spec.mass;
-        let mut seg = Tally::default();
-        let mut zeta_steps = [0.0; 2];
-        // (the sample's phases, the power sums of the state the speed histogram sees, label before the end)
-        let (phases, scale, offset): (Phases, [[f64; 3]; 2], f64) = match self.driver {
-            Driver::Exact { half, full } => {
-                // The state enters after a full bath step (or the initial half step); each step is C(dt)
-                // then B(dt) = B(dt/2) B(dt/2), sampled in between (the end of a Strang step). The last step
-                // of the interval applies its two halves separately so that the speed histogram sees the
-                // symmetric point itself.
-                let mut acc = [[0.0; 3]; 2];
-                let mut last = [[0.0; 3]; 2];
-                for step in 0..k {
-                    seg.add(&self.collider.advance(&mut self.state, &mut self.rng, dt));
-                    let p = if step + 1 < k {
-                        full.apply_sampled(&mut self.state, &mut self.rng, &half, mass)
-                    } else {
-                        let p = half.apply_sampled(&mut self.state, &mut self.rng, &half, mass);
-                        last = p;
-                        p
-                    };
-                    for s in 0..2 {
-                        add_scaled(&mut acc[s], &p[s], 1.0 / k as f64);
-                    }
-                }
-                (Phases::instant(acc.to_vec()), last, 0.5 * (k - 1) as f64 * dt)
+        // The state enters after a full bath step (or the initial half step); each step is C(dt)
+        // then B(dt) = B(dt/2) B(dt/2), sampled in between (the end of a Strang step). The last step
+        // of the interval applies its two halves separately so that the speed histogram sees the
+        // symmetric point itself.
+        let mut acc = [[0.0; 3]; 2];
+        let mut last = [[0.0; 3]; 2];
+        for step in 0..k {
+            seg.add(&self.collider.advance(&mut self.state, &mut self.rng, dt));
+            let p = if step + 1 < k {
+                full.apply_sampled(&mut self.state, &mut self.rng, &half, mass)
+            } else {
+                let p = half.apply_sampled(&mut self.state, &mut self.rng, &half, mass);
+                last = p;
+                p
+            };
+            for s in 0..2 {
+                add_scaled(&mut acc[s], &p[s], 1.0 / k as f64);
             }
-            Driver::Kick(kick) => {
-                let mut post = [[0.0; 3]; 2];
-                for step in 0..k {
-                    if step + 1 == k {
-                        post = self.state.peculiar_sums(mass);
-                    }
-                    seg.add(&self.collider.advance(&mut self.state, &mut self.rng, dt));
-                    if step + 1 < k {
-                        kick.apply(&mut self.state, &mut self.rng);
-                    }
-                }
-                let pre = self.state.peculiar_sums(mass);
-                (Phases::trapezoid(post.to_vec(), pre.to_vec()), pre, 0.5 * dt)
+        }
+        (Phases::instant(acc.to_vec()), last, 0.5 * (k - 1) as f64 * dt)
+    }
+
+    /// The kick after every collision step: the cycle average of the last kick interval.
+    fn kick_step_interval(&mut self, kick: Linear, seg: &mut Tally) -> Interval {
+        let k = self.spec.steps_per_sample;
+        let dt = self.spec.dt;
+        let mass = self.spec.mass;
+        let mut post = [[0.0; 3]; 2];
+        for step in 0..k {
+            if step + 1 == k {
+                post = self.state.peculiar_sums(mass);
             }
-            Driver::Lazy => {
-                let lazy = self.lazy.as_mut().expect("the lazy engine has its bookkeeping");
-                let index = self.records.len() as u64;
-                let start = index as f64 * self.spec.sample_time();
-                let end = (index + 1) as f64 * self.spec.sample_time();
-                let window = |w: u64| if w == k { end } else { start + w as f64 * dt };
-                // Kicks are at the times j dt, j >= 1; window w of this interval starts at kick index
-                // index k + w (the kick at the interval's start is the one after the last sample).
-                let kick0 = index * k;
-                match lazy.transition {
-                    Transition::OrnsteinUhlenbeck { .. } => {
-                        for w in 0..k {
-                            seg.add(&lazy.collide(
-                                &self.collider,
-                                &mut self.state,
-                                &mut self.rng,
-                                window(w),
-                                window(w + 1),
-                                0,
-                            ));
-                        }
-                        lazy.sweep(&mut self.state, end, 0, &mut self.rng);
-                        let now = self.state.peculiar_sums(mass);
-                        (Phases::instant(now.to_vec()), now, 0.0)
-                    }
-                    Transition::Kick { .. } => {
-                        for w in 0..k - 1 {
-                            seg.add(&lazy.collide(
-                                &self.collider,
-                                &mut self.state,
-                                &mut self.rng,
-                                window(w),
-                                window(w + 1),
-                                kick0 + w,
-                            ));
-                        }
-                        // Just after the kick that opens the interval's last kick cycle, and just before the
-                        // one that closes it (that kick is applied lazily after the sample).
-                        lazy.sweep(&mut self.state, window(k - 1), kick0 + k - 1, &mut self.rng);
-                        let post = self.state.peculiar_sums(mass);
-                        seg.add(&lazy.collide(
-                            &self.collider,
-                            &mut self.state,
-                            &mut self.rng,
-                            window(k - 1),
-                            end,
-                            kick0 + k - 1,
-                        ));
-                        lazy.sweep(&mut self.state, end, kick0 + k - 1, &mut self.rng);
-                        let pre = self.state.peculiar_sums(mass);
-                        (Phases::trapezoid(post.to_vec(), pre.to_vec()), pre, 0.5 * dt)
-                    }
-                }
+            seg.add(&self.collider.advance(&mut self.state, &mut self.rng, dt));
+            if step + 1 < k {
+                kick.apply(&mut self.state, &mut self.rng);
             }
-            Driver::Rescale(target) => {
-                for _ in 0..k {
-                    let before = [sum_v2(&self.state.v[0]), sum_v2(&self.state.v[1])];
-                    let t = self.collider.advance(&mut self.state, &mut self.rng, dt);
-                    // T decays inside the step and the collision rate with it (rate ~ T^{1/2}): each step's
-                    // zeta_s dt = -Delta S_s / S_s (S_s = sum |v|^2 ~ T_s, at the middle of the step) is reduced
-                    // with v0 at the step's middle temperature, stored as zeta_s dt (T_target / T_mid)^{1/2}.
-                    let mid = [before[0] + 0.5 * t.energy[0], before[1] + 0.5 * t.energy[1]];
-                    let e_start = mass[0] * before[0] + mass[1] * before[1];
-                    let e_mid = mass[0] * mid[0] + mass[1] * mid[1];
-                    let speed = if e_mid > 0.0 { (e_start / e_mid).sqrt() } else { 0.0 };
-                    for s in 0..2 {
-                        if mid[s] > 0.0 {
-                            zeta_steps[s] -= t.energy[s] / mid[s] * speed;
-                        }
-                    }
-                    seg.add(&t);
-                    rescale(&mut self.state, mass, target);
+        }
+        let pre = self.state.peculiar_sums(mass);
+        (Phases::trapezoid(post.to_vec(), pre.to_vec()), pre, 0.5 * dt)
+    }
+
+    /// The exact-in-time engine: every particle advanced to the sample time (the kick: both ends of the last kick cycle).
+    fn lazy_interval(&mut self, seg: &mut Tally) -> Interval {
+        let k = self.spec.steps_per_sample;
+        let dt = self.spec.dt;
+        let mass = self.spec.mass;
+        let lazy = self.lazy.as_mut().expect("the lazy engine has its bookkeeping");
+        let index = self.records.len() as u64;
+        let start = index as f64 * self.spec.sample_time();
+        let end = (index + 1) as f64 * self.spec.sample_time();
+        let window = |w: u64| if w == k { end } else { start + w as f64 * dt };
+        // Kicks are at the times j dt, j >= 1; window w of this interval starts at kick index
+        // index k + w (the kick at the interval's start is the one after the last sample).
+        let kick0 = index * k;
+        match lazy.transition {
+            Transition::OrnsteinUhlenbeck { .. } => {
+                for w in 0..k {
+                    seg.add(&lazy.collide(&self.collider, &mut self.state, &mut self.rng, window(w), window(w + 1), 0));
                 }
+                lazy.sweep(&mut self.state, end, 0, &mut self.rng);
                 let now = self.state.peculiar_sums(mass);
                 (Phases::instant(now.to_vec()), now, 0.0)
             }
+            Transition::Kick { .. } => {
+                for w in 0..k - 1 {
+                    seg.add(&lazy.collide(
+                        &self.collider,
+                        &mut self.state,
+                        &mut self.rng,
+                        window(w),
+                        window(w + 1),
+                        kick0 + w,
+                    ));
+                }
+                // Just after the kick that opens the interval's last kick cycle, and just before the
+                // one that closes it (that kick is applied lazily after the sample).
+                lazy.sweep(&mut self.state, window(k - 1), kick0 + k - 1, &mut self.rng);
+                let post = self.state.peculiar_sums(mass);
+                seg.add(&lazy.collide(
+                    &self.collider,
+                    &mut self.state,
+                    &mut self.rng,
+                    window(k - 1),
+                    end,
+                    kick0 + k - 1,
+                ));
+                lazy.sweep(&mut self.state, end, kick0 + k - 1, &mut self.rng);
+                let pre = self.state.peculiar_sums(mass);
+                (Phases::trapezoid(post.to_vec(), pre.to_vec()), pre, 0.5 * dt)
+            }
+        }
+    }
+
+    /// No bath: rescaled after every step; the steps' zeta_s dt go to `zeta_steps`.
+    fn rescale_interval(&mut self, target: f64, zeta_steps: &mut [f64; 2], seg: &mut Tally) -> Interval {
+        let k = self.spec.steps_per_sample;
+        let dt = self.spec.dt;
+        let mass = self.spec.mass;
+        for _ in 0..k {
+            let before = [sum_v2(&self.state.v[0]), sum_v2(&self.state.v[1])];
+            let t = self.collider.advance(&mut self.state, &mut self.rng, dt);
+            // T decays inside the step and the collision rate with it (rate ~ T^{1/2}): each step's
+            // zeta_s dt = -Delta S_s / S_s (S_s = sum |v|^2 ~ T_s, at the middle of the step) is reduced
+            // with v0 at the step's middle temperature, stored as zeta_s dt (T_target / T_mid)^{1/2}.
+            let mid = [before[0] + 0.5 * t.energy[0], before[1] + 0.5 * t.energy[1]];
+            let e_start = mass[0] * before[0] + mass[1] * before[1];
+            let e_mid = mass[0] * mid[0] + mass[1] * mid[1];
+            let speed = if e_mid > 0.0 { (e_start / e_mid).sqrt() } else { 0.0 };
+            for s in 0..2 {
+                if mid[s] > 0.0 {
+                    zeta_steps[s] -= t.energy[s] / mid[s] * speed;
+                }
+            }
+            seg.add(&t);
+            rescale(&mut self.state, mass, target);
+        }
+        let now = self.state.peculiar_sums(mass);
+        (Phases::instant(now.to_vec()), now, 0.0)
+    }
+
+    fn segment(&mut self) -> Result<()> {
+        let mut seg = Tally::default();
+        let mut zeta_steps = [0.0; 2];
+        // (the sample's phases, the power sums of the state the speed histogram sees, label before the end)
+        let (phases, scale, offset) = match self.driver {
+            Driver::Exact { half, full } => self.strang_interval(half, full, &mut seg),
+            Driver::Kick(kick) => self.kick_step_interval(kick, &mut seg),
+            Driver::Lazy => self.lazy_interval(&mut seg),
+            Driver::Rescale(target) => self.rescale_interval(target, &mut zeta_steps, &mut seg),
         };
         if !self.state.is_finite() {
             return Err(Error::Numerical {

@@ -24,10 +24,10 @@ pub const MAX_DIMENSION: usize = 8;
 #[serde(rename_all = "kebab-case")]
 pub enum BathStep {
     /// The exact Ornstein-Uhlenbeck transition of eq. (10), applied lazily to each particle over its own
-    /// elapsed time (`super::lazy`): no splitting, no time step; `dt` is the bookkeeping window only.
+    /// elapsed time (`dsmc/lazy.rs`): no splitting, no time step; `dt` is the bookkeeping window only.
     Exact,
     /// The MD kick of eqs. (v1)-(v2) at the times j dt with this distribution of w, the kicks a particle
-    /// missed composed exactly when it is touched (`super::lazy`), as `enskog md` applies them.
+    /// missed composed exactly when it is touched (`dsmc/lazy.rs`), as `enskog md` applies them.
     Kick(NoiseKind),
     /// The earlier engine: exact Ornstein-Uhlenbeck step of eq. (10) every dt, Strang-split with a collision
     /// step of length dt (O(dt^2) splitting error; kept for comparison).
