@@ -167,11 +167,9 @@ pub fn compute(job: &Job, preset: &Preset, interrupted: &(dyn Fn() -> bool + Syn
         }
         (Method::Dsmc | Method::DsmcExact, _) => {
             let size = run_size(job, preset).ok_or_else(|| Error::Unsupported("a DSMC job has a size".into()))?;
-            // The step engines (Lie-split kick at MD's dt, Strang-split exact bath) of METHODS_REVISION 3: the
-            // committed figures were computed with them. The exact-in-time engine (`bath_step = "exact"`,
-            // "kick" of `enskog dsmc`) enters the pipeline with the next revision, when the figures are
-            // regenerated.
-            let step = if job.method == Method::Dsmc { BathStepKind::KickStep } else { BathStepKind::Split };
+            // The exact-in-time engine (METHODS_REVISION 4): the kick composed exactly at MD's kick times for
+            // `dsmc`, the exact Ornstein-Uhlenbeck transition for `dsmc-exact` (its `dt` is bookkeeping only).
+            let step = if job.method == Method::Dsmc { BathStepKind::Kick } else { BathStepKind::Exact };
             match dsmc(&scene, preset, &size, seed, step, transient, interrupted)? {
                 Some(v) => (v, size.replicas),
                 None => return Ok(None),

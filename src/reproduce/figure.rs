@@ -150,9 +150,11 @@ named_enum! {
 /// 2: MD in the bath's rest frame, DSMC with the kick at MD's particle number.
 /// 3: MD and DSMC measure through `crate::observe` (centre-of-mass frame with its finite-N correction, kick-cycle
 /// averages, pooled-mean cumulants).
+/// 4: DSMC on the exact-in-time engine (`dsmc`: the kick composed at MD's kick times; `dsmc-exact`: the exact
+/// Ornstein-Uhlenbeck transition, no time step); the paper preset's case III simulated at 0.25, 1, 4 only.
 /// Engine changes that keep the sampled law (the MD cell size and renumbering schedule of 2026-12-15) change
 /// trajectories in rounding only; their points are samples of the same quantity and still merge.
-pub const METHODS_REVISION: &str = "3";
+pub const METHODS_REVISION: &str = "4";
 
 /// Size of the runs of one stochastic method (times in t0).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -257,7 +259,9 @@ impl Preset {
                     [
                         vec![1.5, 2.0, 3.0, 4.0, 6.0, 8.0, 10.0],
                         vec![1.25, 1.5, 1.75, 2.0, 2.25, 2.5],
-                        vec![0.25, 0.5, 1.0, 2.0, 4.0],
+                        // Case III has m1 = m2, sigma1 = sigma2: one mechanical species at every composition,
+                        // so its simulations sample one state; the two ends and the middle test the flat line.
+                        vec![0.25, 1.0, 4.0],
                     ],
                     46,
                 ),
