@@ -332,12 +332,14 @@ pub fn write_figure(fig: &MergedFigure, preset: &Preset, dir: &Path) -> Result<V
     std::fs::write(&json_path, json).map_err(|e| io(&json_path, e))?;
     out.push(json_path);
     let md_path = dir.join(format!("{name}.md"));
-    std::fs::write(&md_path, markdown(fig)).map_err(|e| io(&md_path, e))?;
+    let text = format!("{}\n\n{}", caption::caption(fig.figure, preset, &fig.methods), markdown(fig));
+    std::fs::write(&md_path, text).map_err(|e| io(&md_path, e))?;
     out.push(md_path);
     #[cfg(feature = "plot")]
     out.extend(chart::write(fig, preset, &dir.join(name))?);
     Ok(out)
 }
 
+pub mod caption;
 #[cfg(feature = "plot")]
 mod chart;
