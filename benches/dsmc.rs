@@ -1,4 +1,6 @@
-//! DSMC throughput (`cargo bench --bench dsmc`): collisions per CPU-second of the collision step alone and of
+//! DSMC throughput (`cargo bench --bench dsmc`): collisions per CPU-second end to end on the path `enskog dsmc`
+//! takes (scene file -> `Scene::dsmc_spec` -> `dsmc::run_with`, the exact-in-time engine with the exact bath
+//! and no `dt`, and the kick), of the collision step alone and of
 //! whole sampling intervals at the default dt, the two-core speed-up of two replicas, and the bath's normal
 //! deviates (the 32-bit-word ziggurat against rand_distr's `StandardNormal`). CPU time is process
 //! CPU time (`clock_gettime(CLOCK_PROCESS_CPUTIME_ID)`, all threads): the machine is shared.
@@ -31,6 +33,52 @@ fn fig1(particles: usize, dt: f64, replicas: usize, duration: f64) -> Spec {
         ..Default::default()
     });
     s.dsmc_spec().unwrap()
+}
+
+/// End to end as `enskog dsmc scenes/dsmc-fig1.toml` runs it (N = 10^4, one replica of 60 t0 after 10 t0, one
+/// thread): the scene file read and validated, the spec built, `dsmc::run_with` under a silent control (the
+/// CLI's call), for `bath_step = "exact"` without `dt` and for `"kick"` at dt = 0.05 t0. Throughput: the
+/// collisions of one run.
+fn cli_path(c: &mut Criterion) {
+    use enskog::run::Control;
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes/dsmc-fig1.toml");
+    // The scene text with a shorter run, one replica, no `dt` (the default window; the kick interval 0.05 t0).
+    let text_of = |bath_step: &str| {
+        let text = std::fs::read_to_string(&path).unwrap();
+        text.lines()
+            .filter(|l| !l.starts_with("dt ="))
+            .map(|l| match l.split(" =").next() {
+                Some("replicas") => "replicas = 1".to_string(),
+                Some("duration") => "duration = 60.0".to_string(),
+                Some("equilibration") => "equilibration = 10.0".to_string(),
+                Some("bath_step") => format!("bath_step = \"{bath_step}\""),
+                _ => l.to_string(),
+            })
+            .collect::<Vec<_>>()
+            .join("\n")
+    };
+    let pool = rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap();
+    let mut g = c.benchmark_group("dsmc");
+    g.sample_size(10);
+    for bath_step in ["exact", "kick"] {
+        let text = text_of(bath_step);
+        let once = || {
+            let spec = Scene::from_toml(&text).unwrap().dsmc_spec().unwrap();
+            pool.install(|| dsmc::run_with(&spec, None, &Control::silent()).unwrap())
+        };
+        let collisions = once().0.collisions;
+        g.throughput(Throughput::Elements(collisions));
+        g.bench_function(format!("cli_path_fig1_{bath_step}_cpu"), |bench| {
+            bench.iter_custom(|iters| {
+                let start = cpu_now();
+                for _ in 0..iters {
+                    std::hint::black_box(once());
+                }
+                cpu_now() - start
+            })
+        });
+    }
+    g.finish();
 }
 
 fn collide(c: &mut Criterion) {
@@ -160,5 +208,5 @@ fn normal_deviates(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, collide, intervals, two_cores, normal_deviates);
+criterion_group!(benches, cli_path, collide, intervals, two_cores, normal_deviates);
 criterion_main!(benches);

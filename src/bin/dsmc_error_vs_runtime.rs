@@ -5,7 +5,9 @@
 //! `dsmc::run` takes for the CLI), at run lengths doubling from `--start` t0. For each engine it fits the
 //! log-log slope of error against CPU time (-1/2 for a Monte Carlo error) and gives the 1/sqrt(t) line
 //! through the longest run, and the CPU seconds that line predicts for the targets (3e-4 on T1/T2,
-//! 5e-4 on lambda_i). Writes `docs/error-vs-runtime-dsmc.md` and `docs/error-vs-runtime-dsmc.csv`.
+//! 5e-4 on lambda_i). Writes `docs/error-vs-runtime-dsmc.md` and `docs/error-vs-runtime-dsmc.csv`, and with
+//! the `plot` feature the log-log charts `docs/figures/dsmc/error-vs-runtime{,-lambda1,-lambda2}.{svg,png}`
+//! (the runs of each engine and their 1/sqrt(t) lines, the target as a horizontal line).
 //!
 //! Run: `cargo run --release --bin dsmc_error_vs_runtime [--quick]` (`--quick`: three lengths from 25 t0).
 //! CPU time is the process's user + system time from /proc/self/stat (10 ms ticks), so a shared machine's
@@ -168,6 +170,52 @@ fn main() {
             need.join(", ")
         );
     }
+    #[cfg(feature = "plot")]
+    charts(&points, start);
     std::fs::write("docs/error-vs-runtime-dsmc.md", md).expect("write docs/error-vs-runtime-dsmc.md");
     std::fs::write("docs/error-vs-runtime-dsmc.csv", csv).expect("write docs/error-vs-runtime-dsmc.csv");
+}
+
+/// The log-log charts of error against CPU seconds, one per quantity: every engine's runs (markers), its
+/// 1/sqrt(t) line K/sqrt(CPU-s) over the measured range (dashed) and the target (black line).
+#[cfg(feature = "plot")]
+fn charts(points: &[Point], start: f64) {
+    use enskog::report::plot::{Chart, Series, Style, write_chart};
+    let quantities = [("", "T1/T2", 3e-4), ("-lambda1", "λ1", 5e-4), ("-lambda2", "λ2", 5e-4)];
+    for (q, (suffix, name, target)) in quantities.into_iter().enumerate() {
+        let mut series = Vec::new();
+        let (mut lo, mut hi) = (f64::INFINITY, 0.0f64);
+        for engine in ["exact", "kick", "split"] {
+            let pts: Vec<&Point> = points.iter().filter(|p| p.engine == engine).collect();
+            let k = line_constant(&pts, q, start);
+            let (a, b) = pts.iter().fold((f64::INFINITY, 0.0f64), |(a, b), p| (a.min(p.cpu), b.max(p.cpu)));
+            lo = lo.min(a);
+            hi = hi.max(b);
+            series.push(Series {
+                label: format!("{engine}: runs"),
+                points: pts.iter().map(|p| (p.cpu, p.err[q])).collect(),
+                style: Style::Points,
+            });
+            series.push(Series {
+                label: format!("{engine}: {k:.2e}/√(CPU-s)"),
+                points: (0..=20).map(|i| a * (b / a).powf(i as f64 / 20.0)).map(|c| (c, k / c.sqrt())).collect(),
+                style: Style::Dashed,
+            });
+        }
+        series.push(Series {
+            label: format!("target {target:.0e}"),
+            points: vec![(lo, target), (hi, target)],
+            style: Style::Line,
+        });
+        let chart = Chart {
+            title: format!("DSMC, Fig. 1 state: 1-σ error of {name} against CPU time (one thread)"),
+            x_label: "CPU seconds".into(),
+            y_label: format!("1-σ error of {name}"),
+            log_x: true,
+            log_y: true,
+            series,
+        };
+        let stem = format!("docs/figures/dsmc/error-vs-runtime{suffix}");
+        write_chart(&chart, std::path::Path::new(&stem)).expect("write the error-vs-runtime chart");
+    }
 }
