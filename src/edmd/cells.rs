@@ -215,15 +215,20 @@ fn wrap(k: i64, n: usize) -> u32 {
     k.rem_euclid(n as i64) as u32
 }
 
-/// The cells at offsets −1, 0, +1 from cell coordinate `c` of a periodic axis of `n` cells, with the periodic
-/// image shift (0, +L or −L) that places a particle of that cell next to cell `c` (`m` = 3); or the cell itself
-/// alone (`m` = 1, the z axis of disks; the rest left at 0). Used by the forward half shell.
+/// Along each axis, the neighbouring cell coordinates of cell `c` in a periodic grid of `n` cells per axis (three
+/// per axis; one along z when `z_range` = 1, i.e. d = 2), with the periodic image shift (0, +L or -L) that places a
+/// particle of that cell next to cell `c`. Shared by the event scan and the neighbour-list build.
 #[inline(always)]
-pub fn axis_neighbours(c: usize, n: usize, l: f64, m: usize) -> ([usize; 3], [f64; 3]) {
-    let (mut coord, mut shift) = ([0usize; 3], [0.0f64; 3]);
-    for k in 0..m {
-        let o = if m == 1 { 0 } else { k as i64 - 1 };
-        (coord[k], shift[k]) = wrap_image(c as i64 + o, n as i64, l);
+pub fn neighbour_axes(c: [usize; 3], n: [usize; 3], l: f64, z_range: usize) -> ([[usize; 3]; 3], [[f64; 3]; 3]) {
+    let mut coord = [[0usize; 3]; 3];
+    let mut shift = [[0.0f64; 3]; 3];
+    for a in 0..3 {
+        let na = n[a] as i64;
+        let m = if a == 2 { z_range } else { 3 };
+        for k in 0..m {
+            let o = if m == 1 { 0 } else { k as i64 - 1 };
+            (coord[a][k], shift[a][k]) = wrap_image(c[a] as i64 + o, na, l);
+        }
     }
     (coord, shift)
 }

@@ -5,7 +5,7 @@
 //! least 3 cells per axis (then o and −o never name the same cell). Used by the window-start pair search
 //! (`snapshot.rs`); the neighbour-list build has its own layout (`slot_grid.rs`).
 
-use super::cells::axis_neighbours;
+use super::cells::neighbour_axes;
 
 /// Cell offsets of the forward half shell in d = 3.
 const FORWARD_3D: [[i64; 3]; 13] = [
@@ -37,30 +37,16 @@ pub struct PackedGrid<'a> {
 }
 
 /// The non-empty forward ranges of one cell (at most 13) and their image shifts: `ranges[..len]` (scratch kept by
-/// the caller: entries from `len` on are left over from earlier cells and never read). It also keeps the y and z
-/// neighbours of the last row of cells asked for, which the next cells of the same row reuse.
+/// the caller: entries from `len` on are left over from earlier cells and never read).
 pub struct Forward {
     pub ranges: [(usize, usize); 13],
     pub shifts: [[f64; 3]; 13],
     pub len: usize,
-    /// (y, z) cell coordinates and (n_y, n_z) grid sizes of the row whose neighbours are in `yz` (usize::MAX:
-    /// none yet), and the bits of the box edge they were computed for.
-    row: [usize; 4],
-    edge: u64,
-    /// The y and z axes of `neighbour_axes` for that row.
-    yz: [([usize; 3], [f64; 3]); 2],
 }
 
 impl Forward {
     pub fn new() -> Forward {
-        Forward {
-            ranges: [(0, 0); 13],
-            shifts: [[0.0; 3]; 13],
-            len: 0,
-            row: [usize::MAX; 4],
-            edge: 0,
-            yz: [([0; 3], [0.0; 3]); 2],
-        }
+        Forward { ranges: [(0, 0); 13], shifts: [[0.0; 3]; 13], len: 0 }
     }
 }
 
@@ -80,17 +66,7 @@ impl PackedGrid<'_> {
         let two = self.n[2] == 1;
         let [n0, n1, _] = self.n;
         let start = self.start;
-        if f.row != [c[1], c[2], n1, self.n[2]] || f.edge != self.l.to_bits() {
-            f.row = [c[1], c[2], n1, self.n[2]];
-            f.edge = self.l.to_bits();
-            f.yz = [
-                axis_neighbours(c[1], self.n[1], self.l, 3),
-                axis_neighbours(c[2], self.n[2], self.l, if two { 1 } else { 3 }),
-            ];
-        }
-        let [(cy, sy), (cz, sz)] = f.yz;
-        let coord = [[0; 3], cy, cz];
-        let shift = [[0.0; 3], sy, sz];
+        let (coord, shift) = neighbour_axes(c, self.n, self.l, if two { 1 } else { 3 });
         f.len = 0;
         let mut put = |kk: usize, width: usize, sh: [f64; 3]| {
             let (a, b) = (start[kk] as usize, start[kk + width] as usize);
@@ -108,8 +84,6 @@ impl PackedGrid<'_> {
                 }
             }
         } else {
-            let (cx, sx) = axis_neighbours(c[0], n0, self.l, 3);
-            let (coord, shift) = ([cx, cy, cz], [sx, sy, sz]);
             let forward: &[[i64; 3]] = if two { &FORWARD_2D } else { &FORWARD_3D };
             for o in forward {
                 let (x, y, z) = ((o[0] + 1) as usize, (o[1] + 1) as usize, if two { 0 } else { (o[2] + 1) as usize });

@@ -23,19 +23,6 @@ pub fn better(t: f64, j: u32, best_t: f64, best_j: u32, window: f64) -> bool {
     t < best_t || (t == best_t && j < best_j && t < window)
 }
 
-/// One particle's record, aligned to a cache line so that reading it touches one line, not two.
-#[derive(Debug, Clone, Copy, Default)]
-#[repr(C, align(64))]
-struct Record([f64; 8]);
-
-impl std::ops::Index<usize> for Record {
-    type Output = f64;
-    #[inline(always)]
-    fn index(&self, k: usize) -> &f64 {
-        &self.0[k]
-    }
-}
-
 /// The window-start state packed by cell (buffers kept across windows; a cache, never part of the trajectory or
 /// of a checkpoint).
 #[derive(Debug, Clone, Default)]
@@ -43,9 +30,7 @@ pub struct Snapshot {
     /// Records of cell k are `rec[start[k]..start[k + 1]]`.
     start: Vec<u32>,
     /// x, y, z, vx, vy, vz, species, particle index: one 64-byte record per particle, ascending index within a cell.
-    rec: Vec<Record>,
-    /// The cell coordinates of each record (read in record order by the search).
-    coord: Vec<[u32; 3]>,
+    rec: Vec<[f64; 8]>,
     /// The best candidate (window time, partner index) of each record.
     best: Vec<(f64, u32)>,
 }
@@ -67,14 +52,11 @@ impl Snapshot {
             *s = acc;
         }
         self.start[nc] = acc;
-        self.rec.resize(n, Record::default());
-        self.coord.resize(n, [0; 3]);
+        self.rec.resize(n, [0.0; 8]);
         for i in (0..n).rev() {
-            let c = cells.coord[i];
-            let k = cells.index(c);
+            let k = cells.index(cells.coord[i]);
             self.start[k] -= 1;
-            self.coord[self.start[k] as usize] = c;
-            self.rec[self.start[k] as usize] = Record([
+            self.rec[self.start[k] as usize] = [
                 st.x[0][i],
                 st.x[1][i],
                 st.x[2][i],
@@ -83,7 +65,7 @@ impl Snapshot {
                 st.v[2][i],
                 st.species[i] as f64,
                 i as f64,
-            ]);
+            ];
         }
     }
 
@@ -99,7 +81,7 @@ impl Snapshot {
         // Each non-empty cell once: from its first record to the next cell's.
         let mut a = 0;
         while a < n {
-            let c = self.coord[a];
+            let c = cells.coord[rec[a][7] as usize];
             let k = cells.index(c);
             let b = start[k + 1] as usize;
             for p in a..b {
@@ -129,7 +111,7 @@ impl Snapshot {
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
 fn solve(
-    rec: &[Record],
+    rec: &[[f64; 8]],
     best: &mut [(f64, u32)],
     p: usize,
     q: usize,
