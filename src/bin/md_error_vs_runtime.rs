@@ -33,6 +33,8 @@ struct Point {
 
 /// One scene's rows, for the slopes and the chart.
 struct Curve {
+    /// The scene's path (names its series in the chart).
+    #[cfg_attr(not(feature = "plot"), allow(dead_code))]
     scene: String,
     points: Vec<Point>,
 }
