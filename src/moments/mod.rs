@@ -21,7 +21,9 @@ pub mod ring;
 pub mod sampling;
 pub mod variant;
 pub use variant::Variant;
+pub mod pair_tables;
 pub mod sonine2;
+pub mod sonine_n;
 pub mod source;
 
 use serde::Serialize;

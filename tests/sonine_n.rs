@@ -1,0 +1,88 @@
+//! The Sonine series to order K (`--approximation sonine-n --order K`): collision moments against the closed
+//! forms of the non-linear first Sonine (K = 2) and the second Sonine (K = 3, linear part), the solver's limits.
+
+use enskog::moments::{closed, nonlinear, sonine_n, sonine2};
+use enskog::scene::Scene;
+
+fn fig1() -> enskog::mixture::CollisionParameters {
+    Scene::default_scene().to_model().unwrap().collision_parameters()
+}
+
+/// zeta_i*, Sigma_i (and theta^3 Sigma6_i) of the series at chi_1 and Sonine coefficients a[i] = [a_2, ..].
+fn series_moments(s: &sonine_n::SonineN, chi1: f64, a: [&[f64]; 2]) -> ([f64; 2], [f64; 2], [[f64; 10]; 2], [f64; 2]) {
+    let theta = closed::thetas(&s.params, chi1);
+    let m = s.scaled_moments(theta, a);
+    let d = s.params.dimension as f64;
+    let zeta = [-2.0 / d * m[0][0], -2.0 / d * m[1][0]];
+    let sigma = [m[0][1] / (theta[0] * theta[0]), m[1][1] / (theta[1] * theta[1])];
+    (zeta, sigma, m, theta)
+}
+
+/// K = 2 is the non-linear first Sonine closure: zeta_i*, Sigma_i equal its closed forms (every term quadratic
+/// in lambda included) to rounding, at states of steady size and far from them.
+#[test]
+fn order_two_is_the_nonlinear_first_sonine() {
+    let p = fig1();
+    let s = sonine_n::SonineN::new(&p, 2).unwrap();
+    let nl = nonlinear::Nonlinear::new(&p);
+    for (chi1, lambda) in [(1.1, [-0.012, -0.041]), (0.7, [0.3, -0.2]), (1.5, [-0.5, 0.4])] {
+        let (zeta, sigma, _, _) = series_moments(&s, chi1, [&[lambda[0] / 2.0], &[lambda[1] / 2.0]]);
+        let m = nl.moments(chi1, lambda);
+        for i in 0..2 {
+            let (dz, ds) = ((zeta[i] - m.zeta[i]).abs(), (sigma[i] - m.sigma[i]).abs());
+            println!(
+                "chi1 {chi1} species {i}: zeta {} vs {} ({dz:.1e}), Sigma {} vs {} ({ds:.1e})",
+                zeta[i], m.zeta[i], sigma[i], m.sigma[i]
+            );
+            assert!(dz < 1e-12 * (1.0 + m.zeta[i].abs()), "zeta {i}");
+            assert!(ds < 1e-12 * (1.0 + m.sigma[i].abs()), "sigma {i}");
+        }
+    }
+}
+
+/// K = 3, linear part: the terms linear in (a_2, a_3) of zeta_i*, Sigma_i and Sigma6_i equal `sonine2`'s closed
+/// forms (which are first order in (lambda, a3)); the bilinear terms are what sonine2 leaves out.
+#[test]
+fn order_three_linear_part_is_the_second_sonine() {
+    let p = fig1();
+    let s = sonine_n::SonineN::new(&p, 3).unwrap();
+    let chi1 = 1.05;
+    let eps = 1e-6;
+    let base = series_moments(&s, chi1, [&[0.0, 0.0], &[0.0, 0.0]]);
+    let c = sonine2::coefficients(&p, chi1);
+    let lin = closed::at_chi1(&p, chi1);
+    let d = p.dimension as f64;
+    for (k, which) in [(0usize, "a2_1"), (1, "a3_1"), (2, "a2_2"), (3, "a3_2")] {
+        let mut a = [[0.0; 2], [0.0; 2]];
+        a[k / 2][k % 2] = eps;
+        let (zeta, sigma, m, theta) = series_moments(&s, chi1, [&a[0], &a[1]]);
+        for i in 0..2 {
+            let own = k / 2 == i;
+            let grade2 = k % 2 == 0;
+            // reference slopes per unit a_k: lambda = 2 a_2
+            let (rz, rs, r6) = match (own, grade2) {
+                (true, true) => {
+                    (2.0 * lin.species[i].zeta_self, 2.0 * lin.species[i].sigma_self, 2.0 * c[i].sixth_lambda_self)
+                }
+                (false, true) => {
+                    (2.0 * lin.species[i].zeta_other, 2.0 * lin.species[i].sigma_other, 2.0 * c[i].sixth_lambda_other)
+                }
+                (true, false) => (c[i].zeta_a3_self, c[i].sigma_a3_self, c[i].sixth_a3_self),
+                (false, false) => (c[i].zeta_a3_other, c[i].sigma_a3_other, c[i].sixth_a3_other),
+            };
+            let t3 = theta[i].powi(3);
+            let slopes =
+                [(zeta[i] - base.0[i]) / eps, (sigma[i] - base.1[i]) / eps, (m[i][2] - base.2[i][2]) / t3 / eps];
+            for (got, want) in slopes.iter().zip([rz, rs, r6]) {
+                println!("{which} species {i}: {got} vs {want}");
+                assert!((got - want).abs() < 1e-6 * (1.0 + want.abs()), "{which} species {i}: {got} vs {want}");
+            }
+        }
+    }
+    let six0 = [base.2[0][2] / base.3[0].powi(3), base.2[1][2] / base.3[1].powi(3)];
+    for i in 0..2 {
+        assert!((six0[i] - c[i].sixth0).abs() < 1e-12 * c[i].sixth0.abs(), "{} vs {}", six0[i], c[i].sixth0);
+        assert!((base.0[i] - lin.species[i].zeta0).abs() < 1e-12 * lin.species[i].zeta0.abs());
+    }
+    let _ = d;
+}
