@@ -11,9 +11,9 @@ use num_dual::jacobian;
 
 use crate::number::Number;
 
-/// The largest number of unknowns [`solve`] (and `transient`) accept: (ln T or ln ξ*, ln(T_1/T_2)) and up to six
-/// Sonine coefficients.
-pub const MAX_UNKNOWNS: usize = 8;
+/// The largest number of unknowns [`solve`] (and `transient`) accept: (ln T or ln ξ*, ln(T_1/T_2)) and up to
+/// eighteen Sonine coefficients (the Sonine series to order K = 10 has 2(K - 1)).
+pub const MAX_UNKNOWNS: usize = 20;
 
 /// `$body` with the constant `$n: usize` equal to the run-time length `$len` when 1 ≤ `$len` ≤
 /// [`MAX_UNKNOWNS`], else `$beyond`.
@@ -50,6 +50,54 @@ macro_rules! with_const_len {
             }
             8 => {
                 const $n: usize = 8;
+                $body
+            }
+            9 => {
+                const $n: usize = 9;
+                $body
+            }
+            10 => {
+                const $n: usize = 10;
+                $body
+            }
+            11 => {
+                const $n: usize = 11;
+                $body
+            }
+            12 => {
+                const $n: usize = 12;
+                $body
+            }
+            13 => {
+                const $n: usize = 13;
+                $body
+            }
+            14 => {
+                const $n: usize = 14;
+                $body
+            }
+            15 => {
+                const $n: usize = 15;
+                $body
+            }
+            16 => {
+                const $n: usize = 16;
+                $body
+            }
+            17 => {
+                const $n: usize = 17;
+                $body
+            }
+            18 => {
+                const $n: usize = 18;
+                $body
+            }
+            19 => {
+                const $n: usize = 19;
+                $body
+            }
+            20 => {
+                const $n: usize = 20;
                 $body
             }
             _ => $beyond,

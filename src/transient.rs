@@ -202,6 +202,19 @@ impl Transient {
     /// `sonine-nonlinear`, `sonine2` (whose state has the two more components a3_i). The printed equations are
     /// steady-only (`Error::field("approximation")`).
     pub fn with_approximation(model: &Model, approximation: Approximation) -> Result<Transient> {
+        Transient::with_order(model, approximation, None)
+    }
+
+    /// [`Transient::with_approximation`] with the order K of `sonine-n` (`None`: `steady::DEFAULT_ORDER`; an
+    /// order with another approximation is `Error::field("order", ..)`). Its state carries a_3..a_K of both
+    /// species after lambda_i (zero at t = 0).
+    pub fn with_order(model: &Model, approximation: Approximation, order: Option<usize>) -> Result<Transient> {
+        if let (Some(k), false) = (order, approximation == Approximation::SonineN) {
+            return Err(Error::field(
+                "order",
+                format!("applies to the approximation sonine-n only, got order {k} with {approximation}"),
+            ));
+        }
         match approximation {
             Approximation::Printed => Err(Error::field(
                 "approximation",
@@ -211,9 +224,12 @@ impl Transient {
             Approximation::Maxwellian
             | Approximation::Sonine
             | Approximation::SonineNonlinear
-            | Approximation::Sonine2 => {
-                Transient::with_closure(model, approximation.closure(&model.collision_parameters()))
-            }
+            | Approximation::Sonine2
+            | Approximation::SonineN => Transient::with_closure(
+                model,
+                approximation
+                    .closure_of_order(&model.collision_parameters(), order.unwrap_or(steady::DEFAULT_ORDER))?,
+            ),
         }
     }
 
@@ -292,7 +308,7 @@ impl Transient {
             chi1: self.kinetics.frame.chis(y[1])[0],
             lambda1: y[2],
             lambda2: y[3],
-            a3: y.get(4..).and_then(|a3| <[f64; 2]>::try_from(a3).ok()),
+            a3: y.get(4..6).and_then(|a3| <[f64; 2]>::try_from(a3).ok()),
         }
     }
 
@@ -360,9 +376,21 @@ pub fn run_with(
     times: &[f64],
     options: &Options,
 ) -> Result<Path> {
+    run_order(model, approximation, None, initial, times, options)
+}
+
+/// [`run_with`] with the order K of `sonine-n` ([`Transient::with_order`]).
+pub fn run_order(
+    model: &Model,
+    approximation: Approximation,
+    order: Option<usize>,
+    initial: &Initial,
+    times: &[f64],
+    options: &Options,
+) -> Result<Path> {
     initial.validate(model)?;
     check_options(options)?;
-    let system = Transient::with_approximation(model, approximation)?;
+    let system = Transient::with_order(model, approximation, order)?;
     check_times(times)?;
     let y0 = system.state(initial);
     with_const_len!(y0.len(), N => {

@@ -86,3 +86,45 @@ fn order_three_linear_part_is_the_second_sonine() {
     }
     let _ = d;
 }
+
+use enskog::newton::NewtonOptions;
+use enskog::steady::{self, Approximation};
+
+fn solve(scene: &Scene, order: usize) -> enskog::Result<steady::SteadyState> {
+    steady::solve_order(&scene.to_model().unwrap(), Approximation::SonineN, Some(order), &NewtonOptions::default())
+}
+
+/// K = 2 solves the equations of `sonine-nonlinear`: the same state to 1e-12, driven and in the HCS.
+#[test]
+fn order_two_state_is_the_nonlinear_state() {
+    let mut hcs = Scene::default_scene();
+    hcs.bath = None;
+    for scene in [Scene::default_scene(), hcs] {
+        let model = scene.to_model().unwrap();
+        let nl = steady::solve(&model, Approximation::SonineNonlinear).unwrap();
+        let s = solve(&scene, 2).unwrap();
+        println!("{:?} {:?} / {:?} {:?}", nl.temperature_ratio, nl.lambda, s.temperature_ratio, s.lambda);
+        assert!((nl.temperature_ratio - s.temperature_ratio).abs() < 1e-12);
+        for i in 0..2 {
+            assert!((nl.lambda[i] - s.lambda[i]).abs() < 1e-12);
+        }
+        assert_eq!(s.sonine_coefficients.as_ref().unwrap()[0], vec![s.lambda[0] / 2.0]);
+    }
+}
+
+#[test]
+fn fig1_orders() {
+    let scene = Scene::default_scene();
+    for k in 2..=10 {
+        let t = std::time::Instant::now();
+        let s = solve(&scene, k).unwrap();
+        println!(
+            "K={k} T1/T2={:.8} lambda={:?} a={:?} it={} ({:?})",
+            s.temperature_ratio,
+            s.lambda,
+            s.sonine_coefficients,
+            s.iterations,
+            t.elapsed()
+        );
+    }
+}

@@ -39,12 +39,14 @@ use crate::bath::Bath;
 use crate::mixture::CollisionParameters;
 use crate::mixture::Mixture;
 mod closure;
+mod series;
 mod sixth;
 
 pub use closure::{
     Closure, ClosureMoments, FirstSonineLinear, FirstSonineNonlinear, Maxwellian, Number, derived_equations,
     first_sonine_residuals, first_sonine_steady, first_sonine_time_map,
 };
+pub use series::{SeriesMoments, SonineSeries};
 pub use sixth::{SecondSonine, Sixth};
 
 /// χ_1, χ_2 from ln(T_1/T_2): χ_1 = τ/(x_1τ + x_2), χ_2 = 1/(x_1τ + x_2) (eq. [temp]: x_1χ_1 + x_2χ_2 = 1).

@@ -3,6 +3,7 @@
 
 use crate::kinetics::{
     Closure, ClosureMoments, FirstSonineLinear, FirstSonineNonlinear, Frame, Maxwellian, Number, Product, SecondSonine,
+    SonineSeries,
 };
 use crate::mixture::CollisionParameters;
 
@@ -16,6 +17,7 @@ pub enum AnyClosure {
     FirstSonineLinear(FirstSonineLinear),
     FirstSonineNonlinear(FirstSonineNonlinear),
     SecondSonine(SecondSonine),
+    SonineSeries(SonineSeries),
     /// The first-Sonine closure with the paper's printed steady equations (`steady::printed`).
     Printed(Printed),
 }
@@ -28,6 +30,7 @@ macro_rules! each {
             AnyClosure::FirstSonineLinear($c) => $body,
             AnyClosure::FirstSonineNonlinear($c) => $body,
             AnyClosure::SecondSonine($c) => $body,
+            AnyClosure::SonineSeries($c) => $body,
             AnyClosure::Printed($c) => $body,
         }
     };

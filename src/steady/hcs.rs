@@ -26,7 +26,7 @@ impl Approximation {
             Approximation::Maxwellian => None,
             Approximation::Sonine | Approximation::Printed => Some(Route::Scan),
             Approximation::SonineNonlinear => Some(Route::FromPaperOnFailure),
-            Approximation::Sonine2 => Some(Route::FromPaper),
+            Approximation::Sonine2 | Approximation::SonineN => Some(Route::FromPaper),
         }
     }
 }
@@ -205,6 +205,7 @@ mod tests {
             Approximation::Printed,
             Approximation::SonineNonlinear,
             Approximation::Sonine2,
+            Approximation::SonineN,
         ] {
             assert_eq!(a.hcs_route().is_some(), a.closure(&p).steady_sonine(), "{a:?}");
         }

@@ -24,7 +24,9 @@
 use serde::Serialize;
 
 use crate::error::{Error, Result};
-use crate::kinetics::{Closure, Drive, FirstSonineLinear, FirstSonineNonlinear, Maxwellian, SecondSonine};
+use crate::kinetics::{
+    Closure, Drive, FirstSonineLinear, FirstSonineNonlinear, Maxwellian, SecondSonine, SonineSeries,
+};
 use crate::mixture::CollisionParameters;
 use crate::model::Model;
 use crate::moments::Coefficients;
@@ -33,6 +35,7 @@ use crate::newton::{NewtonOptions, NewtonReport};
 mod closures;
 mod hcs;
 pub mod printed;
+mod series;
 mod system;
 
 pub use closures::AnyClosure;
@@ -56,20 +59,38 @@ crate::named::named_enum! {
         /// Second Sonine (`kinetics::SecondSonine`): unknowns a3_1, a3_2 in addition, with the
         /// sixth-degree moment equations (`kinetics::Sixth::steady_sixth`, HCS: `Sixth::hcs_sixth` linearised).
         Sonine2 = 4 => "sonine2",
+        /// The Sonine series to order K (`kinetics::SonineSeries`, `--order K`, default [`DEFAULT_ORDER`]):
+        /// unknowns a_2..a_K of both species, one moment equation of degree 2k per species and k = 2..K, every
+        /// bilinear collision term kept (K = 2 is `sonine-nonlinear`).
+        SonineN = 5 => "sonine-n",
     }
 }
+
+/// The order K of `sonine-n` when none is given: the lowest order whose T1/T2, lambda_i and a3_i agree with
+/// K = 8 to 1e-4 at every state of the convergence study (docs/beyond-sonine.md, Sec. 11).
+pub const DEFAULT_ORDER: usize = 4;
+
+/// The largest order K of `sonine-n`.
+pub const MAX_ORDER: usize = crate::moments::sonine_n::MAX_SONINE_ORDER;
 
 impl Approximation {
     /// The collision-moment closure of the approximation for a model's collision parameters (the closures
     /// beyond the first Sonine build their coefficient tables here).
     pub fn closure(self, p: &CollisionParameters) -> AnyClosure {
-        match self {
+        self.closure_of_order(p, DEFAULT_ORDER).expect("the default order is supported")
+    }
+
+    /// [`Approximation::closure`] with the order K of `sonine-n` (ignored by the others);
+    /// `Error::field("order", ..)` for K outside 2..=[`MAX_ORDER`].
+    pub fn closure_of_order(self, p: &CollisionParameters, order: usize) -> Result<AnyClosure> {
+        Ok(match self {
             Approximation::Maxwellian => AnyClosure::Maxwellian(Maxwellian),
             Approximation::Sonine => AnyClosure::FirstSonineLinear(FirstSonineLinear),
             Approximation::Printed => AnyClosure::Printed(printed::Printed),
             Approximation::SonineNonlinear => AnyClosure::FirstSonineNonlinear(FirstSonineNonlinear::new(p)),
             Approximation::Sonine2 => AnyClosure::SecondSonine(SecondSonine::new(p)),
-        }
+            Approximation::SonineN => AnyClosure::SonineSeries(SonineSeries::new(p, order)?),
+        })
     }
 
     /// The approximation whose system runs the Maxwellian stage of the solve: the same equations at zero Sonine
@@ -77,7 +98,9 @@ impl Approximation {
     fn maxwellian_stage(self) -> Approximation {
         match self {
             Approximation::Maxwellian | Approximation::Sonine | Approximation::Printed => self,
-            Approximation::SonineNonlinear | Approximation::Sonine2 => Approximation::Maxwellian,
+            Approximation::SonineNonlinear | Approximation::Sonine2 | Approximation::SonineN => {
+                Approximation::Maxwellian
+            }
         }
     }
 
@@ -86,6 +109,8 @@ impl Approximation {
         match (self, driven) {
             (Approximation::Sonine2, true) => "Newton (second-Sonine steady state)",
             (Approximation::Sonine2, false) => "Newton (second-Sonine HCS)",
+            (Approximation::SonineN, true) => "Newton (Sonine series steady state)",
+            (Approximation::SonineN, false) => "Newton (Sonine series HCS)",
             (Approximation::Maxwellian, true) => "Newton (Maxwellian steady state)",
             (Approximation::Maxwellian, false) => "Newton (Maxwellian HCS)",
             (Approximation::Sonine | Approximation::Printed | Approximation::SonineNonlinear, true) => {
@@ -111,6 +136,12 @@ pub struct SteadyState {
     /// Sixth-degree Sonine coefficients a3_i (second Sonine only; `None` and absent from JSON otherwise).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub a3: Option<[f64; 2]>,
+    /// The order K of `sonine-n` (absent otherwise).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub order: Option<usize>,
+    /// [[a_2, .., a_K] of species 1, the same of species 2] for `sonine-n` (absent otherwise).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub sonine_coefficients: Option<[Vec<f64>; 2]>,
     /// Reduced noise xi* (eq. (15) [eq:15]); `None` for the HCS.
     pub xi_star: Option<f64>,
     /// Reduced drag omega* (eq. omega); `None` for the HCS.
@@ -137,6 +168,26 @@ pub fn solve(model: &Model, approximation: Approximation) -> Result<SteadyState>
 
 /// [`solve`] with explicit solver settings: the Maxwellian stage, then the full system (module docs).
 pub fn solve_with(model: &Model, approximation: Approximation, options: &NewtonOptions) -> Result<SteadyState> {
+    solve_order(model, approximation, None, options)
+}
+
+/// [`solve_with`] with the order K of `sonine-n` (`None`: [`DEFAULT_ORDER`]); an order with another
+/// approximation is `Error::field("order", ..)`. The Sonine series runs its own route (`series.rs`).
+pub fn solve_order(
+    model: &Model,
+    approximation: Approximation,
+    order: Option<usize>,
+    options: &NewtonOptions,
+) -> Result<SteadyState> {
+    if approximation == Approximation::SonineN {
+        return series::solve(model, order.unwrap_or(DEFAULT_ORDER), options);
+    }
+    if let Some(k) = order {
+        return Err(Error::field(
+            "order",
+            format!("applies to the approximation sonine-n only, got order {k} with {approximation}"),
+        ));
+    }
     let system = System::new(model, approximation)?;
     let stage_approximation = approximation.maxwellian_stage();
     let own_stage = stage_approximation == approximation;
@@ -167,7 +218,7 @@ pub fn solve_with(model: &Model, approximation: Approximation, options: &NewtonO
     Ok(system.state(&layout, &full.x, iterations, evaluations, full.residual))
 }
 
-fn check(r: NewtonReport, solver: &'static str) -> Result<NewtonReport> {
+pub(crate) fn check(r: NewtonReport, solver: &'static str) -> Result<NewtonReport> {
     if r.converged {
         Ok(r)
     } else {

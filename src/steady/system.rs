@@ -92,6 +92,11 @@ impl Equations for Stage<'_> {
 impl System {
     /// Set up the equations; fails for a driven scene without collisions (phi = 0).
     pub fn new(model: &Model, approximation: Approximation) -> Result<System> {
+        System::with_order(model, approximation, super::DEFAULT_ORDER)
+    }
+
+    /// [`System::new`] with the order K of `sonine-n` (ignored by the other approximations).
+    pub fn with_order(model: &Model, approximation: Approximation, order: usize) -> Result<System> {
         if let (Some(b), true) = (model.bath, model.mixture.number_density <= 0.0) {
             return Err(Error::Unsupported(format!(
                 "volume_fraction = 0: no collisions, so the reduced variables xi*, omega* are undefined; \
@@ -101,7 +106,7 @@ impl System {
             )));
         }
         let params = model.collision_parameters();
-        let closure = approximation.closure(&params);
+        let closure = approximation.closure_of_order(&params, order)?;
         let kinetics = Kinetics::new(params, model.bath.as_ref().map(|b| (b, &model.mixture)), closure);
         Ok(System {
             params: kinetics.frame.params,
@@ -177,13 +182,17 @@ impl System {
         let lambda = if layout.sonine >= 2 { [sonine[0], sonine[1]] } else { [0.0; 2] };
         let chi = self.chis(ln_tau);
         let c = closed::at_chi1(&self.params, chi[0]);
+        let series = match (&self.kinetics.closure, layout.sonine > 0) {
+            (AnyClosure::SonineSeries(c), true) => Some(c),
+            _ => None,
+        };
         let zeta = match self.approximation {
             // The closures linear in lambda: their linear forms at chi_1 (eq. (31) [eq:31]), from the reported
             // coefficients.
             Approximation::Maxwellian | Approximation::Sonine | Approximation::Printed => {
                 [c.zeta(0, lambda), c.zeta(1, lambda)]
             }
-            Approximation::SonineNonlinear | Approximation::Sonine2 => {
+            Approximation::SonineNonlinear | Approximation::Sonine2 | Approximation::SonineN => {
                 self.kinetics.rates(ln_tau, &sonine, 1.0).moments.zeta
             }
         };
@@ -197,7 +206,12 @@ impl System {
             temperature_ratio: ln_tau.exp(),
             chi,
             lambda,
-            a3: sonine.get(2..).and_then(|a3| <[f64; 2]>::try_from(a3).ok()),
+            a3: sonine.get(2..4).and_then(|a3| <[f64; 2]>::try_from(a3).ok()),
+            order: series.map(|c| c.order()),
+            sonine_coefficients: series.map(|c| {
+                let a = c.coefficients(&sonine);
+                [a[0][..c.order() - 1].to_vec(), a[1][..c.order() - 1].to_vec()]
+            }),
             xi_star,
             omega_star: self.driving.map(|d| d.omega_star),
             temperature,
