@@ -4,6 +4,7 @@ use serde::Serialize;
 
 use crate::error::{Error, Result};
 use crate::named::named_enum;
+use crate::newton::NewtonOptions;
 use crate::scene::Scene;
 use crate::steady::{self, Approximation};
 
@@ -72,6 +73,9 @@ pub struct SweepPoint {
     /// a3_1, a3_2 of the second Sonine (`--approximation sonine2`); absent from JSON otherwise.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub a3: Option<[f64; 2]>,
+    /// [[a_2, .., a_K], [a_2, .., a_K]] of `--approximation sonine-n`; absent from JSON otherwise.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub sonine_coefficients: Option<[Vec<f64>; 2]>,
     pub xi_star: Option<f64>,
     pub temperature: Option<f64>,
     /// In JSON `failure` (the reason): `err`/`_err` keys are reserved for standard errors.
@@ -106,17 +110,42 @@ pub fn run(
     values: &[f64],
     approximation: Approximation,
 ) -> Result<Vec<SweepPoint>> {
+    run_order(scene, parameter, values, approximation, None)
+}
+
+/// [`run`] with the order K of `sonine-n` (`None`: `steady::DEFAULT_ORDER`); a bad order, or an order with
+/// another approximation, is an error of the whole sweep (`Error::field("order", ..)`).
+pub fn run_order(
+    scene: &Scene,
+    parameter: Parameter,
+    values: &[f64],
+    approximation: Approximation,
+    order: Option<usize>,
+) -> Result<Vec<SweepPoint>> {
+    match (approximation, order) {
+        (Approximation::SonineN, Some(k)) => {
+            crate::moments::sonine_n::check_order(k)?;
+        }
+        (_, Some(k)) => {
+            return Err(Error::field(
+                "order",
+                format!("applies to the approximation sonine-n only, got order {k} with {approximation}"),
+            ));
+        }
+        (_, None) => {}
+    }
     values
         .iter()
         .map(|&value| {
             let model = parameter.apply(scene, value)?.to_model()?;
-            Ok(match steady::solve(&model, approximation) {
+            Ok(match steady::solve_order(&model, approximation, order, &NewtonOptions::default()) {
                 Ok(s) => SweepPoint {
                     value,
                     temperature_ratio: Some(s.temperature_ratio),
                     lambda1: Some(s.lambda[0]),
                     lambda2: Some(s.lambda[1]),
                     a3: s.a3,
+                    sonine_coefficients: s.sonine_coefficients,
                     xi_star: s.xi_star,
                     temperature: s.temperature,
                     error: None,
@@ -127,6 +156,7 @@ pub fn run(
                     lambda1: None,
                     lambda2: None,
                     a3: None,
+                    sonine_coefficients: None,
                     xi_star: None,
                     temperature: None,
                     error: Some(e.to_string()),

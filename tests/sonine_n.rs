@@ -128,3 +128,26 @@ fn fig1_orders() {
         );
     }
 }
+
+#[test]
+fn timing_probe() {
+    let scene = Scene::default_scene();
+    for k in [4, 6, 8, 10] {
+        let t = std::time::Instant::now();
+        let _ = enskog::moments::pair_tables::cached(3, k);
+        let build = t.elapsed();
+        let t = std::time::Instant::now();
+        let model = scene.to_model().unwrap();
+        let r = steady::solve_order(
+            &model,
+            Approximation::SonineN,
+            Some(k),
+            &NewtonOptions { tolerance: 1e-12, ..Default::default() },
+        );
+        println!(
+            "K={k} table {build:?} solve {:?} {:?}",
+            t.elapsed(),
+            r.map(|s| (s.iterations, s.evaluations, s.residual))
+        );
+    }
+}

@@ -29,9 +29,12 @@ pub struct SweepArgs {
     /// Log-spaced values.
     #[arg(long)]
     pub log: bool,
-    /// maxwellian | sonine | sonine-nonlinear | sonine2 | printed.
+    /// maxwellian | sonine | sonine-nonlinear | sonine2 | sonine-n (with --order K) | printed.
     #[arg(long, default_value = "sonine")]
     pub approximation: Approximation,
+    /// The Sonine order K of `--approximation sonine-n` (an integer in 2..=10; default 4).
+    #[arg(long, value_name = "K")]
+    pub order: Option<String>,
     /// Print a JSON list of points instead of the table.
     #[arg(long)]
     pub json: bool,
@@ -44,7 +47,9 @@ pub fn run(args: &SweepArgs) -> enskog::Result<()> {
     let scene = load_scene(args.scene.as_ref())?;
     let values = sweep::values(args.from, args.to, args.points, args.log)
         .map_err(|e| super::flag_names(e, &[("from/to", "--from/--to"), ("points", "--points"), ("log", "--log")]))?;
-    let points = sweep::run(&scene, args.parameter, &values, args.approximation)?;
+    let order = super::steady::parse_order(args.order.as_deref())?;
+    let points = sweep::run_order(&scene, args.parameter, &values, args.approximation, order)
+        .map_err(|e| super::flag_names(e, &[("order", "--order")]))?;
     if let Some(dir) = &args.plot {
         for path in report::sweep::figures(args.parameter, args.approximation, args.log, &points, dir)? {
             eprintln!("wrote {}", path.display());

@@ -40,6 +40,9 @@ pub struct TransientArgs {
     /// a3_1, a3_2, zero at t = 0).
     #[arg(long, default_value = "sonine")]
     pub approximation: Approximation,
+    /// The Sonine order K of `--approximation sonine-n` (an integer in 2..=10; default 4); a_3..a_K start at 0.
+    #[arg(long, value_name = "K")]
+    pub order: Option<String>,
     /// Relative tolerance of the integrator (on ln T, ln(T1/T2), lambda1, lambda2).
     #[arg(long, default_value_t = 1e-10)]
     pub rtol: f64,
@@ -78,13 +81,14 @@ pub fn run(args: &TransientArgs) -> enskog::Result<()> {
         Some(u) => u,
         None => transient::default_until(&model, &initial)?,
     };
+    let order = super::steady::parse_order(args.order.as_deref())?;
     let options = Options { method: args.method, rtol: args.rtol, atol: args.atol, ..Options::default() };
     let times = transient::log_times(until, args.samples, DECADES);
-    let path = transient::run_with(&model, args.approximation, &initial, &times, &options)
+    let path = transient::run_order(&model, args.approximation, order, &initial, &times, &options)
         .map_err(|e| flag_names(e, FLAGS))?;
     if let Some(dir) = &args.plot {
         let dense_times = transient::log_times(until, PLOT_SAMPLES, DECADES);
-        let dense = transient::run_with(&model, args.approximation, &initial, &dense_times, &options)?;
+        let dense = transient::run_order(&model, args.approximation, order, &initial, &dense_times, &options)?;
         for f in report::transient::figures(&dense, model.bath.is_some(), dir)? {
             eprintln!("wrote {}", f.display());
         }
@@ -108,4 +112,5 @@ const FLAGS: &[(&str, &str)] = &[
     ("atol", "--atol"),
     ("until", "--until"),
     ("approximation", "--approximation"),
+    ("order", "--order"),
 ];
