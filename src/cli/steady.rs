@@ -20,7 +20,7 @@ pub struct SteadyArgs {
     #[arg(long, default_value = "sonine")]
     pub approximation: Option<Approximation>,
     /// The Sonine order K of `--approximation sonine-n` (an integer in 2..=10; default 4).
-    #[arg(long, value_name = "K")]
+    #[arg(long, value_name = "K", allow_negative_numbers = true)]
     pub order: Option<String>,
     /// Print one JSON object instead of the table.
     #[arg(long)]

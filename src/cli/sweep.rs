@@ -33,7 +33,7 @@ pub struct SweepArgs {
     #[arg(long, default_value = "sonine")]
     pub approximation: Approximation,
     /// The Sonine order K of `--approximation sonine-n` (an integer in 2..=10; default 4).
-    #[arg(long, value_name = "K")]
+    #[arg(long, value_name = "K", allow_negative_numbers = true)]
     pub order: Option<String>,
     /// Print a JSON list of points instead of the table.
     #[arg(long)]
