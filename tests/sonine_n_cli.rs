@@ -36,8 +36,20 @@ fn steady_json_carries_the_sonine_coefficients() {
 #[test]
 fn sweep_and_transient_take_the_order() {
     let out = enskog(&[
-        "sweep", "--parameter", "alpha", "--from", "0.8", "--to", "0.9", "--points", "2", "--approximation",
-        "sonine-n", "--order", "3", "--json",
+        "sweep",
+        "--parameter",
+        "alpha",
+        "--from",
+        "0.8",
+        "--to",
+        "0.9",
+        "--points",
+        "2",
+        "--approximation",
+        "sonine-n",
+        "--order",
+        "3",
+        "--json",
     ]);
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();

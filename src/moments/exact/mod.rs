@@ -16,6 +16,7 @@
 pub mod appendix;
 pub mod field;
 mod poly;
+pub mod series;
 pub mod sixth;
 
 pub use field::{Bounded, Field};
