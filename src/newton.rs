@@ -12,8 +12,8 @@ use num_dual::jacobian;
 use crate::number::Number;
 
 /// The largest number of unknowns [`solve`] (and `transient`) accept: (ln T or ln ξ*, ln(T_1/T_2)) and up to
-/// eighteen Sonine coefficients (the Sonine series to order K = 10 has 2(K - 1)).
-pub const MAX_UNKNOWNS: usize = 20;
+/// fourteen Sonine coefficients (the Sonine series to order K = 8 has 2(K - 1)).
+pub const MAX_UNKNOWNS: usize = 16;
 
 /// `$body` with the constant `$n: usize` equal to the run-time length `$len` when 1 ≤ `$len` ≤
 /// [`MAX_UNKNOWNS`], else `$beyond`.
@@ -82,22 +82,6 @@ macro_rules! with_const_len {
             }
             16 => {
                 const $n: usize = 16;
-                $body
-            }
-            17 => {
-                const $n: usize = 17;
-                $body
-            }
-            18 => {
-                const $n: usize = 18;
-                $body
-            }
-            19 => {
-                const $n: usize = 19;
-                $body
-            }
-            20 => {
-                const $n: usize = 20;
                 $body
             }
             _ => $beyond,

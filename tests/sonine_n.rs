@@ -9,7 +9,11 @@ fn fig1() -> enskog::mixture::CollisionParameters {
 }
 
 /// zeta_i*, Sigma_i (and theta^3 Sigma6_i) of the series at chi_1 and Sonine coefficients a[i] = [a_2, ..].
-fn series_moments(s: &sonine_n::SonineN, chi1: f64, a: [&[f64]; 2]) -> ([f64; 2], [f64; 2], [[f64; 10]; 2], [f64; 2]) {
+fn series_moments(
+    s: &sonine_n::SonineN,
+    chi1: f64,
+    a: [&[f64]; 2],
+) -> ([f64; 2], [f64; 2], [[f64; sonine_n::MAX_SONINE_ORDER]; 2], [f64; 2]) {
     let theta = closed::thetas(&s.params, chi1);
     let m = s.scaled_moments(theta, a);
     let d = s.params.dimension as f64;
@@ -115,7 +119,7 @@ fn order_two_state_is_the_nonlinear_state() {
 #[test]
 fn fig1_orders() {
     let scene = Scene::default_scene();
-    for k in 2..=10 {
+    for k in 2..=8 {
         let t = std::time::Instant::now();
         let s = solve(&scene, k).unwrap();
         println!(
@@ -132,7 +136,7 @@ fn fig1_orders() {
 #[test]
 fn timing_probe() {
     let scene = Scene::default_scene();
-    for k in [4, 6, 8, 10] {
+    for k in [4, 6, 8] {
         let t = std::time::Instant::now();
         let _ = enskog::moments::pair_tables::cached(3, k);
         let build = t.elapsed();
@@ -149,5 +153,94 @@ fn timing_probe() {
             t.elapsed(),
             r.map(|s| (s.iterations, s.evaluations, s.residual))
         );
+    }
+}
+
+/// A scene as TOML: dimension, phi, masses, diameters, volume share of species 1, alpha, bath or none.
+fn scene_text(d: usize, phi: f64, mass: [f64; 2], diameter: [f64; 2], share1: f64, alpha: f64, bath: bool) -> Scene {
+    let bath = if bath { "[bath]\ngamma_b = 0.1\nxi_b2 = 0.2\nbeta = 1.0\nlambda = 2.0\n" } else { "" };
+    let text = format!(
+        "dimension = {d}\nvolume_fraction = {phi}\n[[species]]\nmass = {}\ndiameter = {}\nvolume_share = {share1}\n\
+         [[species]]\nmass = {}\ndiameter = {}\nvolume_share = {}\n[restitution]\nalpha = {alpha}\n{bath}\
+         ",
+        mass[0],
+        diameter[0],
+        mass[1],
+        diameter[1],
+        1.0 - share1
+    );
+    Scene::from_toml(&text).unwrap()
+}
+
+/// Elastic collisions with the bath: every a_k = 0 and T1 = T2 (the Maxwellian at the bath temperature is the
+/// steady state), d = 2 and 3, K = 3 and 6; at alpha = 0.9 the coefficients are not zero (not vacuous).
+#[test]
+fn elastic_limit_has_no_sonine_coefficients() {
+    for d in [2, 3] {
+        for k in [3, 6] {
+            let s = solve(&scene_text(d, 0.1, [4.0, 1.0], [0.01, 0.012], 0.4, 1.0, true), k).unwrap();
+            assert!((s.temperature_ratio - 1.0).abs() < 1e-12, "{}", s.temperature_ratio);
+            for a in s.sonine_coefficients.as_ref().unwrap().iter().flatten() {
+                assert!(a.abs() < 1e-12, "d = {d}, K = {k}: {a}");
+            }
+            let inelastic = solve(&scene_text(d, 0.1, [4.0, 1.0], [0.01, 0.012], 0.4, 0.9, true), k).unwrap();
+            assert!(inelastic.sonine_coefficients.unwrap()[1].iter().all(|a| a.abs() > 1e-8));
+        }
+    }
+}
+
+/// Mechanically equal species are one gas: T1 = T2 and equal a_k for both species at any composition, the same
+/// state at x1 = 0.2 and 0.7, driven and in the HCS, d = 2 and 3.
+#[test]
+fn equal_species_are_one_gas() {
+    for d in [2, 3] {
+        for bath in [true, false] {
+            let states: Vec<_> = [0.2, 0.7]
+                .iter()
+                .map(|&x1| solve(&scene_text(d, 0.05, [1.0, 1.0], [0.01, 0.01], x1, 0.5, bath), 5).unwrap())
+                .collect();
+            for s in &states {
+                assert!((s.temperature_ratio - 1.0).abs() < 1e-10, "d = {d}: {}", s.temperature_ratio);
+                let a = s.sonine_coefficients.as_ref().unwrap();
+                for (x, y) in a[0].iter().zip(&a[1]) {
+                    assert!((x - y).abs() < 1e-10, "d = {d}, bath {bath}: {x} vs {y}");
+                }
+            }
+            let (a, b) = (
+                &states[0].sonine_coefficients.as_ref().unwrap()[0],
+                &states[1].sonine_coefficients.as_ref().unwrap()[0],
+            );
+            for (x, y) in a.iter().zip(b.iter()) {
+                assert!((x - y).abs() < 1e-10, "d = {d}, bath {bath}: x1 changes a_k: {x} vs {y}");
+            }
+            assert!(a[0].abs() > 1e-4, "not vacuous: a_2 = {}", a[0]);
+        }
+    }
+}
+
+/// The tracer limit x1 -> 0 is continuous: x1 = 1e-7 and 1e-5 agree to O(x1) in T1/T2 and every a_k, K = 4.
+#[test]
+fn tracer_limit_is_continuous() {
+    for d in [2, 3] {
+        let at = |x1: f64| solve(&scene_text(d, 0.1, [5.0, 1.0], [0.012, 0.01], x1, 0.8, true), 4).unwrap();
+        let (a, b) = (at(1e-7), at(1e-5));
+        assert!((a.temperature_ratio / b.temperature_ratio - 1.0).abs() < 1e-4);
+        let (ca, cb) = (a.sonine_coefficients.unwrap(), b.sonine_coefficients.unwrap());
+        for i in 0..2 {
+            for (x, y) in ca[i].iter().zip(&cb[i]) {
+                assert!((x - y).abs() < 1e-4 * (1.0 + x.abs()), "d = {d}, species {i}: {x} vs {y}");
+            }
+        }
+    }
+}
+
+/// A Newton that cannot converge says so (NoConvergence, no NaN): an iteration cap of one.
+#[test]
+fn non_convergence_is_an_error() {
+    let model = Scene::default_scene().to_model().unwrap();
+    let options = NewtonOptions { max_iterations: 1, ..NewtonOptions::default() };
+    match steady::solve_order(&model, Approximation::SonineN, Some(5), &options) {
+        Err(enskog::Error::NoConvergence { .. }) => {}
+        other => panic!("{other:?}"),
     }
 }

@@ -24,10 +24,10 @@ fn steady_json_carries_the_sonine_coefficients() {
         assert_eq!(2.0 * species[0].as_f64().unwrap(), lambda);
         assert_eq!(species[1].as_f64().unwrap(), v["a3"][i].as_f64().unwrap());
     }
-    // the default order is 4; without sonine-n there is no such key
+    // the default order is 6; without sonine-n there is no such key
     let out = enskog(&["steady", "--approximation", "sonine-n", "--json"]);
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
-    assert_eq!(v["order"], 4);
+    assert_eq!(v["order"], 6);
     let out = enskog(&["steady", "--approximation", "sonine2", "--json"]);
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert!(v.get("sonine_coefficients").is_none() && v.get("order").is_none());
@@ -69,7 +69,7 @@ fn bad_orders_are_named() {
     for (command, order, approximation) in [
         ("steady", "1", "sonine-n"),
         ("steady", "2.5", "sonine-n"),
-        ("steady", "11", "sonine-n"),
+        ("steady", "9", "sonine-n"),
         ("steady", "-3", "sonine-n"),
         ("steady", "four", "sonine-n"),
         ("steady", "3", "sonine2"),

@@ -14,6 +14,7 @@ use enskog::moments::pair_tables::PairTables;
 use enskog::moments::ring::{Exact, Scalar};
 use num_bigint::BigInt;
 use num_rational::BigRational;
+use num_traits;
 
 fn grading_index(degree: usize) -> usize {
     if degree == 0 { 0 } else { degree - 1 }
@@ -132,5 +133,60 @@ fn odd_parts_vanish_exactly() {
             }
         }
         assert!(checked > 1000);
+    }
+}
+
+/// The f64 tables and their f64 evaluation against the exact tables at K = 8 (d = 3), at dyadic (s, kappa):
+/// the largest deviation relative to the largest |Q| of the same p (prints the table; ignored: the exact
+/// K = 8 tables take minutes). `cargo test --test sonine_n_exact f64_precision -- --ignored --nocapture`.
+#[test]
+#[ignore]
+fn f64_precision_at_order_eight() {
+    let order = 8;
+    let started = std::time::Instant::now();
+    let exact_tables = PairTables::<Exact>::build(3, order);
+    println!("exact K = 8 tables: {:?}", started.elapsed());
+    let f = enskog::moments::pair_tables::cached(3, order);
+    for (s_num, kappa_num) in [(1u64, 3u64), (1, 1), (9, 2), (31, 3)] {
+        // s = s_num/32, kappa = kappa_num/2
+        let s = BigRational::new(BigInt::from(s_num), BigInt::from(32));
+        let kappa = BigRational::new(BigInt::from(kappa_num), BigInt::from(2));
+        let (sf, kf) = (s_num as f64 / 32.0, kappa_num as f64 / 2.0);
+        let mut worst = vec![0.0f64; order];
+        let mut scale = vec![0.0f64; order];
+        let mut values = vec![Vec::new(); order];
+        for p in 1..=order {
+            for a in 0..order {
+                for b in 0..order {
+                    let e = exact_tables
+                        .at(p, a, b)
+                        .collapse(&Exact(kappa.clone()))
+                        .eval(&Exact(s.clone()), &Exact(BigRational::from_integer(BigInt::from(1)) / &s))
+                        .0;
+                    let e = num_traits::ToPrimitive::to_f64(&e).unwrap();
+                    let g = if std::env::var("EXACT_TABLES").is_ok() {
+                        let t = exact_tables.at(p, a, b);
+                        let conv = enskog::moments::pair_tables::Dense {
+                            nk: t.nk,
+                            c: t.c.iter().map(|x| num_traits::ToPrimitive::to_f64(&x.0).unwrap()).collect(),
+                        };
+                        conv.collapse(&kf).eval(&sf, &(1.0 / sf))
+                    } else {
+                        f.at(p, a, b).collapse(&kf).eval(&sf, &(1.0 / sf))
+                    };
+                    values[p - 1].push((e, g));
+                    scale[p - 1] = scale[p - 1].max(e.abs());
+                }
+            }
+        }
+        for p in 0..order {
+            for (e, g) in &values[p] {
+                worst[p] = worst[p].max((e - g).abs() / scale[p]);
+            }
+        }
+        println!(
+            "s = {sf}, kappa = {kf}: max |f64 - exact| / max|Q| per p = {:?}",
+            worst.iter().map(|w| format!("{w:.1e}")).collect::<Vec<_>>()
+        );
     }
 }

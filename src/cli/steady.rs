@@ -19,7 +19,7 @@ pub struct SteadyArgs {
     /// sonine-n (the Sonine series to order --order K) | printed (the paper's printed equations, for comparison).
     #[arg(long, default_value = "sonine")]
     pub approximation: Option<Approximation>,
-    /// The Sonine order K of `--approximation sonine-n` (an integer in 2..=10; default 4).
+    /// The Sonine order K of `--approximation sonine-n` (an integer in 2..=8; default 6).
     #[arg(long, value_name = "K", allow_negative_numbers = true)]
     pub order: Option<String>,
     /// Print one JSON object instead of the table.

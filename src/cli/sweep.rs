@@ -32,7 +32,7 @@ pub struct SweepArgs {
     /// maxwellian | sonine | sonine-nonlinear | sonine2 | sonine-n (with --order K) | printed.
     #[arg(long, default_value = "sonine")]
     pub approximation: Approximation,
-    /// The Sonine order K of `--approximation sonine-n` (an integer in 2..=10; default 4).
+    /// The Sonine order K of `--approximation sonine-n` (an integer in 2..=8; default 6).
     #[arg(long, value_name = "K", allow_negative_numbers = true)]
     pub order: Option<String>,
     /// Print a JSON list of points instead of the table.

@@ -40,7 +40,7 @@ pub struct TransientArgs {
     /// a3_1, a3_2, zero at t = 0).
     #[arg(long, default_value = "sonine")]
     pub approximation: Approximation,
-    /// The Sonine order K of `--approximation sonine-n` (an integer in 2..=10; default 4); a_3..a_K start at 0.
+    /// The Sonine order K of `--approximation sonine-n` (an integer in 2..=8; default 6); a_3..a_K start at 0.
     #[arg(long, value_name = "K", allow_negative_numbers = true)]
     pub order: Option<String>,
     /// Relative tolerance of the integrator (on ln T, ln(T1/T2), lambda1, lambda2).

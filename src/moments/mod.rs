@@ -21,6 +21,7 @@ pub mod ring;
 pub mod sampling;
 pub mod variant;
 pub use variant::Variant;
+pub mod double_double;
 pub mod pair_tables;
 pub mod sonine2;
 pub mod sonine_n;

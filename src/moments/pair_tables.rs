@@ -25,10 +25,11 @@
 use std::collections::HashMap;
 use std::sync::{Arc, Mutex, OnceLock};
 
+use super::double_double::DoubleDouble;
 use super::ring::{Lift, Scalar};
 
 /// The largest Sonine order K the tables are built for.
-pub const MAX_ORDER: usize = 10;
+pub const MAX_ORDER: usize = 8;
 
 /// n choose k as an integer (n <= 64).
 pub fn binomial(n: usize, k: usize) -> i64 {
@@ -328,13 +329,24 @@ impl<T: Scalar> PairTables<T> {
     }
 }
 
-/// The f64 tables of (d, K), built once per process and shared.
+impl PairTables<DoubleDouble> {
+    /// The nearest f64 tables.
+    pub fn to_f64(&self) -> PairTables<f64> {
+        PairTables {
+            dimension: self.dimension,
+            order: self.order,
+            q: self.q.iter().map(|q| Dense { nk: q.nk, c: q.c.iter().map(|x| x.to_f64()).collect() }).collect(),
+        }
+    }
+}
+
+/// The f64 tables of (d, K), built in double-double arithmetic ([`DoubleDouble`]) once per process and shared.
 pub fn cached(d: usize, order: usize) -> Arc<PairTables<f64>> {
     static CACHE: OnceLock<Mutex<HashMap<(usize, usize), Arc<PairTables<f64>>>>> = OnceLock::new();
     let cache = CACHE.get_or_init(|| Mutex::new(HashMap::new()));
     if let Some(t) = cache.lock().expect("table cache").get(&(d, order)) {
         return t.clone();
     }
-    let t = Arc::new(PairTables::build(d, order));
+    let t = Arc::new(PairTables::<DoubleDouble>::build(d, order).to_f64());
     cache.lock().expect("table cache").entry((d, order)).or_insert(t).clone()
 }

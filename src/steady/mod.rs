@@ -66,9 +66,11 @@ crate::named::named_enum! {
     }
 }
 
-/// The order K of `sonine-n` when none is given: the lowest order whose T1/T2, lambda_i and a3_i agree with
-/// K = 8 to 1e-4 at every state of the convergence study (docs/beyond-sonine.md, Sec. 11).
-pub const DEFAULT_ORDER: usize = 4;
+/// The order K of `sonine-n` when none is given: at K = 6 T1/T2, lambda_i and a3_i are within 1.4e-4 of K = 8
+/// at every state of the convergence study (the Fig. 1 state, the HCS in d = 2, 3, the 48 simulated points of
+/// Figs. 3-5), half the smallest DSMC standard error of docs/beyond-sonine.md Sec. 8 (2.7e-4), at 0.9 ms a
+/// cold solve (docs/beyond-sonine.md, Sec. 11).
+pub const DEFAULT_ORDER: usize = 6;
 
 /// The largest order K of `sonine-n`.
 pub const MAX_ORDER: usize = crate::moments::sonine_n::MAX_SONINE_ORDER;
