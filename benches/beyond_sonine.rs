@@ -65,5 +65,37 @@ fn transient(c: &mut Criterion) {
 #[cfg(not(feature = "ode"))]
 fn transient(_: &mut Criterion) {}
 
-criterion_group!(benches, bench, transient);
+/// The Sonine series (`--approximation sonine-n --order K`): a cold steady solve at the Fig. 1 state (model,
+/// closure and its per-mixture tables built in every iteration, the (d, K) tables cached per process as the
+/// CLI has them after its first use), next to the second Sonine's cold solve in the same run; and the (d, K)
+/// table build itself (double-double, once per process).
+fn series(c: &mut Criterion) {
+    use enskog::moments::double_double::DoubleDouble;
+    use enskog::moments::pair_tables::PairTables;
+    use enskog::newton::NewtonOptions;
+    use enskog::steady::{self, Approximation};
+    let model = Scene::default_scene().to_model().unwrap();
+    let mut g = c.benchmark_group("sonine_n");
+    g.sample_size(20);
+    g.bench_function("cold steady solve sonine2", |b| {
+        b.iter(|| steady::solve(black_box(&model), Approximation::Sonine2).unwrap())
+    });
+    for order in [2, 4, 6, 8] {
+        let _ = enskog::moments::pair_tables::cached(3, order);
+        g.bench_function(format!("cold steady solve sonine-n K = {order}"), |b| {
+            b.iter(|| {
+                steady::solve_order(black_box(&model), Approximation::SonineN, Some(order), &NewtonOptions::default())
+                    .unwrap()
+            })
+        });
+    }
+    for order in [4, 6] {
+        g.bench_function(format!("(d, K) = (3, {order}) tables, double-double"), |b| {
+            b.iter(|| PairTables::<DoubleDouble>::build(3, black_box(order)))
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(benches, bench, transient, series);
 criterion_main!(benches);

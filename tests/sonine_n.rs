@@ -116,43 +116,21 @@ fn order_two_state_is_the_nonlinear_state() {
     }
 }
 
+/// The series converges at the Fig. 1 state: from K = 3 on each order moves lambda_2 and T1/T2 by less than the
+/// order before, and |a_K^(2)| falls with K (the tables of docs/beyond-sonine.md, Sec. 11).
 #[test]
-fn fig1_orders() {
+fn fig1_series_converges() {
     let scene = Scene::default_scene();
-    for k in 2..=8 {
-        let t = std::time::Instant::now();
-        let s = solve(&scene, k).unwrap();
-        println!(
-            "K={k} T1/T2={:.8} lambda={:?} a={:?} it={} ({:?})",
-            s.temperature_ratio,
-            s.lambda,
-            s.sonine_coefficients,
-            s.iterations,
-            t.elapsed()
-        );
+    let states: Vec<_> = (2..=8).map(|k| solve(&scene, k).unwrap()).collect();
+    for w in states.windows(3) {
+        let (a, b, c) = (&w[0], &w[1], &w[2]);
+        assert!((c.lambda[1] - b.lambda[1]).abs() < (b.lambda[1] - a.lambda[1]).abs());
+        assert!((c.temperature_ratio - b.temperature_ratio).abs() < (b.temperature_ratio - a.temperature_ratio).abs());
     }
-}
-
-#[test]
-fn timing_probe() {
-    let scene = Scene::default_scene();
-    for k in [4, 6, 8] {
-        let t = std::time::Instant::now();
-        let _ = enskog::moments::pair_tables::cached(3, k);
-        let build = t.elapsed();
-        let t = std::time::Instant::now();
-        let model = scene.to_model().unwrap();
-        let r = steady::solve_order(
-            &model,
-            Approximation::SonineN,
-            Some(k),
-            &NewtonOptions { tolerance: 1e-12, ..Default::default() },
-        );
-        println!(
-            "K={k} table {build:?} solve {:?} {:?}",
-            t.elapsed(),
-            r.map(|s| (s.iterations, s.evaluations, s.residual))
-        );
+    for (k, s) in (2..).zip(&states).skip(1) {
+        let a = &s.sonine_coefficients.as_ref().unwrap()[1];
+        let previous = &states[k - 3].sonine_coefficients.as_ref().unwrap()[1];
+        assert!(a[k - 2].abs() < previous[k - 3].abs(), "K = {k}");
     }
 }
 
