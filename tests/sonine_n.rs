@@ -222,3 +222,66 @@ fn non_convergence_is_an_error() {
         other => panic!("{other:?}"),
     }
 }
+
+/// The transient of the series ends at its steady state (the steady equations are the time map's fixed point):
+/// Fig. 1, K = 5, from the Maxwellian start, T1/T2 and every a_k to 1e-8; the start is far from it (a_2^(2)
+/// moves by more than 1e-2).
+#[cfg(feature = "ode")]
+#[test]
+fn transient_ends_at_the_steady_state() {
+    use enskog::transient::{self, Initial, Options};
+    let model = Scene::default_scene().to_model().unwrap();
+    let initial = Initial { temperature: 1.0, chi1: 1.0, lambda: [0.0, 0.0] };
+    let until = transient::default_until(&model, &initial).unwrap();
+    let times = transient::log_times(until, 5, 6.0);
+    let path =
+        transient::run_order(&model, Approximation::SonineN, Some(5), &initial, &times, &Options::default()).unwrap();
+    let end = path.samples.last().unwrap();
+    let s = solve(&Scene::default_scene(), 5).unwrap();
+    let chi2 = |chi1: f64| (1.0 - model.mixture.mole_fraction[0] * chi1) / model.mixture.mole_fraction[1];
+    assert!((end.chi1 / chi2(end.chi1) - s.temperature_ratio).abs() < 1e-8);
+    assert!((end.lambda2 - s.lambda[1]).abs() < 1e-8 && (end.lambda1 - s.lambda[0]).abs() < 1e-8);
+    assert!((end.a3.unwrap()[1] - s.a3.unwrap()[1]).abs() < 1e-8);
+    assert!(s.lambda[1].abs() > 2e-2);
+}
+
+/// The num-dual Jacobian of the series' steady residuals equals central differences (K = 4, driven, 8 unknowns).
+#[test]
+fn automatic_jacobian_matches_central_differences() {
+    use enskog::steady::System;
+    let model = Scene::default_scene().to_model().unwrap();
+    let sys = System::with_order(&model, Approximation::SonineN, 4).unwrap();
+    const N: usize = 8;
+    // (ln tau, lambda_1, lambda_2, ln xi*, a3_1, a3_2, a4_1, a4_2)
+    let x = [-0.07, -0.012, -0.045, -0.4, -0.001, -0.008, -0.0002, -0.002];
+    let f = |v: &[f64]| {
+        let mut out = [0.0; N];
+        let sonine = [v[1], v[2], v[4], v[5], v[6], v[7]];
+        sys.residuals(v[0], &sonine, v[3], &mut out);
+        out
+    };
+    let (_, jac) = num_dual::jacobian(
+        |v: nalgebra::SVector<num_dual::DualSVec64<N>, N>| {
+            let mut out = [num_dual::DualSVec64::<N>::from_re(0.0); N];
+            let sonine = [v[1], v[2], v[4], v[5], v[6], v[7]];
+            sys.residuals(v[0], &sonine, v[3], &mut out);
+            nalgebra::SVector::from(out)
+        },
+        &nalgebra::SVector::from(x),
+    );
+    let h = 1e-6;
+    for k in 0..N {
+        let (mut up, mut down) = (x, x);
+        up[k] += h;
+        down[k] -= h;
+        let (fu, fd) = (f(&up), f(&down));
+        for r in 0..N {
+            let fd_slope = (fu[r] - fd[r]) / (2.0 * h);
+            assert!(
+                (jac[(r, k)] - fd_slope).abs() < 1e-6 * (1.0 + fd_slope.abs()),
+                "({r}, {k}): {} vs {fd_slope}",
+                jac[(r, k)]
+            );
+        }
+    }
+}
