@@ -89,7 +89,7 @@ fn hcs(dimension: usize) -> Scene {
 
 fn alpha_scan(base: &Scene, label: &str, alphas: &[f64], charts: &mut Vec<(String, Chart)>) -> String {
     let mut out = format!(
-        "\n**α scan, {label}**: λ_2 at K = 2, 3, 4, 6, 8 and |a_8^(2)| at K = 8 (– : Newton fails)\n\n| α | K = 2 | 3 | 4 | 6 | 8 | |a_8^(2)| | |λ_2(8) − λ_2(6)| |\n|---|---|---|---|---|---|---|---|\n"
+        "\n**α scan, {label}**: λ_2 at K = 2, 3, 4, 6, 8 and abs a_8^(2) at K = 8 (– : Newton fails)\n\n| α | K = 2 | 3 | 4 | 6 | 8 | abs a_8^(2) | abs(λ_2(8) − λ_2(6)) |\n|---|---|---|---|---|---|---|---|\n"
     );
     let mut series = Vec::new();
     for &alpha in alphas {
@@ -169,7 +169,7 @@ fn main() -> enskog::Result<()> {
     all.extend(hcs_states.iter().cloned());
     all.extend(figure_states.iter().cloned());
     println!(
-        "\n**Distance to K = {TOP}**: max over the Fig. 1 state, the two HCS and the {n_points} simulated points of Figs. 3–5 (quick preset) of |q_K − q_{TOP}|, q ∈ {{T1/T2, λ_1, λ_2, a3_1, a3_2}}\n\n| K | max |q_K − q_{TOP}| |\n|---|---|"
+        "\n**Distance to K = {TOP}**: max over the Fig. 1 state, the two HCS and the {n_points} simulated points of Figs. 3–5 (quick preset) of abs(q_K − q_{TOP}), q ∈ {{T1/T2, λ_1, λ_2, a3_1, a3_2}}\n\n| K | max abs(q_K − q_{TOP}) |\n|---|---|"
     );
     let distances = distance_to_top(&all);
     for (k, d) in (2..).zip(&distances) {
