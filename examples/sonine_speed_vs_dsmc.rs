@@ -44,8 +44,11 @@ fn main() -> enskog::Result<()> {
             if p > 0.0 {
                 dsmc.push((x, p));
                 bars.extend([(x, (p - e).max(p * 1e-3)), (x, p + e)]);
-                ratio.push((x, p / pm));
-                ratio_bars.extend([(x, (p - e) / pm), (x, (p + e) / pm)]);
+                // the ratio panel keeps the bins resolved to better than 50 %
+                if x <= 4.5 && e < 0.5 * p {
+                    ratio.push((x, p / pm));
+                    ratio_bars.extend([(x, (p - e) / pm), (x, (p + e) / pm)]);
+                }
             }
         }
         log_series.push(Series { label: format!("DSMC, species {}", i + 1), points: dsmc, style: Style::Points });
