@@ -123,7 +123,8 @@ fn shards_and_reruns_give_the_same_numbers_bit_for_bit() {
     let o = enskog(&["merge", s1.to_str().unwrap(), s2.to_str().unwrap(), "--out", merged.to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&o.stderr).contains("mixed settings"), "{}", String::from_utf8_lossy(&o.stderr));
-    let o = enskog(&["reproduce", "fig3", "--preset", "tiny", "--out", s2.to_str().unwrap(), "--shard", "2/2"]);
+    // The whole shard 2/2 again, so that the damaged file (whichever figure it holds) is one of its jobs.
+    let o = enskog(&["reproduce", "all", "--preset", "tiny", "--out", s2.to_str().unwrap(), "--shard", "2/2"]);
     assert_eq!(o.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&o.stderr).contains("--out"));
     for d in [whole, s1, s2, merged, killed] {

@@ -225,7 +225,10 @@ pub fn markdown(fig: &MergedFigure) -> String {
 /// `sonine2` row is there.
 fn beyond_first_sonine(rows: &[Row]) -> String {
     let mut s = String::new();
-    if !rows.iter().any(|r| r.case.is_some() && matches!(r.method, Method::SonineNonlinear | Method::Sonine2)) {
+    if !rows
+        .iter()
+        .any(|r| r.case.is_some() && matches!(r.method, Method::SonineNonlinear | Method::Sonine2 | Method::SonineN))
+    {
         return s;
     }
     // One reference row per simulated steady point: the exact-bath DSMC when run there, else the kick DSMC.
@@ -244,10 +247,14 @@ fn beyond_first_sonine(rows: &[Row]) -> String {
     let _ = writeln!(
         s,
         "\nBeyond the first Sonine (docs/beyond-sonine.md): first Sonine (theory), non-linear first Sonine (nl), \
-         second Sonine (s2) and DSMC (exact bath when run, else kick).\n"
+         second Sonine (s2), the Sonine series to the default order (sN) and DSMC (exact bath when run, else \
+         kick).\n"
     );
-    let _ = writeln!(s, "| phi | alpha | {param} | quantity | theory | nl | s2 | DSMC | theory - DSMC | s2 - DSMC |");
-    let _ = writeln!(s, "|---|---|---|---|---|---|---|---|---|---|");
+    let _ = writeln!(
+        s,
+        "| phi | alpha | {param} | quantity | theory | nl | s2 | sN | DSMC | theory - DSMC | s2 - DSMC | sN - DSMC |"
+    );
+    let _ = writeln!(s, "|---|---|---|---|---|---|---|---|---|---|---|---|");
     type Pick = fn(&Row) -> Estimate;
     let quantities: [(&str, Pick); 5] = [
         ("T1/T2", |r| r.temperature_ratio()),
@@ -257,7 +264,7 @@ fn beyond_first_sonine(rows: &[Row]) -> String {
         ("a3_2", |r| r.a3(1)),
     ];
     // Per quantity and approximation (theory, nl, s2): sum of (A - DSMC), sum of z^2, points.
-    let mut summary = [[(0.0, 0.0, 0usize); 3]; 5];
+    let mut summary = [[(0.0, 0.0, 0usize); 4]; 5];
     for dsmc in sims {
         let g = |m| find(rows, m, dsmc.phi, dsmc.alpha, dsmc.x);
         for (k, (name, f)) in quantities.iter().enumerate() {
@@ -267,6 +274,7 @@ fn beyond_first_sonine(rows: &[Row]) -> String {
                 g(Method::Theory).map(|r| first(r).minus(&f(dsmc))),
                 g(Method::SonineNonlinear).map(|r| first(r).minus(&f(dsmc))),
                 g(Method::Sonine2).map(|r| f(r).minus(&f(dsmc))),
+                g(Method::SonineN).map(|r| f(r).minus(&f(dsmc))),
             ];
             for (acc, d) in summary[k].iter_mut().zip(diffs) {
                 if let Some(d) = d.filter(|d| d.value.is_finite() && d.err.is_finite() && d.err > 0.0) {
@@ -275,16 +283,18 @@ fn beyond_first_sonine(rows: &[Row]) -> String {
             }
             let _ = writeln!(
                 s,
-                "| {} | {} | {} | {name} | {} | {} | {} | {} | {} | {} |",
+                "| {} | {} | {} | {name} | {} | {} | {} | {} | {} | {} | {} | {} |",
                 dsmc.phi,
                 dsmc.alpha,
                 dsmc.x,
                 cell(g(Method::Theory).map(first)),
                 cell(g(Method::SonineNonlinear).map(first)),
                 cell(g(Method::Sonine2).map(f)),
+                cell(g(Method::SonineN).map(f)),
                 cell(Some(f(dsmc))),
                 cell(diffs[0]),
                 cell(diffs[2]),
+                cell(diffs[3]),
             );
         }
     }
@@ -295,14 +305,14 @@ fn beyond_first_sonine(rows: &[Row]) -> String {
     );
     let _ = writeln!(
         s,
-        "| quantity | points | theory - DSMC | chi^2/n | nl - DSMC | chi^2/n | s2 - DSMC | chi^2/n |\n|---|---|---|---|---|---|---|---|"
+        "| quantity | points | theory - DSMC | chi^2/n | nl - DSMC | chi^2/n | s2 - DSMC | chi^2/n | sN - DSMC | chi^2/n |\n|---|---|---|---|---|---|---|---|---|---|"
     );
     for ((name, _), acc) in quantities.iter().zip(&summary) {
         let col = |(sum, chi2, n): (f64, f64, usize)| {
             if n == 0 { "- | -".to_string() } else { format!("{:+.4} | {:.2}", sum / n as f64, chi2 / n as f64) }
         };
         let n = acc.iter().map(|a| a.2).max().unwrap_or(0);
-        let _ = writeln!(s, "| {name} | {n} | {} | {} | {} |", col(acc[0]), col(acc[1]), col(acc[2]));
+        let _ = writeln!(s, "| {name} | {n} | {} | {} | {} | {} |", col(acc[0]), col(acc[1]), col(acc[2]), col(acc[3]));
     }
     s
 }

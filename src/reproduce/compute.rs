@@ -96,7 +96,7 @@ impl Row {
             Method::Md => Some(9),
             Method::Dsmc | Method::DsmcExact if self.case.is_none() => Some(r.saturating_sub(1)),
             Method::Dsmc | Method::DsmcExact => Some((r * crate::dsmc::BLOCKS).saturating_sub(1)),
-            Method::Theory | Method::Maxwellian | Method::SonineNonlinear | Method::Sonine2 => None,
+            Method::Theory | Method::Maxwellian | Method::SonineNonlinear | Method::Sonine2 | Method::SonineN => None,
         }
     }
     fn estimate(&self, value: f64, err: f64) -> Estimate {
@@ -147,7 +147,7 @@ pub fn compute(job: &Job, preset: &Preset, interrupted: &(dyn Fn() -> bool + Syn
         (Method::Maxwellian, true) => {
             return Err(Error::Unsupported("the Maxwellian approximation has no transient here".into()));
         }
-        (Method::Theory | Method::Maxwellian | Method::SonineNonlinear | Method::Sonine2, false) => {
+        (Method::Theory | Method::Maxwellian | Method::SonineNonlinear | Method::Sonine2 | Method::SonineN, false) => {
             let approx = theory_approximation(job.method)?;
             let s = steady::solve(&scene.to_model()?, approx)?;
             let t = s.temperature.ok_or_else(|| Error::Unsupported("driven scene without a steady T".into()))?;
@@ -162,7 +162,7 @@ pub fn compute(job: &Job, preset: &Preset, interrupted: &(dyn Fn() -> bool + Syn
                 0,
             )
         }
-        (Method::Theory | Method::SonineNonlinear | Method::Sonine2, true) => {
+        (Method::Theory | Method::SonineNonlinear | Method::Sonine2 | Method::SonineN, true) => {
             (theory_transient(&scene, preset, theory_approximation(job.method)?)?, 0)
         }
         (Method::Dsmc | Method::DsmcExact, _) => {
@@ -227,7 +227,7 @@ pub fn run_size(job: &Job, preset: &Preset) -> Option<RunSize> {
         Method::Dsmc => Some(at_md_particles(dsmc, md)),
         Method::DsmcExact => Some(*dsmc),
         Method::Md => Some(*md),
-        Method::Theory | Method::Maxwellian | Method::SonineNonlinear | Method::Sonine2 => None,
+        Method::Theory | Method::Maxwellian | Method::SonineNonlinear | Method::Sonine2 | Method::SonineN => None,
     }
 }
 

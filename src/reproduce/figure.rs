@@ -103,6 +103,10 @@ named_enum! {
         /// Second Sonine, unknowns a3_1, a3_2 in addition (`steady::Approximation::Sonine2`,
         /// docs/beyond-sonine.md); for Figs. 1-2 the transient with a3_i(0) = 0.
         Sonine2 = 7 => "sonine2",
+        /// The Sonine series to the default order K (`steady::Approximation::SonineN`, `steady::DEFAULT_ORDER`;
+        /// docs/beyond-sonine.md, Sec. 11), every bilinear collision term kept; for Figs. 1-2 its transient with
+        /// a_3..a_K(0) = 0.
+        SonineN = 8 => "sonine-n",
     }
 }
 
@@ -114,6 +118,7 @@ impl Method {
             Method::Maxwellian => Some(Approximation::Maxwellian),
             Method::SonineNonlinear => Some(Approximation::SonineNonlinear),
             Method::Sonine2 => Some(Approximation::Sonine2),
+            Method::SonineN => Some(Approximation::SonineN),
             Method::Dsmc | Method::DsmcExact | Method::Md => None,
         }
     }
@@ -412,7 +417,7 @@ pub fn points(figure: Figure, preset: &Preset) -> Vec<Point> {
 /// only at the simulated abscissae).
 pub fn applies(point: &Point, method: Method) -> bool {
     match method {
-        Method::Theory | Method::SonineNonlinear | Method::Sonine2 => true,
+        Method::Theory | Method::SonineNonlinear | Method::Sonine2 | Method::SonineN => true,
         Method::Maxwellian => point.case.is_some(),
         Method::Dsmc | Method::DsmcExact | Method::Md => point.simulated,
     }

@@ -70,6 +70,12 @@ pub fn caption(figure: Figure, preset: &Preset, methods: &[Method]) -> String {
     if has(Method::Sonine2) {
         s.push_str(", the second Sonine approximation (green; docs/beyond-sonine.md)");
     }
+    if has(Method::SonineN) {
+        s.push_str(&format!(
+            ", the Sonine series to order K = {} with every bilinear term (black, thin; docs/beyond-sonine.md, Sec. 11)",
+            crate::steady::DEFAULT_ORDER
+        ));
+    }
     if figure.case().is_none() && has(Method::SonineNonlinear) {
         s.push_str(", the non-linear first Sonine (purple)");
     }

@@ -49,6 +49,12 @@ const GREY: RGBColor = RGBColor(120, 120, 120);
 /// The approximations beyond the first Sonine (docs/beyond-sonine.md).
 const GREEN: RGBColor = RGBColor(0, 158, 115);
 const PURPLE: RGBColor = RGBColor(204, 121, 167);
+/// The Sonine series to the default order, thin and on top.
+const BLACK_LINE: RGBColor = RGBColor(0, 0, 0);
+
+fn series_label() -> String {
+    format!("Sonine series, K = {}", crate::steady::DEFAULT_ORDER)
+}
 
 fn quantity(r: &Row, q: usize) -> (f64, f64) {
     match q {
@@ -67,21 +73,30 @@ fn transient_panels(fig: &MergedFigure, preset: &Preset) -> Result<(usize, usize
         Method::Theory => (Kind::Solid, BLUE, 2),
         Method::SonineNonlinear => (Kind::Dashed, PURPLE, 4),
         Method::Sonine2 => (Kind::Solid, GREEN, 3),
+        Method::SonineN => (Kind::Solid, BLACK_LINE, 1),
         Method::Dsmc => (Kind::Dashed, ORANGE, 2),
         Method::DsmcExact => (Kind::Dashed, GREY, 2),
         Method::Md | Method::Maxwellian => (Kind::Square, GREY, 2),
     };
     let label = |m: Method| match m {
-        Method::Theory => "first Sonine (paper)",
-        Method::SonineNonlinear => "non-linear first Sonine",
-        Method::Sonine2 => "second Sonine",
-        Method::Dsmc => "DSMC, MD kick",
-        Method::DsmcExact => "DSMC, exact bath",
-        Method::Md | Method::Maxwellian => "MD",
+        Method::Theory => "first Sonine (paper)".to_string(),
+        Method::SonineNonlinear => "non-linear first Sonine".to_string(),
+        Method::Sonine2 => "second Sonine".to_string(),
+        Method::SonineN => series_label(),
+        Method::Dsmc => "DSMC, MD kick".to_string(),
+        Method::DsmcExact => "DSMC, exact bath".to_string(),
+        Method::Md | Method::Maxwellian => "MD".to_string(),
     };
     // The approximations beyond the first Sonine first and wider, the theory on top of them.
-    let methods =
-        [Method::SonineNonlinear, Method::Sonine2, Method::Theory, Method::Dsmc, Method::DsmcExact, Method::Md];
+    let methods = [
+        Method::SonineNonlinear,
+        Method::Sonine2,
+        Method::Theory,
+        Method::SonineN,
+        Method::Dsmc,
+        Method::DsmcExact,
+        Method::Md,
+    ];
     let layer = |m: Method, q: usize, xi: bool| -> Result<Layer> {
         let (kind, color, width) = style(m);
         let mut points = Vec::new();
@@ -93,7 +108,7 @@ fn transient_panels(fig: &MergedFigure, preset: &Preset) -> Result<(usize, usize
             let x = if xi { crate::reproduce::transient_xi_star(preset, r.temperature)? } else { r.x };
             points.push((x, y, e));
         }
-        Ok(Layer { label: label(m).to_string(), kind, color, width, points })
+        Ok(Layer { label: label(m), kind, color, width, points })
     };
     let title = "m₁/m₂ = 10, φ = 0.00785, α = 0.9";
     let mut out = Vec::new();
@@ -140,6 +155,7 @@ fn steady_panels(fig: &MergedFigure, preset: &Preset, case: Case) -> (usize, usi
                 };
                 push(format!("second Sonine, {a}"), line, GREEN, 3, pick(Method::Sonine2, 0.0));
                 push(format!("first Sonine (paper), {a}"), line, color, 2, pick(Method::Theory, 0.0));
+                push(format!("{}, {a}", series_label()), line, BLACK_LINE, 1, pick(Method::SonineN, 0.0));
                 let maxwellian = if q == 0 { pick(Method::Maxwellian, 0.0) } else { Vec::new() };
                 push(format!("Maxwellian, {a}"), Kind::Dotted, GREY, 2, maxwellian);
                 // Symbols of one abscissa set apart by 1.2 % of the range: exact DSMC, kick DSMC, MD.
