@@ -66,7 +66,7 @@ fn main() -> ExitCode {
         #[cfg(all(feature = "md", feature = "dsmc", feature = "ode"))]
         Some(Command::Merge(args)) => cli::reproduce::merge(&args),
         Some(Command::Scene) => {
-            print!("{}", enskog::scene::DEFAULT_SCENE);
+            cli::print(enskog::scene::DEFAULT_SCENE);
             Ok(())
         }
     };

@@ -155,3 +155,22 @@ fn second_sonine_reports_a3_and_the_transient_ends_at_the_steady_state() {
     assert_eq!(printed.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&printed.stderr).contains("--approximation"));
 }
+
+/// `enskog ... | head`: a reader that closes the pipe early ends the run quietly (status 0), with no panic.
+/// The 3000-point sweep writes ≈ 770 kB, far beyond a pipe's buffer, so the write meets the closed pipe;
+/// before `cli::print` handled it, this run panicked ("failed printing to stdout: Broken pipe").
+#[test]
+fn a_closed_stdout_ends_the_run_quietly() {
+    use std::process::Stdio;
+    let mut child = Command::new(env!("CARGO_BIN_EXE_enskog"))
+        .args(["sweep", "--parameter", "alpha", "--from", "0.5", "--to", "1", "--points", "3000", "--json"])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("binary runs");
+    drop(child.stdout.take());
+    let out = child.wait_with_output().unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(!stderr.contains("panicked"), "{stderr}");
+    assert_eq!(out.status.code(), Some(0), "{stderr}");
+}

@@ -65,7 +65,7 @@ pub fn run(args: &DsmcArgs) -> enskog::Result<()> {
     if args.json {
         super::print(&enskog::report::json(&DsmcSummary::new(&name, &spec, &report, &theory, wall, stopped))?);
     } else {
-        print!("{}", table(&name, &spec, &report, &theory, wall));
+        super::print(&table(&name, &spec, &report, &theory, wall));
     }
     Ok(())
 }

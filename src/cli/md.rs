@@ -59,7 +59,7 @@ pub fn run(args: &MdArgs) -> enskog::Result<()> {
         let theory = TheoryColumns::new(Some(&sonine), maxwellian.as_ref(), &spec.theory);
         super::print(&enskog::report::json(&MdSummary::new(&name, &spec, &report, theory, wall, false))?);
     } else {
-        print!("{}", table(&name, &spec, &report, &sonine, wall));
+        super::print(&table(&name, &spec, &report, &sonine, wall));
     }
     Ok(())
 }

@@ -57,7 +57,20 @@ pub fn flag_names(e: Error, renames: &[(&str, &str)]) -> Error {
     }
 }
 
-/// Print a report to stdout; a trailing newline is added when missing (JSON).
+/// Print a report to stdout; a trailing newline is added when missing (JSON). A reader that has gone (`enskog
+/// ... | head`) ends the process quietly with status 0, as Unix filters do; any other write error is reported
+/// and ends it with status 1.
 pub fn print(text: &str) {
-    if text.ends_with('\n') { print!("{text}") } else { println!("{text}") }
+    use std::io::Write;
+    let newline = if text.ends_with('\n') { "" } else { "\n" };
+    let mut out = std::io::stdout().lock();
+    if let Err(e) =
+        out.write_all(text.as_bytes()).and_then(|()| out.write_all(newline.as_bytes())).and_then(|()| out.flush())
+    {
+        if e.kind() == std::io::ErrorKind::BrokenPipe {
+            std::process::exit(0);
+        }
+        eprintln!("error: cannot write to stdout: {e}");
+        std::process::exit(1);
+    }
 }
