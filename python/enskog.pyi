@@ -27,13 +27,13 @@ _source_hash: str
 Scene = Union[None, str, "os.PathLike[str]", Mapping[str, Any]]
 """None (the embedded default), a path to a TOML scene file, or a dict with the TOML schema."""
 
-Approximation = Literal["sonine", "maxwellian", "sonine-nonlinear", "sonine2", "printed"]
+Approximation = Literal["sonine", "maxwellian", "sonine-nonlinear", "sonine2", "sonine-n", "printed"]
 Parameter = Literal["mass-ratio", "size-ratio", "composition", "volume-fraction", "alpha"]
 FloatArray = npt.NDArray[np.float64]
 Columns = Dict[str, Any]
 """A dict of columns: numpy float64 arrays (NaN for null), nested dicts of columns, or lists (strings, None)."""
 
-def steady(scene: Scene = None, approximation: Approximation = "sonine", order: None = None) -> Dict[str, Any]:
+def steady(scene: Scene = None, approximation: Approximation = "sonine", order: Optional[int] = None) -> Dict[str, Any]:
     """Steady state (or homogeneous cooling state without a bath): the dict of ``enskog steady --json``.
 
     Keys: temperature_ratio (T1/T2), chi1, chi2 (T_i/T), lambda1, lambda2 (fourth cumulants, eq. 26), a3
@@ -41,7 +41,9 @@ def steady(scene: Scene = None, approximation: Approximation = "sonine", order: 
     without a bath), partial_temperatures (T_i/T0), zeta1, zeta2 (reduced partial cooling rates),
     cooling_rate (zeta*), iterations, evaluations, residual, approximation.
 
-    ``order`` is reserved for a Sonine-order option: anything but None raises ValueError.
+    ``order`` is the Sonine order K of ``"sonine-n"`` (2..8, None: the default 6; the CLI's ``--order``), which
+    adds ``order`` and ``sonine_coefficients`` ([[a_2..a_K], [a_2..a_K]]); an order with another approximation, a
+    non-integer or an order outside 2..8 raises ValueError naming ``order``.
     """
 
 def sweep(

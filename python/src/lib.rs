@@ -21,7 +21,7 @@ use enskog_core::run::Control;
 use enskog_core::moments::source::{Closed, Exact, MomentSource, MonteCarlo, Qmc};
 use enskog_core::moments::{monte_carlo, qmc};
 use enskog_core::report::moments::MomentsRecord;
-use enskog_core::report::steady::SteadyRecord;
+use enskog_core::report::steady::SteadyJson;
 use enskog_core::state_point::StatePoint;
 use enskog_core::steady::{self, Approximation};
 use enskog_core::sweep::{self, Parameter};
@@ -55,13 +55,14 @@ fn model_of(py: Python<'_>, scene: &enskog_core::scene::Scene) -> PyResult<ensko
 ///     scene: None (the embedded default scene, Fig. 1 of the paper), a path to a TOML scene file, or a dict
 ///         with the TOML schema.
 ///     approximation: "sonine" (the paper, linear in lambda), "maxwellian", "sonine-nonlinear", "sonine2"
-///         (second Sonine, adds a3) or "printed" (the paper's printed equations).
-///     order: reserved for a Sonine-order option; only None is supported by this build (the order follows
-///         from `approximation`).
+///         (second Sonine, adds a3), "sonine-n" (the Sonine series to order K, every bilinear term) or
+///         "printed" (the paper's printed equations).
+///     order: the order K of "sonine-n" (an int in 2..=8; None: the default 6), as `--order K` of the CLI;
+///         with another approximation it must be None.
 ///
 /// Returns:
 ///     dict with temperature_ratio (T1/T2), chi1, chi2 (T_i/T), lambda1, lambda2 (fourth cumulants, eq. 26),
-///     a3 (sonine2 only), xi_star, omega_star (reduced noise and drag, None without a bath), temperature
+///     a3 (sonine2, sonine-n), order and sonine_coefficients ([[a_2..a_K], [a_2..a_K]], sonine-n), xi_star, omega_star (reduced noise and drag, None without a bath), temperature
 ///     (T/T0, None without a bath), partial_temperatures (T_i/T0), zeta1, zeta2 (reduced partial cooling
 ///     rates), cooling_rate (zeta*), iterations, evaluations, residual (of the Newton solve), approximation.
 ///
@@ -75,18 +76,29 @@ fn py_steady<'py>(
     approximation: &str,
     order: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyAny>> {
-    if let Some(o) = order.filter(|o| !o.is_none()) {
-        return Err(PyValueError::new_err(format!(
-            "`order` = {} is not supported by this build: the Sonine order follows from `approximation` \
-             (\"sonine\": first, \"sonine2\": second); pass order=None",
-            o.repr()?
-        )));
-    }
+    let order = match order.filter(|o| !o.is_none()) {
+        None => None,
+        // An int, not a bool or a float: the CLI's `--order` takes integers only.
+        Some(o) if o.is_instance_of::<pyo3::types::PyInt>() && !o.is_instance_of::<pyo3::types::PyBool>() => {
+            let k: i64 = o.extract()?;
+            Some(usize::try_from(k).map_err(|_| {
+                PyValueError::new_err(format!("`order` must be an integer in 2..={}, got {k}", steady::MAX_ORDER))
+            })?)
+        }
+        Some(o) => {
+            return Err(PyValueError::new_err(format!(
+                "`order` must be an integer in 2..={} (the Sonine order K of \"sonine-n\"), got {}",
+                steady::MAX_ORDER,
+                o.repr()?
+            )));
+        }
+    };
     let approximation: Approximation = word("approximation", approximation)?;
     let (scene, _) = scene_of(scene)?;
     let model = model_of(py, &scene)?;
-    let s = py.detach(|| steady::solve(&model, approximation)).map_err(to_py)?;
-    convert::plain(py, &value(&SteadyRecord::from(&s))?)
+    let options = enskog_core::newton::NewtonOptions::default();
+    let s = py.detach(|| steady::solve_order(&model, approximation, order, &options)).map_err(to_py)?;
+    convert::plain(py, &value(&SteadyJson::from(&s))?)
 }
 
 /// Steady state against one parameter (the theory lines of Figs. 3-5): `enskog sweep --json` as columns.

@@ -38,11 +38,17 @@ def test_steady_path_dict_and_pathlike(cli, write):
     assert hcs["temperature"] is None and hcs["xi_star"] is None
 
 
-def test_steady_order_is_not_silently_ignored():
+def test_steady_order_equals_cli_and_bad_orders_name_order(cli):
     assert enskog.steady(order=None) == enskog.steady()
-    for order in [1, 2, "first"]:
-        with pytest.raises(ValueError, match=r"`order`.*not supported by this build"):
-            enskog.steady(order=order)
+    for k in [2, 4, 6]:
+        got = enskog.steady(approximation="sonine-n", order=k)
+        assert got == cli.json("steady", "--approximation", "sonine-n", "--order", str(k))
+        assert got["order"] == k and len(got["sonine_coefficients"][0]) == k - 1
+    for order in [1, 9, -3, 2.5, True, "first"]:
+        with pytest.raises(ValueError, match=r"order"):
+            enskog.steady(approximation="sonine-n", order=order)
+    with pytest.raises(ValueError, match=r"order"):
+        enskog.steady(approximation="sonine", order=4)
 
 
 def check_columns(got: dict, want: list, n: int):

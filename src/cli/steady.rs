@@ -5,9 +5,8 @@ use std::path::PathBuf;
 use clap::Args;
 use enskog::Error;
 use enskog::newton::NewtonOptions;
-use enskog::report::{self, steady::SteadyRecord};
+use enskog::report::{self, steady::SteadyJson};
 use enskog::steady::{self, Approximation};
-use serde::Serialize;
 
 use super::{flag_names, load_scene, print};
 
@@ -25,15 +24,6 @@ pub struct SteadyArgs {
     /// Print one JSON object instead of the table.
     #[arg(long)]
     pub json: bool,
-}
-
-/// The steady JSON record with the Sonine series' order and coefficients (`sonine-n` only).
-#[derive(Serialize)]
-struct SeriesRecord {
-    #[serde(flatten)]
-    record: SteadyRecord,
-    order: usize,
-    sonine_coefficients: [Vec<f64>; 2],
 }
 
 /// `--order K` as an integer (`Error::field("--order", ..)` for anything else); its range is checked where it
@@ -59,13 +49,7 @@ pub fn run(args: &SteadyArgs) -> enskog::Result<()> {
     let s = steady::solve_order(&model, approximation, order, &NewtonOptions::default())
         .map_err(|e| flag_names(e, &[("order", "--order")]))?;
     if args.json {
-        let record = SteadyRecord::from(&s);
-        match (s.order, s.sonine_coefficients.clone()) {
-            (Some(order), Some(sonine_coefficients)) => {
-                print(&report::json(&SeriesRecord { record, order, sonine_coefficients })?)
-            }
-            _ => print(&report::json(&record)?),
-        }
+        print(&report::json(&SteadyJson::from(&s))?)
     } else {
         print(&report::steady::text(&model, &s, &report::scene_label(args.scene.as_deref())));
         if let Some(a) = &s.sonine_coefficients {

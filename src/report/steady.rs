@@ -32,6 +32,24 @@ pub struct SteadyRecord {
     pub zeta2: f64,
 }
 
+/// The JSON of `enskog steady --json` and of Python's `enskog.steady`: [`SteadyRecord`], then the Sonine series'
+/// `order` and `sonine_coefficients` ([[a_2..a_K], [a_2..a_K]]), present for `sonine-n` only.
+#[derive(Debug, Clone, Serialize)]
+pub struct SteadyJson {
+    #[serde(flatten)]
+    pub record: SteadyRecord,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub order: Option<usize>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub sonine_coefficients: Option<[Vec<f64>; 2]>,
+}
+
+impl From<&SteadyState> for SteadyJson {
+    fn from(s: &SteadyState) -> Self {
+        SteadyJson { record: SteadyRecord::from(s), order: s.order, sonine_coefficients: s.sonine_coefficients.clone() }
+    }
+}
+
 impl From<&SteadyState> for SteadyRecord {
     fn from(s: &SteadyState) -> Self {
         SteadyRecord {
