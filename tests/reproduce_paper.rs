@@ -70,3 +70,37 @@ fn committed_paper_points_are_those_of_this_build() {
     }
     assert_eq!(recomputed, theory_jobs.len(), "a committed theory file of no theory job");
 }
+
+/// Every committed merged figure (`figN.csv`) is the merge of the committed point files: the theory jobs (whose
+/// requests span all figures) and the simulation jobs of figure N, merged in a scratch directory. A point file
+/// recomputed or edited after the merge, or a merge by another build, fails here.
+#[test]
+fn committed_paper_figures_are_the_merge_of_the_committed_points() {
+    let figures: Vec<Figure> =
+        Figure::ALL.iter().copied().filter(|f| dir().join(format!("{}.csv", f.name())).exists()).collect();
+    let scratch = std::env::temp_dir().join(format!("enskog-paper-merge-{}", std::process::id()));
+    for figure in figures {
+        let _ = std::fs::remove_dir_all(&scratch);
+        std::fs::create_dir_all(&scratch).unwrap();
+        for path in point_files() {
+            let file = store::read(&path).unwrap_or_else(|e| panic!("{e}"));
+            if !file.job.method.is_simulation() || file.job.point.figure == figure {
+                std::fs::copy(&path, scratch.join(path.file_name().unwrap())).unwrap();
+            }
+        }
+        let merged = store::merge(std::slice::from_ref(&scratch)).unwrap_or_else(|e| panic!("{}: {e}", figure.name()));
+        let fig = merged.figures.iter().find(|f| f.figure == figure).expect("the figure merges");
+        assert!(
+            fig.methods.iter().any(|m| m.is_simulation()),
+            "{}.csv is committed without simulations",
+            figure.name()
+        );
+        let committed = std::fs::read_to_string(dir().join(format!("{}.csv", figure.name()))).unwrap();
+        assert!(
+            committed == enskog::report::reproduce::csv(&fig.rows),
+            "{}.csv is not the merge of the committed point files",
+            figure.name()
+        );
+    }
+    let _ = std::fs::remove_dir_all(&scratch);
+}
