@@ -19,6 +19,8 @@ pub mod quadrature;
 pub mod ring;
 #[cfg(feature = "quadrature")]
 pub mod sampling;
+#[cfg(feature = "quadrature")]
+pub mod series_monte_carlo;
 pub mod variant;
 pub use variant::Variant;
 pub mod double_double;
