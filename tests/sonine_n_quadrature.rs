@@ -9,6 +9,7 @@
 //! The smallest deviation each test detects (80 % power, (t + z_0.8) se) is printed and asserted smaller than
 //! the wrong-input effect a_4 -> 2 a_4. Sampling from Maxwellians 3 times as wide (importance weights) keeps
 //! the whole file at about 8 s in the debug profile.
+#![cfg(feature = "quadrature")]
 
 use enskog::mixture::CollisionParameters;
 use enskog::moments::pair_tables;
@@ -184,4 +185,19 @@ fn full_order_four(d: usize) {
         assert!(smallest < effect, "d = {d} species {}: the test cannot see a_4 -> 2 a_4", i + 1);
         assert!(z.abs() < t_quantile(level), "d = {d} species {}: z = {z}", i + 1);
     }
+}
+
+#[test]
+fn bad_sampler_settings_name_their_field() {
+    let p = params(3);
+    let m = PairMoment { pair: (0, 1), power: 4, weights: [PairMoment::single(4), PairMoment::single(0)], widen: 0.5 };
+    let field = |r: enskog::Result<ReplicaEstimate>| match r {
+        Err(enskog::Error::InvalidField { field, .. }) => field,
+        other => panic!("expected an InvalidField error, got {other:?}"),
+    };
+    assert_eq!(field(pair_moment(&p, THETA, &m, 100, REPLICAS, 1)), "widen");
+    let m = PairMoment { widen: 1.0, ..m };
+    assert_eq!(field(pair_moment(&p, THETA, &m, 100, 2, 1)), "replicas");
+    assert_eq!(field(pair_moment(&p, THETA, &m, 0, REPLICAS, 1)), "samples");
+    assert_eq!(field(pair_moment(&p, THETA, &PairMoment { power: 0, ..m }, 100, REPLICAS, 1)), "power");
 }
