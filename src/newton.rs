@@ -88,6 +88,7 @@ macro_rules! with_const_len {
         }
     };
 }
+#[cfg(feature = "ode")]
 pub(crate) use with_const_len;
 
 /// A square system F(x) = 0, evaluable on any [`Number`] type (`f64`, dual numbers for the Jacobian).
