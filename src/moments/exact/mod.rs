@@ -15,11 +15,13 @@
 
 pub mod appendix;
 pub mod field;
+mod kinematics;
 mod poly;
 pub mod series;
 pub mod sixth;
 
 pub use field::{Bounded, Field};
+use kinematics::{Kinematics, kinematics};
 use poly::{GaussianMoments, Poly};
 
 use super::{Coefficients, Moments, SpeciesCoefficients};
@@ -179,18 +181,8 @@ pub fn pair_integrals_selected<T: Field>(
     let big_a = s.clone();
     let big_b = theta_i.mul(theta_j).div(&s);
     let gauss = GaussianMoments::new(d, &big_a, &big_b);
-    let m = |e: [u8; 5], c: T| Poly::monomial(e, c);
-    // R^2, R.g, g^2 in the invariants (R1, g1, u, v, w).
-    let r2 = m([2, 0, 0, 0, 0], T::one()).add(&m([0, 0, 1, 0, 0], T::one()));
-    let rg = m([1, 1, 0, 0, 0], T::one()).add(&m([0, 0, 0, 0, 1], T::one()));
-    let g2 = m([0, 2, 0, 0, 0], T::one()).add(&m([0, 0, 0, 1, 0], T::one()));
+    let Kinematics { c1sq, c2sq, delta } = kinematics(&a, &b, kappa);
     let two = T::int(2);
-    // c1^2 = R^2 + 2a R.g + a^2 g^2, c2^2 = R^2 - 2b R.g + b^2 g^2
-    let c1sq = r2.add(&rg.scale(&two.mul(&a))).add(&g2.scale(&a.mul(&a)));
-    let c2sq = r2.add(&rg.scale(&two.mul(&b).neg())).add(&g2.scale(&b.mul(&b)));
-    // Delta = c1''^2 - c1^2 = -2 kappa g1 (R1 + a g1) + kappa^2 g1^2
-    let delta = m([1, 1, 0, 0, 0], two.mul(kappa).neg())
-        .add(&m([0, 2, 0, 0, 0], kappa.mul(kappa).sub(&two.mul(kappa).mul(&a))));
     let q2 = delta.clone();
     let q4 = c1sq.mul(&delta).scale(&two).add(&delta.mul(&delta));
     // (1/4) S(theta c^2), S(y) = y^2 - (d+2) y + d(d+2)/4  (eq. 23)

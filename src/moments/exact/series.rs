@@ -6,6 +6,7 @@
 //! over `BigRational`.
 
 use super::field::Field;
+use super::kinematics::{Kinematics, kinematics};
 use super::poly::{Exp, Poly};
 
 /// E[R_1^p g_1^q u^al v^be w^c] for the weight exp(-A R^2 - B g^2) restricted to g_1 > 0 and multiplied by
@@ -80,15 +81,8 @@ pub fn pair_integrals<T: Field>(
     let s = ti.add(tj);
     let (a, b) = (tj.div(&s), ti.div(&s));
     let big_b = ti.mul(tj).div(&s);
-    let m = |e: Exp, c: T| Poly::monomial(e, c);
-    let r2 = m([2, 0, 0, 0, 0], T::one()).add(&m([0, 0, 1, 0, 0], T::one()));
-    let rg = m([1, 1, 0, 0, 0], T::one()).add(&m([0, 0, 0, 0, 1], T::one()));
-    let g2 = m([0, 2, 0, 0, 0], T::one()).add(&m([0, 0, 0, 1, 0], T::one()));
+    let Kinematics { c1sq, c2sq, delta } = kinematics(&a, &b, kappa);
     let two = T::int(2);
-    let c1sq = r2.add(&rg.scale(&two.mul(&a))).add(&g2.scale(&a.mul(&a)));
-    let c2sq = r2.add(&rg.scale(&two.mul(&b).neg())).add(&g2.scale(&b.mul(&b)));
-    let delta = m([1, 1, 0, 0, 0], two.mul(kappa).neg())
-        .add(&m([0, 2, 0, 0, 0], kappa.mul(kappa).sub(&two.mul(kappa).mul(&a))));
     let after = c1sq.add(&delta);
     let factor = two.mul(weight);
     let pow = |x: &Poly<T>, n: usize| (0..n).fold(Poly::constant(T::one()), |acc, _| acc.mul(x));

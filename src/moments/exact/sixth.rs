@@ -12,6 +12,7 @@
 //! (c^6: 6, S3: 6), the range of the moment table.
 
 use super::field::Field;
+use super::kinematics::{Kinematics, kinematics};
 use super::poly::{GaussianMoments, Poly};
 use super::{ExactParameters, Surd, check_theta};
 use crate::error::Result;
@@ -51,17 +52,8 @@ pub fn pair_integrals<T: Field>(d: usize, theta_i: &T, theta_j: &T, kappa: &T, w
     let b = theta_i.div(&s);
     let big_b = theta_i.mul(theta_j).div(&s);
     let gauss = GaussianMoments::new(d, &s, &big_b);
-    let m = |e: [u8; 5], c: T| Poly::monomial(e, c);
-    // R^2, R.g, g^2 in the invariants (R1, g1, u = |R_perp|^2, v = |g_perp|^2, w = R_perp.g_perp)
-    let r2 = m([2, 0, 0, 0, 0], T::one()).add(&m([0, 0, 1, 0, 0], T::one()));
-    let rg = m([1, 1, 0, 0, 0], T::one()).add(&m([0, 0, 0, 0, 1], T::one()));
-    let g2 = m([0, 2, 0, 0, 0], T::one()).add(&m([0, 0, 0, 1, 0], T::one()));
+    let Kinematics { c1sq, c2sq, delta } = kinematics(&a, &b, kappa);
     let two = T::int(2);
-    let c1sq = r2.add(&rg.scale(&two.mul(&a))).add(&g2.scale(&a.mul(&a)));
-    let c2sq = r2.add(&rg.scale(&two.mul(&b).neg())).add(&g2.scale(&b.mul(&b)));
-    // Delta = c1''^2 - c1^2 = -2 kappa g1 (R1 + a g1) + kappa^2 g1^2
-    let delta = m([1, 1, 0, 0, 0], two.mul(kappa).neg())
-        .add(&m([0, 2, 0, 0, 0], kappa.mul(kappa).sub(&two.mul(kappa).mul(&a))));
     let three = T::int(3);
     let c1sq2 = c1sq.mul(&c1sq);
     let delta2 = delta.mul(&delta);
