@@ -8,6 +8,9 @@ pub fn dashed(alpha: f64) -> bool {
     alpha > 0.85
 }
 
+/// The smallest x gap between two symbols of one transient layer, as a fraction of the x range.
+pub const TRANSIENT_SYMBOL_GAP: f64 = 0.03;
+
 /// The symbol of a simulation method in the figures.
 pub fn symbol(method: Method) -> &'static str {
     match method {
@@ -89,7 +92,7 @@ pub fn caption(figure: Figure, preset: &Preset, methods: &[Method]) -> String {
     if has(Method::DsmcExact) {
         sims.push(format!(
             "DSMC of the Enskog–Fokker–Planck equation with the exact bath, eq. (10) ({}; {})",
-            if steady { symbol(Method::DsmcExact) } else { "grey dashed" },
+            if steady { symbol(Method::DsmcExact) } else { "filled orange circles" },
             size(dsmc.particles, dsmc.replicas, dsmc.duration)
         ));
     }
@@ -97,13 +100,13 @@ pub fn caption(figure: Figure, preset: &Preset, methods: &[Method]) -> String {
         sims.push(format!(
             "DSMC with the MD kick of interval Δt = {} t0 ({}; MD's N)",
             preset.kick_dt,
-            if steady { symbol(Method::Dsmc) } else { "orange dashed" }
+            if steady { symbol(Method::Dsmc) } else { "open orange triangles" }
         ));
     }
     if has(Method::Md) {
         sims.push(format!(
             "event-driven MD with the same kick ({}; {})",
-            if steady { symbol(Method::Md) } else { "grey squares" },
+            if steady { symbol(Method::Md) } else { "open grey squares" },
             size(md.particles, md.replicas, md.duration)
         ));
     }
@@ -113,6 +116,11 @@ pub fn caption(figure: Figure, preset: &Preset, methods: &[Method]) -> String {
         s.push_str(". Error bars: one standard error");
         if steady {
             s.push_str(" (symbols of one abscissa are set slightly apart so that their bars do not overlap)");
+        } else {
+            s.push_str(&format!(
+                " (symbols at most one per {} % of the axis, the methods set slightly apart)",
+                100.0 * TRANSIENT_SYMBOL_GAP
+            ));
         }
         s.push('.');
     }

@@ -1,7 +1,8 @@
 //! The paper's layout: Figs. 3-5 three columns (φ) by three rows (T₁/T₂, λ₁, λ₂), lines for the theory
 //! (solid α = 0.8, dashed α = 0.9, as the paper), symbols with 1-s.e. error bars for DSMC (exact bath: filled
 //! circles; MD kick: open triangles) and MD (open squares), set slightly apart on x; Figs. 1-2 the transient
-//! paths (T₁/T₂, λᵢ against ξ*; T/T₀ against t/t₀). Every panel has a title; the legend and the caption sit
+//! paths (T₁/T₂, λᵢ against ξ*; T/T₀ against t/t₀), the simulations as the same symbols, thinned along x.
+//! Every panel has a title; the legend and the caption sit
 //! in a strip under the panels, so they cover no data.
 
 use std::path::{Path, PathBuf};
@@ -9,7 +10,7 @@ use std::path::{Path, PathBuf};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use super::caption::{caption, dashed, symbolic};
+use super::caption::{TRANSIENT_SYMBOL_GAP, caption, dashed, symbolic};
 use super::*;
 use crate::report::plot::{FAMILY, register_font};
 use crate::reproduce::Case;
@@ -74,8 +75,8 @@ fn transient_panels(fig: &MergedFigure, preset: &Preset) -> Result<(usize, usize
         Method::SonineNonlinear => (Kind::Dashed, PURPLE, 4),
         Method::Sonine2 => (Kind::Solid, GREEN, 3),
         Method::SonineN => (Kind::Solid, BLACK_LINE, 1),
-        Method::Dsmc => (Kind::Dashed, ORANGE, 2),
-        Method::DsmcExact => (Kind::Dashed, GREY, 2),
+        Method::Dsmc => (Kind::Triangle, ORANGE, 2),
+        Method::DsmcExact => (Kind::Circle, ORANGE, 2),
         Method::Md | Method::Maxwellian => (Kind::Square, GREY, 2),
     };
     let label = |m: Method| match m {
@@ -100,13 +101,13 @@ fn transient_panels(fig: &MergedFigure, preset: &Preset) -> Result<(usize, usize
     let layer = |m: Method, q: usize, xi: bool| -> Result<Layer> {
         let (kind, color, width) = style(m);
         let mut points = Vec::new();
-        let rows: Vec<&Row> = fig.rows.iter().filter(|r| r.method == m).collect();
-        // MD symbols every fifth sample, so that the lines under them stay visible.
-        let every = if m == Method::Md { 5 } else { 1 };
-        for r in rows.iter().step_by(every) {
+        for r in fig.rows.iter().filter(|r| r.method == m) {
             let (y, e) = quantity(r, q);
             let x = if xi { crate::reproduce::transient_xi_star(preset, r.temperature)? } else { r.x };
             points.push((x, y, e));
+        }
+        if m.is_simulation() {
+            points = thinned_apart(points, m);
         }
         Ok(Layer { label: label(m), kind, color, width, points })
     };
@@ -122,6 +123,26 @@ fn transient_panels(fig: &MergedFigure, preset: &Preset) -> Result<(usize, usize
     let layers = methods.iter().map(|&m| layer(m, 3, false)).collect::<Result<Vec<_>>>()?;
     out.push(Panel { title: title.into(), x: symbolic("t/t0"), y: symbolic(NAMES[3]), layers });
     Ok((1, 1, out))
+}
+
+/// The symbols of a transient, thinned so that consecutive ones are at least `TRANSIENT_SYMBOL_GAP` of the x
+/// range apart (the late samples pile up at the steady ξ*), and set apart by method (exact DSMC, kick DSMC, MD)
+/// so that their error bars do not overlap.
+fn thinned_apart(points: Vec<(f64, f64, f64)>, m: Method) -> Vec<(f64, f64, f64)> {
+    let r = range(points.iter().map(|p| p.0));
+    let span = r.end - r.start;
+    let shift = match m {
+        Method::DsmcExact => -0.006,
+        Method::Dsmc => 0.0,
+        _ => 0.006,
+    } * span;
+    let mut out: Vec<(f64, f64, f64)> = Vec::new();
+    for p in points {
+        if out.last().is_none_or(|l| (p.0 + shift - l.0).abs() >= TRANSIENT_SYMBOL_GAP * span) {
+            out.push((p.0 + shift, p.1, p.2));
+        }
+    }
+    out
 }
 
 /// The panels of a steady figure (Figs. 3-5): rows T₁/T₂, λ₁, λ₂, columns φ.
