@@ -12,6 +12,7 @@ MD kick, MD, and the differences
     kick          = DSMC(kick) - DSMC(exact) (the finite kick interval; steady figures only: in a transient the
                                             kicked samples are stamped dt/2 earlier)
     theory - MD                            (the paper's comparison; = Sonine + kick + Enskog)
+    Maxwellian - DSMC(exact)               (T1/T2 only: what neglecting the cumulants costs, Sec. V)
 each as value ± one standard error (errors of independent runs added in quadrature).
 For the transients (t/t0) T/T0 as well. Then, per (phi, alpha, quantity), the mean of each difference over the abscissae with the standard error of
 that mean and chi2/n of the differences against their errors (about 1 if the difference is zero).
@@ -28,6 +29,7 @@ DIFFS = (
     ("Enskog error", "dsmc", "md"),
     ("kick", "dsmc", "dsmc-exact"),
     ("theory - MD", "theory", "md"),
+    ("Maxwellian - DSMC", "maxwellian", "dsmc-exact"),
 )
 
 
@@ -127,7 +129,11 @@ def main():
             return lagrange(xs, [float(r[q]) for r in series[method]], float(m[other]["x"])), 0.0
 
         for q, label in quantities:
-            ds = [diff(at(a, q, b), at(b, q, a)) for _, a, b in DIFFS]
+            # The Maxwellian has lambda_i = 0 by construction: only its T1/T2 is a prediction.
+            ds = [
+                diff(at(a, q, b), at(b, q, a)) if a != "maxwellian" or q == "temperature_ratio" else None
+                for _, a, b in DIFFS
+            ]
             for window in windows(series is not None, x):
                 groups[(phi, alpha, case, window, label)].append(ds)
             if i % args.every:
