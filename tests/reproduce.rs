@@ -493,3 +493,18 @@ fn point_files_with_the_old_method_spellings_still_merge() {
     assert_eq!(numbers(&dir, "fig3"), before);
     let _ = std::fs::remove_dir_all(dir);
 }
+
+/// A simulation interrupted before it has a steady sample is stopped, not failed: `compute` returns `None`
+/// (nothing is written, the next run redoes the job) for every simulation method, steady and transient,
+/// instead of an error that the CLI would record as a point the method cannot deliver.
+#[test]
+fn an_interrupted_simulation_is_redone_not_recorded_as_a_failure() {
+    let preset = Preset::named("tiny").unwrap();
+    for method in [Method::Dsmc, Method::DsmcExact, Method::Md] {
+        for (figure, point) in [(Figure::Fig3, 0), (Figure::Fig1, 0)] {
+            let job = Job { point: enskog::reproduce::figure::points(figure, &preset).remove(point), method };
+            let r = compute(&job, &preset, &|| true);
+            assert!(matches!(r, Ok(None)), "{} {}: {:?}", figure.name(), method.name(), r.map(|v| v.map(|v| v.len())));
+        }
+    }
+}

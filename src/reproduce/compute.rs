@@ -170,14 +170,14 @@ pub fn compute(job: &Job, preset: &Preset, interrupted: &(dyn Fn() -> bool + Syn
             // The exact-in-time engine (METHODS_REVISION 4): the kick composed exactly at MD's kick times for
             // `dsmc`, the exact Ornstein-Uhlenbeck transition for `dsmc-exact` (its `dt` is bookkeeping only).
             let step = if job.method == Method::Dsmc { BathStepKind::Kick } else { BathStepKind::Exact };
-            match dsmc(&scene, preset, &size, seed, step, transient, interrupted)? {
+            match stopped_is_none(dsmc(&scene, preset, &size, seed, step, transient, interrupted), interrupted)? {
                 Some(v) => (v, size.replicas),
                 None => return Ok(None),
             }
         }
         (Method::Md, _) => {
             let size = run_size(job, preset).ok_or_else(|| Error::Unsupported("an MD job has a size".into()))?;
-            match md(&scene, preset, &size, seed, transient, interrupted)? {
+            match stopped_is_none(md(&scene, preset, &size, seed, transient, interrupted), interrupted)? {
                 Some(v) => (v, size.replicas),
                 None => return Ok(None),
             }
@@ -272,6 +272,15 @@ fn theory_transient(scene: &Scene, preset: &Preset, approximation: Approximation
 fn at_md_particles(size: &RunSize, md: &RunSize) -> RunSize {
     let replicas = (size.particles * size.replicas).div_ceil(md.particles).max(2);
     RunSize { particles: md.particles, replicas, ..*size }
+}
+
+/// A simulation that failed while being interrupted (e.g. stopped before its first steady sample) was
+/// stopped, not unable to deliver: nothing is written and the job is redone by the next run.
+fn stopped_is_none<T>(r: Result<Option<T>>, interrupted: &(dyn Fn() -> bool + Sync)) -> Result<Option<T>> {
+    match r {
+        Err(_) if interrupted() => Ok(None),
+        r => r,
+    }
 }
 
 fn dsmc(
