@@ -13,7 +13,7 @@ for f in glob.glob(d + '/*.json'):
     fig = j['job']['point']['figure']; done[(fig, m)] += 1
     c = j['rows'][0]['cpu_seconds'] if j['rows'] else 0.0
     cpu[(fig, m)] += c
-    byphi[(m, j['job']['point']['phi'], j['job']['point']['case'] is None)].append(c)
+    byphi[(m, fig, j['job']['point']['phi'])].append(c)
 need = {('fig1','md'):1,('fig2','md'):1,('fig1','dsmc'):1,('fig2','dsmc'):1,('fig1','dsmc-exact'):1,('fig2','dsmc-exact'):1}
 for fig, k in (('fig3', 7), ('fig4', 6), ('fig5', 3)):
     for m in ('md', 'dsmc', 'dsmc-exact'):
@@ -23,7 +23,7 @@ print('|---|---|---:|---:|')
 for key in sorted(need):
     print(f'| {key[0]} | {key[1]} | {done[key]} / {need[key]} | {cpu[key]:.0f} |')
 print()
-print('| method | phi | transient | jobs | mean CPU-s per job |')
+print('| method | figure | phi | jobs | mean CPU-s per job |')
 print('|---|---|---|---:|---:|')
 for k in sorted(byphi):
     v = byphi[k]; print(f'| {k[0]} | {k[1]} | {k[2]} | {len(v)} | {sum(v)/len(v):.0f} |')
