@@ -131,11 +131,7 @@ fn transient_panels(fig: &MergedFigure, preset: &Preset) -> Result<(usize, usize
 fn thinned_apart(points: Vec<(f64, f64, f64)>, m: Method) -> Vec<(f64, f64, f64)> {
     let r = range(points.iter().map(|p| p.0));
     let span = r.end - r.start;
-    let shift = match m {
-        Method::DsmcExact => -0.006,
-        Method::Dsmc => 0.0,
-        _ => 0.006,
-    } * span;
+    let shift = symbol_offset(m) * span;
     let mut out: Vec<(f64, f64, f64)> = Vec::new();
     for p in points {
         if out.last().is_none_or(|l| (p.0 + shift - l.0).abs() >= TRANSIENT_SYMBOL_GAP * span) {
@@ -143,6 +139,16 @@ fn thinned_apart(points: Vec<(f64, f64, f64)>, m: Method) -> Vec<(f64, f64, f64)
         }
     }
     out
+}
+
+/// Where a simulation's symbol sits beside its abscissa, as a fraction of the x range: exact DSMC left, kick
+/// DSMC on it, MD right, so that the error bars of one abscissa do not overlap.
+fn symbol_offset(m: Method) -> f64 {
+    match m {
+        Method::DsmcExact => -0.006,
+        Method::Dsmc => 0.0,
+        _ => 0.006,
+    }
 }
 
 /// The panels of a steady figure (Figs. 3-5): rows T₁/T₂, λ₁, λ₂, columns φ.
@@ -181,9 +187,21 @@ fn steady_panels(fig: &MergedFigure, preset: &Preset, case: Case) -> (usize, usi
                 push(format!("Maxwellian, {a}"), Kind::Dotted, GREY, 2, maxwellian);
                 // Symbols of one abscissa set apart by 1.2 % of the range: exact DSMC, kick DSMC, MD.
                 let d = if dashed { 0.006 } else { -0.006 };
-                push(format!("DSMC exact bath, {a}"), Kind::Circle, color, 2, pick(Method::DsmcExact, d - 0.006));
-                push(format!("DSMC MD kick, {a}"), Kind::Triangle, color, 2, pick(Method::Dsmc, d));
-                push(format!("MD, {a}"), Kind::Square, color, 2, pick(Method::Md, d + 0.006));
+                push(
+                    format!("DSMC exact bath, {a}"),
+                    Kind::Circle,
+                    color,
+                    2,
+                    pick(Method::DsmcExact, d + symbol_offset(Method::DsmcExact)),
+                );
+                push(
+                    format!("DSMC MD kick, {a}"),
+                    Kind::Triangle,
+                    color,
+                    2,
+                    pick(Method::Dsmc, d + symbol_offset(Method::Dsmc)),
+                );
+                push(format!("MD, {a}"), Kind::Square, color, 2, pick(Method::Md, d + symbol_offset(Method::Md)));
             }
             let title = format!("case {case}, φ = {phi}");
             out.push(Panel { title, x: param.clone(), y: symbolic(name), layers });
