@@ -161,6 +161,60 @@ impl Offsets {
     }
 }
 
+/// Candidates per batch of [`scan_offsets`] (a full 27-cell scan at φ = 0.2 meets about 11).
+const BATCH: usize = 16;
+
+/// A batch of candidate partners of one particle: separations r = x_j − x_i (+ shift), relative velocities
+/// w = v_j − v_i, contact distances and indices.
+struct Batch {
+    r: [[f64; BATCH]; 3],
+    w: [[f64; BATCH]; 3],
+    sigma: [f64; BATCH],
+    j: [u32; BATCH],
+    len: usize,
+}
+
+impl Batch {
+    #[inline(always)]
+    fn new() -> Batch {
+        Batch { r: [[0.0; BATCH]; 3], w: [[0.0; BATCH]; 3], sigma: [0.0; BATCH], j: [0; BATCH], len: 0 }
+    }
+
+    /// Solve every pair of the batch and offer it to the running best, then empty the batch. The contact time
+    /// is that of [`contact_time`](super::collision::contact_time) operation for operation (an approaching
+    /// pair, b < 0, that overlaps collides at once; otherwise the smaller root when the discriminant is
+    /// positive), computed for every lane and masked to ∞ where there is none, so no lane branches; the
+    /// minimum is [`better`]'s. Pairs beyond the window or the running best lose in [`better`], so no horizon
+    /// filter is needed for the result.
+    #[inline(always)]
+    fn solve(&mut self, now: f64, window: f64, best_t: &mut f64, best_j: &mut u32) {
+        let len = self.len;
+        let mut times = [f64::INFINITY; BATCH];
+        // Lanes up to the next multiple of 4 (the rest of the batch is never read).
+        let lanes = (len + 3) & !3;
+        for k in 0..lanes.min(BATCH) {
+            let (r0, r1, r2) = (self.r[0][k], self.r[1][k], self.r[2][k]);
+            let (w0, w1, w2) = (self.w[0][k], self.w[1][k], self.w[2][k]);
+            let b = r0 * w0 + r1 * w1 + r2 * w2;
+            let sg = self.sigma[k];
+            let c = r0 * r0 + r1 * r1 + r2 * r2 - sg * sg;
+            let ww = w0 * w0 + w1 * w1 + w2 * w2;
+            let disc = b * b - ww * c;
+            let root = c / (disc.max(0.0).sqrt() - b);
+            let t = if c <= 0.0 { 0.0 } else { root };
+            let valid = (b < 0.0) & ((c <= 0.0) | (disc > 0.0)) & (k < len);
+            times[k] = if valid { now + t } else { f64::INFINITY };
+        }
+        for k in 0..len {
+            if better(times[k], self.j[k], *best_t, *best_j, window) {
+                *best_t = times[k];
+                *best_j = self.j[k];
+            }
+        }
+        self.len = 0;
+    }
+}
+
 /// Improve p's collision candidate with the particles of the cells at the given offsets from i's cell.
 /// The periodic image of each neighbouring cell follows from its offset (a wrapped offset shifts by ±L),
 /// so no minimum-image branches are needed per pair; a pair is only solved for its contact time when the
@@ -202,48 +256,84 @@ pub(super) fn scan_offsets<const RECORD: bool>(
     // are empty, and an unpredictable loop exit per empty cell cost more than the pairs); then one flat loop
     // over their members. The candidates are those of all the cells, and `offer` does not depend on their
     // order, so the prediction is the same.
+    // Each cell's image shift is kept as its offsets' positions (kx | ky << 2 | kz << 4) and looked up per cell.
     let mut heads = [NONE; 27];
-    let mut bases = [[0.0f64; 3]; 27];
+    let mut codes = [0u8; 27];
     let mut m = 0;
     for kz in 0..off[2].len {
         for ky in 0..off[1].len {
             for kx in 0..off[0].len {
                 let h = cells.head[cells.index([coord[0][kx], coord[1][ky], coord[2][kz]])];
                 heads[m] = h;
-                bases[m] = [shift[0][kx], shift[1][ky], shift[2][kz]];
+                codes[m] = (kx | ky << 2 | kz << 4) as u8;
                 m += (h != NONE) as usize;
             }
         }
     }
+    let base_of = |code: u8| {
+        let code = code as usize;
+        [shift[0][code & 3], shift[1][(code >> 2) & 3], shift[2][code >> 4]]
+    };
     let n = st.len();
     let (x, v, t, species, next) = (&st.x, &st.v, &st.t[..n], &st.species[..n], &cells.next[..n]);
     let (x0, x1, x2, v0, v1, v2) = (&x[0][..n], &x[1][..n], &x[2][..n], &v[0][..n], &v[1][..n], &v[2][..n]);
-    for (&head, base) in heads[..m].iter().zip(&bases[..m]) {
-        let mut jj = head;
-        while jj != NONE {
-            let j = jj as usize;
-            // The cell lists hold only particle indices < n (Cells::insert), so the slices of length n are
-            // indexed in bounds; the checks are left to the optimiser.
-            jj = next[j];
-            if j == i {
-                continue;
-            }
-            let dt = now - t[j];
-            let w = [v0[j] - vi[0], v1[j] - vi[1], v2[j] - vi[2]];
-            // (x_j - x_i) + shift: antisymmetric in i and j, as in the bulk search (snapshot.rs).
-            let r = [
-                (x0[j] + v0[j] * dt - pi[0]) + base[0],
-                (x1[j] + v1[j] * dt - pi[1]) + base[1],
-                (x2[j] + v2[j] * dt - pi[2]) + base[2],
-            ];
-            let until = if RECORD { window } else { best_t };
-            let sg = sigma[si + species[j] as usize];
-            if let Some(t) = offer(r, w, sg, j, now, until, window, &mut best_t, &mut best_j)
-                && RECORD
-            {
-                met.push((j as u32, t));
+    if RECORD {
+        for (&head, &code) in heads[..m].iter().zip(&codes[..m]) {
+            let base = base_of(code);
+            let mut jj = head;
+            while jj != NONE {
+                let j = jj as usize;
+                // The cell lists hold only particle indices < n (Cells::insert), so the slices of length n are
+                // indexed in bounds; the checks are left to the optimiser.
+                jj = next[j];
+                if j == i {
+                    continue;
+                }
+                let dt = now - t[j];
+                let w = [v0[j] - vi[0], v1[j] - vi[1], v2[j] - vi[2]];
+                // (x_j - x_i) + shift: antisymmetric in i and j, as in the bulk search (snapshot.rs).
+                let r = [
+                    (x0[j] + v0[j] * dt - pi[0]) + base[0],
+                    (x1[j] + v1[j] * dt - pi[1]) + base[1],
+                    (x2[j] + v2[j] * dt - pi[2]) + base[2],
+                ];
+                let sg = sigma[si + species[j] as usize];
+                if let Some(t) = offer(r, w, sg, j, now, window, window, &mut best_t, &mut best_j) {
+                    met.push((j as u32, t));
+                }
             }
         }
+    } else {
+        // The members of the cells are gathered into a batch (separation, relative velocity, contact distance),
+        // then every pair of the batch is solved without branches and the earliest kept: the same contact times
+        // as `offer` (the arithmetic of `contact_time`) and the same order-independent minimum.
+        let mut batch = Batch::new();
+        for (&head, &code) in heads[..m].iter().zip(&codes[..m]) {
+            let base = base_of(code);
+            let mut jj = head;
+            while jj != NONE {
+                let j = jj as usize;
+                jj = next[j];
+                if j == i {
+                    continue;
+                }
+                let dt = now - t[j];
+                let k = batch.len;
+                batch.w[0][k] = v0[j] - vi[0];
+                batch.w[1][k] = v1[j] - vi[1];
+                batch.w[2][k] = v2[j] - vi[2];
+                batch.r[0][k] = (x0[j] + v0[j] * dt - pi[0]) + base[0];
+                batch.r[1][k] = (x1[j] + v1[j] * dt - pi[1]) + base[1];
+                batch.r[2][k] = (x2[j] + v2[j] * dt - pi[2]) + base[2];
+                batch.sigma[k] = sigma[si + species[j] as usize];
+                batch.j[k] = j as u32;
+                batch.len += 1;
+                if batch.len == BATCH {
+                    batch.solve(now, window, &mut best_t, &mut best_j);
+                }
+            }
+        }
+        batch.solve(now, window, &mut best_t, &mut best_j);
     }
     if best_j != p.partner {
         p.t_collision = best_t;
