@@ -4,12 +4,11 @@
 //! 8 in d = 2) and offered to both partners.
 //!
 //! The pair separation is formed as (x_j − x_i) + shift, which is exactly antisymmetric in i and j, and the
-//! relative velocity as v_j − v_i; the contact time of [`pair_time`] is then the same bit for bit from either
+//! relative velocity as v_j − v_i; the contact time of [`pair_time`](super::collision::pair_time) is then the same bit for bit from either
 //! side. With the order-independent (time, index) minimum of [`better`], each particle gets the prediction a
 //! full 27-cell scan from its side gives (checked against it in debug builds).
 
 use super::cells::Cells;
-use super::collision::pair_time;
 use super::half_shell::{Forward, PackedGrid};
 use super::state::State;
 
@@ -78,6 +77,7 @@ impl Snapshot {
         let (rec, best, start) = (&self.rec, &mut self.best[..], &self.start);
         let grid = PackedGrid { n: cells.n, l, start };
         let mut f = Forward::new();
+        let mut batch = Pairs::new();
         // Each non-empty cell once: from its first record to the next cell's.
         let mut a = 0;
         while a < n {
@@ -86,19 +86,26 @@ impl Snapshot {
             let b = start[k + 1] as usize;
             for p in a..b {
                 for q in p + 1..b {
-                    solve(rec, best, p, q, [0.0; 3], sigma, ns, window);
+                    batch.push(rec, p, q, [0.0; 3], sigma, ns);
+                    if batch.len == PAIRS {
+                        batch.solve(rec, best, window);
+                    }
                 }
             }
             grid.forward([c[0] as usize, c[1] as usize, c[2] as usize], k, &mut f);
             for (&(a2, b2), &sh) in f.ranges[..f.len].iter().zip(&f.shifts[..f.len]) {
                 for p in a..b {
                     for q in a2..b2 {
-                        solve(rec, best, p, q, sh, sigma, ns, window);
+                        batch.push(rec, p, q, sh, sigma, ns);
+                        if batch.len == PAIRS {
+                            batch.solve(rec, best, window);
+                        }
                     }
                 }
             }
             a = b;
         }
+        batch.solve(rec, best, window);
     }
 
     /// (particle, window time, partner) of every particle with a candidate inside the window.
@@ -107,30 +114,71 @@ impl Snapshot {
     }
 }
 
-/// Records p and q (q's cell shifted by `shift` from p's): the contact time, offered to both.
-#[allow(clippy::too_many_arguments)]
-#[inline(always)]
-fn solve(
-    rec: &[[f64; 8]],
-    best: &mut [(f64, u32)],
-    p: usize,
-    q: usize,
-    shift: [f64; 3],
-    sigma: &[f64],
-    ns: usize,
-    window: f64,
-) {
-    let (a, b) = (&rec[p], &rec[q]);
-    let r = [(b[0] - a[0]) + shift[0], (b[1] - a[1]) + shift[1], (b[2] - a[2]) + shift[2]];
-    let w = [b[3] - a[3], b[4] - a[4], b[5] - a[5]];
-    // The window as horizon: few pairs pass the filter in a window, and reading both bests first cost more.
-    if let Some(t) = pair_time(r, w, sigma[a[6] as usize * ns + b[6] as usize], window) {
-        let (ip, iq) = (a[7] as u32, b[7] as u32);
-        if better(t, iq, best[p].0, best[p].1, window) {
-            best[p] = (t, iq);
+/// Pairs per batch of the pair search.
+const PAIRS: usize = 16;
+
+/// A batch of record pairs (p, q) of the pair search: separation r = (x_q − x_p) + shift, relative velocity
+/// w = v_q − v_p and contact distance.
+struct Pairs {
+    r: [[f64; PAIRS]; 3],
+    w: [[f64; PAIRS]; 3],
+    sigma: [f64; PAIRS],
+    pq: [(u32, u32); PAIRS],
+    len: usize,
+}
+
+impl Pairs {
+    fn new() -> Pairs {
+        Pairs { r: [[0.0; PAIRS]; 3], w: [[0.0; PAIRS]; 3], sigma: [0.0; PAIRS], pq: [(0, 0); PAIRS], len: 0 }
+    }
+
+    /// Records p and q (q's cell shifted by `shift` from p's).
+    #[inline(always)]
+    fn push(&mut self, rec: &[[f64; 8]], p: usize, q: usize, shift: [f64; 3], sigma: &[f64], ns: usize) {
+        let (a, b) = (&rec[p], &rec[q]);
+        let k = self.len;
+        for x in 0..3 {
+            self.r[x][k] = (b[x] - a[x]) + shift[x];
+            self.w[x][k] = b[3 + x] - a[3 + x];
         }
-        if better(t, ip, best[q].0, best[q].1, window) {
-            best[q] = (t, ip);
+        self.sigma[k] = sigma[a[6] as usize * ns + b[6] as usize];
+        self.pq[k] = (p as u32, q as u32);
+        self.len += 1;
+    }
+
+    /// The contact time of every pair (that of [`pair_time`](super::collision::pair_time) with the window as horizon, operation for
+    /// operation, masked to ∞ where there is none, so no lane branches), offered to both records; then empty.
+    #[inline(always)]
+    fn solve(&mut self, rec: &[[f64; 8]], best: &mut [(f64, u32)], window: f64) {
+        let len = self.len;
+        let mut times = [f64::INFINITY; PAIRS];
+        let lanes = ((len + 3) & !3).min(PAIRS);
+        for k in 0..lanes {
+            let (r0, r1, r2) = (self.r[0][k], self.r[1][k], self.r[2][k]);
+            let (w0, w1, w2) = (self.w[0][k], self.w[1][k], self.w[2][k]);
+            let b = r0 * w0 + r1 * w1 + r2 * w2;
+            let sg = self.sigma[k];
+            let c = r0 * r0 + r1 * r1 + r2 * r2 - sg * sg;
+            let ww = w0 * w0 + w1 * w1 + w2 * w2;
+            let disc = b * b - ww * c;
+            let root = c / (disc.max(0.0).sqrt() - b);
+            let t = if c <= 0.0 { 0.0 } else { root };
+            let valid = (b < 0.0) & (c <= -2.0 * b * window) & ((c <= 0.0) | (disc > 0.0)) & (k < len);
+            times[k] = if valid { t } else { f64::INFINITY };
         }
+        for k in 0..len {
+            let t = times[k];
+            if t < window {
+                let (p, q) = (self.pq[k].0 as usize, self.pq[k].1 as usize);
+                let (ip, iq) = (rec[p][7] as u32, rec[q][7] as u32);
+                if better(t, iq, best[p].0, best[p].1, window) {
+                    best[p] = (t, iq);
+                }
+                if better(t, ip, best[q].0, best[q].1, window) {
+                    best[q] = (t, ip);
+                }
+            }
+        }
+        self.len = 0;
     }
 }
