@@ -28,7 +28,8 @@ pub fn better(t: f64, j: u32, best_t: f64, best_j: u32, window: f64) -> bool {
 pub struct Snapshot {
     /// Records of cell k are `rec[start[k]..start[k + 1]]`.
     start: Vec<u32>,
-    /// x, y, z, vx, vy, vz, species, particle index: one 64-byte record per particle, ascending index within a cell.
+    /// x, y, z, vx, vy, vz, species, particle index (the last two as the bits of the f64): one 64-byte record per
+    /// particle, ascending index within a cell.
     rec: Vec<[f64; 8]>,
     /// The best candidate (window time, partner index) of each record.
     best: Vec<(f64, u32)>,
@@ -62,8 +63,8 @@ impl Snapshot {
                 st.v[0][i],
                 st.v[1][i],
                 st.v[2][i],
-                st.species[i] as f64,
-                i as f64,
+                f64::from_bits(st.species[i] as u64),
+                f64::from_bits(i as u64),
             ];
         }
     }
@@ -81,7 +82,7 @@ impl Snapshot {
         // Each non-empty cell once: from its first record to the next cell's.
         let mut a = 0;
         while a < n {
-            let c = cells.coord[rec[a][7] as usize];
+            let c = cells.coord[rec[a][7].to_bits() as usize];
             let k = cells.index(c);
             let b = start[k + 1] as usize;
             for p in a..b {
@@ -110,7 +111,7 @@ impl Snapshot {
 
     /// (particle, window time, partner) of every particle with a candidate inside the window.
     pub fn candidates(&self) -> impl Iterator<Item = (usize, f64, u32)> + '_ {
-        self.rec.iter().zip(&self.best).filter(|(_, b)| b.1 != NONE).map(|(r, b)| (r[7] as usize, b.0, b.1))
+        self.rec.iter().zip(&self.best).filter(|(_, b)| b.1 != NONE).map(|(r, b)| (r[7].to_bits() as usize, b.0, b.1))
     }
 }
 
@@ -141,7 +142,7 @@ impl Pairs {
             self.r[x][k] = (b[x] - a[x]) + shift[x];
             self.w[x][k] = b[3 + x] - a[3 + x];
         }
-        self.sigma[k] = sigma[a[6] as usize * ns + b[6] as usize];
+        self.sigma[k] = sigma[a[6].to_bits() as usize * ns + b[6].to_bits() as usize];
         self.pq[k] = (p as u32, q as u32);
         self.len += 1;
     }
@@ -170,7 +171,7 @@ impl Pairs {
             let t = times[k];
             if t < window {
                 let (p, q) = (self.pq[k].0 as usize, self.pq[k].1 as usize);
-                let (ip, iq) = (rec[p][7] as u32, rec[q][7] as u32);
+                let (ip, iq) = (rec[p][7].to_bits() as u32, rec[q][7].to_bits() as u32);
                 if better(t, iq, best[p].0, best[p].1, window) {
                     best[p] = (t, iq);
                 }
