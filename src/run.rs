@@ -63,6 +63,13 @@ impl<'a, R> Hooks<'a, R> {
 /// Run every replica to completion (or until interrupted), in parallel; results in replica order. The
 /// first error of any replica is returned.
 pub fn drive<R: Replica>(replicas: Vec<R>, hooks: &Hooks<'_, R>) -> Result<Vec<Slot<R>>> {
+    // Driven from a worker of the pool: a replica's own parallel loops (the MD kick, once per window) then run on
+    // the pool directly, instead of being handed over from the calling thread and waited for every time (two
+    // futex calls and a wake-up per loop, measured 6 % of md-dilute's CPU time on one thread).
+    rayon::scope(|_| drive_on_pool(replicas, hooks))
+}
+
+fn drive_on_pool<R: Replica>(replicas: Vec<R>, hooks: &Hooks<'_, R>) -> Result<Vec<Slot<R>>> {
     let base: Vec<u64> = replicas.iter().map(|r| r.work_done()).collect();
     let done = AtomicU64::new(base.iter().sum());
     replicas
