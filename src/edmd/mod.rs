@@ -14,8 +14,8 @@
 //! cell crossing. Stale events are recognised cheaply: every entry carries the particle's *generation*
 //! (bumped at each re-prediction) and the predicted partner's *collision counter* (bumped at each of its
 //! collisions). After a collision both partners are re-predicted; after a cell crossing only the newly
-//! adjacent slab of cells is scanned. Every scan uses one pair kernel ([`collision::pair_time`]) and one
-//! crossing solver.
+//! adjacent slab of cells is scanned. Every scan uses one pair kernel ([`collision::pair_time`], or its
+//! branch-free batch form [`batch`], same times bit for bit) and one crossing solver.
 //!
 //! Units: m0 = σ0 = T0 = 1 in code, so code time is τ = σ0 (m0/T0)^{1/2}. The paper's time unit (Sec. IV.A) is
 //! t0 = σ0 (m0/(2T0))^{1/2} = τ/√2, i.e. t/t0 = √2 t/τ. The `[md]` table gives times in t0; the scene layer
@@ -25,11 +25,12 @@
 //! Modules: [`config`] (the typed run specification), [`state`] (positions, velocities, counters), [`start`] (the
 //! initial configuration: lattice, random insertion, growth), [`cells`] (cell lists and the binning helper), [`events`]
 //! (queue), [`half_shell`] (the forward half shell of a packed grid), [`slot_grid`] (the ghosted fixed-slot grid of the
-//! list build), [`collision`] (pair kernel and the collision rule), [`kick`] (thermostats), [`engine`] (setup,
+//! list build), [`collision`] (pair kernel and the collision rule), [`batch`] (pair kernel in branch-free batches), [`kick`] (thermostats), [`engine`] (setup,
 //! propagation, finish), [`predict`] (next collision and crossing of a particle), [`streams`] (random streams), [`verlet`] (neighbour list for the bulk re-prediction), [`observables`] (samples, observers,
 //! statistics), [`replica`] (one replica's segment loop), [`driver`] (the run on `run::drive_saved`), [`checkpoint`] (bit-exact serialisation).
 //! The JSON and table of `enskog md` are `report::md` (in the report layer).
 
+pub mod batch;
 pub mod cells;
 pub mod checkpoint;
 pub mod collision;

@@ -1,6 +1,7 @@
 //! Event prediction: a particle's next collision (the cell scan and the neighbour-list pass share one pair
 //! kernel and one order-independent minimum) and its next cell crossing, inside the current window.
 
+use super::batch::Batch;
 use super::cells::Cells;
 use super::collision::pair_time;
 use super::snapshot::better;
@@ -101,23 +102,17 @@ pub(super) fn cell_shift(st: &State, cells: &Cells, i: usize, j: usize) -> Optio
     if adjacent { Some(shift) } else { None }
 }
 
-/// The contact time of i (at `pi`, velocity `vi`, species row `si`) and j (shifted by `shift`) at window time 0,
-/// if within `horizon`: the separation (x_j − x_i) + shift and [`pair_time`], as in every scan.
-#[allow(clippy::too_many_arguments)]
+/// Separation r = (x_j − x_i) + shift and relative velocity w = v_j − v_i of i and j at window time 0 (both
+/// synchronised), j's cell shifted by `shift` as in every scan.
 #[inline(always)]
-pub(super) fn listed_pair_time(
-    st: &State,
-    sigma: &[f64],
-    si: usize,
-    pi: [f64; 3],
-    vi: [f64; 3],
-    j: usize,
-    shift: [f64; 3],
-    horizon: f64,
-) -> Option<f64> {
-    let w = [st.v[0][j] - vi[0], st.v[1][j] - vi[1], st.v[2][j] - vi[2]];
-    let r = [(st.x[0][j] - pi[0]) + shift[0], (st.x[1][j] - pi[1]) + shift[1], (st.x[2][j] - pi[2]) + shift[2]];
-    pair_time(r, w, sigma[si + st.species[j] as usize], horizon)
+pub(super) fn listed_separation(st: &State, i: usize, j: usize, shift: [f64; 3]) -> ([f64; 3], [f64; 3]) {
+    let w = [st.v[0][j] - st.v[0][i], st.v[1][j] - st.v[1][i], st.v[2][j] - st.v[2][i]];
+    let r = [
+        (st.x[0][j] - st.x[0][i]) + shift[0],
+        (st.x[1][j] - st.x[1][i]) + shift[1],
+        (st.x[2][j] - st.x[2][i]) + shift[2],
+    ];
+    (r, w)
 }
 
 /// Offer partner j (separation `r`, relative velocity `w`, contact distance `sg`) at window time `now` to the
@@ -161,58 +156,17 @@ impl Offsets {
     }
 }
 
-/// Candidates per batch of [`scan_offsets`] (a full 27-cell scan at φ = 0.2 meets about 11).
-const BATCH: usize = 16;
-
-/// A batch of candidate partners of one particle: separations r = x_j − x_i (+ shift), relative velocities
-/// w = v_j − v_i, contact distances and indices.
-struct Batch {
-    r: [[f64; BATCH]; 3],
-    w: [[f64; BATCH]; 3],
-    sigma: [f64; BATCH],
-    j: [u32; BATCH],
-    len: usize,
-}
-
-impl Batch {
-    #[inline(always)]
-    fn new() -> Batch {
-        Batch { r: [[0.0; BATCH]; 3], w: [[0.0; BATCH]; 3], sigma: [0.0; BATCH], j: [0; BATCH], len: 0 }
-    }
-
-    /// Solve every pair of the batch and offer it to the running best, then empty the batch. The contact time
-    /// is that of [`contact_time`](super::collision::contact_time) operation for operation (an approaching
-    /// pair, b < 0, that overlaps collides at once; otherwise the smaller root when the discriminant is
-    /// positive), computed for every lane and masked to ∞ where there is none, so no lane branches; the
-    /// minimum is [`better`]'s. Pairs beyond the window or the running best lose in [`better`], so no horizon
-    /// filter is needed for the result.
-    #[inline(always)]
-    fn solve(&mut self, now: f64, window: f64, best_t: &mut f64, best_j: &mut u32) {
-        let len = self.len;
-        let mut times = [f64::INFINITY; BATCH];
-        // Lanes up to the next multiple of 4 (the rest of the batch is never read).
-        let lanes = (len + 3) & !3;
-        for k in 0..lanes.min(BATCH) {
-            let (r0, r1, r2) = (self.r[0][k], self.r[1][k], self.r[2][k]);
-            let (w0, w1, w2) = (self.w[0][k], self.w[1][k], self.w[2][k]);
-            let b = r0 * w0 + r1 * w1 + r2 * w2;
-            let sg = self.sigma[k];
-            let c = r0 * r0 + r1 * r1 + r2 * r2 - sg * sg;
-            let ww = w0 * w0 + w1 * w1 + w2 * w2;
-            let disc = b * b - ww * c;
-            let root = c / (disc.max(0.0).sqrt() - b);
-            let t = if c <= 0.0 { 0.0 } else { root };
-            let valid = (b < 0.0) & ((c <= 0.0) | (disc > 0.0)) & (k < len);
-            times[k] = if valid { now + t } else { f64::INFINITY };
+/// Offer every candidate of the batch (partner indices as ids) to the running best, then empty it.
+#[inline(always)]
+fn offer_batch(batch: &mut Batch<u32>, now: f64, window: f64, best_t: &mut f64, best_j: &mut u32) {
+    let times = batch.times(now);
+    for (&t, &j) in times.iter().zip(&batch.id).take(batch.len) {
+        if better(t, j, *best_t, *best_j, window) {
+            *best_t = t;
+            *best_j = j;
         }
-        for k in 0..len {
-            if better(times[k], self.j[k], *best_t, *best_j, window) {
-                *best_t = times[k];
-                *best_j = self.j[k];
-            }
-        }
-        self.len = 0;
     }
+    batch.len = 0;
 }
 
 /// Improve p's collision candidate with the particles of the cells at the given offsets from i's cell.
@@ -307,7 +261,7 @@ pub(super) fn scan_offsets<const RECORD: bool>(
         // The members of the cells are gathered into a batch (separation, relative velocity, contact distance),
         // then every pair of the batch is solved without branches and the earliest kept: the same contact times
         // as `offer` (the arithmetic of `contact_time`) and the same order-independent minimum.
-        let mut batch = Batch::new();
+        let mut batch: Batch<u32> = Batch::new();
         for (&head, &code) in heads[..m].iter().zip(&codes[..m]) {
             let base = base_of(code);
             let mut jj = head;
@@ -318,22 +272,19 @@ pub(super) fn scan_offsets<const RECORD: bool>(
                     continue;
                 }
                 let dt = now - t[j];
-                let k = batch.len;
-                batch.w[0][k] = v0[j] - vi[0];
-                batch.w[1][k] = v1[j] - vi[1];
-                batch.w[2][k] = v2[j] - vi[2];
-                batch.r[0][k] = (x0[j] + v0[j] * dt - pi[0]) + base[0];
-                batch.r[1][k] = (x1[j] + v1[j] * dt - pi[1]) + base[1];
-                batch.r[2][k] = (x2[j] + v2[j] * dt - pi[2]) + base[2];
-                batch.sigma[k] = sigma[si + species[j] as usize];
-                batch.j[k] = j as u32;
-                batch.len += 1;
-                if batch.len == BATCH {
-                    batch.solve(now, window, &mut best_t, &mut best_j);
+                let w = [v0[j] - vi[0], v1[j] - vi[1], v2[j] - vi[2]];
+                let r = [
+                    (x0[j] + v0[j] * dt - pi[0]) + base[0],
+                    (x1[j] + v1[j] * dt - pi[1]) + base[1],
+                    (x2[j] + v2[j] * dt - pi[2]) + base[2],
+                ];
+                batch.push(r, w, sigma[si + species[j] as usize], j as u32);
+                if batch.is_full() {
+                    offer_batch(&mut batch, now, window, &mut best_t, &mut best_j);
                 }
             }
         }
-        batch.solve(now, window, &mut best_t, &mut best_j);
+        offer_batch(&mut batch, now, window, &mut best_t, &mut best_j);
     }
     if best_j != p.partner {
         p.t_collision = best_t;

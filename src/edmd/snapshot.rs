@@ -8,6 +8,7 @@
 //! side. With the order-independent (time, index) minimum of [`better`], each particle gets the prediction a
 //! full 27-cell scan from its side gives (checked against it in debug builds).
 
+use super::batch::Batch;
 use super::cells::Cells;
 use super::half_shell::{Forward, PackedGrid};
 use super::state::State;
@@ -78,7 +79,7 @@ impl Snapshot {
         let (rec, best, start) = (&self.rec, &mut self.best[..], &self.start);
         let grid = PackedGrid { n: cells.n, l, start };
         let mut f = Forward::new();
-        let mut batch = Pairs::new();
+        let mut batch: Batch<(u32, u32)> = Batch::new();
         // Each non-empty cell once: from its first record to the next cell's.
         let mut a = 0;
         while a < n {
@@ -87,9 +88,9 @@ impl Snapshot {
             let b = start[k + 1] as usize;
             for p in a..b {
                 for q in p + 1..b {
-                    batch.push(rec, p, q, [0.0; 3], sigma, ns);
-                    if batch.len == PAIRS {
-                        batch.solve(rec, best, window);
+                    push(&mut batch, rec, p, q, [0.0; 3], sigma, ns);
+                    if batch.is_full() {
+                        solve(&mut batch, rec, best, window);
                     }
                 }
             }
@@ -97,16 +98,16 @@ impl Snapshot {
             for (&(a2, b2), &sh) in f.ranges[..f.len].iter().zip(&f.shifts[..f.len]) {
                 for p in a..b {
                     for q in a2..b2 {
-                        batch.push(rec, p, q, sh, sigma, ns);
-                        if batch.len == PAIRS {
-                            batch.solve(rec, best, window);
+                        push(&mut batch, rec, p, q, sh, sigma, ns);
+                        if batch.is_full() {
+                            solve(&mut batch, rec, best, window);
                         }
                     }
                 }
             }
             a = b;
         }
-        batch.solve(rec, best, window);
+        solve(&mut batch, rec, best, window);
     }
 
     /// (particle, window time, partner) of every particle with a candidate inside the window.
@@ -115,71 +116,38 @@ impl Snapshot {
     }
 }
 
-/// Pairs per batch of the pair search.
-const PAIRS: usize = 16;
-
-/// A batch of record pairs (p, q) of the pair search: separation r = (x_q − x_p) + shift, relative velocity
-/// w = v_q − v_p and contact distance.
-struct Pairs {
-    r: [[f64; PAIRS]; 3],
-    w: [[f64; PAIRS]; 3],
-    sigma: [f64; PAIRS],
-    pq: [(u32, u32); PAIRS],
-    len: usize,
+/// Records p and q (q's cell shifted by `shift` from p's) into the batch.
+#[inline(always)]
+fn push(
+    batch: &mut Batch<(u32, u32)>,
+    rec: &[[f64; 8]],
+    p: usize,
+    q: usize,
+    shift: [f64; 3],
+    sigma: &[f64],
+    ns: usize,
+) {
+    let (a, b) = (&rec[p], &rec[q]);
+    let r = [(b[0] - a[0]) + shift[0], (b[1] - a[1]) + shift[1], (b[2] - a[2]) + shift[2]];
+    let w = [b[3] - a[3], b[4] - a[4], b[5] - a[5]];
+    batch.push(r, w, sigma[a[6].to_bits() as usize * ns + b[6].to_bits() as usize], (p as u32, q as u32));
 }
 
-impl Pairs {
-    fn new() -> Pairs {
-        Pairs { r: [[0.0; PAIRS]; 3], w: [[0.0; PAIRS]; 3], sigma: [0.0; PAIRS], pq: [(0, 0); PAIRS], len: 0 }
-    }
-
-    /// Records p and q (q's cell shifted by `shift` from p's).
-    #[inline(always)]
-    fn push(&mut self, rec: &[[f64; 8]], p: usize, q: usize, shift: [f64; 3], sigma: &[f64], ns: usize) {
-        let (a, b) = (&rec[p], &rec[q]);
-        let k = self.len;
-        for x in 0..3 {
-            self.r[x][k] = (b[x] - a[x]) + shift[x];
-            self.w[x][k] = b[3 + x] - a[3 + x];
-        }
-        self.sigma[k] = sigma[a[6].to_bits() as usize * ns + b[6].to_bits() as usize];
-        self.pq[k] = (p as u32, q as u32);
-        self.len += 1;
-    }
-
-    /// The contact time of every pair (that of [`pair_time`](super::collision::pair_time) with the window as horizon, operation for
-    /// operation, masked to ∞ where there is none, so no lane branches), offered to both records; then empty.
-    #[inline(always)]
-    fn solve(&mut self, rec: &[[f64; 8]], best: &mut [(f64, u32)], window: f64) {
-        let len = self.len;
-        let mut times = [f64::INFINITY; PAIRS];
-        let lanes = ((len + 3) & !3).min(PAIRS);
-        for k in 0..lanes {
-            let (r0, r1, r2) = (self.r[0][k], self.r[1][k], self.r[2][k]);
-            let (w0, w1, w2) = (self.w[0][k], self.w[1][k], self.w[2][k]);
-            let b = r0 * w0 + r1 * w1 + r2 * w2;
-            let sg = self.sigma[k];
-            let c = r0 * r0 + r1 * r1 + r2 * r2 - sg * sg;
-            let ww = w0 * w0 + w1 * w1 + w2 * w2;
-            let disc = b * b - ww * c;
-            let root = c / (disc.max(0.0).sqrt() - b);
-            let t = if c <= 0.0 { 0.0 } else { root };
-            let valid = (b < 0.0) & (c <= -2.0 * b * window) & ((c <= 0.0) | (disc > 0.0)) & (k < len);
-            times[k] = if valid { t } else { f64::INFINITY };
-        }
-        for k in 0..len {
-            let t = times[k];
-            if t < window {
-                let (p, q) = (self.pq[k].0 as usize, self.pq[k].1 as usize);
-                let (ip, iq) = (rec[p][7].to_bits() as u32, rec[q][7].to_bits() as u32);
-                if better(t, iq, best[p].0, best[p].1, window) {
-                    best[p] = (t, iq);
-                }
-                if better(t, ip, best[q].0, best[q].1, window) {
-                    best[q] = (t, ip);
-                }
+/// Every pair of the batch with a contact inside the window, offered to both records; then empty it.
+#[inline(always)]
+fn solve(batch: &mut Batch<(u32, u32)>, rec: &[[f64; 8]], best: &mut [(f64, u32)], window: f64) {
+    let times = batch.times(0.0);
+    for (&t, &(p, q)) in times.iter().zip(&batch.id).take(batch.len) {
+        if t < window {
+            let (p, q) = (p as usize, q as usize);
+            let (ip, iq) = (rec[p][7].to_bits() as u32, rec[q][7].to_bits() as u32);
+            if better(t, iq, best[p].0, best[p].1, window) {
+                best[p] = (t, iq);
+            }
+            if better(t, ip, best[q].0, best[q].1, window) {
+                best[q] = (t, ip);
             }
         }
-        self.len = 0;
     }
+    batch.len = 0;
 }
