@@ -3,7 +3,7 @@
 //! Whether a pair approaches is a coin toss, so the early exits of [`pair_time`](super::collision::pair_time)
 //! mispredict about every other pair; here every lane is computed and masked instead. The times are those of
 //! [`contact_time`](super::collision::contact_time) operation for operation, so a scan that keeps the same
-//! order-independent minimum ([`better`](super::snapshot::better)) predicts the same events bit for bit.
+//! order-independent minimum (`better`, earliest time then lowest index) predicts the same events bit for bit.
 
 /// Pairs per batch.
 pub const LANES: usize = 16;

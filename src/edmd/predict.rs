@@ -231,61 +231,43 @@ pub(super) fn scan_offsets<const RECORD: bool>(
     let n = st.len();
     let (x, v, t, species, next) = (&st.x, &st.v, &st.t[..n], &st.species[..n], &cells.next[..n]);
     let (x0, x1, x2, v0, v1, v2) = (&x[0][..n], &x[1][..n], &x[2][..n], &v[0][..n], &v[1][..n], &v[2][..n]);
-    if RECORD {
-        for (&head, &code) in heads[..m].iter().zip(&codes[..m]) {
-            let base = base_of(code);
-            let mut jj = head;
-            while jj != NONE {
-                let j = jj as usize;
-                // The cell lists hold only particle indices < n (Cells::insert), so the slices of length n are
-                // indexed in bounds; the checks are left to the optimiser.
-                jj = next[j];
-                if j == i {
-                    continue;
-                }
-                let dt = now - t[j];
-                let w = [v0[j] - vi[0], v1[j] - vi[1], v2[j] - vi[2]];
-                // (x_j - x_i) + shift: antisymmetric in i and j, as in the bulk search (snapshot.rs).
-                let r = [
-                    (x0[j] + v0[j] * dt - pi[0]) + base[0],
-                    (x1[j] + v1[j] * dt - pi[1]) + base[1],
-                    (x2[j] + v2[j] * dt - pi[2]) + base[2],
-                ];
-                let sg = sigma[si + species[j] as usize];
+    // Without RECORD the members are gathered into a batch (separation, relative velocity, contact distance) and
+    // solved without branches ([`Batch::times`]: the contact times of `offer`, bit for bit), the earliest kept by
+    // the same order-independent minimum; with RECORD each is solved up to the window end and every contact kept.
+    let mut batch: Batch<u32> = Batch::new();
+    for (&head, &code) in heads[..m].iter().zip(&codes[..m]) {
+        let base = base_of(code);
+        let mut jj = head;
+        while jj != NONE {
+            let j = jj as usize;
+            // The cell lists hold only particle indices < n (Cells::insert), so the slices of length n are indexed
+            // in bounds; the checks are left to the optimiser.
+            jj = next[j];
+            if j == i {
+                continue;
+            }
+            let dt = now - t[j];
+            let w = [v0[j] - vi[0], v1[j] - vi[1], v2[j] - vi[2]];
+            // (x_j - x_i) + shift: antisymmetric in i and j, as in the bulk search (snapshot.rs).
+            let r = [
+                (x0[j] + v0[j] * dt - pi[0]) + base[0],
+                (x1[j] + v1[j] * dt - pi[1]) + base[1],
+                (x2[j] + v2[j] * dt - pi[2]) + base[2],
+            ];
+            let sg = sigma[si + species[j] as usize];
+            if RECORD {
                 if let Some(t) = offer(r, w, sg, j, now, window, window, &mut best_t, &mut best_j) {
                     met.push((j as u32, t));
                 }
-            }
-        }
-    } else {
-        // The members of the cells are gathered into a batch (separation, relative velocity, contact distance),
-        // then every pair of the batch is solved without branches and the earliest kept: the same contact times
-        // as `offer` (the arithmetic of `contact_time`) and the same order-independent minimum.
-        let mut batch: Batch<u32> = Batch::new();
-        for (&head, &code) in heads[..m].iter().zip(&codes[..m]) {
-            let base = base_of(code);
-            let mut jj = head;
-            while jj != NONE {
-                let j = jj as usize;
-                jj = next[j];
-                if j == i {
-                    continue;
-                }
-                let dt = now - t[j];
-                let w = [v0[j] - vi[0], v1[j] - vi[1], v2[j] - vi[2]];
-                let r = [
-                    (x0[j] + v0[j] * dt - pi[0]) + base[0],
-                    (x1[j] + v1[j] * dt - pi[1]) + base[1],
-                    (x2[j] + v2[j] * dt - pi[2]) + base[2],
-                ];
-                batch.push(r, w, sigma[si + species[j] as usize], j as u32);
+            } else {
+                batch.push(r, w, sg, j as u32);
                 if batch.is_full() {
                     offer_batch(&mut batch, now, window, &mut best_t, &mut best_j);
                 }
             }
         }
-        offer_batch(&mut batch, now, window, &mut best_t, &mut best_j);
     }
+    offer_batch(&mut batch, now, window, &mut best_t, &mut best_j);
     if best_j != p.partner {
         p.t_collision = best_t;
         p.partner = best_j;
