@@ -3,7 +3,15 @@
 //! Whether a pair approaches is a coin toss, so the early exits of [`pair_time`](super::collision::pair_time)
 //! mispredict about every other pair; here every lane is computed and masked instead. The times are those of
 //! [`contact_time`](super::collision::contact_time) operation for operation, so a scan that keeps the same
-//! order-independent minimum (`better`, earliest time then lowest index) predicts the same events bit for bit.
+//! order-independent minimum ([`better`]) predicts the same events bit for bit.
+
+/// Whether candidate (t, j) beats the running best (`best_t`, `best_j`): earlier, or as early with the lower
+/// index, and inside the window. The one minimum every scan uses, so the prediction never depends on the order in
+/// which the candidates are met.
+#[inline(always)]
+pub fn better(t: f64, j: u32, best_t: f64, best_j: u32, window: f64) -> bool {
+    t < best_t || (t == best_t && j < best_j && t < window)
+}
 
 /// Pairs per batch.
 pub const LANES: usize = 16;
@@ -64,6 +72,29 @@ impl<Id: Copy + Default> Batch<Id> {
             *out = if valid { now + t } else { f64::INFINITY };
         }
         times
+    }
+}
+
+impl Batch<(u32, u32)> {
+    /// Offer every pair (a, b) of the batch with a contact inside the window (pairs solved at window time 0) to
+    /// both sides, then empty the batch: `best` is indexed by a and b, and `name` gives the index a side is known
+    /// by as the other's partner.
+    #[inline(always)]
+    pub fn offer_to_both(&mut self, best: &mut [(f64, u32)], window: f64, name: impl Fn(usize) -> u32) {
+        let times = self.times(0.0);
+        for (&t, &(a, b)) in times.iter().zip(&self.id).take(self.len) {
+            if t < window {
+                let (a, b) = (a as usize, b as usize);
+                let (na, nb) = (name(a), name(b));
+                if better(t, nb, best[a].0, best[a].1, window) {
+                    best[a] = (t, nb);
+                }
+                if better(t, na, best[b].0, best[b].1, window) {
+                    best[b] = (t, na);
+                }
+            }
+        }
+        self.len = 0;
     }
 }
 

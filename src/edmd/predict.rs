@@ -1,10 +1,9 @@
 //! Event prediction: a particle's next collision (the cell scan and the neighbour-list pass share one pair
 //! kernel and one order-independent minimum) and its next cell crossing, inside the current window.
 
-use super::batch::Batch;
+use super::batch::{Batch, better};
 use super::cells::Cells;
 use super::collision::pair_time;
-use super::snapshot::better;
 use super::state::State;
 
 /// No partner.
@@ -171,10 +170,9 @@ fn offer_batch(batch: &mut Batch<u32>, now: f64, window: f64, best_t: &mut f64, 
 
 /// Improve p's collision candidate with the particles of the cells at the given offsets from i's cell.
 /// The periodic image of each neighbouring cell follows from its offset (a wrapped offset shifts by ±L),
-/// so no minimum-image branches are needed per pair; a pair is only solved for its contact time when the
-/// necessary condition c <= -2 b h (contact within the horizon h) holds. With `RECORD` every partner met within
-/// the window also goes into `met` with its contact time (each pair then solved up to the window end instead of
-/// the running best: the same times, see `predict_from_list`).
+/// so no minimum-image branches are needed per pair; the pairs are solved in branch-free batches ([`Batch`]).
+/// With `RECORD` every partner met within the window also goes into `met` with its contact time (each pair then
+/// solved by [`offer`] up to the window end: the same times, see `predict_from_list`).
 #[allow(clippy::too_many_arguments)]
 #[inline]
 pub(super) fn scan_offsets<const RECORD: bool>(

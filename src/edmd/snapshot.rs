@@ -4,9 +4,10 @@
 //! 8 in d = 2) and offered to both partners.
 //!
 //! The pair separation is formed as (x_j − x_i) + shift, which is exactly antisymmetric in i and j, and the
-//! relative velocity as v_j − v_i; the contact time of [`pair_time`](super::collision::pair_time) is then the same bit for bit from either
-//! side. With the order-independent (time, index) minimum of [`better`], each particle gets the prediction a
-//! full 27-cell scan from its side gives (checked against it in debug builds).
+//! relative velocity as v_j − v_i; the contact time of [`pair_time`](super::collision::pair_time) is then the
+//! same bit for bit from either side. With the order-independent (time, index) minimum of
+//! [`better`](super::batch::better), each particle gets the prediction a full 27-cell scan from its side gives
+//! (checked against it in debug builds).
 
 use super::batch::Batch;
 use super::cells::Cells;
@@ -14,14 +15,6 @@ use super::half_shell::{Forward, PackedGrid};
 use super::state::State;
 
 const NONE: u32 = u32::MAX;
-
-/// Whether candidate (t, j) beats the running best (`best_t`, `best_j`): earlier, or as early with the lower
-/// index, and inside the window. The one minimum every scan uses, so the prediction never depends on the order in
-/// which the candidates are met.
-#[inline(always)]
-pub fn better(t: f64, j: u32, best_t: f64, best_j: u32, window: f64) -> bool {
-    t < best_t || (t == best_t && j < best_j && t < window)
-}
 
 /// The window-start state packed by cell (buffers kept across windows; a cache, never part of the trajectory or
 /// of a checkpoint).
@@ -90,7 +83,7 @@ impl Snapshot {
                 for q in p + 1..b {
                     push(&mut batch, rec, p, q, [0.0; 3], sigma, ns);
                     if batch.is_full() {
-                        solve(&mut batch, rec, best, window);
+                        batch.offer_to_both(best, window, |p| rec[p][7].to_bits() as u32);
                     }
                 }
             }
@@ -100,14 +93,14 @@ impl Snapshot {
                     for q in a2..b2 {
                         push(&mut batch, rec, p, q, sh, sigma, ns);
                         if batch.is_full() {
-                            solve(&mut batch, rec, best, window);
+                            batch.offer_to_both(best, window, |p| rec[p][7].to_bits() as u32);
                         }
                     }
                 }
             }
             a = b;
         }
-        solve(&mut batch, rec, best, window);
+        batch.offer_to_both(best, window, |p| rec[p][7].to_bits() as u32);
     }
 
     /// (particle, window time, partner) of every particle with a candidate inside the window.
@@ -131,23 +124,4 @@ fn push(
     let r = [(b[0] - a[0]) + shift[0], (b[1] - a[1]) + shift[1], (b[2] - a[2]) + shift[2]];
     let w = [b[3] - a[3], b[4] - a[4], b[5] - a[5]];
     batch.push(r, w, sigma[a[6].to_bits() as usize * ns + b[6].to_bits() as usize], (p as u32, q as u32));
-}
-
-/// Every pair of the batch with a contact inside the window, offered to both records; then empty it.
-#[inline(always)]
-fn solve(batch: &mut Batch<(u32, u32)>, rec: &[[f64; 8]], best: &mut [(f64, u32)], window: f64) {
-    let times = batch.times(0.0);
-    for (&t, &(p, q)) in times.iter().zip(&batch.id).take(batch.len) {
-        if t < window {
-            let (p, q) = (p as usize, q as usize);
-            let (ip, iq) = (rec[p][7].to_bits() as u32, rec[q][7].to_bits() as u32);
-            if better(t, iq, best[p].0, best[p].1, window) {
-                best[p] = (t, iq);
-            }
-            if better(t, ip, best[q].0, best[q].1, window) {
-                best[q] = (t, ip);
-            }
-        }
-    }
-    batch.len = 0;
 }

@@ -4,9 +4,8 @@
 use rayon::prelude::*;
 
 use super::Simulation;
-use crate::edmd::batch::Batch;
+use crate::edmd::batch::{Batch, better};
 use crate::edmd::predict::{NONE, Offsets, Prediction, cell_shift, listed_separation, scan_offsets};
-use crate::edmd::snapshot::better;
 
 /// Blocks of the list pass for 8192 or more pairs on more than one thread (see `predict_from_list`): enough for two
 /// cores, few enough that the per-block running bests (N entries each) stay cheap to merge.
@@ -56,21 +55,6 @@ impl Simulation {
         let blocks = if pairs >= 8192 && rayon::current_num_threads() > 1 { PAIR_BLOCKS } else { 1 };
         let solve_pairs = |range: std::ops::Range<usize>, best: &mut [(f64, u32)]| {
             let mut batch: Batch<(u32, u32)> = Batch::new();
-            let offer = |batch: &mut Batch<(u32, u32)>, best: &mut [(f64, u32)]| {
-                let times = batch.times(0.0);
-                for (&t, &(i, j)) in times.iter().zip(&batch.id).take(batch.len) {
-                    if t < window {
-                        let (i, j) = (i as usize, j as usize);
-                        if better(t, j as u32, best[i].0, best[i].1, window) {
-                            best[i] = (t, j as u32);
-                        }
-                        if better(t, i as u32, best[j].0, best[j].1, window) {
-                            best[j] = (t, i as u32);
-                        }
-                    }
-                }
-                batch.len = 0;
-            };
             for (&[i, j], &gap) in vl.pairs[range.clone()].iter().zip(&vl.gap[range]) {
                 let (i, j) = (i as usize, j as usize);
                 // Too far apart to meet in this window, or one of the two is hot.
@@ -81,11 +65,11 @@ impl Simulation {
                     let (r, w) = listed_separation(st, i, j, shift);
                     batch.push(r, w, sigma[st.species[i] as usize * ns + st.species[j] as usize], (i as u32, j as u32));
                     if batch.is_full() {
-                        offer(&mut batch, best);
+                        batch.offer_to_both(best, window, |i| i as u32);
                     }
                 }
             }
-            offer(&mut batch, best);
+            batch.offer_to_both(best, window, |i| i as u32);
         };
         let n = st.len();
         let best = &mut self.pair_best;
