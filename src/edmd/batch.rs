@@ -17,7 +17,9 @@ pub fn better(t: f64, j: u32, best_t: f64, best_j: u32, window: f64) -> bool {
 pub const LANES: usize = 16;
 
 /// Up to [`LANES`] candidate pairs: separation r = x_j − x_i (+ image shift), relative velocity w = v_j − v_i,
-/// contact distance σ_ij and an identifier of the pair.
+/// contact distance σ_ij and an identifier of the pair. A scan that runs often keeps one batch as scratch
+/// (lanes from `len` on hold whatever an earlier batch left there and are masked), so it is not zeroed per scan.
+#[derive(Debug, Clone)]
 pub struct Batch<Id: Copy + Default> {
     r: [[f64; LANES]; 3],
     w: [[f64; LANES]; 3],

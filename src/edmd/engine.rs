@@ -6,6 +6,7 @@ use rand_distr::{Distribution, StandardNormal};
 use crate::error::{Error, Result};
 use crate::observe::{CycleIntegral, Phases, Sums, powers};
 
+use super::batch::Batch;
 use super::cells::{Cells, counting_sort};
 use super::collision::resolve;
 use super::config::Config;
@@ -78,6 +79,8 @@ pub struct Simulation {
     events: Vec<Event>,
     /// The running best (time, partner) per particle of the list pass (a buffer kept across windows).
     pair_best: Vec<(f64, u32)>,
+    /// Scratch of the in-window scans (kept, so it is not zeroed per scan).
+    batch: Batch<u32>,
     /// The time integral of the power sums over the current window, while one is being averaged
     /// ([`Simulation::begin_cycle`]); ended by the kick. Never part of a checkpoint (it lives inside a segment).
     pub(crate) cycle: Option<CycleIntegral>,
@@ -213,6 +216,7 @@ impl Simulation {
             snapshot: Snapshot::default(),
             events: Vec::new(),
             pair_best: Vec::new(),
+            batch: Batch::new(),
             cycle: None,
         };
         sim.rebuild();
@@ -503,7 +507,7 @@ impl Simulation {
         {
             let ns = self.config.species.len();
             for i in 0..self.len() {
-                let p = predict(&self.state, &self.cells, &self.sigma, ns, i, 0.0, window);
+                let p = predict(&self.state, &self.cells, &self.sigma, ns, i, 0.0, window, &mut Batch::new());
                 let q = self.predictions[i];
                 assert_eq!(
                     (p.t_collision, p.partner, p.partner_collisions),
@@ -532,7 +536,8 @@ impl Simulation {
     fn repredict(&mut self, i: usize, now: f64) {
         let window = self.config.window;
         self.state.advance(i, now);
-        let p = predict(&self.state, &self.cells, &self.sigma, self.config.species.len(), i, now, window);
+        let ns = self.config.species.len();
+        let p = predict(&self.state, &self.cells, &self.sigma, ns, i, now, window, &mut self.batch);
         self.schedule(i, p);
     }
 
@@ -582,10 +587,11 @@ impl Simulation {
                 off,
                 &mut q,
                 &mut Vec::new(),
+                &mut self.batch,
             );
             q
         } else {
-            predict(&self.state, &self.cells, &self.sigma, ns, i, now, window)
+            predict(&self.state, &self.cells, &self.sigma, ns, i, now, window, &mut self.batch)
         };
         crossing(&self.state, &self.cells, i, now, window, &mut q);
         self.schedule(i, q);

@@ -54,6 +54,7 @@ pub(super) fn predict(
     i: usize,
     now: f64,
     window: f64,
+    batch: &mut Batch<u32>,
 ) -> Prediction {
     let mut p = Prediction::EMPTY;
     let z = if st.dimension == 2 { Offsets::ZERO } else { Offsets::ALL };
@@ -68,6 +69,7 @@ pub(super) fn predict(
         [Offsets::ALL, Offsets::ALL, z],
         &mut p,
         &mut Vec::new(),
+        batch,
     );
     crossing(st, cells, i, now, window, &mut p);
     p
@@ -172,7 +174,8 @@ fn offer_batch(batch: &mut Batch<u32>, now: f64, window: f64, best_t: &mut f64, 
 /// The periodic image of each neighbouring cell follows from its offset (a wrapped offset shifts by ±L),
 /// so no minimum-image branches are needed per pair; the pairs are solved in branch-free batches ([`Batch`]).
 /// With `RECORD` every partner met within the window also goes into `met` with its contact time (each pair then
-/// solved by [`offer`] up to the window end: the same times, see `predict_from_list`).
+/// solved by [`offer`] up to the window end: the same times, see `predict_from_list`). `batch` is scratch (empty on
+/// entry and on return).
 #[allow(clippy::too_many_arguments)]
 #[inline]
 pub(super) fn scan_offsets<const RECORD: bool>(
@@ -186,7 +189,9 @@ pub(super) fn scan_offsets<const RECORD: bool>(
     off: [Offsets; 3],
     p: &mut Prediction,
     met: &mut Vec<(u32, f64)>,
+    batch: &mut Batch<u32>,
 ) {
+    debug_assert_eq!(batch.len, 0);
     let pi = st.position_at(i, now);
     let vi = st.velocity(i);
     let si = st.species[i] as usize * ns;
@@ -232,7 +237,6 @@ pub(super) fn scan_offsets<const RECORD: bool>(
     // Without RECORD the members are gathered into a batch (separation, relative velocity, contact distance) and
     // solved without branches ([`Batch::times`]: the contact times of `offer`, bit for bit), the earliest kept by
     // the same order-independent minimum; with RECORD each is solved up to the window end and every contact kept.
-    let mut batch: Batch<u32> = Batch::new();
     for (&head, &code) in heads[..m].iter().zip(&codes[..m]) {
         let base = base_of(code);
         let mut jj = head;
@@ -260,12 +264,12 @@ pub(super) fn scan_offsets<const RECORD: bool>(
             } else {
                 batch.push(r, w, sg, j as u32);
                 if batch.is_full() {
-                    offer_batch(&mut batch, now, window, &mut best_t, &mut best_j);
+                    offer_batch(batch, now, window, &mut best_t, &mut best_j);
                 }
             }
         }
     }
-    offer_batch(&mut batch, now, window, &mut best_t, &mut best_j);
+    offer_batch(batch, now, window, &mut best_t, &mut best_j);
     if best_j != p.partner {
         p.t_collision = best_t;
         p.partner = best_j;

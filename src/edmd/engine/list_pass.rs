@@ -41,6 +41,7 @@ impl Simulation {
                     [Offsets::ALL, Offsets::ALL, z],
                     &mut p,
                     &mut met,
+                    &mut Batch::new(),
                 );
                 (p, met)
             })
