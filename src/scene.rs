@@ -648,6 +648,7 @@ impl MdRecord {
             ));
         }
         let plan = Plan::new(window, model.bath.is_some(), self.equilibration, self.duration, self.sample_every)?;
+        plan.check_errors(self.replicas)?;
         let kick_interval = match &model.bath {
             Some(b) => {
                 let m_min = cfg.species.iter().map(|s| s.mass).fold(f64::INFINITY, f64::min);

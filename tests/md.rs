@@ -550,6 +550,13 @@ fn bad_md_input_is_a_typed_error_naming_the_field() {
     let model = scene.to_model().unwrap();
     let err = scene.md.as_ref().unwrap().to_run(&model).unwrap_err();
     assert!(err.to_string().contains("md.sample_every"), "{err}");
+    // One replica of 10 t0 sampled every 0.5 t0 has 21 steady samples, enough for block errors; 9.5 t0 (20) is
+    // refused before the run.
+    let scene = Scene::from_toml(&dilute_scene(1000, 0.0, 10.0, 1)).unwrap();
+    scene.md.as_ref().unwrap().to_run(&scene.to_model().unwrap()).unwrap();
+    let scene = Scene::from_toml(&dilute_scene(1000, 0.0, 9.5, 1)).unwrap();
+    let err = scene.md.as_ref().unwrap().to_run(&scene.to_model().unwrap()).unwrap_err();
+    assert!(err.to_string().contains("md.duration") && err.to_string().contains("block errors"), "{err}");
     // N = 2 spheres of diameter 1 at phi = 0.3: L = 1.52 < 3 sigma, too small for the cell lists.
     let tiny = dilute_scene(2, 10.0, 10.0, 1)
         .replace("diameter = 0.01", "diameter = 1.0")

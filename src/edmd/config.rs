@@ -249,7 +249,31 @@ impl Plan {
     }
 }
 
+/// Blocks of the error estimate of a single replica (`observables`): it needs 2 × ERROR_BLOCKS + 1 steady samples.
+pub const ERROR_BLOCKS: usize = 10;
+
 impl Plan {
+    /// Steady samples per replica (the sample at `steady_from` included).
+    pub fn steady_samples(&self) -> u64 {
+        self.samples + 1 - self.steady_from
+    }
+
+    /// Whether the steady samples suffice for the error bars of `replicas` replicas (one replica: block errors
+    /// over [`ERROR_BLOCKS`] blocks; several: between replicas), checked before anything runs.
+    pub fn check_errors(&self, replicas: usize) -> Result<()> {
+        let need = 2 * ERROR_BLOCKS as u64 + 1;
+        if replicas == 1 && self.steady_samples() < need {
+            return Err(Error::field(
+                "md.duration",
+                format!(
+                    "one replica needs >= {need} steady samples for block errors, the duration gives {}: lengthen                      md.duration, sample more often or run md.replicas >= 2",
+                    self.steady_samples()
+                ),
+            ));
+        }
+        Ok(())
+    }
+
     /// Code time of sample k for windows of length `window`.
     pub fn sample_time(&self, k: u64, window: f64) -> f64 {
         match self.sampling {

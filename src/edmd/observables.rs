@@ -222,7 +222,7 @@ pub fn summarise(config: &Config, runs: &[ReplicaSeries]) -> Result<MdReport> {
         ("replicas", steady.iter().map(|s| averages(s, config)).collect())
     } else {
         let s = steady[0];
-        let blocks = 10;
+        let blocks = super::config::ERROR_BLOCKS;
         if s.len() < 2 * blocks + 1 {
             return Err(Error::field(
                 "md.duration",
