@@ -26,9 +26,6 @@ pub struct Cells {
     pub prev: Vec<u32>,
     /// Integer cell coordinates of each particle.
     pub coord: Vec<[u32; 3]>,
-    /// Neighbouring cells (itself included) of every cell, `stride` per cell: 27 in d = 3, 9 in d = 2.
-    pub neighbours: Vec<u32>,
-    pub stride: usize,
     /// How far a particle may stray beyond the walls of its cell (δ, 0 when the cells are σ_max wide).
     pub margin: f64,
 }
@@ -41,27 +38,6 @@ impl Cells {
         let n = if dimension == 2 { [per, per, 1] } else { [per, per, per] };
         let width = [l / n[0] as f64, l / n[1] as f64, if dimension == 2 { l } else { l / n[2] as f64 }];
         let total = n[0] * n[1] * n[2];
-        let stride = if dimension == 2 { 9 } else { 27 };
-        let mut neighbours = Vec::with_capacity(total * stride);
-        let zr: &[i64] = if dimension == 2 { &[0] } else { &[-1, 0, 1] };
-        for cz in 0..n[2] {
-            for cy in 0..n[1] {
-                for cx in 0..n[0] {
-                    for &dz in zr {
-                        for dy in -1..=1i64 {
-                            for dx in -1..=1i64 {
-                                let c = [
-                                    wrap(cx as i64 + dx, n[0]),
-                                    wrap(cy as i64 + dy, n[1]),
-                                    wrap(cz as i64 + dz, n[2]),
-                                ];
-                                neighbours.push(Self::index_of(&n, c) as u32);
-                            }
-                        }
-                    }
-                }
-            }
-        }
         // Half the slack of the cell over σ_max, less a rounding guard of 1e-9 L (positions and walls are exact to
         // far better than that).
         let margin = (0.5 * (width[0] - sigma_max) - 1e-9 * l).max(0.0);
@@ -74,8 +50,6 @@ impl Cells {
             next: vec![NONE; particles],
             prev: vec![NONE; particles],
             coord: vec![[0; 3]; particles],
-            neighbours,
-            stride,
         }
     }
 
@@ -133,32 +107,22 @@ impl Cells {
         self.next[i] = NONE;
     }
 
-    /// Neighbouring cells (linear indices) of the cell of particle i.
-    #[inline]
-    pub fn neighbours_of(&self, c: [u32; 3]) -> &[u32] {
-        let k = self.index(c);
-        &self.neighbours[k * self.stride..(k + 1) * self.stride]
-    }
-
-    /// The slab of cells newly adjacent after a move from `old` into `c` along `axis` in direction `dir` (±1):
-    /// the cells at coordinate c[axis] + dir on that axis, all offsets on the others (9 in d = 3, 3 in d = 2).
-    pub fn slab(&self, c: [u32; 3], axis: usize, dir: i64, out: &mut Vec<u32>) {
-        out.clear();
-        let base = wrap(c[axis] as i64 + dir, self.n[axis]);
-        let ranges: [Vec<i64>; 3] =
-            std::array::from_fn(|a| if a == axis || self.n[a] == 1 { vec![0] } else { vec![-1, 0, 1] });
-        for &oz in &ranges[2] {
-            for &oy in &ranges[1] {
-                for &ox in &ranges[0] {
-                    let off = [ox, oy, oz];
-                    let mut q = [0u32; 3];
-                    for a in 0..3 {
-                        q[a] = if a == axis { base } else { wrap(c[a] as i64 + off[a], self.n[a]) };
-                    }
-                    out.push(self.index(q) as u32);
-                }
-            }
-        }
+    /// The neighbouring cells of cell `c` (linear indices, the cell itself included: 27 in d = 3, 9 in d = 2),
+    /// computed rather than tabulated (a table costs 108 bytes per cell, most of the memory of a dilute gas).
+    pub fn neighbours_of(&self, c: [u32; 3]) -> impl Iterator<Item = u32> + '_ {
+        let z = if self.n[2] == 1 { 0..=0 } else { -1..=1i64 };
+        z.flat_map(move |dz| {
+            (-1..=1i64).flat_map(move |dy| {
+                (-1..=1i64).map(move |dx| {
+                    let q = [
+                        wrap(c[0] as i64 + dx, self.n[0]),
+                        wrap(c[1] as i64 + dy, self.n[1]),
+                        wrap(c[2] as i64 + dz, self.n[2]),
+                    ];
+                    Self::index_of(&self.n, q) as u32
+                })
+            })
+        })
     }
 
     /// Iterate the particles of cell k.
@@ -257,4 +221,38 @@ pub fn wrap_image(q: i64, n: i64, l: f64) -> (usize, f64) {
     };
     debug_assert!((0..n).contains(&wrapped), "cell coordinate {q} more than one grid from [0, {n})");
     (wrapped as usize, shift)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The computed neighbours of every cell are the distinct cells at most one cell away per axis (periodically):
+    /// 27 on grids of 3 and more cells per axis, 9 for disks.
+    #[test]
+    fn neighbours_are_the_adjacent_cells() {
+        for (d, l) in [(3, 4.0), (3, 7.5), (2, 5.0)] {
+            let cells = Cells::new(d, l, 1.0, 1.0, 1);
+            let n = cells.n;
+            let near = |a: u32, b: u32, m: usize| {
+                let o = (a as i64 - b as i64).rem_euclid(m as i64);
+                o == 0 || o == 1 || o == m as i64 - 1
+            };
+            for k in 0..n[0] * n[1] * n[2] {
+                let c = [(k % n[0]) as u32, ((k / n[0]) % n[1]) as u32, (k / (n[0] * n[1])) as u32];
+                let mut got: Vec<u32> = cells.neighbours_of(c).collect();
+                got.sort_unstable();
+                got.dedup();
+                let want: Vec<u32> = (0..n[0] * n[1] * n[2])
+                    .filter(|&q| {
+                        let cq = [(q % n[0]) as u32, ((q / n[0]) % n[1]) as u32, (q / (n[0] * n[1])) as u32];
+                        (0..3).all(|a| near(c[a], cq[a], n[a]))
+                    })
+                    .map(|q| q as u32)
+                    .collect();
+                assert_eq!(got, want, "cell {c:?} of {n:?}");
+                assert_eq!(got.len(), if d == 2 { 9 } else { 27 });
+            }
+        }
+    }
 }

@@ -666,7 +666,7 @@ impl Simulation {
         let mut worst = (0.0, 0, 0);
         for i in 0..self.len() {
             let pi = self.state.position_at(i, 0.0);
-            for &k in self.cells.neighbours_of(self.cells.coord[i]) {
+            for k in self.cells.neighbours_of(self.cells.coord[i]) {
                 for j in self.cells.members(k) {
                     if j <= i {
                         continue;
