@@ -200,7 +200,8 @@ pub(super) fn scan_offsets<const RECORD: bool>(
     let (mut best_t, mut best_j) = (p.t_collision.min(window), p.partner);
     // Per axis: wrapped cell coordinate and image shift of each offset.
     let mut coord = [[0u32; 3]; 3];
-    let mut shift = [[0.0f64; 3]; 3];
+    // Four entries per axis, so that the image lookup below (indices masked to 0..4) needs no bounds check.
+    let mut shift = [[0.0f64; 4]; 3];
     for a in 0..3 {
         let n = cells.n[a] as i64;
         for k in 0..off[a].len {
@@ -229,7 +230,7 @@ pub(super) fn scan_offsets<const RECORD: bool>(
     }
     let base_of = |code: u8| {
         let code = code as usize;
-        [shift[0][code & 3], shift[1][(code >> 2) & 3], shift[2][code >> 4]]
+        [shift[0][code & 3], shift[1][(code >> 2) & 3], shift[2][(code >> 4) & 3]]
     };
     let n = st.len();
     let (x, v, t, species, next) = (&st.x, &st.v, &st.t[..n], &st.species[..n], &cells.next[..n]);
