@@ -218,10 +218,14 @@ pub(super) fn scan_offsets<const RECORD: bool>(
     let mut heads = [NONE; 27];
     let mut codes = [0u8; 27];
     let mut m = 0;
-    for kz in 0..off[2].len {
-        for ky in 0..off[1].len {
-            for kx in 0..off[0].len {
-                let h = cells.head[cells.index([coord[0][kx], coord[1][ky], coord[2][kz]])];
+    // The linear cell index (z n_y + y) n_x + x of `Cells::index`, from per-row offsets computed once.
+    let (n0, n1) = (cells.n[0], cells.n[1]);
+    let zrow: [usize; 3] = std::array::from_fn(|k| coord[2][k] as usize * n1 * n0);
+    let yrow: [usize; 3] = std::array::from_fn(|k| coord[1][k] as usize * n0);
+    for (kz, &zr) in zrow.iter().enumerate().take(off[2].len) {
+        for (ky, &yr) in yrow.iter().enumerate().take(off[1].len) {
+            for (kx, &x) in coord[0].iter().enumerate().take(off[0].len) {
+                let h = cells.head[zr + yr + x as usize];
                 heads[m] = h;
                 codes[m] = (kx | ky << 2 | kz << 4) as u8;
                 m += (h != NONE) as usize;
