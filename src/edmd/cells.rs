@@ -108,7 +108,7 @@ impl Cells {
     }
 
     /// The neighbouring cells of cell `c` (linear indices, the cell itself included: 27 in d = 3, 9 in d = 2),
-    /// computed rather than tabulated (a table costs 108 bytes per cell, most of the memory of a dilute gas).
+    /// computed on the fly: a table of them would take 108 bytes per cell, most of the memory of a dilute gas.
     pub fn neighbours_of(&self, c: [u32; 3]) -> impl Iterator<Item = u32> + '_ {
         let z = if self.n[2] == 1 { 0..=0 } else { -1..=1i64 };
         z.flat_map(move |dz| {
