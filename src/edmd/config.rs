@@ -266,7 +266,8 @@ impl Plan {
             return Err(Error::field(
                 "md.duration",
                 format!(
-                    "one replica needs >= {need} steady samples for block errors, the duration gives {}: lengthen                      md.duration, sample more often or run md.replicas >= 2",
+                    "one replica needs >= {need} steady samples for block errors, the duration gives {}: lengthen \
+                     md.duration, sample more often or run md.replicas >= 2",
                     self.steady_samples()
                 ),
             ));
