@@ -179,24 +179,6 @@ fn wrap(k: i64, n: usize) -> u32 {
     k.rem_euclid(n as i64) as u32
 }
 
-/// Along each axis, the neighbouring cell coordinates of cell `c` in a periodic grid of `n` cells per axis (three
-/// per axis; one along z when `z_range` = 1, i.e. d = 2), with the periodic image shift (0, +L or -L) that places a
-/// particle of that cell next to cell `c`. Shared by the event scan and the neighbour-list build.
-#[inline(always)]
-pub fn neighbour_axes(c: [usize; 3], n: [usize; 3], l: f64, z_range: usize) -> ([[usize; 3]; 3], [[f64; 3]; 3]) {
-    let mut coord = [[0usize; 3]; 3];
-    let mut shift = [[0.0f64; 3]; 3];
-    for a in 0..3 {
-        let na = n[a] as i64;
-        let m = if a == 2 { z_range } else { 3 };
-        for k in 0..m {
-            let o = if m == 1 { 0 } else { k as i64 - 1 };
-            (coord[a][k], shift[a][k]) = wrap_image(c[a] as i64 + o, na, l);
-        }
-    }
-    (coord, shift)
-}
-
 /// Cell coordinate q (possibly one outside [0, n)) wrapped into the periodic grid of n cells, and the image shift
 /// (0, +L or -L; 0 when the axis has a single cell) of a particle found there.
 #[inline]

@@ -71,34 +71,41 @@ impl Snapshot {
         self.best.resize(n, (window, NONE));
         let (rec, best, start) = (&self.rec, &mut self.best[..], &self.start);
         let grid = PackedGrid { n: cells.n, l, start };
+        let [n0, n1, n2] = cells.n;
         let mut f = Forward::new();
         let mut batch: Batch<(u32, u32)> = Batch::new();
-        // Each non-empty cell once: from its first record to the next cell's.
-        let mut a = 0;
-        while a < n {
-            let c = cells.coord[rec[a][7].to_bits() as usize];
-            let k = cells.index(c);
-            let b = start[k + 1] as usize;
-            for p in a..b {
-                for q in p + 1..b {
-                    push(&mut batch, rec, p, q, [0.0; 3], sigma, ns);
-                    if batch.is_full() {
-                        batch.offer_to_both(best, window, |p| rec[p][7].to_bits() as u32);
-                    }
-                }
-            }
-            grid.forward([c[0] as usize, c[1] as usize, c[2] as usize], k, &mut f);
-            for (&(a2, b2), &sh) in f.ranges[..f.len].iter().zip(&f.shifts[..f.len]) {
-                for p in a..b {
-                    for q in a2..b2 {
-                        push(&mut batch, rec, p, q, sh, sigma, ns);
-                        if batch.is_full() {
-                            batch.offer_to_both(best, window, |p| rec[p][7].to_bits() as u32);
+        for z in 0..n2 {
+            for y in 0..n1 {
+                let rows = grid.rows(y, z);
+                let (mut a, end) = (rows.start[0][0] as usize, rows.start[0][n0] as usize);
+                // Each non-empty cell of the row once: from its first record to the next cell's.
+                while a < end {
+                    let x = cells.coord[rec[a][7].to_bits() as usize][0] as usize;
+                    let b = rows.start[0][x + 1] as usize;
+                    for p in a..b {
+                        for q in p + 1..b {
+                            push(&mut batch, rec, p, q, [0.0; 3], sigma, ns);
+                            if batch.is_full() {
+                                batch.offer_to_both(best, window, |p| rec[p][7].to_bits() as u32);
+                            }
                         }
                     }
+                    let interior = grid.forward(&rows, x, &mut f);
+                    let table: &[[f64; 3]] = if interior { &rows.shift } else { &f.wall };
+                    for (&(a2, b2), &id) in f.ranges[..f.len].iter().zip(&f.ids[..f.len]) {
+                        let sh = table[id as usize];
+                        for p in a..b {
+                            for q in a2..b2 {
+                                push(&mut batch, rec, p, q, sh, sigma, ns);
+                                if batch.is_full() {
+                                    batch.offer_to_both(best, window, |p| rec[p][7].to_bits() as u32);
+                                }
+                            }
+                        }
+                    }
+                    a = b;
                 }
             }
-            a = b;
         }
         batch.offer_to_both(best, window, |p| rec[p][7].to_bits() as u32);
     }
