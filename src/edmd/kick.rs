@@ -125,26 +125,51 @@ pub fn kick(
     rngs: &mut [ChaCha8Rng],
 ) {
     match kind {
-        NoiseKind::Gaussian => kick_with(dimension, v, species, decay, amp, rngs, |r| StandardNormal.sample(r)),
-        NoiseKind::Uniform => {
-            kick_with(dimension, v, species, decay, amp, rngs, |r| 3f64.sqrt() * (2.0 * r.random::<f64>() - 1.0))
-        }
-        NoiseKind::PaperUniform => {
-            kick_with(dimension, v, species, decay, amp, rngs, |r| 2.0 * r.random::<f64>() - 1.0)
-        }
+        NoiseKind::Gaussian => kick_with::<Gaussian>(dimension, v, species, decay, amp, rngs),
+        NoiseKind::Uniform => kick_with::<Uniform>(dimension, v, species, decay, amp, rngs),
+        NoiseKind::PaperUniform => kick_with::<PaperUniform>(dimension, v, species, decay, amp, rngs),
     }
 }
 
-/// [`kick`] for one noise law `draw` (monomorphised, so that the draw is inlined into the loop: the velocity
-/// update then costs little beyond the random numbers).
-fn kick_with(
+/// One noise law: a draw of unit variance (Gaussian, uniform) or the paper's uniform on [−1, 1].
+trait Noise {
+    fn draw(rng: &mut ChaCha8Rng) -> f64;
+}
+
+struct Gaussian;
+struct Uniform;
+struct PaperUniform;
+
+impl Noise for Gaussian {
+    #[inline(always)]
+    fn draw(rng: &mut ChaCha8Rng) -> f64 {
+        StandardNormal.sample(rng)
+    }
+}
+
+impl Noise for Uniform {
+    #[inline(always)]
+    fn draw(rng: &mut ChaCha8Rng) -> f64 {
+        3f64.sqrt() * (2.0 * rng.random::<f64>() - 1.0)
+    }
+}
+
+impl Noise for PaperUniform {
+    #[inline(always)]
+    fn draw(rng: &mut ChaCha8Rng) -> f64 {
+        2.0 * rng.random::<f64>() - 1.0
+    }
+}
+
+/// [`kick`] for one noise law `N` (monomorphised, so that the draw is inlined into the loop: the velocity update
+/// then costs little beyond the random numbers).
+fn kick_with<N: Noise>(
     dimension: usize,
     v: &mut [Vec<f64>; 3],
     species: &[u16],
     decay: &[f64],
     amp: &[f64],
     rngs: &mut [ChaCha8Rng],
-    draw: impl Fn(&mut ChaCha8Rng) -> f64 + Sync,
 ) {
     let [vx, vy, vz] = v;
     vx.par_chunks_mut(CHUNK)
@@ -157,15 +182,15 @@ fn kick_with(
             if dimension == 3 {
                 for k in 0..sp.len() {
                     let (a, b) = (decay[sp[k] as usize], amp[sp[k] as usize]);
-                    cx[k] = a * cx[k] + b * draw(rng);
-                    cy[k] = a * cy[k] + b * draw(rng);
-                    cz[k] = a * cz[k] + b * draw(rng);
+                    cx[k] = a * cx[k] + b * N::draw(rng);
+                    cy[k] = a * cy[k] + b * N::draw(rng);
+                    cz[k] = a * cz[k] + b * N::draw(rng);
                 }
             } else {
                 for k in 0..sp.len() {
                     let (a, b) = (decay[sp[k] as usize], amp[sp[k] as usize]);
-                    cx[k] = a * cx[k] + b * draw(rng);
-                    cy[k] = a * cy[k] + b * draw(rng);
+                    cx[k] = a * cx[k] + b * N::draw(rng);
+                    cy[k] = a * cy[k] + b * N::draw(rng);
                 }
             }
         });
