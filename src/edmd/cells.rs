@@ -67,13 +67,19 @@ impl Cells {
     /// Cell coordinates of a position (used only when (re)binning synchronised positions in [0, L)).
     #[inline(always)]
     pub fn locate(&self, p: [f64; 3]) -> [u32; 3] {
+        self.locate_in::<3>(p)
+    }
+
+    /// [`Cells::locate`] along the first `D` axes (the others 0, as a grid of one cell there gives).
+    #[inline(always)]
+    pub fn locate_in<const D: usize>(&self, p: [f64; 3]) -> [u32; 3] {
         let mut c = [0u32; 3];
-        for a in 0..3 {
+        for a in 0..D {
             // floor by truncation and a correction below zero (`f64::floor` is a libm call on baseline x86-64).
             let q = p[a] * self.per_length[a];
             let t = q as i64;
             let k = t - (q < t as f64) as i64;
-            c[a] = k.clamp(0, self.n[a] as i64 - 1) as u32;
+            c[a] = k.max(0).min(self.n[a] as i64 - 1) as u32;
         }
         c
     }

@@ -12,7 +12,7 @@ use super::collision::resolve;
 use super::config::Config;
 use super::events::{Event, Queue};
 use super::kick::{self, Thermostat};
-use super::predict::{NONE, Offsets, Prediction, crossing, dot, predict, scan_offsets};
+use super::predict::{NONE, Offsets, Prediction, crossing, crossing_of, dot, predict, scan_offsets};
 use super::snapshot::Snapshot;
 use super::start;
 use super::state::State;
@@ -274,10 +274,9 @@ impl Simulation {
         // Synchronise every particle to the window end; the next window starts at local time 0.
         let window = self.config.window;
         let st = &mut self.state;
-        for a in 0..st.dimension {
-            let (x, v) = (&mut st.x[a], &st.v[a]);
-            for i in 0..x.len() {
-                x[i] += v[i] * (window - st.t[i]);
+        for (x, v) in st.x.iter_mut().zip(&st.v).take(st.dimension) {
+            for ((x, v), t) in x.iter_mut().zip(v).zip(&st.t) {
+                *x += v * (window - t);
             }
         }
         st.t.iter_mut().for_each(|t| *t = 0.0);
@@ -395,23 +394,8 @@ impl Simulation {
     /// where cells have a margin (see `cells.rs`) the particles strayed into it during the window.
     fn refile(&mut self) {
         let l = self.config.box_length;
-        for i in 0..self.len() {
-            let mut p = [0.0; 3];
-            for (pa, xa) in p.iter_mut().zip(&mut self.state.x).take(self.config.dimension) {
-                let x = &mut xa[i];
-                if *x < 0.0 {
-                    *x += l;
-                } else if *x >= l {
-                    *x -= l;
-                }
-                *pa = *x;
-            }
-            let c = self.cells.locate(p);
-            if c != self.cells.coord[i] {
-                self.cells.remove(i);
-                self.cells.insert(i, c);
-            }
-        }
+        let pass = if self.config.dimension == 2 { refile_pass::<2> } else { refile_pass::<3> };
+        pass(&mut self.state.x, &mut self.cells, l);
     }
 
     /// Renumber the particles in cell order (a stable counting sort), so that the particles of neighbouring
@@ -491,16 +475,8 @@ impl Simulation {
         let mut events = std::mem::take(&mut self.events);
         events.clear();
         let (st, cells) = (&self.state, &self.cells);
-        for (i, p) in self.predictions.iter_mut().enumerate() {
-            crossing(st, cells, i, 0.0, window, p);
-            self.generation[i] = self.generation[i].wrapping_add(1);
-            if p.time() < window {
-                events.push(Event { t: p.time(), particle: i as u32, generation: self.generation[i] });
-            }
-            let s = st.species[i] as usize;
-            s2[s] += dot(st.velocity(i), st.velocity(i));
-            count[s] += 1;
-        }
+        let pass = if st.dimension == 2 { window_start_pass::<2> } else { window_start_pass::<3> };
+        pass(st, cells, window, &mut self.predictions, &mut self.generation, &mut events, &mut s2, &mut count);
         self.queue.rebuild(&events, window);
         self.events = events;
         #[cfg(debug_assertions)]
@@ -724,6 +700,63 @@ impl Simulation {
     /// Mass table per species.
     pub fn masses(&self) -> &[f64] {
         &self.mass
+    }
+}
+
+
+/// [`Simulation::refile`] in `D` dimensions: each position wrapped into [0, L) and the particle filed under the
+/// cell that holds it.
+fn refile_pass<const D: usize>(x: &mut [Vec<f64>; 3], cells: &mut Cells, l: f64) {
+    let n = cells.coord.len();
+    let x: [&mut [f64]; 3] = x.each_mut().map(|a| &mut a[..n]);
+    for i in 0..n {
+        let mut p = [0.0; 3];
+        for a in 0..D {
+            let x = &mut x[a][i];
+            if *x < 0.0 {
+                *x += l;
+            } else if *x >= l {
+                *x -= l;
+            }
+            p[a] = *x;
+        }
+        let c = cells.locate_in::<D>(p);
+        if c != cells.coord[i] {
+            cells.remove(i);
+            cells.insert(i, c);
+        }
+    }
+}
+
+/// The window-start pass over the particles (all synchronised to window time 0), monomorphised over the
+/// dimension `D`: each particle's crossing inside the window, a new generation and its queue entry, and the
+/// speed sums Σ v² and counts per species (in ascending particle order).
+#[allow(clippy::too_many_arguments)]
+fn window_start_pass<const D: usize>(
+    st: &State,
+    cells: &Cells,
+    window: f64,
+    predictions: &mut [Prediction],
+    generation: &mut [u32],
+    events: &mut Vec<Event>,
+    s2: &mut [f64],
+    count: &mut [usize],
+) {
+    let n = predictions.len();
+    let (x, v) = (st.x.each_ref().map(|a| &a[..n]), st.v.each_ref().map(|a| &a[..n]));
+    let (t, coord, species, generation) = (&st.t[..n], &cells.coord[..n], &st.species[..n], &mut generation[..n]);
+    for (i, p) in predictions.iter_mut().enumerate() {
+        let dt = 0.0 - t[i];
+        let vi = [v[0][i], v[1][i], v[2][i]];
+        let pi = [x[0][i] + vi[0] * dt, x[1][i] + vi[1] * dt, x[2][i] + vi[2] * dt];
+        crossing_of(pi, vi, coord[i], D, cells, 0.0, window, p);
+        generation[i] = generation[i].wrapping_add(1);
+        if p.time() < window {
+            events.push(Event { t: p.time(), particle: i as u32, generation: generation[i] });
+        }
+        let s = species[i] as usize;
+        s2[s] += dot(vi, vi);
+        count[s] += 1;
     }
 }
 

@@ -287,19 +287,33 @@ pub(super) fn scan_offsets<const RECORD: bool>(
 /// and when no wall is nearer the crossing is left at ∞: a crossing at or after the window end is never
 /// queued, and its value is never read (an event is the earlier of collision and crossing, and only events
 /// inside the window are queued).
-#[allow(clippy::needless_range_loop)]
 #[inline(always)]
 pub(super) fn crossing(st: &State, cells: &Cells, i: usize, now: f64, window: f64, p: &mut Prediction) {
-    let pi = st.position_at(i, now);
-    let c = cells.coord[i];
+    crossing_of(st.position_at(i, now), st.velocity(i), cells.coord[i], st.dimension, cells, now, window, p);
+}
+
+/// [`crossing`] of a particle at position `pi` (at window time `now`) with velocity `v`, filed under cell `c`,
+/// in `dimension` dimensions.
+#[allow(clippy::needless_range_loop, clippy::too_many_arguments)]
+#[inline(always)]
+pub(super) fn crossing_of(
+    pi: [f64; 3],
+    v: [f64; 3],
+    c: [u32; 3],
+    dimension: usize,
+    cells: &Cells,
+    now: f64,
+    window: f64,
+    p: &mut Prediction,
+) {
     let reach = (window - now) * (1.0 + 1e-9);
     // Per axis the wall ahead (gap along v) and whether it is within reach: a wall beyond reach is not a
     // crossing of this window; a particle already past its wall (rounding) and moving on crosses at once; a
     // component at rest never crosses.
     let mut gaps = [0.0f64; 3];
     let mut within = [false; 3];
-    for a in 0..st.dimension {
-        let v = st.v[a][i];
+    for a in 0..dimension {
+        let v = v[a];
         let lo = c[a] as f64 * cells.width[a] - cells.margin;
         gaps[a] = if v > 0.0 { lo + cells.width[a] + 2.0 * cells.margin - pi[a] } else { lo - pi[a] };
         // Bitwise, not short-circuit: the signs are unpredictable.
@@ -313,8 +327,8 @@ pub(super) fn crossing(st: &State, cells: &Cells, i: usize, now: f64, window: f6
     let (mut best, mut axis, mut direction) = (f64::INFINITY, p.axis, p.direction);
     // The axes within reach are solved and the earliest kept by selects: the signs of the velocity components
     // are unpredictable, and a branch per axis cost more than the division.
-    for a in 0..st.dimension {
-        let v = st.v[a][i];
+    for a in 0..dimension {
+        let v = v[a];
         let t = now + (gaps[a] / v).max(0.0);
         let take = within[a] & (t < best);
         best = if take { t } else { best };
