@@ -817,6 +817,38 @@ mod tests {
         assert!((0..3).all(|a| (v[a] - vcm[a]).abs() < 1e-12), "{v:?} vs {vcm:?}");
     }
 
+    /// The AVX2 builds of the pair scans give the trajectory of the baseline build bit for bit: a dilute kicked
+    /// mixture (window-start pair search, crossings), a dense elastic one (in-window scans) and a dense kicked
+    /// one with its neighbour list, in d = 3 and 2. Where the CPU has no AVX2 both runs take the baseline path.
+    #[test]
+    fn avx2_scans_change_no_trajectory() {
+        let species = vec![Species { mass: 4.0, diameter: 1.0 }, Species { mass: 1.0, diameter: 0.7 }];
+        for (d, phi, bath, window, list) in [
+            (3, 0.01, true, 0.5, false),
+            (3, 0.2, false, 1.0, false),
+            (3, 0.2, true, 0.05, true),
+            (2, 0.05, true, 0.3, false),
+            (2, 0.3, false, 1.0, false),
+        ] {
+            let mut cfg = Config::new(d, species.clone(), vec![250, 250], vec![0.8; 4], phi, window).unwrap();
+            cfg.bath = bath.then_some(Bath::PAPER_MD);
+            let run = |baseline: bool| {
+                crate::edmd::simd::with_baseline(baseline, || {
+                    let mut sim = Simulation::new(cfg.clone(), 0).unwrap();
+                    sim.use_neighbour_list(list);
+                    for _ in 0..20 {
+                        sim.step().unwrap();
+                    }
+                    let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+                    (sim.counters.collisions, [0, 1, 2].map(|a| (bits(&sim.state.x[a]), bits(&sim.state.v[a]))))
+                })
+            };
+            let (fast, base) = (run(false), run(true));
+            assert!(fast.0 > 200, "d = {d}, phi = {phi}: only {} collisions", fast.0);
+            assert!(fast == base, "d = {d}, phi = {phi}: the AVX2 scans changed the trajectory");
+        }
+    }
+
     /// Restoring cell coordinates outside the scene's grid (a checkpoint of another grid) is an error, not a
     /// panic or a silently wrong cell list.
     #[test]

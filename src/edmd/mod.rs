@@ -44,6 +44,7 @@ pub mod kick;
 pub mod observables;
 pub mod predict;
 pub mod replica;
+pub mod simd;
 pub mod slot_grid;
 pub mod snapshot;
 pub mod start;

@@ -191,6 +191,50 @@ pub(super) fn scan_offsets<const RECORD: bool>(
     met: &mut Vec<(u32, f64)>,
     batch: &mut Batch<u32>,
 ) {
+    #[cfg(target_arch = "x86_64")]
+    if super::simd::avx2() {
+        // SAFETY: the CPU has AVX2 (checked at run time just above).
+        return unsafe { scan_offsets_avx2::<RECORD>(st, cells, sigma, ns, i, now, window, off, p, met, batch) };
+    }
+    scan_offsets_body::<RECORD>(st, cells, sigma, ns, i, now, window, off, p, met, batch)
+}
+
+/// [`scan_offsets`] compiled for AVX2 (4 lanes per vector in the batch kernel; the same operations, so the same
+/// results bit for bit: no fused multiply-add is enabled).
+#[cfg(target_arch = "x86_64")]
+#[allow(clippy::too_many_arguments)]
+#[target_feature(enable = "avx2")]
+unsafe fn scan_offsets_avx2<const RECORD: bool>(
+    st: &State,
+    cells: &Cells,
+    sigma: &[f64],
+    ns: usize,
+    i: usize,
+    now: f64,
+    window: f64,
+    off: [Offsets; 3],
+    p: &mut Prediction,
+    met: &mut Vec<(u32, f64)>,
+    batch: &mut Batch<u32>,
+) {
+    scan_offsets_body::<RECORD>(st, cells, sigma, ns, i, now, window, off, p, met, batch)
+}
+
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn scan_offsets_body<const RECORD: bool>(
+    st: &State,
+    cells: &Cells,
+    sigma: &[f64],
+    ns: usize,
+    i: usize,
+    now: f64,
+    window: f64,
+    off: [Offsets; 3],
+    p: &mut Prediction,
+    met: &mut Vec<(u32, f64)>,
+    batch: &mut Batch<u32>,
+) {
     debug_assert_eq!(batch.len, 0);
     let pi = st.position_at(i, now);
     let vi = st.velocity(i);

@@ -66,6 +66,23 @@ impl Snapshot {
     /// Solve every pair of the same or adjacent cells once for its contact time in [0, `window`) and keep, per
     /// particle, the earliest (ties to the lower partner index). `sigma` is the contact table (`ns` species).
     pub fn pairs(&mut self, cells: &Cells, l: f64, sigma: &[f64], ns: usize, window: f64) {
+        #[cfg(target_arch = "x86_64")]
+        if super::simd::avx2() {
+            // SAFETY: the CPU has AVX2 (checked at run time just above).
+            return unsafe { self.pairs_avx2(cells, l, sigma, ns, window) };
+        }
+        self.pairs_body(cells, l, sigma, ns, window)
+    }
+
+    /// [`Snapshot::pairs`] compiled for AVX2 (the same operations: see [`super::simd`]).
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    unsafe fn pairs_avx2(&mut self, cells: &Cells, l: f64, sigma: &[f64], ns: usize, window: f64) {
+        self.pairs_body(cells, l, sigma, ns, window)
+    }
+
+    #[inline(always)]
+    fn pairs_body(&mut self, cells: &Cells, l: f64, sigma: &[f64], ns: usize, window: f64) {
         let n = self.rec.len();
         self.best.clear();
         self.best.resize(n, (window, NONE));

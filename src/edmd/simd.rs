@@ -1,0 +1,29 @@
+//! Which vector instructions the running CPU has, detected once: the hot pair scans are compiled twice (baseline
+//! x86-64 and AVX2) and pick at run time, so one binary runs on any x86-64 node and uses AVX2 where it exists.
+//! Only AVX2 is enabled, not FMA: every operation rounds as in the baseline build, so the trajectories agree bit
+//! for bit (test `avx2_scans_change_no_trajectory` in `engine.rs`).
+
+#[cfg(test)]
+thread_local! {
+    static BASELINE: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
+}
+
+/// Whether the AVX2 versions are to be used: the CPU supports AVX2 (the standard library caches the answer).
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+pub fn avx2() -> bool {
+    #[cfg(test)]
+    if BASELINE.with(|b| b.get()) {
+        return false;
+    }
+    std::arch::is_x86_feature_detected!("avx2")
+}
+
+/// Run `f` on this thread with the AVX2 versions switched off (`baseline`) or left to the CPU.
+#[cfg(test)]
+pub fn with_baseline<R>(baseline: bool, f: impl FnOnce() -> R) -> R {
+    let old = BASELINE.with(|b| b.replace(baseline));
+    let out = f();
+    BASELINE.with(|b| b.set(old));
+    out
+}
