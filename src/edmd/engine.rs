@@ -290,11 +290,11 @@ impl Simulation {
     /// ending the window. Continuing later processes the remaining events in the same order, so pausing never
     /// changes the trajectory.
     pub fn propagate_until(&mut self, until: f64) -> Result<()> {
-        while let Some(ev) = self.queue.peek() {
+        while let Some(ev) = self.queue.peek(&self.generation) {
             if ev.t >= until {
                 break;
             }
-            self.queue.pop();
+            self.queue.pop(&self.generation);
             let i = ev.particle as usize;
             if ev.generation != self.generation[i] {
                 self.counters.stale += 1;
@@ -329,6 +329,7 @@ impl Simulation {
                 self.cross(i, now, p);
             }
         }
+        self.counters.stale += self.queue.take_dropped();
         Ok(())
     }
 

@@ -59,6 +59,8 @@ pub struct Queue {
     /// Blocks in use (a power of two, at most `later.len()`).
     blocks: usize,
     len: usize,
+    /// Stale entries dropped when their block was loaded (see [`Queue::take_dropped`]).
+    dropped: u64,
 }
 
 impl Queue {
@@ -104,36 +106,46 @@ impl Queue {
         self.len += 1;
     }
 
-    /// Load blocks until `sorted` holds the earliest entry (false when the queue is empty).
+    /// Load blocks until `sorted` holds the earliest entry (false when the queue is empty). A block's entries that
+    /// are already stale (their generation is no longer the particle's, `generation`) are dropped before it is
+    /// sorted: they would be dropped when popped anyway, and a particle's generation only moves on, so they never
+    /// become live again. They are counted in `dropped`.
     #[inline]
-    fn settle(&mut self) -> bool {
-        if self.len == 0 {
-            return false;
-        }
-        while self.sorted.is_empty() {
+    fn settle(&mut self, generation: &[u32]) -> bool {
+        while self.len > 0 && self.sorted.is_empty() {
             self.current += 1;
             let mut block = std::mem::take(&mut self.later[self.current]);
             let mut v = std::mem::take(&mut self.sorted);
             v.clear();
             self.later[self.current] = v;
+            let before = block.len();
+            block.retain(|e| generation[e.particle as usize] == e.generation);
+            let gone = before - block.len();
+            self.len -= gone;
+            self.dropped += gone as u64;
             block.sort_unstable();
             self.sorted = block;
         }
-        true
+        self.len > 0
     }
 
-    /// The earliest entry, without removing it.
-    pub fn peek(&mut self) -> Option<Event> {
-        if self.settle() { self.sorted.last().copied() } else { None }
+    /// The earliest entry, without removing it (`generation`: the particles' current generations).
+    pub fn peek(&mut self, generation: &[u32]) -> Option<Event> {
+        if self.settle(generation) { self.sorted.last().copied() } else { None }
     }
 
-    pub fn pop(&mut self) -> Option<Event> {
-        if self.settle() {
+    pub fn pop(&mut self, generation: &[u32]) -> Option<Event> {
+        if self.settle(generation) {
             self.len -= 1;
             self.sorted.pop()
         } else {
             None
         }
+    }
+
+    /// Stale entries dropped unpopped so far (and the count reset).
+    pub fn take_dropped(&mut self) -> u64 {
+        std::mem::take(&mut self.dropped)
     }
 
     pub fn len(&self) -> usize {
@@ -172,7 +184,9 @@ mod tests {
         let mut reference = initial;
         let mut now = 0.0;
         let mut popped = 0;
-        while let Some(e) = q.pop() {
+        // Every entry is live: particle 300 + k is pushed once, with generation k.
+        let generation: Vec<u32> = (0..2400).map(|i| if i < 300 { 0 } else { i - 300 }).collect();
+        while let Some(e) = q.pop(&generation) {
             reference.sort_by(|a, b| a.t.total_cmp(&b.t).then(a.particle.cmp(&b.particle)));
             let expected = reference.remove(0);
             assert_eq!(e, expected);
@@ -188,5 +202,51 @@ mod tests {
             assert_eq!(q.len(), reference.len());
         }
         assert!(reference.is_empty() && popped > 1000);
+    }
+
+    /// Re-predicted particles leave stale entries behind (a new generation, a new entry): the live entries pop in
+    /// (time, index) order whatever happened to the stale ones, and every stale entry is either popped (and
+    /// dropped by the caller) or dropped by the queue when its block is loaded, exactly once.
+    #[test]
+    fn stale_entries_are_dropped_once_and_live_ones_keep_their_order() {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(9);
+        let (n, window) = (400usize, 1.0);
+        let mut generation = vec![0u32; n];
+        let initial: Vec<Event> =
+            (0..n).map(|i| Event { t: rng.random::<f64>() * window, particle: i as u32, generation: 0 }).collect();
+        let mut q = Queue::default();
+        q.rebuild(&initial, window);
+        // The live entry of each particle (None once popped).
+        let mut live: Vec<Option<Event>> = initial.iter().copied().map(Some).collect();
+        let (mut now, mut superseded, mut stale_popped, mut pops) = (0.0, 0u64, 0u64, 0);
+        while let Some(e) = q.pop(&generation) {
+            if e.generation != generation[e.particle as usize] {
+                stale_popped += 1;
+                continue;
+            }
+            let earliest = live.iter().flatten().min_by(|a, b| b.cmp(a)).copied();
+            assert_eq!(Some(e), earliest);
+            assert!(e.t >= now);
+            now = e.t;
+            live[e.particle as usize] = None;
+            pops += 1;
+            // Re-predict a few particles (the popped one among them): their old entries go stale.
+            for _ in 0..3 {
+                let i = if rng.random::<f64>() < 0.3 { e.particle as usize } else { rng.random_range(0..n) };
+                if pops > 3000 {
+                    break;
+                }
+                generation[i] += 1;
+                superseded += live[i].is_some() as u64;
+                let t = now + (window - now) * rng.random::<f64>();
+                let f = Event { t, particle: i as u32, generation: generation[i] };
+                q.push(f);
+                live[i] = Some(f);
+            }
+        }
+        assert!(live.iter().all(Option::is_none) && pops > 3000);
+        let dropped = q.take_dropped();
+        assert!(dropped > 100 && stale_popped > 10, "dropped {dropped}, popped stale {stale_popped}");
+        assert_eq!(dropped + stale_popped, superseded);
     }
 }
