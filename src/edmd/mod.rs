@@ -26,7 +26,8 @@
 //! initial configuration: lattice, random insertion, growth), [`cells`] (cell lists and the binning helper), [`events`]
 //! (queue), [`half_shell`] (the forward half shell of a packed grid), [`slot_grid`] (the ghosted fixed-slot grid of the
 //! list build), [`collision`] (pair kernel and the collision rule), [`batch`] (pair kernel in branch-free batches,
-//! and the order-independent minimum of every scan), [`kick`] (thermostats), [`engine`] (setup,
+//! and the order-independent minimum of every scan), [`simd`] (the run-time choice of the AVX2 builds of the pair
+//! scans), [`kick`] (thermostats), [`engine`] (setup,
 //! propagation, finish), [`predict`] (next collision and crossing of a particle), [`streams`] (random streams), [`verlet`] (neighbour list for the bulk re-prediction), [`observables`] (samples, observers,
 //! statistics), [`replica`] (one replica's segment loop), [`driver`] (the run on `run::drive_saved`), [`checkpoint`] (bit-exact serialisation).
 //! The JSON and table of `enskog md` are `report::md` (in the report layer).
