@@ -137,25 +137,39 @@ impl Verlet {
     /// D_k = 0); returns its size. Stops once more than `limit` are hot (the set is then incomplete, and the
     /// caller does not use it).
     fn mark(&mut self, st: &State, window: f64, displaced: bool, limit: usize) -> usize {
+        match (st.dimension == 2, displaced) {
+            (true, true) => self.mark_in::<2, true>(st, window, limit),
+            (true, false) => self.mark_in::<2, false>(st, window, limit),
+            (false, true) => self.mark_in::<3, true>(st, window, limit),
+            (false, false) => self.mark_in::<3, false>(st, window, limit),
+        }
+    }
+
+    /// [`Verlet::mark`] in `D` dimensions, with or without the displacements (both constants, and the arrays cut to
+    /// N once, so that the loop carries no bounds checks; the reference positions exist only once a list was built).
+    fn mark_in<const D: usize, const DISPLACED: bool>(&mut self, st: &State, window: f64, limit: usize) -> usize {
         let th = self.threshold();
         let l = st.box_length;
-        let d = st.dimension;
+        let n = st.len();
         self.hot.clear();
-        self.reach.resize(st.len(), f64::NEG_INFINITY);
+        self.reach.resize(n, f64::NEG_INFINITY);
+        let (x, v) = (st.x.each_ref().map(|a| &a[..n]), st.v.each_ref().map(|a| &a[..n]));
+        let xref = self.xref.each_ref().map(|a| if DISPLACED { &a[..n] } else { &a[..0] });
+        let reach = &mut self.reach[..n];
         let mut reach_max = 0.0f64;
-        for i in 0..st.len() {
-            let v2 = st.v[0][i] * st.v[0][i] + st.v[1][i] * st.v[1][i] + st.v[2][i] * st.v[2][i];
+        for i in 0..n {
+            let v2 = v[0][i] * v[0][i] + v[1][i] * v[1][i] + v[2][i] * v[2][i];
             let mut e = v2.sqrt() * window;
-            if displaced {
+            if DISPLACED {
                 let mut d2 = 0.0;
-                for a in 0..d {
-                    let dx = super::state::minimum_image(st.x[a][i] - self.xref[a][i], l);
+                for a in 0..D {
+                    let dx = super::state::minimum_image(x[a][i] - xref[a][i], l);
                     d2 += dx * dx;
                 }
                 e += d2.sqrt();
             }
             let hot = e.is_nan() || e >= th;
-            self.reach[i] = if hot { f64::NEG_INFINITY } else { e };
+            reach[i] = if hot { f64::NEG_INFINITY } else { e };
             reach_max = if hot { reach_max } else { reach_max.max(e) };
             if hot {
                 self.hot.push(i as u32);
