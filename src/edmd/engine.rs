@@ -743,6 +743,43 @@ fn window_start_pass<const D: usize>(
     s2: &mut [f64],
     count: &mut [usize],
 ) {
+    #[cfg(target_arch = "x86_64")]
+    if super::simd::avx2() {
+        // SAFETY: the CPU has AVX2 (checked at run time just above).
+        return unsafe { window_start_pass_avx2::<D>(st, cells, window, predictions, generation, events, s2, count) };
+    }
+    window_start_body::<D>(st, cells, window, predictions, generation, events, s2, count)
+}
+
+/// [`window_start_pass`] compiled for AVX2 (the same operations: see [`super::simd`]).
+#[cfg(target_arch = "x86_64")]
+#[allow(clippy::too_many_arguments)]
+#[target_feature(enable = "avx2")]
+unsafe fn window_start_pass_avx2<const D: usize>(
+    st: &State,
+    cells: &Cells,
+    window: f64,
+    predictions: &mut [Prediction],
+    generation: &mut [u32],
+    events: &mut Vec<Event>,
+    s2: &mut [f64],
+    count: &mut [usize],
+) {
+    window_start_body::<D>(st, cells, window, predictions, generation, events, s2, count)
+}
+
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn window_start_body<const D: usize>(
+    st: &State,
+    cells: &Cells,
+    window: f64,
+    predictions: &mut [Prediction],
+    generation: &mut [u32],
+    events: &mut Vec<Event>,
+    s2: &mut [f64],
+    count: &mut [usize],
+) {
     let n = predictions.len();
     let (x, v) = (st.x.each_ref().map(|a| &a[..n]), st.v.each_ref().map(|a| &a[..n]));
     let (t, coord, species, generation) = (&st.t[..n], &cells.coord[..n], &st.species[..n], &mut generation[..n]);
