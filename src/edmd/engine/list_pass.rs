@@ -1,11 +1,16 @@
 //! The bulk re-prediction from the Verlet list (the window-start pass of the dense kicked path), split from
 //! `engine.rs`: a child module, so it reads the simulation's private buffers.
 
+use std::ops::Range;
+
 use rayon::prelude::*;
 
 use super::Simulation;
 use crate::edmd::batch::{Batch, better};
+use crate::edmd::cells::Cells;
 use crate::edmd::predict::{NONE, Offsets, Prediction, cell_shift, listed_separation, scan_offsets};
+use crate::edmd::state::State;
+use crate::edmd::verlet::Verlet;
 
 /// Blocks of the list pass for 8192 or more pairs on more than one thread (see `predict_from_list`): enough for two
 /// cores, few enough that the per-block running bests (N entries each) stay cheap to merge.
@@ -54,23 +59,8 @@ impl Simulation {
         // change the result.
         let pairs = vl.in_reach();
         let blocks = if pairs >= 8192 && rayon::current_num_threads() > 1 { PAIR_BLOCKS } else { 1 };
-        let solve_pairs = |range: std::ops::Range<usize>, best: &mut [(f64, u32)]| {
-            let mut batch: Batch<(u32, u32)> = Batch::new();
-            for (&[i, j], &gap) in vl.pairs[range.clone()].iter().zip(&vl.gap[range]) {
-                let (i, j) = (i as usize, j as usize);
-                // Too far apart to meet in this window, or one of the two is hot.
-                if !vl.may_meet(gap, vl.reach[i], vl.reach[j]) {
-                    continue;
-                }
-                if let Some(shift) = cell_shift(st, cells, i, j) {
-                    let (r, w) = listed_separation(st, i, j, shift);
-                    batch.push(r, w, sigma[st.species[i] as usize * ns + st.species[j] as usize], (i as u32, j as u32));
-                    if batch.is_full() {
-                        batch.offer_to_both(best, window, |i| i as u32);
-                    }
-                }
-            }
-            batch.offer_to_both(best, window, |i| i as u32);
+        let solve_pairs = |range: Range<usize>, best: &mut [(f64, u32)]| {
+            solve_listed(vl, st, cells, sigma, ns, window, range, best)
         };
         let n = st.len();
         let best = &mut self.pair_best;
@@ -116,4 +106,72 @@ impl Simulation {
             self.predictions[h as usize] = p;
         }
     }
+}
+
+/// The listed pairs `range` of cold particles that may meet in the window, solved in batches and offered to both
+/// partners' running bests `best`.
+#[allow(clippy::too_many_arguments)]
+fn solve_listed(
+    vl: &Verlet,
+    st: &State,
+    cells: &Cells,
+    sigma: &[f64],
+    ns: usize,
+    window: f64,
+    range: Range<usize>,
+    best: &mut [(f64, u32)],
+) {
+    #[cfg(target_arch = "x86_64")]
+    if crate::edmd::simd::avx2() {
+        // SAFETY: the CPU has AVX2 (checked at run time just above).
+        return unsafe { solve_listed_avx2(vl, st, cells, sigma, ns, window, range, best) };
+    }
+    solve_listed_body(vl, st, cells, sigma, ns, window, range, best)
+}
+
+/// [`solve_listed`] compiled for AVX2 (the same operations: see [`crate::edmd::simd`]).
+#[cfg(target_arch = "x86_64")]
+#[allow(clippy::too_many_arguments)]
+#[target_feature(enable = "avx2")]
+unsafe fn solve_listed_avx2(
+    vl: &Verlet,
+    st: &State,
+    cells: &Cells,
+    sigma: &[f64],
+    ns: usize,
+    window: f64,
+    range: Range<usize>,
+    best: &mut [(f64, u32)],
+) {
+    solve_listed_body(vl, st, cells, sigma, ns, window, range, best)
+}
+
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn solve_listed_body(
+    vl: &Verlet,
+    st: &State,
+    cells: &Cells,
+    sigma: &[f64],
+    ns: usize,
+    window: f64,
+    range: Range<usize>,
+    best: &mut [(f64, u32)],
+) {
+    let mut batch: Batch<(u32, u32)> = Batch::new();
+    for (&[i, j], &gap) in vl.pairs[range.clone()].iter().zip(&vl.gap[range]) {
+        let (i, j) = (i as usize, j as usize);
+        // Too far apart to meet in this window, or one of the two is hot.
+        if !vl.may_meet(gap, vl.reach[i], vl.reach[j]) {
+            continue;
+        }
+        if let Some(shift) = cell_shift(st, cells, i, j) {
+            let (r, w) = listed_separation(st, i, j, shift);
+            batch.push(r, w, sigma[st.species[i] as usize * ns + st.species[j] as usize], (i as u32, j as u32));
+            if batch.is_full() {
+                batch.offer_to_both(best, window, |i| i as u32);
+            }
+        }
+    }
+    batch.offer_to_both(best, window, |i| i as u32);
 }
