@@ -729,43 +729,21 @@ fn refile_pass<const D: usize>(x: &mut [Vec<f64>; 3], cells: &mut Cells, l: f64)
     }
 }
 
-/// The window-start pass over the particles (all synchronised to window time 0), monomorphised over the
-/// dimension `D`: each particle's crossing inside the window, a new generation and its queue entry, and the
-/// speed sums Σ v² and counts per species (in ascending particle order).
-#[allow(clippy::too_many_arguments)]
-fn window_start_pass<const D: usize>(
-    st: &State,
-    cells: &Cells,
-    window: f64,
-    predictions: &mut [Prediction],
-    generation: &mut [u32],
-    events: &mut Vec<Event>,
-    s2: &mut [f64],
-    count: &mut [usize],
-) {
-    #[cfg(target_arch = "x86_64")]
-    if super::simd::avx2() {
-        // SAFETY: the CPU has AVX2 (checked at run time just above).
-        return unsafe { window_start_pass_avx2::<D>(st, cells, window, predictions, generation, events, s2, count) };
-    }
-    window_start_body::<D>(st, cells, window, predictions, generation, events, s2, count)
-}
-
-/// [`window_start_pass`] compiled for AVX2 (the same operations: see [`super::simd`]).
-#[cfg(target_arch = "x86_64")]
-#[allow(clippy::too_many_arguments)]
-#[target_feature(enable = "avx2")]
-unsafe fn window_start_pass_avx2<const D: usize>(
-    st: &State,
-    cells: &Cells,
-    window: f64,
-    predictions: &mut [Prediction],
-    generation: &mut [u32],
-    events: &mut Vec<Event>,
-    s2: &mut [f64],
-    count: &mut [usize],
-) {
-    window_start_body::<D>(st, cells, window, predictions, generation, events, s2, count)
+super::simd::avx2_dispatch! {
+    /// The window-start pass over the particles (all synchronised to window time 0), monomorphised over the
+    /// dimension `D`: each particle's crossing inside the window, a new generation and its queue entry, and the
+    /// speed sums Σ v² and counts per species (in ascending particle order).
+    #[allow(clippy::too_many_arguments)]
+    fn window_start_pass<const D: usize>(
+        st: &State,
+        cells: &Cells,
+        window: f64,
+        predictions: &mut [Prediction],
+        generation: &mut [u32],
+        events: &mut Vec<Event>,
+        s2: &mut [f64],
+        count: &mut [usize],
+    ) => window_start_body;
 }
 
 #[allow(clippy::too_many_arguments)]

@@ -185,7 +185,7 @@ mod tests {
         let mut now = 0.0;
         let mut popped = 0;
         // Every entry is live: particle 300 + k is pushed once, with generation k.
-        let generation: Vec<u32> = (0..2400).map(|i| if i < 300 { 0 } else { i - 300 }).collect();
+        let generation: Vec<u32> = (0..2400u32).map(|i| i.saturating_sub(300)).collect();
         while let Some(e) = q.pop(&generation) {
             reference.sort_by(|a, b| a.t.total_cmp(&b.t).then(a.particle.cmp(&b.particle)));
             let expected = reference.remove(0);

@@ -170,54 +170,28 @@ fn offer_batch(batch: &mut Batch<u32>, now: f64, window: f64, best_t: &mut f64, 
     batch.len = 0;
 }
 
-/// Improve p's collision candidate with the particles of the cells at the given offsets from i's cell.
-/// The periodic image of each neighbouring cell follows from its offset (a wrapped offset shifts by ±L),
-/// so no minimum-image branches are needed per pair; the pairs are solved in branch-free batches ([`Batch`]).
-/// With `RECORD` every partner met within the window also goes into `met` with its contact time (each pair then
-/// solved by [`offer`] up to the window end: the same times, see `predict_from_list`). `batch` is scratch (empty on
-/// entry and on return).
-#[allow(clippy::too_many_arguments)]
-#[inline]
-pub(super) fn scan_offsets<const RECORD: bool>(
-    st: &State,
-    cells: &Cells,
-    sigma: &[f64],
-    ns: usize,
-    i: usize,
-    now: f64,
-    window: f64,
-    off: [Offsets; 3],
-    p: &mut Prediction,
-    met: &mut Vec<(u32, f64)>,
-    batch: &mut Batch<u32>,
-) {
-    #[cfg(target_arch = "x86_64")]
-    if super::simd::avx2() {
-        // SAFETY: the CPU has AVX2 (checked at run time just above).
-        return unsafe { scan_offsets_avx2::<RECORD>(st, cells, sigma, ns, i, now, window, off, p, met, batch) };
-    }
-    scan_offsets_body::<RECORD>(st, cells, sigma, ns, i, now, window, off, p, met, batch)
-}
-
-/// [`scan_offsets`] compiled for AVX2 (4 lanes per vector in the batch kernel; the same operations, so the same
-/// results bit for bit: no fused multiply-add is enabled).
-#[cfg(target_arch = "x86_64")]
-#[allow(clippy::too_many_arguments)]
-#[target_feature(enable = "avx2")]
-unsafe fn scan_offsets_avx2<const RECORD: bool>(
-    st: &State,
-    cells: &Cells,
-    sigma: &[f64],
-    ns: usize,
-    i: usize,
-    now: f64,
-    window: f64,
-    off: [Offsets; 3],
-    p: &mut Prediction,
-    met: &mut Vec<(u32, f64)>,
-    batch: &mut Batch<u32>,
-) {
-    scan_offsets_body::<RECORD>(st, cells, sigma, ns, i, now, window, off, p, met, batch)
+super::simd::avx2_dispatch! {
+    /// Improve p's collision candidate with the particles of the cells at the given offsets from i's cell.
+    /// The periodic image of each neighbouring cell follows from its offset (a wrapped offset shifts by ±L),
+    /// so no minimum-image branches are needed per pair; the pairs are solved in branch-free batches ([`Batch`]).
+    /// With `RECORD` every partner met within the window also goes into `met` with its contact time (each pair then
+    /// solved by [`offer`] up to the window end: the same times, see `predict_from_list`). `batch` is scratch (empty on
+    /// entry and on return).
+    #[allow(clippy::too_many_arguments)]
+    #[inline]
+    pub(super) fn scan_offsets<const RECORD: bool>(
+        st: &State,
+        cells: &Cells,
+        sigma: &[f64],
+        ns: usize,
+        i: usize,
+        now: f64,
+        window: f64,
+        off: [Offsets; 3],
+        p: &mut Prediction,
+        met: &mut Vec<(u32, f64)>,
+        batch: &mut Batch<u32>,
+    ) => scan_offsets_body;
 }
 
 #[allow(clippy::too_many_arguments)]

@@ -108,42 +108,20 @@ impl Simulation {
     }
 }
 
-/// The listed pairs `range` of cold particles that may meet in the window, solved in batches and offered to both
-/// partners' running bests `best`.
-#[allow(clippy::too_many_arguments)]
-fn solve_listed(
-    vl: &Verlet,
-    st: &State,
-    cells: &Cells,
-    sigma: &[f64],
-    ns: usize,
-    window: f64,
-    range: Range<usize>,
-    best: &mut [(f64, u32)],
-) {
-    #[cfg(target_arch = "x86_64")]
-    if crate::edmd::simd::avx2() {
-        // SAFETY: the CPU has AVX2 (checked at run time just above).
-        return unsafe { solve_listed_avx2(vl, st, cells, sigma, ns, window, range, best) };
-    }
-    solve_listed_body(vl, st, cells, sigma, ns, window, range, best)
-}
-
-/// [`solve_listed`] compiled for AVX2 (the same operations: see [`crate::edmd::simd`]).
-#[cfg(target_arch = "x86_64")]
-#[allow(clippy::too_many_arguments)]
-#[target_feature(enable = "avx2")]
-unsafe fn solve_listed_avx2(
-    vl: &Verlet,
-    st: &State,
-    cells: &Cells,
-    sigma: &[f64],
-    ns: usize,
-    window: f64,
-    range: Range<usize>,
-    best: &mut [(f64, u32)],
-) {
-    solve_listed_body(vl, st, cells, sigma, ns, window, range, best)
+crate::edmd::simd::avx2_dispatch! {
+    /// The listed pairs `range` of cold particles that may meet in the window, solved in batches and offered to both
+    /// partners' running bests `best`.
+    #[allow(clippy::too_many_arguments)]
+    fn solve_listed(
+        vl: &Verlet,
+        st: &State,
+        cells: &Cells,
+        sigma: &[f64],
+        ns: usize,
+        window: f64,
+        range: Range<usize>,
+        best: &mut [(f64, u32)],
+    ) => solve_listed_body;
 }
 
 #[allow(clippy::too_many_arguments)]
