@@ -743,36 +743,23 @@ super::simd::avx2_dispatch! {
         events: &mut Vec<Event>,
         s2: &mut [f64],
         count: &mut [usize],
-    ) => window_start_body;
-}
-
-#[allow(clippy::too_many_arguments)]
-#[inline(always)]
-fn window_start_body<const D: usize>(
-    st: &State,
-    cells: &Cells,
-    window: f64,
-    predictions: &mut [Prediction],
-    generation: &mut [u32],
-    events: &mut Vec<Event>,
-    s2: &mut [f64],
-    count: &mut [usize],
-) {
-    let n = predictions.len();
-    let (x, v) = (st.x.each_ref().map(|a| &a[..n]), st.v.each_ref().map(|a| &a[..n]));
-    let (t, coord, species, generation) = (&st.t[..n], &cells.coord[..n], &st.species[..n], &mut generation[..n]);
-    for (i, p) in predictions.iter_mut().enumerate() {
-        let dt = 0.0 - t[i];
-        let vi = [v[0][i], v[1][i], v[2][i]];
-        let pi = [x[0][i] + vi[0] * dt, x[1][i] + vi[1] * dt, x[2][i] + vi[2] * dt];
-        crossing_of(pi, vi, coord[i], D, cells, 0.0, window, p);
-        generation[i] = generation[i].wrapping_add(1);
-        if p.time() < window {
-            events.push(Event { t: p.time(), particle: i as u32, generation: generation[i] });
+    ) {
+        let n = predictions.len();
+        let (x, v) = (st.x.each_ref().map(|a| &a[..n]), st.v.each_ref().map(|a| &a[..n]));
+        let (t, coord, species, generation) = (&st.t[..n], &cells.coord[..n], &st.species[..n], &mut generation[..n]);
+        for (i, p) in predictions.iter_mut().enumerate() {
+            let dt = 0.0 - t[i];
+            let vi = [v[0][i], v[1][i], v[2][i]];
+            let pi = [x[0][i] + vi[0] * dt, x[1][i] + vi[1] * dt, x[2][i] + vi[2] * dt];
+            crossing_of(pi, vi, coord[i], D, cells, 0.0, window, p);
+            generation[i] = generation[i].wrapping_add(1);
+            if p.time() < window {
+                events.push(Event { t: p.time(), particle: i as u32, generation: generation[i] });
+            }
+            let s = species[i] as usize;
+            s2[s] += dot(vi, vi);
+            count[s] += 1;
         }
-        let s = species[i] as usize;
-        s2[s] += dot(vi, vi);
-        count[s] += 1;
     }
 }
 

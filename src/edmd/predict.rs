@@ -191,112 +191,96 @@ super::simd::avx2_dispatch! {
         p: &mut Prediction,
         met: &mut Vec<(u32, f64)>,
         batch: &mut Batch<u32>,
-    ) => scan_offsets_body;
-}
-
-#[allow(clippy::too_many_arguments)]
-#[inline(always)]
-fn scan_offsets_body<const RECORD: bool>(
-    st: &State,
-    cells: &Cells,
-    sigma: &[f64],
-    ns: usize,
-    i: usize,
-    now: f64,
-    window: f64,
-    off: [Offsets; 3],
-    p: &mut Prediction,
-    met: &mut Vec<(u32, f64)>,
-    batch: &mut Batch<u32>,
-) {
-    debug_assert_eq!(batch.len, 0);
-    let pi = st.position_at(i, now);
-    let vi = st.velocity(i);
-    let si = st.species[i] as usize * ns;
-    let c = cells.coord[i];
-    let l = st.box_length;
-    let (mut best_t, mut best_j) = (p.t_collision.min(window), p.partner);
-    // Per axis: wrapped cell coordinate and image shift of each offset.
-    let mut coord = [[0u32; 3]; 3];
-    // Four entries per axis, so that the image lookup below (indices masked to 0..4) needs no bounds check.
-    let mut shift = [[0.0f64; 4]; 3];
-    for a in 0..3 {
-        let n = cells.n[a] as i64;
-        for k in 0..off[a].len {
-            let (q, shift_k) = super::cells::wrap_image(c[a] as i64 + off[a].v[k], n, l);
-            coord[a][k] = q as u32;
-            shift[a][k] = shift_k;
-        }
-    }
-    // The non-empty cells to scan and the image base of each, first (compacted without branches: most cells
-    // are empty, and an unpredictable loop exit per empty cell cost more than the pairs); then one flat loop
-    // over their members. The candidates are those of all the cells, and `offer` does not depend on their
-    // order, so the prediction is the same.
-    // Each cell's image shift is kept as its offsets' positions (kx | ky << 2 | kz << 4) and looked up per cell.
-    let mut heads = [NONE; 27];
-    let mut codes = [0u8; 27];
-    let mut m = 0;
-    // The linear cell index (z n_y + y) n_x + x of `Cells::index`, from per-row offsets computed once.
-    let (n0, n1) = (cells.n[0], cells.n[1]);
-    let zrow: [usize; 3] = std::array::from_fn(|k| coord[2][k] as usize * n1 * n0);
-    let yrow: [usize; 3] = std::array::from_fn(|k| coord[1][k] as usize * n0);
-    for (kz, &zr) in zrow.iter().enumerate().take(off[2].len) {
-        for (ky, &yr) in yrow.iter().enumerate().take(off[1].len) {
-            for (kx, &x) in coord[0].iter().enumerate().take(off[0].len) {
-                let h = cells.head[zr + yr + x as usize];
-                heads[m] = h;
-                codes[m] = (kx | ky << 2 | kz << 4) as u8;
-                m += (h != NONE) as usize;
+    ) {
+        debug_assert_eq!(batch.len, 0);
+        let pi = st.position_at(i, now);
+        let vi = st.velocity(i);
+        let si = st.species[i] as usize * ns;
+        let c = cells.coord[i];
+        let l = st.box_length;
+        let (mut best_t, mut best_j) = (p.t_collision.min(window), p.partner);
+        // Per axis: wrapped cell coordinate and image shift of each offset.
+        let mut coord = [[0u32; 3]; 3];
+        // Four entries per axis, so that the image lookup below (indices masked to 0..4) needs no bounds check.
+        let mut shift = [[0.0f64; 4]; 3];
+        for a in 0..3 {
+            let n = cells.n[a] as i64;
+            for k in 0..off[a].len {
+                let (q, shift_k) = super::cells::wrap_image(c[a] as i64 + off[a].v[k], n, l);
+                coord[a][k] = q as u32;
+                shift[a][k] = shift_k;
             }
         }
-    }
-    let base_of = |code: u8| {
-        let code = code as usize;
-        [shift[0][code & 3], shift[1][(code >> 2) & 3], shift[2][(code >> 4) & 3]]
-    };
-    let n = st.len();
-    let (x, v, t, species, next) = (&st.x, &st.v, &st.t[..n], &st.species[..n], &cells.next[..n]);
-    let (x0, x1, x2, v0, v1, v2) = (&x[0][..n], &x[1][..n], &x[2][..n], &v[0][..n], &v[1][..n], &v[2][..n]);
-    // Without RECORD the members are gathered into a batch (separation, relative velocity, contact distance) and
-    // solved without branches ([`Batch::times`]: the contact times of `offer`, bit for bit), the earliest kept by
-    // the same order-independent minimum; with RECORD each is solved up to the window end and every contact kept.
-    for (&head, &code) in heads[..m].iter().zip(&codes[..m]) {
-        let base = base_of(code);
-        let mut jj = head;
-        while jj != NONE {
-            let j = jj as usize;
-            // The cell lists hold only particle indices < n (Cells::insert), so the slices of length n are indexed
-            // in bounds; the checks are left to the optimiser.
-            jj = next[j];
-            if j == i {
-                continue;
-            }
-            let dt = now - t[j];
-            let w = [v0[j] - vi[0], v1[j] - vi[1], v2[j] - vi[2]];
-            // (x_j - x_i) + shift: antisymmetric in i and j, as in the bulk search (snapshot.rs).
-            let r = [
-                (x0[j] + v0[j] * dt - pi[0]) + base[0],
-                (x1[j] + v1[j] * dt - pi[1]) + base[1],
-                (x2[j] + v2[j] * dt - pi[2]) + base[2],
-            ];
-            let sg = sigma[si + species[j] as usize];
-            if RECORD {
-                if let Some(t) = offer(r, w, sg, j, now, window, window, &mut best_t, &mut best_j) {
-                    met.push((j as u32, t));
-                }
-            } else {
-                batch.push(r, w, sg, j as u32);
-                if batch.is_full() {
-                    offer_batch(batch, now, window, &mut best_t, &mut best_j);
+        // The non-empty cells to scan and the image base of each, first (compacted without branches: most cells
+        // are empty, and an unpredictable loop exit per empty cell cost more than the pairs); then one flat loop
+        // over their members. The candidates are those of all the cells, and `offer` does not depend on their
+        // order, so the prediction is the same.
+        // Each cell's image shift is kept as its offsets' positions (kx | ky << 2 | kz << 4) and looked up per cell.
+        let mut heads = [NONE; 27];
+        let mut codes = [0u8; 27];
+        let mut m = 0;
+        // The linear cell index (z n_y + y) n_x + x of `Cells::index`, from per-row offsets computed once.
+        let (n0, n1) = (cells.n[0], cells.n[1]);
+        let zrow: [usize; 3] = std::array::from_fn(|k| coord[2][k] as usize * n1 * n0);
+        let yrow: [usize; 3] = std::array::from_fn(|k| coord[1][k] as usize * n0);
+        for (kz, &zr) in zrow.iter().enumerate().take(off[2].len) {
+            for (ky, &yr) in yrow.iter().enumerate().take(off[1].len) {
+                for (kx, &x) in coord[0].iter().enumerate().take(off[0].len) {
+                    let h = cells.head[zr + yr + x as usize];
+                    heads[m] = h;
+                    codes[m] = (kx | ky << 2 | kz << 4) as u8;
+                    m += (h != NONE) as usize;
                 }
             }
         }
-    }
-    offer_batch(batch, now, window, &mut best_t, &mut best_j);
-    if best_j != p.partner {
-        p.t_collision = best_t;
-        p.partner = best_j;
-        p.partner_collisions = st.collisions[best_j as usize];
+        let base_of = |code: u8| {
+            let code = code as usize;
+            [shift[0][code & 3], shift[1][(code >> 2) & 3], shift[2][(code >> 4) & 3]]
+        };
+        let n = st.len();
+        let (x, v, t, species, next) = (&st.x, &st.v, &st.t[..n], &st.species[..n], &cells.next[..n]);
+        let (x0, x1, x2, v0, v1, v2) = (&x[0][..n], &x[1][..n], &x[2][..n], &v[0][..n], &v[1][..n], &v[2][..n]);
+        // Without RECORD the members are gathered into a batch (separation, relative velocity, contact distance) and
+        // solved without branches ([`Batch::times`]: the contact times of `offer`, bit for bit), the earliest kept by
+        // the same order-independent minimum; with RECORD each is solved up to the window end and every contact kept.
+        for (&head, &code) in heads[..m].iter().zip(&codes[..m]) {
+            let base = base_of(code);
+            let mut jj = head;
+            while jj != NONE {
+                let j = jj as usize;
+                // The cell lists hold only particle indices < n (Cells::insert), so the slices of length n are indexed
+                // in bounds; the checks are left to the optimiser.
+                jj = next[j];
+                if j == i {
+                    continue;
+                }
+                let dt = now - t[j];
+                let w = [v0[j] - vi[0], v1[j] - vi[1], v2[j] - vi[2]];
+                // (x_j - x_i) + shift: antisymmetric in i and j, as in the bulk search (snapshot.rs).
+                let r = [
+                    (x0[j] + v0[j] * dt - pi[0]) + base[0],
+                    (x1[j] + v1[j] * dt - pi[1]) + base[1],
+                    (x2[j] + v2[j] * dt - pi[2]) + base[2],
+                ];
+                let sg = sigma[si + species[j] as usize];
+                if RECORD {
+                    if let Some(t) = offer(r, w, sg, j, now, window, window, &mut best_t, &mut best_j) {
+                        met.push((j as u32, t));
+                    }
+                } else {
+                    batch.push(r, w, sg, j as u32);
+                    if batch.is_full() {
+                        offer_batch(batch, now, window, &mut best_t, &mut best_j);
+                    }
+                }
+            }
+        }
+        offer_batch(batch, now, window, &mut best_t, &mut best_j);
+        if best_j != p.partner {
+            p.t_collision = best_t;
+            p.partner = best_j;
+            p.partner_collisions = st.collisions[best_j as usize];
+        }
     }
 }
 

@@ -28,27 +28,30 @@ pub fn with_baseline<R>(baseline: bool, f: impl FnOnce() -> R) -> R {
     out
 }
 
-/// `fn NAME(ARGS) => BODY;` defines NAME as BODY(ARGS) run through a second build of BODY with AVX2 enabled where
-/// [`avx2`] says so, else through the baseline build (BODY is `#[inline(always)]`, so each build inlines it). Const
-/// generic parameters are passed on.
+/// `fn NAME(ARGS) { BODY }` defines NAME to run BODY through one of two builds of it: with AVX2 enabled where
+/// [`avx2`] says so, else the baseline one (BODY sits in an `#[inline(always)]` inner function that each build
+/// inlines). Const generic parameters are passed on.
 macro_rules! avx2_dispatch {
     (
         $(#[$meta:meta])*
-        $vis:vis fn $name:ident $(<$(const $g:ident: $gt:ty),+>)? ($($arg:ident: $ty:ty),* $(,)?) => $body:ident;
+        $vis:vis fn $name:ident $(<$(const $g:ident: $gt:ty),+>)? ($($arg:ident: $ty:ty),* $(,)?) $body:block
     ) => {
         $(#[$meta])*
         $vis fn $name $(<$(const $g: $gt),+>)? ($($arg: $ty),*) {
+            #[allow(clippy::too_many_arguments)]
+            #[inline(always)]
+            fn body $(<$(const $g: $gt),+>)? ($($arg: $ty),*) $body
             #[cfg(target_arch = "x86_64")]
             if $crate::edmd::simd::avx2() {
                 #[allow(clippy::too_many_arguments)]
                 #[target_feature(enable = "avx2")]
                 unsafe fn with_avx2 $(<$(const $g: $gt),+>)? ($($arg: $ty),*) {
-                    $body $(::<$($g),+>)? ($($arg),*)
+                    body $(::<$($g),+>)? ($($arg),*)
                 }
                 // SAFETY: the CPU has AVX2 (checked at run time just above).
                 return unsafe { with_avx2 $(::<$($g),+>)? ($($arg),*) };
             }
-            $body $(::<$($g),+>)? ($($arg),*)
+            body $(::<$($g),+>)? ($($arg),*)
         }
     };
 }

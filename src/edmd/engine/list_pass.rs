@@ -121,35 +121,22 @@ crate::edmd::simd::avx2_dispatch! {
         window: f64,
         range: Range<usize>,
         best: &mut [(f64, u32)],
-    ) => solve_listed_body;
-}
-
-#[allow(clippy::too_many_arguments)]
-#[inline(always)]
-fn solve_listed_body(
-    vl: &Verlet,
-    st: &State,
-    cells: &Cells,
-    sigma: &[f64],
-    ns: usize,
-    window: f64,
-    range: Range<usize>,
-    best: &mut [(f64, u32)],
-) {
-    let mut batch: Batch<(u32, u32)> = Batch::new();
-    for (&[i, j], &gap) in vl.pairs[range.clone()].iter().zip(&vl.gap[range]) {
-        let (i, j) = (i as usize, j as usize);
-        // Too far apart to meet in this window, or one of the two is hot.
-        if !vl.may_meet(gap, vl.reach[i], vl.reach[j]) {
-            continue;
-        }
-        if let Some(shift) = cell_shift(st, cells, i, j) {
-            let (r, w) = listed_separation(st, i, j, shift);
-            batch.push(r, w, sigma[st.species[i] as usize * ns + st.species[j] as usize], (i as u32, j as u32));
-            if batch.is_full() {
-                batch.offer_to_both(best, window, |i| i as u32);
+    ) {
+        let mut batch: Batch<(u32, u32)> = Batch::new();
+        for (&[i, j], &gap) in vl.pairs[range.clone()].iter().zip(&vl.gap[range]) {
+            let (i, j) = (i as usize, j as usize);
+            // Too far apart to meet in this window, or one of the two is hot.
+            if !vl.may_meet(gap, vl.reach[i], vl.reach[j]) {
+                continue;
+            }
+            if let Some(shift) = cell_shift(st, cells, i, j) {
+                let (r, w) = listed_separation(st, i, j, shift);
+                batch.push(r, w, sigma[st.species[i] as usize * ns + st.species[j] as usize], (i as u32, j as u32));
+                if batch.is_full() {
+                    batch.offer_to_both(best, window, |i| i as u32);
+                }
             }
         }
+        batch.offer_to_both(best, window, |i| i as u32);
     }
-    batch.offer_to_both(best, window, |i| i as u32);
 }
