@@ -704,7 +704,6 @@ impl Simulation {
     }
 }
 
-
 /// [`Simulation::refile`] in `D` dimensions: each position wrapped into [0, L) and the particle filed under the
 /// cell that holds it.
 fn refile_pass<const D: usize>(x: &mut [Vec<f64>; 3], cells: &mut Cells, l: f64) {

@@ -59,9 +59,8 @@ impl Simulation {
         // change the result.
         let pairs = vl.in_reach();
         let blocks = if pairs >= 8192 && rayon::current_num_threads() > 1 { PAIR_BLOCKS } else { 1 };
-        let solve_pairs = |range: Range<usize>, best: &mut [(f64, u32)]| {
-            solve_listed(vl, st, cells, sigma, ns, window, range, best)
-        };
+        let solve_pairs =
+            |range: Range<usize>, best: &mut [(f64, u32)]| solve_listed(vl, st, cells, sigma, ns, window, range, best);
         let n = st.len();
         let best = &mut self.pair_best;
         best.clear();
