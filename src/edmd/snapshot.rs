@@ -66,27 +66,32 @@ impl Snapshot {
     /// Solve every pair of the same or adjacent cells once for its contact time in [0, `window`) and keep, per
     /// particle, the earliest (ties to the lower partner index). `sigma` is the contact table (`ns` species).
     pub fn pairs(&mut self, cells: &Cells, l: f64, sigma: &[f64], ns: usize, window: f64) {
-        #[cfg(target_arch = "x86_64")]
-        if super::simd::avx2() {
-            // SAFETY: the CPU has AVX2 (checked at run time just above).
-            return unsafe { self.pairs_avx2(cells, l, sigma, ns, window) };
-        }
-        self.pairs_body(cells, l, sigma, ns, window)
-    }
-
-    /// [`Snapshot::pairs`] compiled for AVX2 (the same operations: see [`super::simd`]).
-    #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2")]
-    unsafe fn pairs_avx2(&mut self, cells: &Cells, l: f64, sigma: &[f64], ns: usize, window: f64) {
-        self.pairs_body(cells, l, sigma, ns, window)
-    }
-
-    #[inline(always)]
-    fn pairs_body(&mut self, cells: &Cells, l: f64, sigma: &[f64], ns: usize, window: f64) {
         let n = self.rec.len();
         self.best.clear();
         self.best.resize(n, (window, NONE));
-        let (rec, best, start) = (&self.rec, &mut self.best[..], &self.start);
+        pair_search(&self.rec, &mut self.best, &self.start, cells, l, sigma, ns, window);
+    }
+
+    /// (particle, window time, partner) of every particle with a candidate inside the window.
+    pub fn candidates(&self) -> impl Iterator<Item = (usize, f64, u32)> + '_ {
+        self.rec.iter().zip(&self.best).filter(|(_, b)| b.1 != NONE).map(|(r, b)| (r[7].to_bits() as usize, b.0, b.1))
+    }
+}
+
+super::simd::avx2_dispatch! {
+    /// The half-shell search of [`Snapshot::pairs`] over the records `rec` packed by cell (`start`), each pair offered
+    /// to both sides' running bests `best` (indexed by record).
+    #[allow(clippy::too_many_arguments)]
+    fn pair_search(
+        rec: &[[f64; 8]],
+        best: &mut [(f64, u32)],
+        start: &[u32],
+        cells: &Cells,
+        l: f64,
+        sigma: &[f64],
+        ns: usize,
+        window: f64,
+    ) {
         let grid = PackedGrid { n: cells.n, l, start };
         let [n0, n1, n2] = cells.n;
         let mut f = Forward::new();
@@ -125,11 +130,6 @@ impl Snapshot {
             }
         }
         batch.offer_to_both(best, window, |p| rec[p][7].to_bits() as u32);
-    }
-
-    /// (particle, window time, partner) of every particle with a candidate inside the window.
-    pub fn candidates(&self) -> impl Iterator<Item = (usize, f64, u32)> + '_ {
-        self.rec.iter().zip(&self.best).filter(|(_, b)| b.1 != NONE).map(|(r, b)| (r[7].to_bits() as usize, b.0, b.1))
     }
 }
 
