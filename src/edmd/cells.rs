@@ -84,6 +84,22 @@ impl Cells {
         c
     }
 
+    /// Rebuild every cell's list from the cell coordinates `coord` (each list in ascending particle index): one
+    /// sequential pass, cheaper than moving the particles that changed cell one by one when many did.
+    pub fn relink(&mut self) {
+        self.head.fill(NONE);
+        for i in (0..self.coord.len()).rev() {
+            let k = self.index(self.coord[i]);
+            let h = self.head[k];
+            self.next[i] = h;
+            self.prev[i] = NONE;
+            if h != NONE {
+                self.prev[h as usize] = i as u32;
+            }
+            self.head[k] = i as u32;
+        }
+    }
+
     /// Put particle i into cell `c`.
     pub fn insert(&mut self, i: usize, c: [u32; 3]) {
         let k = self.index(c);
@@ -242,5 +258,40 @@ mod tests {
                 assert_eq!(got.len(), if d == 2 { 9 } else { 27 });
             }
         }
+    }
+
+    /// After particles moved between cells one by one (insert, remove) and then all their coordinates changed,
+    /// `relink` leaves lists that hold exactly the particles filed under each cell, in ascending order, with
+    /// consistent back links, on a grid where most cells are empty and some hold several.
+    #[test]
+    fn relink_files_every_particle_under_its_coordinates() {
+        let mut cells = Cells::new(3, 6.0, 1.0, 1.0, 40);
+        let cell = |k: usize| [(k % 6) as u32, ((k / 6) % 6) as u32, (k / 36 % 6) as u32];
+        for i in 0..40 {
+            cells.insert(i, cell(i * 7 % 5));
+        }
+        for i in (0..40).step_by(3) {
+            cells.remove(i);
+            cells.insert(i, cell(100 + i));
+        }
+        for i in 0..40 {
+            cells.coord[i] = cell((i * 13) % 11 + 50);
+        }
+        cells.relink();
+        let mut seen = 0;
+        for k in 0..cells.head.len() {
+            let mut members = Vec::new();
+            let (mut j, mut before) = (cells.head[k], NONE);
+            while j != NONE {
+                assert_eq!(cells.prev[j as usize], before, "back link of {j}");
+                members.push(j as usize);
+                before = j;
+                j = cells.next[j as usize];
+            }
+            let want: Vec<usize> = (0..40).filter(|&i| cells.index(cells.coord[i]) == k).collect();
+            assert_eq!(members, want, "cell {k}");
+            seen += members.len();
+        }
+        assert_eq!(seen, 40);
     }
 }

@@ -704,8 +704,9 @@ impl Simulation {
     }
 }
 
-/// [`Simulation::refile`] in `D` dimensions: each position wrapped into [0, L) and the particle filed under the
-/// cell that holds it.
+/// [`Simulation::refile`] in `D` dimensions: each position wrapped into [0, L), the particle's cell coordinates
+/// set to the cell that holds it, then the cell lists rebuilt (in a dilute gas a large share of the particles
+/// changes cell in a window, and moving each by a branch the predictor misses cost more than the rebuild).
 fn refile_pass<const D: usize>(x: &mut [Vec<f64>; 3], cells: &mut Cells, l: f64) {
     let n = cells.coord.len();
     let x: [&mut [f64]; 3] = x.each_mut().map(|a| &mut a[..n]);
@@ -720,12 +721,9 @@ fn refile_pass<const D: usize>(x: &mut [Vec<f64>; 3], cells: &mut Cells, l: f64)
             }
             p[a] = *x;
         }
-        let c = cells.locate_in::<D>(p);
-        if c != cells.coord[i] {
-            cells.remove(i);
-            cells.insert(i, c);
-        }
+        cells.coord[i] = cells.locate_in::<D>(p);
     }
+    cells.relink();
 }
 
 super::simd::avx2_dispatch! {
