@@ -86,15 +86,6 @@ impl PackedGrid<'_> {
     pub fn forward(&self, rows: &Rows, x: usize, f: &mut Forward) -> bool {
         let n0 = self.n[0];
         let interior = x >= 1 && x + 2 <= n0;
-        let xs: [(usize, f64); 3] = std::array::from_fn(|o| wrap_image(x as i64 + o as i64 - 1, n0 as i64, self.l));
-        if !interior {
-            f.wall[0] = [xs[2].1, 0.0, 0.0];
-            for r in 1..rows.len {
-                for (o, &(_, sx)) in xs.iter().enumerate() {
-                    f.wall[1 + 3 * (r - 1) + o] = [sx, rows.shift[r][1], rows.shift[r][2]];
-                }
-            }
-        }
         let mut len = 0;
         let mut put = |s: &[u32], lo: usize, hi: usize, id: usize| {
             let (a, b) = (s[lo] as usize, s[hi] as usize);
@@ -107,16 +98,25 @@ impl PackedGrid<'_> {
             for r in 1..rows.len {
                 put(rows.start[r], x - 1, x + 2, r);
             }
-        } else {
-            put(rows.start[0], xs[2].0, xs[2].0 + 1, 0);
-            for r in 1..rows.len {
-                for (o, &(xo, _)) in xs.iter().enumerate() {
-                    put(rows.start[r], xo, xo + 1, 1 + 3 * (r - 1) + o);
-                }
+            f.len = len;
+            return true;
+        }
+        // Next to a wall: the x neighbours wrapped, their shifts in the wall table, the ranges cell by cell.
+        let xs: [(usize, f64); 3] = std::array::from_fn(|o| wrap_image(x as i64 + o as i64 - 1, n0 as i64, self.l));
+        put(rows.start[0], xs[2].0, xs[2].0 + 1, 0);
+        for r in 1..rows.len {
+            for (o, &(xo, _)) in xs.iter().enumerate() {
+                put(rows.start[r], xo, xo + 1, 1 + 3 * (r - 1) + o);
             }
         }
         f.len = len;
-        interior
+        f.wall[0] = [xs[2].1, 0.0, 0.0];
+        for r in 1..rows.len {
+            for (o, &(_, sx)) in xs.iter().enumerate() {
+                f.wall[1 + 3 * (r - 1) + o] = [sx, rows.shift[r][1], rows.shift[r][2]];
+            }
+        }
+        false
     }
 }
 
