@@ -25,6 +25,8 @@ pub struct Snapshot {
     /// x, y, z, vx, vy, vz, species, particle index (the last two as the bits of the f64): one 64-byte record per
     /// particle, ascending index within a cell.
     rec: Vec<[f64; 8]>,
+    /// The x cell coordinate of each record (read per cell by the row walk of the pair search).
+    cell_x: Vec<u32>,
     /// The best candidate (window time, partner index) of each record.
     best: Vec<(f64, u32)>,
 }
@@ -47,9 +49,12 @@ impl Snapshot {
         }
         self.start[nc] = acc;
         self.rec.resize(n, [0.0; 8]);
+        self.cell_x.resize(n, 0);
         for i in (0..n).rev() {
-            let k = cells.index(cells.coord[i]);
+            let c = cells.coord[i];
+            let k = cells.index(c);
             self.start[k] -= 1;
+            self.cell_x[self.start[k] as usize] = c[0];
             self.rec[self.start[k] as usize] = [
                 st.x[0][i],
                 st.x[1][i],
@@ -69,7 +74,7 @@ impl Snapshot {
         let n = self.rec.len();
         self.best.clear();
         self.best.resize(n, (window, NONE));
-        pair_search(&self.rec, &mut self.best, &self.start, cells, l, sigma, ns, window);
+        pair_search(&self.rec, &self.cell_x, &mut self.best, &self.start, cells, l, sigma, ns, window);
     }
 
     /// (particle, window time, partner) of every particle with a candidate inside the window.
@@ -79,11 +84,12 @@ impl Snapshot {
 }
 
 super::simd::avx2_dispatch! {
-    /// The half-shell search of [`Snapshot::pairs`] over the records `rec` packed by cell (`start`), each pair offered
-    /// to both sides' running bests `best` (indexed by record).
+    /// The half-shell search of [`Snapshot::pairs`] over the records `rec` packed by cell (`start`; x cell
+    /// coordinate `cell_x`), each pair offered to both sides' running bests `best` (indexed by record).
     #[allow(clippy::too_many_arguments)]
     fn pair_search(
         rec: &[[f64; 8]],
+        cell_x: &[u32],
         best: &mut [(f64, u32)],
         start: &[u32],
         cells: &Cells,
@@ -102,7 +108,7 @@ super::simd::avx2_dispatch! {
                 let (mut a, end) = (rows.start[0][0] as usize, rows.start[0][n0] as usize);
                 // Each non-empty cell of the row once: from its first record to the next cell's.
                 while a < end {
-                    let x = cells.coord[rec[a][7].to_bits() as usize][0] as usize;
+                    let x = cell_x[a] as usize;
                     let b = rows.start[0][x + 1] as usize;
                     for p in a..b {
                         for q in p + 1..b {
