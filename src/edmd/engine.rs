@@ -704,26 +704,27 @@ impl Simulation {
     }
 }
 
-/// [`Simulation::refile`] in `D` dimensions: each position wrapped into [0, L), the particle's cell coordinates
-/// set to the cell that holds it, then the cell lists rebuilt (in a dilute gas a large share of the particles
-/// changes cell in a window, and moving each by a branch the predictor misses cost more than the rebuild).
-fn refile_pass<const D: usize>(x: &mut [Vec<f64>; 3], cells: &mut Cells, l: f64) {
-    let n = cells.coord.len();
-    let x: [&mut [f64]; 3] = x.each_mut().map(|a| &mut a[..n]);
-    for i in 0..n {
-        let mut p = [0.0; 3];
-        for a in 0..D {
-            let x = &mut x[a][i];
-            if *x < 0.0 {
-                *x += l;
-            } else if *x >= l {
-                *x -= l;
+super::simd::avx2_dispatch! {
+    /// [`Simulation::refile`] in `D` dimensions: each position wrapped into [0, L), the particle's cell coordinates
+    /// set to the cell that holds it, then the cell lists rebuilt (in a dilute gas a large share of the particles
+    /// changes cell in a window, and moving each by a branch the predictor misses cost more than the rebuild).
+    fn refile_pass<const D: usize>(x: &mut [Vec<f64>; 3], cells: &mut Cells, l: f64) {
+        let n = cells.coord.len();
+        for (a, xa) in x.iter_mut().enumerate().take(D) {
+            let (per, top) = (cells.per_length[a], cells.n[a] as i32 - 1);
+            // Selects, not branches, so that the axis is one vector loop: wrapped into [0, L), then floor of
+            // x / w by truncation and a correction below zero, clamped to the grid (as `Cells::locate_in`).
+            for (x, c) in xa[..n].iter_mut().zip(&mut cells.coord[..n]) {
+                let w = if *x < 0.0 { *x + l } else if *x >= l { *x - l } else { *x };
+                *x = w;
+                let q = w * per;
+                let t = q as i32;
+                let k = t - (q < t as f64) as i32;
+                c[a] = k.clamp(0, top) as u32;
             }
-            p[a] = *x;
         }
-        cells.coord[i] = cells.locate_in::<D>(p);
+        cells.relink();
     }
-    cells.relink();
 }
 
 super::simd::avx2_dispatch! {
