@@ -75,13 +75,20 @@ impl Cells {
     pub fn locate_in<const D: usize>(&self, p: [f64; 3]) -> [u32; 3] {
         let mut c = [0u32; 3];
         for a in 0..D {
-            // floor by truncation and a correction below zero (`f64::floor` is a libm call on baseline x86-64).
-            let q = p[a] * self.per_length[a];
-            let t = q as i64;
-            let k = t - (q < t as f64) as i64;
-            c[a] = k.max(0).min(self.n[a] as i64 - 1) as u32;
+            c[a] = Self::cell_of(p[a], self.per_length[a], self.n[a]);
         }
         c
+    }
+
+    /// The cell coordinate of coordinate `x` on an axis of `n` cells, `per_length` per unit length (clamped to
+    /// the grid): floor of x / w by truncation and a correction below zero (`f64::floor` is a libm call on
+    /// baseline x86-64; i32 truncation is a vector instruction with AVX2, so a loop of these vectorises).
+    #[inline(always)]
+    pub fn cell_of(x: f64, per_length: f64, n: usize) -> u32 {
+        let q = x * per_length;
+        let t = q as i32;
+        let k = t - (q < t as f64) as i32;
+        k.clamp(0, n as i32 - 1) as u32
     }
 
     /// Rebuild every cell's list from the cell coordinates `coord` (each list in ascending particle index): one

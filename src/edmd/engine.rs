@@ -711,16 +711,12 @@ super::simd::avx2_dispatch! {
     fn refile_pass<const D: usize>(x: &mut [Vec<f64>; 3], cells: &mut Cells, l: f64) {
         let n = cells.coord.len();
         for (a, xa) in x.iter_mut().enumerate().take(D) {
-            let (per, top) = (cells.per_length[a], cells.n[a] as i32 - 1);
-            // Selects, not branches, so that the axis is one vector loop: wrapped into [0, L), then floor of
-            // x / w by truncation and a correction below zero, clamped to the grid (as `Cells::locate_in`).
+            // Selects, not branches, so that the axis is one vector loop: wrapped into [0, L), then filed.
+            let (per, cells_a) = (cells.per_length[a], cells.n[a]);
             for (x, c) in xa[..n].iter_mut().zip(&mut cells.coord[..n]) {
                 let w = if *x < 0.0 { *x + l } else if *x >= l { *x - l } else { *x };
                 *x = w;
-                let q = w * per;
-                let t = q as i32;
-                let k = t - (q < t as f64) as i32;
-                c[a] = k.clamp(0, top) as u32;
+                c[a] = Cells::cell_of(w, per, cells_a);
             }
         }
         cells.relink();
