@@ -404,7 +404,6 @@ impl Simulation {
     /// synchronised); the trajectory stays a deterministic function of the seed because every tie is broken
     /// by the (new) particle index.
     fn sort_by_cell(&mut self) {
-        let n = self.len();
         let cells = &self.cells;
         let (_, order) = counting_sort(cells.coord.iter().map(|c| cells.index(*c)), cells.head.len());
         if order.iter().enumerate().all(|(a, &b)| a == b) {
@@ -424,11 +423,8 @@ impl Simulation {
         permute(&mut st.collisions, &order);
         permute(&mut st.last_collision, &order);
         self.verlet.permute(&order);
-        let coord: Vec<[u32; 3]> = order.iter().map(|&i| self.cells.coord[i]).collect();
-        self.cells.head.iter_mut().for_each(|h| *h = NONE);
-        for i in (0..n).rev() {
-            self.cells.insert(i, coord[i]);
-        }
+        permute(&mut self.cells.coord, &order);
+        self.cells.relink();
     }
 
     /// Switch the neighbour list for the window-start re-prediction on or off. It is a cache: the trajectory is
