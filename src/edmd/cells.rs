@@ -96,14 +96,7 @@ impl Cells {
     pub fn relink(&mut self) {
         self.head.fill(NONE);
         for i in (0..self.coord.len()).rev() {
-            let k = self.index(self.coord[i]);
-            let h = self.head[k];
-            self.next[i] = h;
-            self.prev[i] = NONE;
-            if h != NONE {
-                self.prev[h as usize] = i as u32;
-            }
-            self.head[k] = i as u32;
+            self.insert(i, self.coord[i]);
         }
     }
 
