@@ -116,11 +116,11 @@ fn kick_pass<M: Measurement>(c: &mut Criterion<M>, name: &str, threads: &[usize]
     g.throughput(Throughput::Elements(N as u64));
     for &threads in threads {
         let p = pool(threads);
-        let mut v = sim.state.v.clone();
+        let mut particles = sim.state.particles.clone();
         let mut rngs: Vec<_> =
             (0..N.div_ceil(CHUNK)).map(|k| enskog::edmd::streams::replica_rng(1, 0, k as u64 + 1)).collect();
         g.bench_function(format!("threads={threads}"), |b| {
-            b.iter(|| p.install(|| kick(3, &mut v, &sim.state.species, &[a], &[s], NoiseKind::Gaussian, &mut rngs)))
+            b.iter(|| p.install(|| kick(3, &mut particles, &[a], &[s], NoiseKind::Gaussian, &mut rngs)))
         });
     }
     g.finish();

@@ -130,7 +130,8 @@ fn dilute_cells_with_a_margin_miss_no_collision() {
     for w in 0..3000 {
         sim.step().unwrap();
         // Window end: every particle synchronised, so the stored positions are the current ones.
-        let ov = 1.0 - smallest_clearance(&sim.config, &sim.state.x, &sim.state.species);
+        let ov = 1.0
+            - smallest_clearance(&sim.config, &[0, 1, 2].map(|a| sim.state.positions(a)), &sim.state.species_indices());
         assert!(ov < 1e-9, "window {w}: a pair overlaps by {ov:.3e} sigma");
         sim.check_cells().unwrap();
     }
@@ -195,7 +196,7 @@ fn same_seed_same_trajectory_bit_for_bit() {
     // Another replica is another trajectory.
     let mut c = Simulation::new(cfg.clone(), 3).unwrap();
     c.step().unwrap();
-    assert_ne!(a.state.v[0][..10], c.state.v[0][..10]);
+    assert_ne!(a.state.velocities(0)[..10], c.state.velocities(0)[..10]);
 }
 
 #[test]

@@ -63,8 +63,8 @@ impl Observer for FormerEstimator {
         let d = sim.config.dimension;
         let (mut s2, mut s4, mut n) = ([0.0; 2], [0.0; 2], [0.0; 2]);
         for i in 0..sim.len() {
-            let s = sim.state.species[i] as usize;
-            let v2: f64 = (0..d).map(|a| sim.state.v[a][i].powi(2)).sum();
+            let s = sim.state.species(i);
+            let v2: f64 = (0..d).map(|a| sim.state.particles[i].v[a].powi(2)).sum();
             s2[s] += v2;
             s4[s] += v2 * v2;
             n[s] += 1.0;

@@ -82,13 +82,13 @@ impl WriteMd for Writer {
         let st = &sim.state;
         self.u64(st.len() as u64);
         for a in 0..3 {
-            self.f64s(&st.x[a]);
-            self.f64s(&st.v[a]);
+            self.f64s(&st.positions(a));
+            self.f64s(&st.velocities(a));
         }
-        self.f64s(&st.t);
+        self.f64s(&st.particles.iter().map(|p| p.t).collect::<Vec<_>>());
         self.f64s(&st.last_collision);
         for i in 0..st.len() {
-            self.u64(st.species[i] as u64);
+            self.u64(st.species(i) as u64);
             self.u64(st.collisions[i]);
             let c = sim.cells.coord[i];
             self.u64(c[0] as u64 | (c[1] as u64) << 21 | (c[2] as u64) << 42);
@@ -198,16 +198,8 @@ impl ReadMd for Reader<'_> {
         }
         let mut thermostat = thermostat_for(config, replica);
         thermostat.restore_streams(&positions).map_err(|_| self.bad("random streams"))?;
-        let state = State {
-            dimension: config.dimension,
-            box_length: config.box_length,
-            x,
-            v,
-            species,
-            t,
-            collisions,
-            last_collision,
-        };
+        let state =
+            State::from_arrays(config.dimension, config.box_length, &x, &v, &species, &t, collisions, last_collision);
         Simulation::assemble(config.clone(), state, thermostat, replica, windows, c, Some(coord))
     }
 }

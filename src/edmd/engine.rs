@@ -15,7 +15,7 @@ use super::kick::{self, Thermostat};
 use super::predict::{NONE, Offsets, Prediction, crossing, crossing_of, dot, predict, scan_offsets};
 use super::snapshot::Snapshot;
 use super::start;
-use super::state::State;
+use super::state::{Particle, State};
 use super::streams::replica_rng;
 use super::verlet::{self, Verlet};
 
@@ -128,16 +128,7 @@ impl Simulation {
                 *c -= u;
             }
         }
-        let state = State {
-            dimension: d,
-            box_length: l,
-            x,
-            v,
-            species,
-            t: vec![0.0; n],
-            collisions: vec![0; n],
-            last_collision: vec![f64::NEG_INFINITY; n],
-        };
+        let state = State::at_start(d, l, &x, &v, &species);
         let thermostat = kick::thermostat_for(&config, replica);
         Self::assemble(config, state, thermostat, replica, 0, Counters::default(), None)
     }
@@ -179,7 +170,7 @@ impl Simulation {
             let outside = (0..n).any(|i| {
                 (0..config.dimension).any(|a| {
                     let lo = c[i][a] as f64 * cells.width[a];
-                    !(lo - slack..=lo + cells.width[a] + slack).contains(&state.x[a][i])
+                    !(lo - slack..=lo + cells.width[a] + slack).contains(&state.particles[i].x[a])
                 })
             });
             if outside {
@@ -241,7 +232,7 @@ impl Simulation {
     /// Mass of particle i.
     #[inline]
     pub fn mass_of(&self, i: usize) -> f64 {
-        self.mass[self.state.species[i] as usize]
+        self.mass[self.state.species(i)]
     }
 
     /// Total kinetic energy Σ m v²/2 (lab frame).
@@ -254,7 +245,7 @@ impl Simulation {
         let mut p = [0.0; 3];
         for i in 0..self.len() {
             for (a, pa) in p.iter_mut().enumerate() {
-                *pa += self.mass_of(i) * self.state.v[a][i];
+                *pa += self.mass_of(i) * self.state.particles[i].v[a];
             }
         }
         p
@@ -273,13 +264,13 @@ impl Simulation {
         self.propagate_until(self.config.window)?;
         // Synchronise every particle to the window end; the next window starts at local time 0.
         let window = self.config.window;
-        let st = &mut self.state;
-        for (x, v) in st.x.iter_mut().zip(&st.v).take(st.dimension) {
-            for ((x, v), t) in x.iter_mut().zip(v).zip(&st.t) {
-                *x += v * (window - t);
+        let d = self.state.dimension;
+        for p in &mut self.state.particles {
+            for a in 0..d {
+                p.x[a] += p.v[a] * (window - p.t);
             }
+            p.t = 0.0;
         }
-        st.t.iter_mut().for_each(|t| *t = 0.0);
         self.windows += 1;
         self.window_events = 0;
         Ok(())
@@ -345,9 +336,9 @@ impl Simulation {
         let d = self.config.dimension;
         let mut sums = vec![[0.0; 3]; self.config.species.len()];
         for i in 0..self.len() {
-            let c2: f64 = (0..d).map(|a| (self.state.v[a][i] - vcm[a]).powi(2)).sum();
+            let c2: f64 = (0..d).map(|a| (self.state.particles[i].v[a] - vcm[a]).powi(2)).sum();
             let p = powers(c2);
-            let acc = &mut sums[self.state.species[i] as usize];
+            let acc = &mut sums[self.state.species(i)];
             for k in 0..3 {
                 acc[k] += p[k];
             }
@@ -396,7 +387,7 @@ impl Simulation {
     fn refile(&mut self) {
         let l = self.config.box_length;
         let pass = if self.config.dimension == 2 { refile_pass::<2> } else { refile_pass::<3> };
-        pass(&mut self.state.x, &mut self.cells, l);
+        pass(&mut self.state.particles, &mut self.cells, l);
     }
 
     /// Renumber the particles in cell order (a stable counting sort), so that the particles of neighbouring
@@ -414,12 +405,7 @@ impl Simulation {
             *v = p;
         }
         let st = &mut self.state;
-        for a in 0..3 {
-            permute(&mut st.x[a], &order);
-            permute(&mut st.v[a], &order);
-        }
-        permute(&mut st.species, &order);
-        permute(&mut st.t, &order);
+        permute(&mut st.particles, &order);
         permute(&mut st.collisions, &order);
         permute(&mut st.last_collision, &order);
         self.verlet.permute(&order);
@@ -536,7 +522,7 @@ impl Simulation {
         // Across the periodic boundary the cell wraps and the position moves by the image shift (±L).
         let (k, shift) = super::cells::wrap_image(c[a] as i64 + dir, n, self.config.box_length);
         if shift != 0.0 {
-            self.state.x[a][i] -= shift;
+            self.state.particles[i].x[a] -= shift;
         }
         c[a] = k as u32;
         self.cells.remove(i);
@@ -574,7 +560,7 @@ impl Simulation {
     fn collide(&mut self, i: usize, j: usize, now: f64) -> Result<()> {
         self.state.advance(i, now);
         self.state.advance(j, now);
-        let (si, sj) = (self.state.species[i] as usize, self.state.species[j] as usize);
+        let (si, sj) = (self.state.species(i), self.state.species(j));
         let ns = self.config.species.len();
         let sigma = self.sigma[si * ns + sj];
         let r = self.state.minimum_image(self.state.position_at(i, now), self.state.position_at(j, now));
@@ -618,10 +604,8 @@ impl Simulation {
                 reason: format!("non-finite velocity after the collision of {i} and {j} at t = {abs_now:.9}"),
             });
         }
-        for a in 0..3 {
-            self.state.v[a][i] = vi[a];
-            self.state.v[a][j] = vj[a];
-        }
+        self.state.particles[i].v = vi;
+        self.state.particles[j].v = vj;
         self.state.collisions[i] += 1;
         self.state.collisions[j] += 1;
         self.state.last_collision[i] = abs_now;
@@ -645,7 +629,7 @@ impl Simulation {
                         continue;
                     }
                     let r = self.state.minimum_image(pi, self.state.position_at(j, 0.0));
-                    let s = self.sigma[self.state.species[i] as usize * ns + self.state.species[j] as usize];
+                    let s = self.sigma[self.state.species(i) * ns + self.state.species(j)];
                     let ov = 1.0 - dot(r, r).sqrt() / s;
                     if ov > worst.0 {
                         worst = (ov, i, j);
@@ -704,15 +688,16 @@ super::simd::avx2_dispatch! {
     /// [`Simulation::refile`] in `D` dimensions: each position wrapped into [0, L), the particle's cell coordinates
     /// set to the cell that holds it, then the cell lists rebuilt (in a dilute gas a large share of the particles
     /// changes cell in a window, and moving each by a branch the predictor misses cost more than the rebuild).
-    fn refile_pass<const D: usize>(x: &mut [Vec<f64>; 3], cells: &mut Cells, l: f64) {
+    fn refile_pass<const D: usize>(particles: &mut [Particle], cells: &mut Cells, l: f64) {
         let n = cells.coord.len();
-        for (a, xa) in x.iter_mut().enumerate().take(D) {
-            // Selects, not branches, so that the axis is one vector loop: wrapped into [0, L), then filed.
-            let (per, cells_a) = (cells.per_length[a], cells.n[a]);
-            for (x, c) in xa[..n].iter_mut().zip(&mut cells.coord[..n]) {
-                let w = if *x < 0.0 { *x + l } else if *x >= l { *x - l } else { *x };
-                *x = w;
-                c[a] = Cells::cell_of(w, per, cells_a);
+        let (per, cells_n) = (cells.per_length, cells.n);
+        for (p, c) in particles[..n].iter_mut().zip(&mut cells.coord[..n]) {
+            // Selects, not branches: wrapped into [0, L), then filed.
+            for a in 0..D {
+                let x = p.x[a];
+                let w = if x < 0.0 { x + l } else if x >= l { x - l } else { x };
+                p.x[a] = w;
+                c[a] = Cells::cell_of(w, per[a], cells_n[a]);
             }
         }
         cells.relink();
@@ -735,18 +720,16 @@ super::simd::avx2_dispatch! {
         count: &mut [usize],
     ) {
         let n = predictions.len();
-        let (x, v) = (st.x.each_ref().map(|a| &a[..n]), st.v.each_ref().map(|a| &a[..n]));
-        let (t, coord, species, generation) = (&st.t[..n], &cells.coord[..n], &st.species[..n], &mut generation[..n]);
+        let (particles, coord, generation) = (&st.particles[..n], &cells.coord[..n], &mut generation[..n]);
         for (i, p) in predictions.iter_mut().enumerate() {
-            let dt = 0.0 - t[i];
-            let vi = [v[0][i], v[1][i], v[2][i]];
-            let pi = [x[0][i] + vi[0] * dt, x[1][i] + vi[1] * dt, x[2][i] + vi[2] * dt];
+            let vi = particles[i].v;
+            let pi = particles[i].position_at(0.0);
             crossing_of(pi, vi, coord[i], D, cells, 0.0, window, p);
             generation[i] = generation[i].wrapping_add(1);
             if p.time() < window {
                 events.push(Event { t: p.time(), particle: i as u32, generation: generation[i] });
             }
-            let s = species[i] as usize;
+            let s = particles[i].species as usize;
             s2[s] += dot(vi, vi);
             count[s] += 1;
         }
@@ -833,7 +816,10 @@ mod tests {
                         sim.step().unwrap();
                     }
                     let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
-                    (sim.counters.collisions, [0, 1, 2].map(|a| (bits(&sim.state.x[a]), bits(&sim.state.v[a]))))
+                    (
+                        sim.counters.collisions,
+                        [0, 1, 2].map(|a| (bits(&sim.state.positions(a)), bits(&sim.state.velocities(a)))),
+                    )
                 })
             };
             let (fast, base) = (run(false), run(true));

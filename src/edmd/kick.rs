@@ -21,7 +21,7 @@ use crate::bath::NoiseKind;
 use crate::error::{Error, Result};
 
 use super::config::Config;
-use super::state::State;
+use super::state::{Particle, State};
 
 /// Particles per random stream / parallel task.
 pub const CHUNK: usize = 2048;
@@ -76,7 +76,7 @@ pub struct PaperKick {
 
 impl Thermostat for PaperKick {
     fn apply(&mut self, state: &mut State) -> bool {
-        kick(self.dimension, &mut state.v, &state.species, &self.decay, &self.amplitude, self.noise, &mut self.rngs);
+        kick(self.dimension, &mut state.particles, &self.decay, &self.amplitude, self.noise, &mut self.rngs);
         true
     }
     fn stream_positions(&self) -> Vec<u128> {
@@ -117,17 +117,16 @@ pub fn thermostat_for(config: &Config, replica: u64) -> Box<dyn Thermostat> {
 /// Apply one kick to the velocity arrays. `decay[s]`, `amp[s]` per species; `rngs[k]` is chunk k's stream.
 pub fn kick(
     dimension: usize,
-    v: &mut [Vec<f64>; 3],
-    species: &[u16],
+    particles: &mut [Particle],
     decay: &[f64],
     amp: &[f64],
     kind: NoiseKind,
     rngs: &mut [ChaCha8Rng],
 ) {
     match kind {
-        NoiseKind::Gaussian => kick_with::<Gaussian>(dimension, v, species, decay, amp, rngs),
-        NoiseKind::Uniform => kick_with::<Uniform>(dimension, v, species, decay, amp, rngs),
-        NoiseKind::PaperUniform => kick_with::<PaperUniform>(dimension, v, species, decay, amp, rngs),
+        NoiseKind::Gaussian => kick_with::<Gaussian>(dimension, particles, decay, amp, rngs),
+        NoiseKind::Uniform => kick_with::<Uniform>(dimension, particles, decay, amp, rngs),
+        NoiseKind::PaperUniform => kick_with::<PaperUniform>(dimension, particles, decay, amp, rngs),
     }
 }
 
@@ -165,33 +164,26 @@ impl Noise for PaperUniform {
 /// then costs little beyond the random numbers).
 fn kick_with<N: Noise>(
     dimension: usize,
-    v: &mut [Vec<f64>; 3],
-    species: &[u16],
+    particles: &mut [Particle],
     decay: &[f64],
     amp: &[f64],
     rngs: &mut [ChaCha8Rng],
 ) {
-    let [vx, vy, vz] = v;
-    vx.par_chunks_mut(CHUNK)
-        .zip(vy.par_chunks_mut(CHUNK))
-        .zip(vz.par_chunks_mut(CHUNK))
-        .zip(species.par_chunks(CHUNK))
-        .zip(rngs.par_iter_mut())
-        .for_each(|((((cx, cy), cz), sp), rng)| {
-            // d = 3 and d = 2 as two loops: no test on the dimension per particle.
-            if dimension == 3 {
-                for k in 0..sp.len() {
-                    let (a, b) = (decay[sp[k] as usize], amp[sp[k] as usize]);
-                    cx[k] = a * cx[k] + b * N::draw(rng);
-                    cy[k] = a * cy[k] + b * N::draw(rng);
-                    cz[k] = a * cz[k] + b * N::draw(rng);
-                }
-            } else {
-                for k in 0..sp.len() {
-                    let (a, b) = (decay[sp[k] as usize], amp[sp[k] as usize]);
-                    cx[k] = a * cx[k] + b * N::draw(rng);
-                    cy[k] = a * cy[k] + b * N::draw(rng);
-                }
+    particles.par_chunks_mut(CHUNK).zip(rngs.par_iter_mut()).for_each(|(chunk, rng)| {
+        // d = 3 and d = 2 as two loops: no test on the dimension per particle.
+        if dimension == 3 {
+            for p in chunk {
+                let (a, b) = (decay[p.species as usize], amp[p.species as usize]);
+                p.v[0] = a * p.v[0] + b * N::draw(rng);
+                p.v[1] = a * p.v[1] + b * N::draw(rng);
+                p.v[2] = a * p.v[2] + b * N::draw(rng);
             }
-        });
+        } else {
+            for p in chunk {
+                let (a, b) = (decay[p.species as usize], amp[p.species as usize]);
+                p.v[0] = a * p.v[0] + b * N::draw(rng);
+                p.v[1] = a * p.v[1] + b * N::draw(rng);
+            }
+        }
+    });
 }

@@ -5,7 +5,7 @@
 //! eq. (5) [eq:5]) and, without a bath, after a whole number of sampling intervals. Inside a window particles
 //! fly freely and collide; only events inside the window are ever predicted. At the end of a window every
 //! particle is synchronised to the window end, the [`kick::Thermostat`] acts (the paper's kick of eqs.
-//! (v1)-(v2) in one O(N) pass over structure-of-arrays velocities, parallel over fixed chunks, each with its
+//! (v1)-(v2) in one O(N) pass over the particle records, parallel over fixed chunks, each with its
 //! own ChaCha stream), and the event queue is rebuilt in bulk (one prediction per particle, parallel, then an
 //! O(N) rebuild of the calendar queue, [`events`]). Samples are read between events
 //! ([`engine::Simulation::propagate_until`]) and handed to an [`observables::Observer`].

@@ -107,12 +107,9 @@ pub(super) fn cell_shift(st: &State, cells: &Cells, i: usize, j: usize) -> Optio
 /// synchronised), j's cell shifted by `shift` as in every scan.
 #[inline(always)]
 pub(super) fn listed_separation(st: &State, i: usize, j: usize, shift: [f64; 3]) -> ([f64; 3], [f64; 3]) {
-    let w = [st.v[0][j] - st.v[0][i], st.v[1][j] - st.v[1][i], st.v[2][j] - st.v[2][i]];
-    let r = [
-        (st.x[0][j] - st.x[0][i]) + shift[0],
-        (st.x[1][j] - st.x[1][i]) + shift[1],
-        (st.x[2][j] - st.x[2][i]) + shift[2],
-    ];
+    let (a, b) = (&st.particles[i], &st.particles[j]);
+    let w = [b.v[0] - a.v[0], b.v[1] - a.v[1], b.v[2] - a.v[2]];
+    let r = [(b.x[0] - a.x[0]) + shift[0], (b.x[1] - a.x[1]) + shift[1], (b.x[2] - a.x[2]) + shift[2]];
     (r, w)
 }
 
@@ -195,7 +192,7 @@ super::simd::avx2_dispatch! {
         debug_assert_eq!(batch.len, 0);
         let pi = st.position_at(i, now);
         let vi = st.velocity(i);
-        let si = st.species[i] as usize * ns;
+        let si = st.species(i) * ns;
         let c = cells.coord[i];
         let l = st.box_length;
         let (mut best_t, mut best_j) = (p.t_collision.min(window), p.partner);
@@ -238,8 +235,7 @@ super::simd::avx2_dispatch! {
             [shift[0][code & 3], shift[1][(code >> 2) & 3], shift[2][(code >> 4) & 3]]
         };
         let n = st.len();
-        let (x, v, t, species, next) = (&st.x, &st.v, &st.t[..n], &st.species[..n], &cells.next[..n]);
-        let (x0, x1, x2, v0, v1, v2) = (&x[0][..n], &x[1][..n], &x[2][..n], &v[0][..n], &v[1][..n], &v[2][..n]);
+        let (particles, next) = (&st.particles[..n], &cells.next[..n]);
         // Without RECORD the members are gathered into a batch (separation, relative velocity, contact distance) and
         // solved without branches ([`Batch::times`]: the contact times of `offer`, bit for bit), the earliest kept by
         // the same order-independent minimum; with RECORD each is solved up to the window end and every contact kept.
@@ -254,15 +250,17 @@ super::simd::avx2_dispatch! {
                 if j == i {
                     continue;
                 }
-                let dt = now - t[j];
-                let w = [v0[j] - vi[0], v1[j] - vi[1], v2[j] - vi[2]];
+                // One record, one cache line: position, time, velocity and species of the candidate.
+                let pj = &particles[j];
+                let dt = now - pj.t;
+                let w = [pj.v[0] - vi[0], pj.v[1] - vi[1], pj.v[2] - vi[2]];
                 // (x_j - x_i) + shift: antisymmetric in i and j, as in the bulk search (snapshot.rs).
                 let r = [
-                    (x0[j] + v0[j] * dt - pi[0]) + base[0],
-                    (x1[j] + v1[j] * dt - pi[1]) + base[1],
-                    (x2[j] + v2[j] * dt - pi[2]) + base[2],
+                    (pj.x[0] + pj.v[0] * dt - pi[0]) + base[0],
+                    (pj.x[1] + pj.v[1] * dt - pi[1]) + base[1],
+                    (pj.x[2] + pj.v[2] * dt - pi[2]) + base[2],
                 ];
-                let sg = sigma[si + species[j] as usize];
+                let sg = sigma[si + pj.species as usize];
                 if RECORD {
                     if let Some(t) = offer(r, w, sg, j, now, window, window, &mut best_t, &mut best_j) {
                         met.push((j as u32, t));

@@ -66,7 +66,7 @@ impl SlotGrid {
             let mut c = [0usize; 3];
             for (a, ca) in c.iter_mut().enumerate().take(d) {
                 // floor by truncation and a correction below zero (`f64::floor` is a libm call on baseline x86-64).
-                let q = st.x[a][i] * inv_w[a];
+                let q = st.particles[i].x[a] * inv_w[a];
                 let t = q as i64;
                 *ca = (t - (q < t as f64) as i64).clamp(0, n[a] as i64 - 1) as usize;
             }
@@ -107,10 +107,10 @@ impl SlotGrid {
             if s < cap {
                 let q = k * cap + s;
                 for a in 0..3 {
-                    self.x[a][q] = st.x[a][i];
+                    self.x[a][q] = st.particles[i].x[a];
                 }
                 self.id[q] = i as u32;
-                self.species[q] = st.species[i];
+                self.species[q] = st.particles[i].species;
             } else {
                 self.overflow.push((i as u32, k));
             }

@@ -55,14 +55,15 @@ impl Snapshot {
             let k = cells.index(c);
             self.start[k] -= 1;
             self.cell_x[self.start[k] as usize] = c[0];
+            let p = &st.particles[i];
             self.rec[self.start[k] as usize] = [
-                st.x[0][i],
-                st.x[1][i],
-                st.x[2][i],
-                st.v[0][i],
-                st.v[1][i],
-                st.v[2][i],
-                f64::from_bits(st.species[i] as u64),
+                p.x[0],
+                p.x[1],
+                p.x[2],
+                p.v[0],
+                p.v[1],
+                p.v[2],
+                f64::from_bits(p.species as u64),
                 f64::from_bits(i as u64),
             ];
         }

@@ -153,17 +153,18 @@ impl Verlet {
         let n = st.len();
         self.hot.clear();
         self.reach.resize(n, f64::NEG_INFINITY);
-        let (x, v) = (st.x.each_ref().map(|a| &a[..n]), st.v.each_ref().map(|a| &a[..n]));
+        let particles = &st.particles[..n];
         let xref = self.xref.each_ref().map(|a| if DISPLACED { &a[..n] } else { &a[..0] });
         let reach = &mut self.reach[..n];
         let mut reach_max = 0.0f64;
         for i in 0..n {
-            let v2 = v[0][i] * v[0][i] + v[1][i] * v[1][i] + v[2][i] * v[2][i];
+            let (x, v) = (&particles[i].x, &particles[i].v);
+            let v2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
             let mut e = v2.sqrt() * window;
             if DISPLACED {
                 let mut d2 = 0.0;
                 for a in 0..D {
-                    let dx = super::state::minimum_image(x[a][i] - xref[a][i], l);
+                    let dx = super::state::minimum_image(x[a] - xref[a][i], l);
                     d2 += dx * dx;
                 }
                 e += d2.sqrt();
@@ -260,7 +261,7 @@ impl Verlet {
         self.band_end = end;
         for a in 0..3 {
             self.xref[a].clear();
-            self.xref[a].extend_from_slice(&st.x[a]);
+            self.xref[a].extend(st.particles.iter().map(|p| p.x[a]));
         }
         // The hot set of a fresh list (D = 0) is the one `prepare` marked just before.
         self.valid = true;
@@ -376,8 +377,8 @@ impl Search<'_> {
         let zs: &[i64] = if g.p[2] == 1 { &[0] } else { &[-1, 0, 1] };
         for &(i, kp) in &g.overflow {
             let iu = i as usize;
-            let p = [st.x[0][iu], st.x[1][iu], st.x[2][iu]];
-            let si = st.species[iu] as usize * self.ns;
+            let p = st.particles[iu].x;
+            let si = st.species(iu) * self.ns;
             for &dz in zs {
                 for dy in -1..=1 {
                     for dx in -1..=1 {
@@ -402,7 +403,7 @@ impl Search<'_> {
         for &(i, kp) in &by_cell {
             let iu = i as usize;
             let c = [kp % p[0] - 1, (kp / p[0]) % p[1] - 1, kp / (p[0] * p[1]) - oz];
-            let xi = [st.x[0][iu], st.x[1][iu], st.x[2][iu]];
+            let xi = st.particles[iu].x;
             for &dz in zs {
                 for dy in -1..=1 {
                     for dx in -1..=1 {
@@ -410,9 +411,9 @@ impl Search<'_> {
                         let first = by_cell.partition_point(|&(_, k)| k < k2);
                         for &(j, _) in by_cell[first..].iter().take_while(|&&(_, k)| k == k2).filter(|&&(j, _)| j > i) {
                             let ju = j as usize;
-                            let r = st.minimum_image(xi, [st.x[0][ju], st.x[1][ju], st.x[2][ju]]);
+                            let r = st.minimum_image(xi, st.particles[ju].x);
                             let r2 = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
-                            let sij = st.species[iu] as usize * self.ns + st.species[ju] as usize;
+                            let sij = st.species(iu) * self.ns + st.species(ju);
                             if r2 < self.cut[sij] {
                                 out.0.push([i, j]);
                                 out.1.push(r2.sqrt() - self.sigma[sij]);
@@ -441,16 +442,7 @@ mod tests {
         };
         let x = [coord(l, true), coord(l, true), coord(l, d == 3)];
         let v = [coord(1.0, true), coord(1.0, true), coord(1.0, d == 3)];
-        State {
-            dimension: d,
-            box_length: l,
-            x,
-            v,
-            species: (0..n).map(|i| (i % 2) as u16).collect(),
-            t: vec![0.0; n],
-            collisions: vec![0; n],
-            last_collision: vec![f64::NEG_INFINITY; n],
-        }
+        State::at_start(d, l, &x, &v, &(0..n).map(|i| (i % 2) as u16).collect::<Vec<_>>())
     }
 
     /// The build lists every pair closer than σ_ij + s exactly once (against all pairs by brute force), with its
@@ -489,9 +481,8 @@ mod tests {
             }
             for i in 0..n {
                 for j in i + 1..n {
-                    let r =
-                        st.minimum_image([st.x[0][i], st.x[1][i], st.x[2][i]], [st.x[0][j], st.x[1][j], st.x[2][j]]);
-                    let sg = sigma[st.species[i] as usize * 2 + st.species[j] as usize];
+                    let r = st.minimum_image(st.particles[i].x, st.particles[j].x);
+                    let sg = sigma[st.species(i) * 2 + st.species(j)];
                     let dist = (r[0] * r[0] + r[1] * r[1] + r[2] * r[2]).sqrt();
                     match listed.get(&(i as u32, j as u32)) {
                         Some(&g) => assert!((g - (dist - sg)).abs() < 1e-12, "d = {d}: gap of ({i}, {j})"),

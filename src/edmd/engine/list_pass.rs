@@ -130,7 +130,7 @@ crate::edmd::simd::avx2_dispatch! {
             }
             if let Some(shift) = cell_shift(st, cells, i, j) {
                 let (r, w) = listed_separation(st, i, j, shift);
-                batch.push(r, w, sigma[st.species[i] as usize * ns + st.species[j] as usize], (i as u32, j as u32));
+                batch.push(r, w, sigma[st.species(i) * ns + st.species(j)], (i as u32, j as u32));
                 if batch.is_full() {
                     batch.offer_to_both(best, window, |i| i as u32);
                 }
