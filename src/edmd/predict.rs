@@ -190,15 +190,11 @@ super::simd::avx2_dispatch! {
         batch: &mut Batch<u32>,
     ) {
         debug_assert_eq!(batch.len, 0);
-        let pi = st.position_at(i, now);
-        let vi = st.velocity(i);
-        let si = st.species(i) * ns;
         let c = cells.coord[i];
         let l = st.box_length;
-        let (mut best_t, mut best_j) = (p.t_collision.min(window), p.partner);
         // Per axis: wrapped cell coordinate and image shift of each offset.
         let mut coord = [[0u32; 3]; 3];
-        // Four entries per axis, so that the image lookup below (indices masked to 0..4) needs no bounds check.
+        // Four entries per axis, so that the image lookup (indices masked to 0..4) needs no bounds check.
         let mut shift = [[0.0f64; 4]; 3];
         for a in 0..3 {
             let n = cells.n[a] as i64;
@@ -208,6 +204,47 @@ super::simd::avx2_dispatch! {
                 shift[a][k] = shift_k;
             }
         }
+        // Away from the box faces no offset wraps (most scans): one predictable branch per scan, and then no image
+        // lookup per cell.
+        let scan = Scan { st, cells, sigma, si: st.species(i) * ns, i, now, window, off, coord, shift };
+        if shift.iter().flatten().all(|&s| s == 0.0) {
+            scan.members::<RECORD, false>(p, met, batch);
+        } else {
+            scan.members::<RECORD, true>(p, met, batch);
+        }
+    }
+}
+
+/// One scan of [`scan_offsets`]: particle i at window time `now`, the wrapped cell coordinates and image shifts of
+/// its offsets per axis.
+struct Scan<'a> {
+    st: &'a State,
+    cells: &'a Cells,
+    sigma: &'a [f64],
+    si: usize,
+    i: usize,
+    now: f64,
+    window: f64,
+    off: [Offsets; 3],
+    coord: [[u32; 3]; 3],
+    shift: [[f64; 4]; 3],
+}
+
+impl Scan<'_> {
+    /// The members of the scanned cells offered to p's candidate; `SHIFTED` when some offset wraps (each cell's
+    /// image shift then added to its members' separations; without, the sums are those of a zero shift).
+    #[inline(always)]
+    fn members<const RECORD: bool, const SHIFTED: bool>(
+        &self,
+        p: &mut Prediction,
+        met: &mut Vec<(u32, f64)>,
+        batch: &mut Batch<u32>,
+    ) {
+        let (st, cells, off, coord, shift) = (self.st, self.cells, self.off, self.coord, self.shift);
+        let (i, now, window) = (self.i, self.now, self.window);
+        let pi = st.position_at(i, now);
+        let vi = st.velocity(i);
+        let (mut best_t, mut best_j) = (p.t_collision.min(window), p.partner);
         // The non-empty cells to scan and the image base of each, first (compacted without branches: most cells
         // are empty, and an unpredictable loop exit per empty cell cost more than the pairs); then one flat loop
         // over their members. The candidates are those of all the cells, and `offer` does not depend on their
@@ -225,7 +262,9 @@ super::simd::avx2_dispatch! {
                 for (kx, &x) in coord[0].iter().enumerate().take(off[0].len) {
                     let h = cells.head[zr + yr + x as usize];
                     heads[m] = h;
-                    codes[m] = (kx | ky << 2 | kz << 4) as u8;
+                    if SHIFTED {
+                        codes[m] = (kx | ky << 2 | kz << 4) as u8;
+                    }
                     m += (h != NONE) as usize;
                 }
             }
@@ -240,7 +279,7 @@ super::simd::avx2_dispatch! {
         // solved without branches ([`Batch::times`]: the contact times of `offer`, bit for bit), the earliest kept by
         // the same order-independent minimum; with RECORD each is solved up to the window end and every contact kept.
         for (&head, &code) in heads[..m].iter().zip(&codes[..m]) {
-            let base = base_of(code);
+            let base = if SHIFTED { base_of(code) } else { [0.0; 3] };
             let mut jj = head;
             while jj != NONE {
                 let j = jj as usize;
@@ -254,13 +293,13 @@ super::simd::avx2_dispatch! {
                 let pj = &particles[j];
                 let dt = now - pj.t;
                 let w = [pj.v[0] - vi[0], pj.v[1] - vi[1], pj.v[2] - vi[2]];
-                // (x_j - x_i) + shift: antisymmetric in i and j, as in the bulk search (snapshot.rs).
-                let r = [
-                    (pj.x[0] + pj.v[0] * dt - pi[0]) + base[0],
-                    (pj.x[1] + pj.v[1] * dt - pi[1]) + base[1],
-                    (pj.x[2] + pj.v[2] * dt - pi[2]) + base[2],
-                ];
-                let sg = sigma[si + pj.species as usize];
+                // (x_j - x_i) + shift: antisymmetric in i and j, as in the bulk search (snapshot.rs). Without a shift
+                // the addition of zero is left out: it changes at most the sign of a zero component, which no contact
+                // time depends on.
+                let d =
+                    [pj.x[0] + pj.v[0] * dt - pi[0], pj.x[1] + pj.v[1] * dt - pi[1], pj.x[2] + pj.v[2] * dt - pi[2]];
+                let r = if SHIFTED { [d[0] + base[0], d[1] + base[1], d[2] + base[2]] } else { d };
+                let sg = self.sigma[self.si + pj.species as usize];
                 if RECORD {
                     if let Some(t) = offer(r, w, sg, j, now, window, window, &mut best_t, &mut best_j) {
                         met.push((j as u32, t));
