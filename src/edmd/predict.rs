@@ -207,10 +207,13 @@ super::simd::avx2_dispatch! {
         // Away from the box faces no offset wraps (most scans): one predictable branch per scan, and then no image
         // lookup per cell.
         let scan = Scan { st, cells, sigma, si: st.species(i) * ns, i, now, window, off, coord, shift };
-        if shift.iter().flatten().all(|&s| s == 0.0) {
-            scan.members::<RECORD, false>(p, met, batch);
-        } else {
-            scan.members::<RECORD, true>(p, met, batch);
+        // The whole 3 x 3 x 3 neighbourhood (a re-prediction in d = 3) with constant loop bounds, unrolled.
+        let full = off.iter().all(|o| o.len == 3);
+        match (shift.iter().flatten().all(|&s| s == 0.0), full) {
+            (true, true) => scan.members::<RECORD, false, true>(p, met, batch),
+            (true, false) => scan.members::<RECORD, false, false>(p, met, batch),
+            (false, true) => scan.members::<RECORD, true, true>(p, met, batch),
+            (false, false) => scan.members::<RECORD, true, false>(p, met, batch),
         }
     }
 }
@@ -232,9 +235,10 @@ struct Scan<'a> {
 
 impl Scan<'_> {
     /// The members of the scanned cells offered to p's candidate; `SHIFTED` when some offset wraps (each cell's
-    /// image shift then added to its members' separations; without, the sums are those of a zero shift).
+    /// image shift then added to its members' separations; without, the sums are those of a zero shift); `FULL`
+    /// when all three offsets are scanned on every axis.
     #[inline(always)]
-    fn members<const RECORD: bool, const SHIFTED: bool>(
+    fn members<const RECORD: bool, const SHIFTED: bool, const FULL: bool>(
         &self,
         p: &mut Prediction,
         met: &mut Vec<(u32, f64)>,
@@ -257,9 +261,10 @@ impl Scan<'_> {
         let (n0, n1) = (cells.n[0], cells.n[1]);
         let zrow: [usize; 3] = std::array::from_fn(|k| coord[2][k] as usize * n1 * n0);
         let yrow: [usize; 3] = std::array::from_fn(|k| coord[1][k] as usize * n0);
-        for (kz, &zr) in zrow.iter().enumerate().take(off[2].len) {
-            for (ky, &yr) in yrow.iter().enumerate().take(off[1].len) {
-                for (kx, &x) in coord[0].iter().enumerate().take(off[0].len) {
+        let len = if FULL { [3; 3] } else { off.map(|o| o.len) };
+        for (kz, &zr) in zrow.iter().enumerate().take(len[2]) {
+            for (ky, &yr) in yrow.iter().enumerate().take(len[1]) {
+                for (kx, &x) in coord[0].iter().enumerate().take(len[0]) {
                     let h = cells.head[zr + yr + x as usize];
                     heads[m] = h;
                     if SHIFTED {
