@@ -196,12 +196,19 @@ super::simd::avx2_dispatch! {
         let mut coord = [[0u32; 3]; 3];
         // Four entries per axis, so that the image lookup (indices masked to 0..4) needs no bounds check.
         let mut shift = [[0.0f64; 4]; 3];
+        let mut shifted = false;
         for a in 0..3 {
-            let n = cells.n[a] as i64;
+            let (n, ca) = (cells.n[a] as i64, c[a] as i64);
+            if off[a].len == 3 && ca >= 1 && ca + 1 < n {
+                // All three offsets inside the grid (most axes of most scans): no wrap, no shift.
+                coord[a] = [c[a] - 1, c[a], c[a] + 1];
+                continue;
+            }
             for k in 0..off[a].len {
-                let (q, shift_k) = super::cells::wrap_image(c[a] as i64 + off[a].v[k], n, l);
+                let (q, shift_k) = super::cells::wrap_image(ca + off[a].v[k], n, l);
                 coord[a][k] = q as u32;
                 shift[a][k] = shift_k;
+                shifted |= shift_k != 0.0;
             }
         }
         // Away from the box faces no offset wraps (most scans): one predictable branch per scan, and then no image
@@ -209,7 +216,7 @@ super::simd::avx2_dispatch! {
         let scan = Scan { st, cells, sigma, si: st.species(i) * ns, i, now, window, off, coord, shift };
         // The whole 3 x 3 x 3 neighbourhood (a re-prediction in d = 3) with constant loop bounds, unrolled.
         let full = off.iter().all(|o| o.len == 3);
-        match (shift.iter().flatten().all(|&s| s == 0.0), full) {
+        match (!shifted, full) {
             (true, true) => scan.members::<RECORD, false, true>(p, met, batch),
             (true, false) => scan.members::<RECORD, false, false>(p, met, batch),
             (false, true) => scan.members::<RECORD, true, true>(p, met, batch),
