@@ -100,7 +100,8 @@ impl Cells {
         }
     }
 
-    /// Put particle i into cell `c`.
+    /// Put particle i into cell `c` (inlined: the list rebuild of `relink` calls it once per particle).
+    #[inline(always)]
     pub fn insert(&mut self, i: usize, c: [u32; 3]) {
         let k = self.index(c);
         let h = self.head[k];
@@ -114,6 +115,7 @@ impl Cells {
     }
 
     /// Take particle i out of its cell.
+    #[inline]
     pub fn remove(&mut self, i: usize) {
         let k = self.index(self.coord[i]);
         let (p, n) = (self.prev[i], self.next[i]);
