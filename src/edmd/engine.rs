@@ -690,14 +690,17 @@ super::simd::avx2_dispatch! {
     /// changes cell in a window, and moving each by a branch the predictor misses cost more than the rebuild).
     fn refile_pass<const D: usize>(particles: &mut [Particle], cells: &mut Cells, l: f64) {
         let n = cells.coord.len();
-        let (per, cells_n) = (cells.per_length, cells.n);
+        // Four lanes (the fourth a dummy), so that the three axes of a particle are one vector operation.
+        let per = [cells.per_length[0], cells.per_length[1], cells.per_length[2], 1.0];
+        let cells_n = [cells.n[0], cells.n[1], cells.n[2], 1];
         for (p, c) in particles[..n].iter_mut().zip(&mut cells.coord[..n]) {
             // Selects, not branches: wrapped into [0, L), then filed.
+            let x = [p.x[0], p.x[1], p.x[2], 0.0];
+            let w: [f64; 4] = std::array::from_fn(|a| if x[a] < 0.0 { x[a] + l } else if x[a] >= l { x[a] - l } else { x[a] });
+            let k: [u32; 4] = std::array::from_fn(|a| Cells::cell_of(w[a], per[a], cells_n[a]));
             for a in 0..D {
-                let x = p.x[a];
-                let w = if x < 0.0 { x + l } else if x >= l { x - l } else { x };
-                p.x[a] = w;
-                c[a] = Cells::cell_of(w, per[a], cells_n[a]);
+                p.x[a] = w[a];
+                c[a] = k[a];
             }
         }
         cells.relink();
