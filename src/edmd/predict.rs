@@ -345,7 +345,7 @@ pub(super) fn crossing(st: &State, cells: &Cells, i: usize, now: f64, window: f6
 
 /// [`crossing`] of a particle at position `pi` (at window time `now`) with velocity `v`, filed under cell `c`,
 /// in `dimension` dimensions.
-#[allow(clippy::needless_range_loop, clippy::too_many_arguments)]
+#[allow(clippy::too_many_arguments)]
 #[inline(always)]
 pub(super) fn crossing_of(
     pi: [f64; 3],
@@ -358,33 +358,35 @@ pub(super) fn crossing_of(
     p: &mut Prediction,
 ) {
     let reach = (window - now) * (1.0 + 1e-9);
+    // Four lanes (the axes, then a dummy outside the dimension), so that the axes are one vector operation.
+    let on: [bool; 4] = std::array::from_fn(|a| a < dimension);
+    let (x, v) = ([pi[0], pi[1], pi[2], 0.0], [v[0], v[1], v[2], 0.0]);
+    let (c, width) = ([c[0], c[1], c[2], 0], [cells.width[0], cells.width[1], cells.width[2], 1.0]);
     // Per axis the wall ahead (gap along v) and whether it is within reach: a wall beyond reach is not a
     // crossing of this window; a particle already past its wall (rounding) and moving on crosses at once; a
     // component at rest never crosses.
-    let mut gaps = [0.0f64; 3];
-    let mut within = [false; 3];
-    for a in 0..dimension {
-        let v = v[a];
-        let lo = c[a] as f64 * cells.width[a] - cells.margin;
-        gaps[a] = if v > 0.0 { lo + cells.width[a] + 2.0 * cells.margin - pi[a] } else { lo - pi[a] };
-        // Bitwise, not short-circuit: the signs are unpredictable.
-        within[a] = (v != 0.0) & !((gaps[a].abs() > v.abs() * reach) & (gaps[a] * v > 0.0));
-    }
+    let gaps: [f64; 4] = std::array::from_fn(|a| {
+        let lo = c[a] as f64 * width[a] - cells.margin;
+        if v[a] > 0.0 { lo + width[a] + 2.0 * cells.margin - x[a] } else { lo - x[a] }
+    });
+    // Bitwise, not short-circuit: the signs are unpredictable.
+    let within: [bool; 4] = std::array::from_fn(|a| {
+        on[a] & (v[a] != 0.0) & !((gaps[a].abs() > v[a].abs() * reach) & (gaps[a] * v[a] > 0.0))
+    });
     // In a short window most particles reach no wall: one predictable branch spares the divisions.
     if !(within[0] | within[1] | within[2]) {
         p.t_crossing = f64::INFINITY;
         return;
     }
+    // The axes within reach are solved and the earliest kept by selects (in axis order, ties to the lower axis):
+    // the signs of the velocity components are unpredictable, and a branch per axis cost more than the division.
+    let t: [f64; 4] = std::array::from_fn(|a| now + (gaps[a] / v[a]).max(0.0));
     let (mut best, mut axis, mut direction) = (f64::INFINITY, p.axis, p.direction);
-    // The axes within reach are solved and the earliest kept by selects: the signs of the velocity components
-    // are unpredictable, and a branch per axis cost more than the division.
-    for a in 0..dimension {
-        let v = v[a];
-        let t = now + (gaps[a] / v).max(0.0);
-        let take = within[a] & (t < best);
-        best = if take { t } else { best };
+    for a in 0..3 {
+        let take = within[a] & (t[a] < best);
+        best = if take { t[a] } else { best };
         axis = if take { a as u8 } else { axis };
-        direction = if take { if v > 0.0 { 1 } else { -1 } } else { direction };
+        direction = if take { if v[a] > 0.0 { 1 } else { -1 } } else { direction };
     }
     p.t_crossing = best;
     p.axis = axis;
