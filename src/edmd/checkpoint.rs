@@ -199,7 +199,7 @@ impl ReadMd for Reader<'_> {
         let mut thermostat = thermostat_for(config, replica);
         thermostat.restore_streams(&positions).map_err(|_| self.bad("random streams"))?;
         let state =
-            State::from_arrays(config.dimension, config.box_length, &x, &v, &species, &t, collisions, last_collision);
+            State::from_arrays(config.dimension, config.box_length, x, v, species, t, collisions, last_collision);
         Simulation::assemble(config.clone(), state, thermostat, replica, windows, c, Some(coord))
     }
 }

@@ -128,7 +128,7 @@ impl Simulation {
                 *c -= u;
             }
         }
-        let state = State::at_start(d, l, &x, &v, &species);
+        let state = State::at_start(d, l, x, v, species);
         let thermostat = kick::thermostat_for(&config, replica);
         Self::assemble(config, state, thermostat, replica, 0, Counters::default(), None)
     }
@@ -400,12 +400,9 @@ impl Simulation {
         if order.iter().enumerate().all(|(a, &b)| a == b) {
             return;
         }
-        fn permute<T: Copy>(v: &mut Vec<T>, order: &[usize]) {
-            let p: Vec<T> = order.iter().map(|&i| v[i]).collect();
-            *v = p;
-        }
         let st = &mut self.state;
-        permute(&mut st.particles, &order);
+        // The records in place (a copy would hold them twice: 64 MB more at the peak for N = 10^6), the rest copied.
+        permute_in_place(&mut st.particles, &order);
         permute(&mut st.collisions, &order);
         permute(&mut st.last_collision, &order);
         self.verlet.permute(&order);
@@ -684,6 +681,30 @@ impl Simulation {
     }
 }
 
+/// Renumber `v`: new element a is old element `order[a]`.
+fn permute<T: Copy>(v: &mut Vec<T>, order: &[usize]) {
+    let p: Vec<T> = order.iter().map(|&i| v[i]).collect();
+    *v = p;
+}
+
+/// [`permute`] without a second copy of `v`: each cycle of `order` followed by swaps.
+fn permute_in_place<T>(v: &mut [T], order: &[usize]) {
+    let mut done = vec![false; v.len()];
+    for start in 0..v.len() {
+        let mut a = start;
+        while !done[a] {
+            done[a] = true;
+            let b = order[a];
+            if b == start {
+                break;
+            }
+            // Position a takes old element b; the element carried along the cycle (old `start`) moves on to b.
+            v.swap(a, b);
+            a = b;
+        }
+    }
+}
+
 super::simd::avx2_dispatch! {
     /// [`Simulation::refile`] in `D` dimensions: each position wrapped into [0, L), the particle's cell coordinates
     /// set to the cell that holds it, then the cell lists rebuilt (in a dilute gas a large share of the particles
@@ -833,6 +854,23 @@ mod tests {
 
     /// Restoring cell coordinates outside the scene's grid (a checkpoint of another grid) is an error, not a
     /// panic or a silently wrong cell list.
+    #[test]
+    fn permuting_in_place_equals_permuting_by_copy() {
+        use rand::SeedableRng;
+        use rand::seq::SliceRandom;
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(5);
+        for n in [0, 1, 2, 7, 100] {
+            let mut order: Vec<usize> = (0..n).collect();
+            order.shuffle(&mut rng);
+            let mut copied: Vec<u32> = (0..n as u32).map(|k| 3 * k + 1).collect();
+            let mut swapped = copied.clone();
+            permute(&mut copied, &order);
+            permute_in_place(&mut swapped, &order);
+            assert_eq!(swapped, copied, "n = {n}");
+            assert!(copied.iter().zip(&order).all(|(&c, &o)| c == 3 * o as u32 + 1));
+        }
+    }
+
     #[test]
     fn cell_coordinates_outside_the_grid_are_refused() {
         let cfg = Config::new(3, vec![Species { mass: 1.0, diameter: 1.0 }], vec![200], vec![0.9], 0.1, 0.05).unwrap();

@@ -36,15 +36,16 @@ pub struct State {
 }
 
 impl State {
-    /// A state from per-component arrays (all of one length): positions `x` at times `t`, velocities `v`.
+    /// A state from per-component arrays (all of one length): positions `x` at times `t`, velocities `v`. The
+    /// arrays are consumed, so that they are freed before the simulation around the state is built.
     #[allow(clippy::too_many_arguments)]
     pub fn from_arrays(
         dimension: usize,
         box_length: f64,
-        x: &[Vec<f64>; 3],
-        v: &[Vec<f64>; 3],
-        species: &[u16],
-        t: &[f64],
+        x: [Vec<f64>; 3],
+        v: [Vec<f64>; 3],
+        species: Vec<u16>,
+        t: Vec<f64>,
         collisions: Vec<u64>,
         last_collision: Vec<f64>,
     ) -> State {
@@ -60,9 +61,9 @@ impl State {
     }
 
     /// A state at rest in time (every particle at window time 0, no collision yet).
-    pub fn at_start(dimension: usize, box_length: f64, x: &[Vec<f64>; 3], v: &[Vec<f64>; 3], species: &[u16]) -> State {
+    pub fn at_start(dimension: usize, box_length: f64, x: [Vec<f64>; 3], v: [Vec<f64>; 3], species: Vec<u16>) -> State {
         let n = species.len();
-        State::from_arrays(dimension, box_length, x, v, species, &vec![0.0; n], vec![0; n], vec![f64::NEG_INFINITY; n])
+        State::from_arrays(dimension, box_length, x, v, species, vec![0.0; n], vec![0; n], vec![f64::NEG_INFINITY; n])
     }
 
     /// Number of particles.

@@ -442,7 +442,7 @@ mod tests {
         };
         let x = [coord(l, true), coord(l, true), coord(l, d == 3)];
         let v = [coord(1.0, true), coord(1.0, true), coord(1.0, d == 3)];
-        State::at_start(d, l, &x, &v, &(0..n).map(|i| (i % 2) as u16).collect::<Vec<_>>())
+        State::at_start(d, l, x, v, (0..n).map(|i| (i % 2) as u16).collect())
     }
 
     /// The build lists every pair closer than σ_ij + s exactly once (against all pairs by brute force), with its
