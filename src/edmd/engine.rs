@@ -401,8 +401,8 @@ impl Simulation {
             return;
         }
         let st = &mut self.state;
-        // The records in place (a copy would hold them twice: 64 MB more at the peak for N = 10^6), the rest copied.
-        permute_in_place(&mut st.particles, &order);
+        // In place: a copy would hold the records twice (64 MB more at the peak for N = 10^6).
+        permute(&mut st.particles, &order);
         permute(&mut st.collisions, &order);
         permute(&mut st.last_collision, &order);
         self.verlet.permute(&order);
@@ -681,14 +681,8 @@ impl Simulation {
     }
 }
 
-/// Renumber `v`: new element a is old element `order[a]`.
-fn permute<T: Copy>(v: &mut Vec<T>, order: &[usize]) {
-    let p: Vec<T> = order.iter().map(|&i| v[i]).collect();
-    *v = p;
-}
-
-/// [`permute`] without a second copy of `v`: each cycle of `order` followed by swaps.
-fn permute_in_place<T>(v: &mut [T], order: &[usize]) {
+/// Renumber `v` in place (new element a is old element `order[a]`): each cycle of `order` followed by swaps.
+fn permute<T>(v: &mut [T], order: &[usize]) {
     let mut done = vec![false; v.len()];
     for start in 0..v.len() {
         let mut a = start;
@@ -862,10 +856,10 @@ mod tests {
         for n in [0, 1, 2, 7, 100] {
             let mut order: Vec<usize> = (0..n).collect();
             order.shuffle(&mut rng);
-            let mut copied: Vec<u32> = (0..n as u32).map(|k| 3 * k + 1).collect();
-            let mut swapped = copied.clone();
-            permute(&mut copied, &order);
-            permute_in_place(&mut swapped, &order);
+            let old: Vec<u32> = (0..n as u32).map(|k| 3 * k + 1).collect();
+            let copied: Vec<u32> = order.iter().map(|&i| old[i]).collect();
+            let mut swapped = old.clone();
+            permute(&mut swapped, &order);
             assert_eq!(swapped, copied, "n = {n}");
             assert!(copied.iter().zip(&order).all(|(&c, &o)| c == 3 * o as u32 + 1));
         }
